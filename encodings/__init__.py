@@ -1,0 +1,1 @@
+"""Built-in ASP encodings (package data)."""

@@ -1,0 +1,135 @@
+"""The ``knotasp`` command line.
+
+Exit status: 0 success, 1 no plan / nothing found, 2 bad input or usage.
+Bad input never shows a traceback: the message names the file, line or token.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from . import __version__
+from .describe import describe, render_text
+from .errors import KnotaspError, KnotaspInputError
+from .knotfile import load
+from .notation import parse_state
+from .planarity import infer_layers
+from .resources import bundled_knots
+
+
+def _emit_json(obj) -> None:
+    sys.stdout.write(json.dumps(obj, indent=2) + "\n")
+
+
+# -- show ---------------------------------------------------------------------------------
+def cmd_show(args) -> int:
+    if (args.file is None) == (args.state is None):
+        raise KnotaspInputError("show takes a knot FILE or --state NOTATION (one of them)",
+                                kind="usage")
+    if args.state is not None:
+        raw = parse_state(args.state, source="--state")
+        state = infer_layers(raw, source="--state")
+        d = describe(state)
+        d["layers_inferred"] = not raw.has_layers()
+        if args.format == "json":
+            _emit_json(d)
+        else:
+            print(render_text(d, "state given by --state"
+                              + (" (layers inferred by planarity)" if d["layers_inferred"] else "")))
+        return 0
+    task = load(args.file)
+    d = describe(task.initial)
+    d.update({"name": task.name, "file": task.path, "description": task.description,
+              "source": task.source, "knot": task.knot, "fixed": task.fixed,
+              "grasped": task.grasped, "manipulators": task.manipulators,
+              "goal": describe(task.goal), "via": [describe(s) for s in task.via]})
+    if args.format == "json":
+        _emit_json(d)
+        return 0
+    print(f"{task.name} ({task.path})")
+    if task.description:
+        print(f"  {task.description.strip()}")
+    print(render_text(d, "initial"))
+    for i, v in enumerate(d["via"], 1):
+        print(render_text(v, f"via {i}"))
+    print(render_text(d["goal"], "goal"))
+    extras = []
+    if task.fixed:
+        extras.append(f"fixed ends: {', '.join(task.fixed)}")
+    if task.grasped:
+        extras.append(f"grasped: {', '.join(task.grasped)}")
+    if task.manipulators is not None:
+        extras.append(f"manipulators: {task.manipulators}")
+    if extras:
+        print("task: " + "; ".join(extras))
+    return 0
+
+
+# -- knots --------------------------------------------------------------------------------
+def cmd_knots(args) -> int:
+    rows = []
+    for name in bundled_knots():
+        t = load(name)
+        rows.append({"file": f"{name}.yaml", "name": t.name, "knot": t.knot,
+                     "initial_crossings": t.initial.n, "goal_crossings": t.goal.n,
+                     "description": " ".join(t.description.split())})
+    if args.format == "json":
+        _emit_json(rows)
+        return 0
+    w = max(len(r["file"]) for r in rows)
+    print(f"{'file':<{w}}  crossings  knot           description")
+    for r in rows:
+        xs = f"{r['initial_crossings']} -> {r['goal_crossings']}"
+        print(f"{r['file']:<{w}}  {xs:<9}  {r['knot'] or '-':<13}  {r['description'][:60]}")
+    return 0
+
+
+# -- parser -------------------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="knotasp",
+        description="Plan rope manipulation, knotting and unknotting, over qualitative "
+                    "crossing states (Wakamatsu et al.), with ASP rules solved by clingo.")
+    p.add_argument("--version", action="version", version=f"knotasp {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    def fmt(sp, choices=("text", "json")):
+        sp.add_argument("--format", choices=choices, default="text",
+                        help="output format (default: text)")
+
+    sp = sub.add_parser("show", help="check and explain a crossing state",
+                        description="Check a knot file's states (or one --state) for "
+                                    "realizability and print their segments and faces.")
+    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
+    fmt(sp)
+    sp.set_defaults(func=cmd_show)
+
+    sp = sub.add_parser("knots", help="list the bundled knot files",
+                        description="List the knot files shipped with knotasp.")
+    fmt(sp)
+    sp.set_defaults(func=cmd_knots)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except KnotaspInputError as e:
+        print(f"knotasp: error: {e}", file=sys.stderr)
+        return 2
+    except KnotaspError as e:
+        print(f"knotasp: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("knotasp: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,47 @@
+"""Errors that knotasp reports to a user.
+
+Every problem with the user's input is a :class:`KnotaspInputError`; the CLI prints
+its message (with file, line and token where known) and exits with status 2, never
+with a traceback.  "No plan" is not an input error: it is a result (exit status 1).
+"""
+
+from __future__ import annotations
+
+
+class KnotaspError(Exception):
+    """Base class of all errors knotasp raises on purpose."""
+
+
+class KnotaspInputError(KnotaspError):
+    """Bad input: a malformed file, a bad token, an impossible state.
+
+    ``source`` is the file (or ``"--state"``), ``line`` the 1-based line in it,
+    ``token`` the offending piece of text.  ``kind`` is a short, stable identifier
+    of the error class (e.g. ``"not-realizable"``), for tests and JSON output.
+    """
+
+    def __init__(self, message: str, *, kind: str, source: str | None = None,
+                 line: int | None = None, token: str | None = None):
+        super().__init__(message)
+        self.message = message
+        self.kind = kind
+        self.source = source
+        self.line = line
+        self.token = token
+
+    def located(self, source: str | None = None, line: int | None = None) -> "KnotaspInputError":
+        """Fill in the location if it is not known yet; returns ``self``."""
+        if self.source is None:
+            self.source = source
+        if self.line is None:
+            self.line = line
+        return self
+
+    def __str__(self) -> str:
+        where = ""
+        if self.source is not None:
+            where = self.source
+            if self.line is not None:
+                where += f":{self.line}"
+            where += ": "
+        return where + self.message

@@ -1,0 +1,158 @@
+"""Knot files (YAML): a manipulation task on one rope.
+
+Keys (all optional but ``initial`` and ``goal``)::
+
+    name: overhand                  # a short name
+    description: free text
+    source: where the diagram comes from
+    knot: 3_1                       # knot type of the closure (Rolfsen), for tests
+    initial: E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r
+    goal: E_l-E_r
+    via: [ ... ]                    # intermediate states, in order
+    fixed: [left]                   # ends held by a fixture: left / right
+    grasped: [right]                # ends or segment names held at the start
+    manipulators: 3                 # available manipulators (N_m limit)
+
+Every problem is reported as a :class:`KnotaspInputError` with the file and line.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from .errors import KnotaspInputError
+from .notation import parse_state
+from .planarity import infer_layers
+from .state import State
+
+KEYS = ("name", "description", "source", "knot", "initial", "goal", "via", "fixed",
+        "grasped", "manipulators")
+ENDS = ("left", "right")
+_SEGMENT = re.compile(r"L_\{(l|\d+[ab]),(r|\d+[ab])\}")
+
+
+@dataclass
+class KnotTask:
+    """A parsed, validated knot file."""
+
+    name: str
+    initial: State
+    goal: State
+    description: str = ""
+    source: str = ""
+    knot: str | None = None
+    via: list[State] = field(default_factory=list)
+    fixed: list[str] = field(default_factory=list)
+    grasped: list[str] = field(default_factory=list)
+    manipulators: int | None = None
+    path: str | None = None
+
+
+def _err(msg, kind, source, node=None, token=None):
+    line = node.start_mark.line + 1 if node is not None else None
+    return KnotaspInputError(msg, kind=kind, source=source, line=line, token=token)
+
+
+def _scalar_str(node, key, source) -> str:
+    if not isinstance(node, yaml.ScalarNode) or node.tag not in (
+            "tag:yaml.org,2002:str", "tag:yaml.org,2002:int"):
+        raise _err(f"'{key}' must be a string", "wrong-type", source, node)
+    return str(node.value)
+
+
+def _state(node, key, source) -> State:
+    if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:str":
+        raise _err(f"'{key}' must be a state in notation, such as 'E_l-C1+a-C1+b-E_r'",
+                   "wrong-type", source, node)
+    line = node.start_mark.line + 1
+    s = parse_state(node.value, source=source, line=line)
+    return infer_layers(s, source=source, line=line)
+
+
+def _str_list(node, key, source) -> list[tuple[str, yaml.Node]]:
+    if isinstance(node, yaml.ScalarNode) and node.tag == "tag:yaml.org,2002:str":
+        return [(node.value, node)]
+    if not isinstance(node, yaml.SequenceNode):
+        raise _err(f"'{key}' must be a list", "wrong-type", source, node)
+    out = []
+    for item in node.value:
+        if not isinstance(item, yaml.ScalarNode) or item.tag != "tag:yaml.org,2002:str":
+            raise _err(f"'{key}' must be a list of strings", "wrong-type", source, item)
+        out.append((item.value, item))
+    return out
+
+
+def loads(text: str, source: str = "<string>") -> KnotTask:
+    """Parse and validate the text of a knot file."""
+    try:
+        root = yaml.compose(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        line = mark.line + 1 if mark is not None else None
+        problem = getattr(e, "problem", None) or str(e)
+        raise KnotaspInputError(f"malformed YAML: {problem}", kind="malformed-yaml",
+                                source=source, line=line) from None
+    if root is None:
+        raise KnotaspInputError("the knot file is empty: expected a mapping with at least "
+                                "'initial' and 'goal'", kind="missing-key", source=source)
+    if not isinstance(root, yaml.MappingNode):
+        raise _err("a knot file is a mapping of keys (name, initial, goal, ...)", "wrong-type",
+                   source, root)
+    nodes: dict[str, yaml.Node] = {}
+    for knode, vnode in root.value:
+        key = knode.value if isinstance(knode, yaml.ScalarNode) else str(knode)
+        if key not in KEYS:
+            raise _err(f"unknown key '{key}': expected one of {', '.join(KEYS)}",
+                       "unknown-key", source, knode, token=key)
+        if key in nodes:
+            raise _err(f"key '{key}' is given twice", "duplicate-key", source, knode, token=key)
+        nodes[key] = vnode
+    for key in ("initial", "goal"):
+        if key not in nodes:
+            raise KnotaspInputError(f"missing key '{key}': a knot file gives the initial and "
+                                    f"the goal state", kind="missing-key", source=source)
+    task = KnotTask(name=Path(source).stem if source != "<string>" else "knot",
+                    initial=_state(nodes["initial"], "initial", source),
+                    goal=_state(nodes["goal"], "goal", source), path=source)
+    for key in ("name", "description", "source", "knot"):
+        if key in nodes and not (isinstance(nodes[key], yaml.ScalarNode)
+                                 and nodes[key].tag == "tag:yaml.org,2002:null"):
+            setattr(task, key, _scalar_str(nodes[key], key, source))
+    if "via" in nodes:
+        if not isinstance(nodes["via"], yaml.SequenceNode):
+            raise _err("'via' must be a list of states", "wrong-type", source, nodes["via"])
+        task.via = [_state(n, "via", source) for n in nodes["via"].value]
+    if "fixed" in nodes:
+        for value, n in _str_list(nodes["fixed"], "fixed", source):
+            if value not in ENDS:
+                raise _err(f"'fixed' lists ends: expected 'left' or 'right', not '{value}'",
+                           "bad-value", source, n, token=value)
+            if value not in task.fixed:
+                task.fixed.append(value)
+    if "grasped" in nodes:
+        names = set(task.initial.segments())
+        for value, n in _str_list(nodes["grasped"], "grasped", source):
+            if value not in ENDS and value not in names:
+                hint = (f"a segment of the initial state ({', '.join(sorted(names))})"
+                        if _SEGMENT.fullmatch(value) else "'left', 'right' or a segment name")
+                raise _err(f"'grasped' entry '{value}' is not an end or a segment of the "
+                           f"initial state: expected {hint}", "bad-value", source, n, token=value)
+            task.grasped.append(value)
+    if "manipulators" in nodes:
+        n = nodes["manipulators"]
+        if not isinstance(n, yaml.ScalarNode) or n.tag != "tag:yaml.org,2002:int" or int(n.value) < 0:
+            raise _err("'manipulators' must be a whole number (0 or more)", "wrong-type", source, n)
+        task.manipulators = int(n.value)
+    return task
+
+
+def load(path: str | Path) -> KnotTask:
+    """Read a knot file: a path, or the name of a bundled knot (``overhand``)."""
+    from .resources import resolve_knot_file
+
+    source, text = resolve_knot_file(str(path))
+    return loads(text, source=source)

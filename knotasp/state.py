@@ -1,0 +1,123 @@
+"""Crossing states (MODEL.md section 1) and their identity (section 2).
+
+A state is the walk along the rope from ``E_l`` to ``E_r``: a tuple of
+:class:`Passage` objects, each crossing met twice.  A passage carries the
+crossing number, the crossing type (``+``/``-``, the paper's left/right-hand
+helix, the same at both passages) and the layer (``a`` above, ``b`` below).
+
+Identity: two states are the same when they agree after renumbering by first
+appearance, or after renumbering and flipping every layer (turning the rope
+over).  :meth:`State.key` is a hashable canonical key; :meth:`State.canonical`
+the canonical state.  The flip decides identity only: a state keeps the
+orientation it was given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+SIGNS = ("+", "-")
+LAYERS = ("a", "b")
+FLIP = {"a": "b", "b": "a", None: None}
+
+
+@dataclass(frozen=True, order=True)
+class Passage:
+    """One passage of the rope through crossing ``crossing``."""
+
+    crossing: int
+    sign: str
+    layer: str | None = None
+
+    def token(self) -> str:
+        """The passage in paper notation, e.g. ``C1+a``."""
+        return f"C{self.crossing}{self.sign}{self.layer or ''}"
+
+
+@dataclass(frozen=True)
+class State:
+    """A crossing state: the passages met from ``E_l`` to ``E_r``."""
+
+    passages: tuple[Passage, ...] = ()
+
+    # -- construction -------------------------------------------------------------
+    @classmethod
+    def from_tuples(cls, items) -> "State":
+        """Build from ``(crossing, sign, layer)`` triples."""
+        return cls(tuple(Passage(int(c), s, l) for c, s, l in items))
+
+    # -- basic facts ---------------------------------------------------------------
+    @property
+    def n(self) -> int:
+        """Number of crossings."""
+        return len(self.passages) // 2
+
+    def __len__(self) -> int:
+        return len(self.passages)
+
+    def has_layers(self) -> bool:
+        return all(p.layer is not None for p in self.passages)
+
+    def positions(self) -> dict[int, tuple[int, int]]:
+        """Crossing -> its two positions in the walk (1-based, ``E_l`` is 0)."""
+        seen: dict[int, list[int]] = {}
+        for i, p in enumerate(self.passages, start=1):
+            seen.setdefault(p.crossing, []).append(i)
+        return {c: (v[0], v[1]) for c, v in seen.items()}
+
+    # -- identity ------------------------------------------------------------------
+    def renumbered(self) -> "State":
+        """Crossings numbered 1..n by first appearance from ``E_l``."""
+        new: dict[int, int] = {}
+        out = []
+        for p in self.passages:
+            if p.crossing not in new:
+                new[p.crossing] = len(new) + 1
+            out.append(Passage(new[p.crossing], p.sign, p.layer))
+        return State(tuple(out))
+
+    def flipped(self) -> "State":
+        """The rope turned over: every layer swapped, walk and types kept."""
+        return State(tuple(Passage(p.crossing, p.sign, FLIP[p.layer]) for p in self.passages))
+
+    def _code(self) -> tuple:
+        return tuple((p.crossing, p.sign, p.layer or "") for p in self.passages)
+
+    def canonical(self) -> "State":
+        """The canonical representative: renumbered, and of the two orientations
+        the one whose code is smaller (``a`` < ``b``)."""
+        r = self.renumbered()
+        f = r.flipped()
+        return r if r._code() <= f._code() else f
+
+    def key(self) -> tuple:
+        """A hashable key; equal keys mean the same state (MODEL.md section 2)."""
+        return self.canonical()._code()
+
+    def same_as(self, other: "State") -> bool:
+        return self.key() == other.key()
+
+    # -- names ---------------------------------------------------------------------
+    def notation(self) -> str:
+        """Paper notation with layers, e.g. ``E_l-C1+a-C2+b-...-E_r``."""
+        return "-".join(["E_l", *(p.token() for p in self.passages), "E_r"])
+
+    def __str__(self) -> str:
+        return self.notation()
+
+    def element_name(self, position: int) -> str:
+        """Name of walk element ``position`` inside a segment name: ``l``, ``r`` or ``3b``."""
+        if position == 0:
+            return "l"
+        if position == len(self.passages) + 1:
+            return "r"
+        p = self.passages[position - 1]
+        return f"{p.crossing}{p.layer or ''}"
+
+    def segment_name(self, k: int) -> str:
+        """Name of segment ``k`` (between walk positions k and k+1): ``L_{1b,2a}``."""
+        return f"L_{{{self.element_name(k)},{self.element_name(k + 1)}}}"
+
+    def segments(self) -> list[str]:
+        """The 2n+1 segment names, in walk order."""
+        return [self.segment_name(k) for k in range(len(self.passages) + 1)]

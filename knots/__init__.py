@@ -1,0 +1,1 @@
+"""Bundled knot files (package data)."""
