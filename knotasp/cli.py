@@ -13,7 +13,9 @@ import sys
 from . import __version__
 from .describe import describe, render_text
 from .errors import KnotaspError, KnotaspInputError
+from .encoding import Encoding, parse_kinds
 from .knotfile import load
+from .network import network, to_dot, to_graphml, to_json, to_text
 from .notation import parse_state
 from .planarity import infer_layers
 from .resources import bundled_knots
@@ -86,6 +88,51 @@ def cmd_knots(args) -> int:
     return 0
 
 
+# -- network ------------------------------------------------------------------------------
+def _progress(enabled: bool):
+    """A progress line on stderr for long runs (only when stderr is a terminal)."""
+    if not enabled or not sys.stderr.isatty():
+        return None
+
+    def report(states: int, transitions: int) -> None:
+        sys.stderr.write(f"\r  {states} states, {transitions} transitions ...")
+        sys.stderr.flush()
+
+    return report
+
+
+def cmd_network(args) -> int:
+    task = load(args.file)
+    kinds = parse_kinds(args.ops)
+    start = task.initial if args.start == "initial" else task.goal
+    if args.max_crossings is not None and args.max_crossings < start.n:
+        raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
+                                f"{start.n} crossings of the {args.start} state", kind="usage")
+    enc = Encoding(kinds, tuple(args.encoding or ()))
+    g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
+                progress=_progress(not args.quiet))
+    if sys.stderr.isatty() and not args.quiet:
+        sys.stderr.write("\r" + " " * 60 + "\r")
+    if args.format == "json":
+        _emit_json(to_json(g))
+    elif args.format == "dot":
+        print(to_dot(g))
+    elif args.format == "graphml":
+        print(to_graphml(g))
+    else:
+        print(to_text(g))
+    return 0
+
+
+def _add_ops_options(sp, default: str) -> None:
+    sp.add_argument("--ops", default=default,
+                    help="operation kinds: a comma list of raveling, arranging, crossing, "
+                         f"or all (default: {default})")
+    sp.add_argument("--encoding", action="append", metavar="FILE.lp",
+                    help="load more ASP rules beside the built-in ones (repeatable); an "
+                         "operation type defined there is used under its own name")
+
+
 # -- parser -------------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
@@ -107,6 +154,20 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
     fmt(sp)
     sp.set_defaults(func=cmd_show)
+
+    sp = sub.add_parser("network", help="generate a state transition network",
+                        description="Generate the state transition network reachable from "
+                                    "a knot file's initial (or goal) state (paper Fig. 6).")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--from", dest="start", choices=("initial", "goal"), default="initial",
+                    help="the state to start from (default: initial)")
+    _add_ops_options(sp, "raveling")
+    sp.add_argument("--max-crossings", type=int, metavar="N",
+                    help="keep states of at most N crossings (required with crossing "
+                         "operations)")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    fmt(sp, ("text", "json", "dot", "graphml"))
+    sp.set_defaults(func=cmd_network)
 
     sp = sub.add_parser("knots", help="list the bundled knot files",
                         description="List the knot files shipped with knotasp.")

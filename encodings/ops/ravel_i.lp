@@ -1,0 +1,13 @@
+% ravel_i.lp -- RO_I, the type-I raveling operation (Reidemeister I, paper Fig. 4(a)).
+%
+% Precondition: the two passages of crossing C are adjacent, so the segment between
+% them is a loop; a loop bounds a face of its own (a monogon) and can be pulled out.
+% Effect: delete C.
+
+#program step(t).
+
+% op(t,O,Type,Kind): operation O applies to the state at step t; Type is the paper's
+% type ("I", "II", "III", "IV"), Kind is raveling, arranging or crossing.
+% del(t,O,C): O deletes crossing C.
+op(t,ro_i(C),"I",raveling) :- at(t,P,C,_), at(t,P+1,C,_).
+del(t,ro_i(C),C)           :- op(t,ro_i(C),"I",raveling).

@@ -1,0 +1,18 @@
+% ravel_ii.lp -- RO_II, the type-II raveling operation (Reidemeister II, Fig. 4(b)).
+%
+% Precondition: crossings Ci and Cj are joined by two segments that bound one face
+% (a bigon), and one of the two segments is above at both Ci and Cj (then the other
+% is below at both): one strand lies on top of the other and can be pulled off.
+% Effect: delete Ci and Cj.
+
+#program step(t).
+
+% bigon(t,K1,K2): segments K1 < K2 are the two sides of a face with two sides
+bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y)), next(t,d(K2,Y),d(K1,X)), K1 < K2,
+                  joins(t,K1,_,_), joins(t,K2,_,_).
+
+op(t,ro_ii(I,J),"II",raveling) :-
+    bigon(t,K1,K2), 1 { above_both(t,K1); above_both(t,K2) },
+    at(t,K1,C1,_), at(t,K1+1,C2,_), C1 != C2, I = #min{C1;C2}, J = #max{C1;C2}.
+del(t,ro_ii(I,J),I) :- op(t,ro_ii(I,J),"II",raveling).
+del(t,ro_ii(I,J),J) :- op(t,ro_ii(I,J),"II",raveling).

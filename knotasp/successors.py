@@ -1,0 +1,152 @@
+"""Successor states by clingo: every applicable operation and its effect.
+
+A batch of states is given as facts, one ``step(t)`` program part per state, and
+solved once; the single model lists, per state, each operation (``op/4``) and its
+effect as an edit of the walk (``del/3``, ``swap/3``, ``ins/6``, ``new_sign/4``).
+Python applies the edit as written, renumbers the result and names the
+operation; it decides nothing about which operations apply.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import clingo
+
+from .encoding import Encoding, fixed_facts, state_facts
+from .errors import KnotaspError
+from .state import Passage, State
+
+
+@dataclass(frozen=True)
+class Move:
+    """One applicable operation: its printed name, type, kind and result."""
+
+    name: str
+    type: str
+    kind: str
+    target: State
+    term: str  # the operation as the encoding knows it (unique within a state)
+
+
+@dataclass
+class _Edit:
+    type: str = ""
+    kind: str = ""
+    label: clingo.Symbol | None = None
+    dels: set = None
+    swaps: list = None
+    ins: list = None
+    signs: dict = None
+
+    def __post_init__(self):
+        self.dels, self.swaps, self.ins, self.signs = set(), [], [], {}
+
+
+def _control(encoding: Encoding, facts: list[str], steps: list[int]) -> clingo.Control:
+    ctl = clingo.Control(["--warn=none"])
+    for name, text in encoding.texts():
+        try:
+            ctl.add("base", [], text)
+        except RuntimeError as e:
+            raise KnotaspError(f"cannot parse encoding {name}: {e}") from None
+    ctl.add("base", [], "\n".join(facts))
+    ctl.ground([("base", [])] + [("step", [clingo.Number(t)]) for t in steps])
+    return ctl
+
+
+def _apply(state: State, e: _Edit) -> tuple[State, dict]:
+    """The walk after edit ``e``; returns it with the numbers given to new crossings."""
+    ps = list(state.passages)
+    for k in sorted(e.swaps):  # swap positions k and k+1 (1-based)
+        ps[k - 1], ps[k] = ps[k], ps[k - 1]
+    ps = [p for p in ps if p.crossing not in e.dels]
+    if e.ins:
+        top = max((p.crossing for p in state.passages), default=0)
+        ids = {}
+        for x in sorted({str(x) for _, _, x, _ in e.ins}):
+            ids[x] = top + len(ids) + 1
+        by_seg: dict[int, list] = {}
+        for k, r, x, layer in e.ins:
+            by_seg.setdefault(k, []).append((r, Passage(ids[str(x)], e.signs[str(x)], layer)))
+        out = list(by_seg.get(0, []))
+        walk = []
+        for r, p in sorted(out, key=lambda a: a[0]):
+            walk.append(p)
+        for i, p in enumerate(ps, start=1):
+            walk.append(p)
+            for r, q in sorted(by_seg.get(i, []), key=lambda a: a[0]):
+                walk.append(q)
+        ps = walk
+    else:
+        ids = {}
+    return State(tuple(ps)), ids
+
+
+def _name(sym: clingo.Symbol, new_ids: dict, target_renumber: dict) -> str:
+    """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``; ``new(1)`` arguments name target crossings."""
+    args = []
+    for a in sym.arguments:
+        if a.type == clingo.SymbolType.Number:
+            args.append(f"C{a.number}")
+        elif a.type == clingo.SymbolType.Function and a.name == "new":
+            args.append(f"C{target_renumber[new_ids[str(a)]]}")
+        else:
+            args.append(str(a))
+    return sym.name.upper() + (f"({','.join(args)})" if args else "")
+
+
+def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[Move]]:
+    """For each state, every applicable operation with its renumbered target."""
+    facts = fixed_facts(fixed)
+    for t, s in enumerate(states):
+        state_facts(t, s, facts)
+    ctl = _control(encoding, facts, list(range(len(states))))
+    edits: list[dict] = [dict() for _ in states]
+    with ctl.solve(yield_=True) as handle:
+        model = next(iter(handle), None)
+        if model is None:
+            raise KnotaspError("the encodings have no model for these states "
+                               "(an extension file may contain a constraint that fails)")
+        for sym in model.symbols(shown=True):
+            args = sym.arguments
+            t = args[0].number
+            key = str(args[1])
+            e = edits[t].get(key)
+            if e is None:
+                e = edits[t][key] = _Edit()
+            name = sym.name
+            if name == "op":
+                e.type, e.kind, e.term = args[2].string, args[3].name, args[1]
+            elif name == "label":
+                e.label = args[2]
+            elif name == "del":
+                e.dels.add(args[2].number)
+            elif name == "swap":
+                e.swaps.append(args[2].number)
+            elif name == "ins":
+                e.ins.append((args[2].number, args[3].number, args[4], args[5].name))
+            elif name == "new_sign":
+                e.signs[str(args[2])] = args[3].string
+    result = []
+    for s, per in zip(states, edits):
+        moves = []
+        for key, e in per.items():
+            if not e.type:
+                continue  # effect atoms of an operation that is not applicable
+            raw, new_ids = _apply(s, e)
+            target = raw.renumbered()
+            renum = _renumber_map(raw)
+            moves.append(Move(_name(e.label or e.term, new_ids, renum), e.type, e.kind,
+                              target, key))
+        moves.sort(key=lambda m: m.term)
+        result.append(moves)
+    return result
+
+
+def _renumber_map(state: State) -> dict[int, int]:
+    m: dict[int, int] = {}
+    for p in state.passages:
+        if p.crossing not in m:
+            m[p.crossing] = len(m) + 1
+    return m

@@ -1,0 +1,87 @@
+"""State transition networks from the ASP rules (paper Fig. 5, 6; MODEL.md section 4)."""
+
+import networkx as nx
+import pytest
+
+from knotasp import parse
+from knotasp.encoding import Encoding
+from knotasp.knotfile import load
+from knotasp.network import find_state, network
+
+FIG2 = load("fig2").initial
+
+
+def follow(g, names):
+    """Walk from node 0 along edges named ``names`` in order; the nodes visited."""
+    frontier = {0: [0]}
+    for name in names:
+        nxt = {}
+        for u, path in frontier.items():
+            for _, v, d in g.out_edges(u, data=True):
+                if name in d["operations"]:
+                    nxt.setdefault(v, path + [v])
+        frontier = nxt
+    return list(frontier.values())
+
+
+def test_fig6_raveling_network_has_14_states_and_32_transitions(cli):
+    r = cli("network", "fig2", "--ops", "raveling")
+    assert r.code == 0
+    assert r.out.splitlines()[0] == "14 states, 32 transitions"
+
+
+def test_fig6_example_path_is_in_the_network():
+    g = network(FIG2, Encoding(("raveling",)))
+    paths = follow(g, ["RO_II(C4,C5)", "RO_IV(C1)", "RO_IV(C1)", "RO_I(C1)"])
+    assert paths
+    end = g.nodes[paths[0][-1]]["state"]
+    assert end.n == 0
+
+
+def test_every_raveling_transition_lowers_crossings_and_ends_straight():
+    g = network(FIG2, Encoding(("raveling",)))
+    for u, v in g.edges():
+        assert g.nodes[v]["crossings"] < g.nodes[u]["crossings"]
+    straight = find_state(g, parse("E_l-E_r"))
+    assert straight is not None
+    assert all(nx.has_path(g, v, straight) for v in g)
+
+
+def test_json_format(cli):
+    d = cli("network", "fig2", "--format", "json").json()
+    assert len(d["states"]) == 14 and len(d["transitions"]) == 32
+    t = d["transitions"][0]
+    assert set(t) == {"source", "target", "type", "kind", "operations"}
+    assert {x["type"] for x in d["transitions"]} <= {"I", "II", "III", "IV"}
+    # one entry per distinct (source, type, target)
+    assert len({(x["source"], x["type"], x["target"]) for x in d["transitions"]}) == 32
+
+
+def test_dot_and_graphml_formats(cli):
+    assert cli("network", "fig2", "--format", "dot").out.startswith("digraph")
+    assert "<graphml" in cli("network", "fig2", "--format", "graphml").out
+
+
+def test_fixed_left_end_forbids_ro_iv_on_the_left():
+    s = load("overhand")
+    g = network(s.initial, Encoding(("raveling",)), fixed=["left"])
+    first = sorted(n for _, _, d in g.out_edges(0, data=True) for n in d["operations"])
+    assert first == ["RO_IV(C3)"]
+
+
+def test_arranging_adds_ao_iii_transitions_that_come_in_pairs():
+    g = network(FIG2, Encoding(("raveling", "arranging")))
+    iii = [(u, v) for u, v, k in g.edges(keys=True) if k == "III"]
+    assert iii
+    for u, v in iii:  # AO_III is its own inverse
+        assert g.has_edge(v, u, "III")
+
+
+def test_crossing_ops_need_max_crossings(cli):
+    r = cli("network", "fig2", "--ops", "crossing")
+    assert r.code == 2 and "--max-crossings" in r.err
+
+
+def test_unknown_kind_is_a_usage_error(cli):
+    r = cli("network", "fig2", "--ops", "twisting")
+    assert r.code == 2 and "twisting" in r.err
