@@ -79,3 +79,10 @@ joins(t,K,K,K+1) :- seg(t,K), cross(t,K), cross(t,K+1).
 % above_both(t,K) / below_both(t,K): segment K is above (below) at both its crossings
 above_both(t,K) :- joins(t,K,P,Q), over(t,P), over(t,Q).
 below_both(t,K) :- joins(t,K,P,Q), under(t,P), under(t,Q).
+
+% flip(L,L2): the other layer;  ptype(S,G): knot sign S is the paper's type G
+flip(a,b).  flip(b,a).
+ptype(1,"-").  ptype(-1,"+").
+% lsign(L,S): layer a counts +1, b counts -1;  dsign(X,S): a dart forward +1, backward -1
+lsign(a,1).  lsign(b,-1).
+dsign(f,1).  dsign(b,-1).

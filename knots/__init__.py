@@ -1,1 +1,0 @@
-"""Bundled knot files (package data)."""
