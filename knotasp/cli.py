@@ -187,6 +187,9 @@ def main(argv: list[str] | None = None) -> int:
     except KnotaspError as e:
         print(f"knotasp: {e}", file=sys.stderr)
         return 1
+    except BrokenPipeError:  # e.g. piped into head
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print("knotasp: interrupted", file=sys.stderr)
         return 130

@@ -1,0 +1,109 @@
+"""Property tests of the operation rules (hypothesis), on realizable states built by
+random crossing operations from the straight rope, with a differential check against
+the simple reference implementation in tests/reference.py."""
+
+from functools import lru_cache
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import reference as ref
+from knotasp import parse
+from knotasp.encoding import KINDS, Encoding
+from knotasp.planarity import is_realizable
+from knotasp.state import State
+from knotasp.successors import successors
+
+ALL = Encoding(KINDS)
+RAVEL_ARRANGE = Encoding(("raveling", "arranging"))
+FIXED = st.sampled_from([(), ("left",), ("right",)])
+SETTINGS = settings(max_examples=300, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow])
+
+
+@lru_cache(maxsize=None)
+def _succ(key, fixed, enc):
+    state = State.from_tuples(key)
+    return tuple(successors([state], enc, fixed)[0])
+
+
+def succ(state, enc=ALL, fixed=()):
+    """Successors of ``state`` exactly as given (cached by its literal walk)."""
+    return _succ(tuple((p.crossing, p.sign, p.layer) for p in state.passages), fixed, enc)
+
+
+@st.composite
+def states(draw, max_ops=3):
+    """A state reached from E_l-E_r by random crossing operations."""
+    s = parse("E_l-E_r")
+    for _ in range(draw(st.integers(0, max_ops))):
+        moves = [m for m in succ(s, Encoding(("crossing",))) if m.target.n <= 4]
+        if not moves:
+            break
+        s = moves[draw(st.integers(0, len(moves) - 1))].target
+    return s
+
+
+@SETTINGS
+@given(states(), FIXED)
+def test_every_successor_is_realizable(s, fixed):
+    for m in succ(s, ALL, fixed):
+        assert is_realizable(m.target), (s, m)
+
+
+@SETTINGS
+@given(states(), FIXED)
+def test_crossing_operations_are_undone_by_raveling(s, fixed):
+    moves = succ(s, Encoding(("crossing",)), fixed)
+    # one clingo call for all the targets
+    backs = successors([m.target for m in moves], Encoding(("raveling",)), fixed)
+    for m, back in zip(moves, backs):
+        assert (m.type, s.key()) in {(r.type, r.target.key()) for r in back}, (s, m)
+
+
+@SETTINGS
+@given(states())
+def test_ao_iii_twice_gives_back_the_state(s):
+    for m in succ(s, Encoding(("arranging",))):
+        again = {r.target.key() for r in succ(m.target, Encoding(("arranging",)))}
+        assert s.key() in again
+
+
+@SETTINGS
+@given(states(), FIXED)
+def test_raveling_lowers_and_crossing_raises_the_crossings(s, fixed):
+    for m in succ(s, ALL, fixed):
+        delta = {"raveling": -1, "arranging": 0, "crossing": 1}[m.kind]
+        assert (m.target.n > s.n) - (m.target.n < s.n) == delta
+
+
+@SETTINGS
+@given(states(), FIXED, st.permutations(range(1, 5)))
+def test_renaming_or_flipping_does_not_change_successors(s, fixed, perm):
+    renamed = State.from_tuples([(perm[p.crossing - 1], p.sign, p.layer) for p in s.passages])
+    want = {(m.type, m.target.key()) for m in succ(s, ALL, fixed)}
+    assert {(m.type, m.target.key()) for m in succ(renamed, ALL, fixed)} == want
+    assert {(m.type, m.target.key()) for m in succ(s.flipped(), ALL, fixed)} == want
+
+
+@SETTINGS
+@given(states(), FIXED)
+def test_raveling_and_arranging_agree_with_the_reference(s, fixed):
+    got = {(m.type, m.target.key()) for m in succ(s, RAVEL_ARRANGE, fixed)}
+    assert got == ref.raveling(s, fixed) | ref.arranging(s)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(max_ops=1), FIXED)
+def test_crossing_operations_agree_with_brute_force(s, fixed):
+    got = {(m.type, m.target.key()) for m in succ(s, Encoding(("crossing",)), fixed)}
+    assert got == ref.crossing(s, fixed)
+
+
+@pytest.mark.parametrize("text", ["E_l-C1+a-C1+b-E_r", "E_l-C1-b-C2-a-C2-b-C1-a-E_r",
+                                  "E_l-C1+a-C2+b-C1+b-C2+a-E_r"])
+def test_crossing_operations_of_known_states_agree_with_brute_force(text):
+    s = parse(text)
+    got = {(m.type, m.target.key()) for m in succ(s, Encoding(("crossing",)))}
+    assert got == ref.crossing(s)
