@@ -6,6 +6,10 @@
 
 #program step(t).
 
+% dart(t,D): D is a dart of the state at t
+dart(t,d(K,f)) :- seg(t,K).
+dart(t,d(K,b)) :- seg(t,K).
+
 % inface(t,D,E): dart E lies on the boundary of the face of dart D (the face on D's left)
 inface(t,D,D) :- dart(t,D).
 inface(t,D,F) :- inface(t,D,E), next(t,E,F).

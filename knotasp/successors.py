@@ -11,10 +11,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import time
+
 import clingo
 
 from .encoding import Encoding, fixed_facts, state_facts
-from .errors import KnotaspError
+from .errors import KnotaspError, KnotaspInputError
 from .state import Passage, State
 
 
@@ -43,13 +45,18 @@ class _Edit:
         self.dels, self.swaps, self.ins, self.signs = set(), [], [], {}
 
 
+#: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python"
+STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
+
+
 def _control(encoding: Encoding, facts: list[str], steps: list[int]) -> clingo.Control:
     ctl = clingo.Control(["--warn=none"])
     for name, text in encoding.texts():
         try:
             ctl.add("base", [], text)
         except RuntimeError as e:
-            raise KnotaspError(f"cannot parse encoding {name}: {e}") from None
+            raise KnotaspInputError(f"cannot parse encoding {name}: {e}", kind="bad-encoding",
+                                    source=name) from None
     ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])] + [("step", [clingo.Number(t)]) for t in steps])
     return ctl
@@ -98,13 +105,17 @@ def _name(sym: clingo.Symbol, new_ids: dict, target_renumber: dict) -> str:
 
 def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[Move]]:
     """For each state, every applicable operation with its renumbered target."""
+    t0 = time.perf_counter()
     facts = fixed_facts(fixed)
     for t, s in enumerate(states):
         state_facts(t, s, facts)
+    t1 = time.perf_counter()
     ctl = _control(encoding, facts, list(range(len(states))))
+    t2 = time.perf_counter()
     edits: list[dict] = [dict() for _ in states]
     with ctl.solve(yield_=True) as handle:
         model = next(iter(handle), None)
+        t3 = time.perf_counter()
         if model is None:
             raise KnotaspError("the encodings have no model for these states "
                                "(an extension file may contain a constraint that fails)")
@@ -141,6 +152,11 @@ def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[M
                               target, key))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
+    t4 = time.perf_counter()
+    STATS["ground"] += t2 - t1
+    STATS["solve"] += t3 - t2
+    STATS["python"] += (t1 - t0) + (t4 - t3)
+    STATS["calls"] += 1
     return result
 
 

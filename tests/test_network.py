@@ -85,3 +85,28 @@ def test_crossing_ops_need_max_crossings(cli):
 def test_unknown_kind_is_a_usage_error(cli):
     r = cli("network", "fig2", "--ops", "twisting")
     assert r.code == 2 and "twisting" in r.err
+
+
+def test_extension_encoding_adds_an_operation_type(cli):
+    r = cli("network", "fig2", "--encoding", "pull_end_two.lp", "--format", "json")
+    assert r.code == 0
+    d = r.json()
+    iv2 = [t for t in d["transitions"] if t["type"] == "IV2"]
+    assert iv2 and all(op.startswith("RO_IV2(") for t in iv2 for op in t["operations"])
+    assert len(d["transitions"]) > 32
+    from knotasp.planarity import is_realizable
+    from knotasp import parse
+    assert all(is_realizable(parse(s["notation"])) for s in d["states"])
+
+
+def test_extension_from_a_file_path(cli, tmp_path):
+    p = tmp_path / "kink_only.lp"
+    p.write_text('#program step(t).\nop(t,untwist(C),"U",raveling) :- at(t,P,C,_), '
+                 'at(t,P+1,C,_).\ndel(t,untwist(C),C) :- op(t,untwist(C),"U",raveling).\n')
+    r = cli("network", "kink", "--ops", "arranging", "--encoding", p)
+    assert r.code == 0 and "UNTWIST(C1)" in r.out and r.out.startswith("2 states, 1 transitions")
+
+
+def test_missing_extension_file(cli):
+    r = cli("network", "fig2", "--encoding", "nope.lp")
+    assert r.code == 2 and "no such encoding file" in r.err

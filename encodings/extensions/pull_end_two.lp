@@ -1,0 +1,18 @@
+% pull_end_two.lp -- an example extension: RO_IV2, pulling a free end back across
+% two crossings in one operation (docs/extending.md walks through it).
+%
+% Load it with:  knotasp network fig2 --encoding pull_end_two.lp
+%
+% Precondition: the first two passages from a free end belong to two different
+% crossings Ci, Cj (the end's tail crosses two strands).
+% Effect: delete Ci and Cj.  The type is "IV2", the kind raveling; the operation is
+% printed RO_IV2(Ci,Cj).
+
+#program step(t).
+
+% tail2(t,C,D): from a free end, the tail meets crossing C and then crossing D != C
+tail2(t,C,D) :- at(t,1,C,_), at(t,2,D,_), C != D, not fixed(left).
+tail2(t,C,D) :- len(t,M), at(t,M,C,_), at(t,M-1,D,_), C != D, not fixed(right).
+
+op(t,ro_iv2(I,J),"IV2",raveling) :- tail2(t,C,D), I = #min{C;D}, J = #max{C;D}.
+del(t,ro_iv2(I,J),(I;J))         :- op(t,ro_iv2(I,J),"IV2",raveling).
