@@ -68,38 +68,35 @@ def _apply(state: State, e: _Edit) -> tuple[State, dict]:
     for k in sorted(e.swaps):  # swap positions k and k+1 (1-based)
         ps[k - 1], ps[k] = ps[k], ps[k - 1]
     ps = [p for p in ps if p.crossing not in e.dels]
+    ids: dict[str, int] = {}
     if e.ins:
         top = max((p.crossing for p in state.passages), default=0)
-        ids = {}
         for x in sorted({str(x) for _, _, x, _ in e.ins}):
             ids[x] = top + len(ids) + 1
+        # by_seg[k]: the passages inserted into segment k (after position k), by rank
         by_seg: dict[int, list] = {}
         for k, r, x, layer in e.ins:
             by_seg.setdefault(k, []).append((r, Passage(ids[str(x)], e.signs[str(x)], layer)))
-        out = list(by_seg.get(0, []))
-        walk = []
-        for r, p in sorted(out, key=lambda a: a[0]):
-            walk.append(p)
+        walk = [p for _, p in sorted(by_seg.get(0, []), key=lambda a: a[0])]
         for i, p in enumerate(ps, start=1):
             walk.append(p)
-            for r, q in sorted(by_seg.get(i, []), key=lambda a: a[0]):
-                walk.append(q)
+            walk.extend(q for _, q in sorted(by_seg.get(i, []), key=lambda a: a[0]))
         ps = walk
-    else:
-        ids = {}
     return State(tuple(ps)), ids
 
 
 def _name(sym: clingo.Symbol, new_ids: dict, target_renumber: dict) -> str:
     """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``; ``new(1)`` arguments name target crossings."""
     args = []
+    new = []
     for a in sym.arguments:
         if a.type == clingo.SymbolType.Number:
             args.append(f"C{a.number}")
         elif a.type == clingo.SymbolType.Function and a.name == "new":
-            args.append(f"C{target_renumber[new_ids[str(a)]]}")
+            new.append(target_renumber[new_ids[str(a)]])
         else:
             args.append(str(a))
+    args += [f"C{n}" for n in sorted(new)]  # new crossings, in the target's numbering
     return sym.name.upper() + (f"({','.join(args)})" if args else "")
 
 
