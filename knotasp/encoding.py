@@ -11,10 +11,11 @@ name, with no change to Python.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 from .errors import KnotaspInputError
-from .resources import encodings_dir
+from .resources import encoding_text, encodings_dir
 from .state import State
 
 KINDS = ("raveling", "arranging", "crossing")
@@ -43,28 +44,38 @@ class Encoding:
     extra: tuple[str, ...] = field(default_factory=tuple)
 
     def texts(self) -> list[tuple[str, str]]:
-        """``(name, text)`` of every file to load, in order."""
-        base = encodings_dir()
-        out = [("state.lp", (base / "state.lp").read_text(encoding="utf-8"))]
+        """``(name, text)`` of every file to load, in order.
+
+        Built-in files are read once per process; extension files are read at every
+        call, so that an edited file is seen (e.g. in a notebook)."""
+        out = [("state.lp", _builtin("state.lp"))]
         if "crossing" in self.kinds or self.extra:
-            out.append(("faces.lp", (base / "faces.lp").read_text(encoding="utf-8")))
-        ops = sorted((p for p in (base / "ops").iterdir() if p.name.endswith(".lp")),
-                     key=lambda p: p.name)
-        for p in ops:
-            if any(p.name.startswith(_PREFIX[k]) for k in self.kinds):
-                out.append((f"ops/{p.name}", p.read_text(encoding="utf-8")))
+            out.append(("faces.lp", _builtin("faces.lp")))
+        for name in _builtin_ops():
+            if any(name.startswith(_PREFIX[k]) for k in self.kinds):
+                out.append((f"ops/{name}", _builtin(f"ops/{name}")))
         for name in self.extra:
             path = Path(name)
-            if not path.is_file():
-                builtin = base / "extensions" / path.name
-                if builtin.is_file():
-                    out.append((f"extensions/{path.name}", builtin.read_text(encoding="utf-8")))
-                    continue
+            if path.is_file():
+                out.append((str(path), path.read_text(encoding="utf-8")))
+            elif (encodings_dir() / "extensions" / path.name).is_file():
+                out.append((f"extensions/{path.name}", _builtin(f"extensions/{path.name}")))
+            else:
                 raise KnotaspInputError(f"no such encoding file: {name}", kind="missing-file",
                                         source=name)
-            out.append((str(path), path.read_text(encoding="utf-8")))
-        out.append(("show.lp", (base / "show.lp").read_text(encoding="utf-8")))
+        out.append(("show.lp", _builtin("show.lp")))
         return out
+
+
+#: text of a built-in encoding file, read once per process
+_builtin = lru_cache(maxsize=None)(encoding_text)
+
+
+@lru_cache(maxsize=None)
+def _builtin_ops() -> tuple[str, ...]:
+    """File names in ``encodings/ops/``, sorted."""
+    return tuple(sorted(p.name for p in (encodings_dir() / "ops").iterdir()
+                        if p.name.endswith(".lp")))
 
 
 def state_facts(t: int, state: State, out: list[str]) -> None:

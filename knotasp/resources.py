@@ -34,8 +34,11 @@ def knots_dir():
 
 
 def encoding_text(name: str) -> str:
-    """Text of the built-in encoding ``name`` (e.g. ``"state.lp"``)."""
-    return (encodings_dir() / name).read_text(encoding="utf-8")
+    """Text of the built-in encoding ``name`` (e.g. ``"state.lp"``, ``"ops/ravel_i.lp"``)."""
+    folder = encodings_dir()
+    for part in name.split("/"):
+        folder = folder / part
+    return folder.read_text(encoding="utf-8")
 
 
 def bundled_knots() -> list[str]:

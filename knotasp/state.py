@@ -66,15 +66,18 @@ class State:
         return {c: (v[0], v[1]) for c, v in seen.items()}
 
     # -- identity ------------------------------------------------------------------
-    def renumbered(self) -> "State":
-        """Crossings numbered 1..n by first appearance from ``E_l``."""
+    def numbering(self) -> dict[int, int]:
+        """Crossing -> its number 1..n by first appearance from ``E_l``."""
         new: dict[int, int] = {}
-        out = []
         for p in self.passages:
             if p.crossing not in new:
                 new[p.crossing] = len(new) + 1
-            out.append(Passage(new[p.crossing], p.sign, p.layer))
-        return State(tuple(out))
+        return new
+
+    def renumbered(self, numbering: dict[int, int] | None = None) -> "State":
+        """Crossings numbered 1..n by first appearance from ``E_l``."""
+        new = self.numbering() if numbering is None else numbering
+        return State(tuple(Passage(new[p.crossing], p.sign, p.layer) for p in self.passages))
 
     def flipped(self) -> "State":
         """The rope turned over: every layer swapped, walk and types kept."""

@@ -9,7 +9,7 @@ operation; it decides nothing about which operations apply.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import time
 
@@ -33,16 +33,16 @@ class Move:
 
 @dataclass
 class _Edit:
+    """What the model says of one operation of one state."""
+
+    term: clingo.Symbol | None = None
     type: str = ""
     kind: str = ""
     label: clingo.Symbol | None = None
-    dels: set = None
-    swaps: list = None
-    ins: list = None
-    signs: dict = None
-
-    def __post_init__(self):
-        self.dels, self.swaps, self.ins, self.signs = set(), [], [], {}
+    dels: set = field(default_factory=set)
+    swaps: list = field(default_factory=list)
+    ins: list = field(default_factory=list)
+    signs: dict = field(default_factory=dict)
 
 
 #: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python"
@@ -143,8 +143,8 @@ def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[M
             if not e.type:
                 continue  # effect atoms of an operation that is not applicable
             raw, new_ids = _apply(s, e)
-            target = raw.renumbered()
-            renum = _renumber_map(raw)
+            renum = raw.numbering()
+            target = raw.renumbered(renum)
             moves.append(Move(_name(e.label or e.term, new_ids, renum), e.type, e.kind,
                               target, key))
         moves.sort(key=lambda m: m.term)
@@ -156,10 +156,3 @@ def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[M
     STATS["calls"] += 1
     return result
 
-
-def _renumber_map(state: State) -> dict[int, int]:
-    m: dict[int, int] = {}
-    for p in state.passages:
-        if p.crossing not in m:
-            m[p.crossing] = len(m) + 1
-    return m
