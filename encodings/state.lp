@@ -13,6 +13,16 @@
 %   fixed(E)        end E (left or right) is held by a fixture (the same at every t)
 % ---------------------------------------------------------------------------------
 
+% Program parts (every encoding file uses these names):
+%   step(t)   the state at t and the operations that apply to it: op(t,O,Type,Kind)
+%             and its effect (ops/*.lp, introduced in ops/ravel_i.lp)
+%   name(t)   label(t,O,N): operation O of the state at t is printed N, e.g.
+%             ao_iii(1,2,3) for AO_III(C1,C2,C3); new(I) stands for the I-th new
+%             crossing, named by its number in the result.  Optional: without a
+%             label, O itself is printed.  knotasp grounds name(t) only for output,
+%             so a plan search never pays for names.
+% ---------------------------------------------------------------------------------
+
 #program step(t).
 
 % ---- Define: positions, segments, layers -----------------------------------------

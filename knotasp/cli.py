@@ -12,10 +12,12 @@ import sys
 
 from . import __version__
 from .describe import describe, render_text
-from .errors import KnotaspError, KnotaspInputError
+from .errors import KnotaspError, KnotaspInputError, NoPlanError
 from .encoding import Encoding, parse_kinds
 from .knotfile import load
 from .network import network, to_dot, to_graphml, to_json, to_text
+from .planner import MAX_STEPS, plan
+from .validate import check_plan, load_plan
 from .notation import parse_state
 from .planarity import infer_layers
 from .resources import bundled_knots
@@ -124,6 +126,110 @@ def cmd_network(args) -> int:
     return 0
 
 
+# -- solve --------------------------------------------------------------------------------
+def _horizon_progress(enabled: bool):
+    """``horizon h ...`` on stderr while the planner deepens (only on a terminal)."""
+    if not enabled or not sys.stderr.isatty():
+        return None
+
+    def report(h: int, seconds: float) -> None:
+        sys.stderr.write(f"\r  trying {h} transitions ({seconds:.1f} s) ...")
+        sys.stderr.flush()
+
+    return report
+
+
+def _check_bounds(args, task) -> None:
+    if args.max_steps < 0:
+        raise KnotaspInputError("--max-steps must be 0 or more", kind="usage",
+                                token=str(args.max_steps))
+    if args.manipulators is not None and args.manipulators < 1:
+        raise KnotaspInputError("--manipulators must be 1 or more", kind="usage",
+                                token=str(args.manipulators))
+    most = max(s.n for s in [task.initial, *task.via, task.goal])
+    if args.max_crossings is not None and args.max_crossings < most:
+        raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the {most} "
+                                "crossings of a state of the task", kind="usage")
+
+
+def render_plan(task, result, ops: str, manipulators, max_crossings: int | None) -> str:
+    """The plan as text: the operations on one line, then the states between them."""
+    p = result.plans[0]
+    lines = [f"{task.name} ({task.path}): {p.states[0].n} -> {p.states[-1].n} crossings, "
+             f"--ops {ops}" + (f", fixed: {', '.join(task.fixed)}" if task.fixed else "")
+             + (f", manipulators: {manipulators}" if manipulators else "")]
+    lines.append("plan: " + (" \u2192 ".join(p.operations) or "(empty: the initial state "
+                                                              "is the goal)"))
+    bound = f" among states of at most {max_crossings} crossings" if max_crossings else ""
+    lines.append(f"N_t = {p.N_t}" + (f" (optimal: no plan has fewer transitions{bound})"
+                                     if result.optimal else ""))
+    for i, st in enumerate(p.states):
+        lines.append(f"  S{i}  {st.notation()}")
+        if i < len(p.steps):
+            alt = p.steps[i].alternatives
+            lines.append(f"        {p.steps[i].operation}"
+                         + (f"   (also: {', '.join(alt)})" if alt else ""))
+    return "\n".join(lines)
+
+
+def cmd_solve(args) -> int:
+    task = load(args.file)
+    _check_bounds(args, task)
+    kinds = parse_kinds(args.ops)
+    enc = Encoding(kinds, tuple(args.encoding or ()))
+    manipulators = args.manipulators if args.manipulators is not None else task.manipulators
+    max_crossings = args.max_crossings
+    if max_crossings is None:
+        max_crossings = max(s.n for s in [task.initial, *task.via, task.goal])
+    try:
+        result = plan(task.initial, task.goal, via=task.via, encoding=enc, fixed=task.fixed,
+                      max_steps=args.max_steps, max_crossings=max_crossings,
+                      progress=_horizon_progress(not args.quiet))
+    except NoPlanError as e:
+        _clear_progress(args)
+        if args.format == "json":
+            _emit_json({"file": task.path, "plans": [], "optimal": False,
+                        "reason": e.kind, "message": e.message, "max_steps": args.max_steps})
+        print(f"knotasp: no plan: {e.message}", file=sys.stderr)
+        return 1
+    _clear_progress(args)
+    if args.format == "json":
+        doc = {"file": task.path, **result.to_json(), "ops": list(kinds),
+               "max_crossings": max_crossings, "manipulators": manipulators,
+               "fixed": task.fixed}
+        _emit_json(doc)
+    else:
+        # the crossing bound restricts the search only if some operation adds crossings
+        bounded = "crossing" in kinds or bool(enc.extra)
+        print(render_plan(task, result, ",".join(kinds), manipulators,
+                          max_crossings if bounded else None))
+    return 0
+
+
+def _clear_progress(args) -> None:
+    if sys.stderr.isatty() and not args.quiet:
+        sys.stderr.write("\r" + " " * 60 + "\r")
+
+
+# -- check-plan ---------------------------------------------------------------------------
+def cmd_check_plan(args) -> int:
+    task = load(args.file)
+    try:
+        with open(args.plan, encoding="utf-8") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError) as e:
+        raise KnotaspInputError(f"cannot read plan file: {e}", kind="missing-file",
+                                source=args.plan) from None
+    operations, states = load_plan(text, args.plan)
+    enc = Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
+    verdict = check_plan(task, operations, states, enc, source=args.plan)
+    if args.format == "json":
+        _emit_json(verdict.to_json())
+    else:
+        print(("plan is " if verdict.valid else "plan is invalid: ") + verdict.message)
+    return 0 if verdict.valid else 1
+
+
 def _add_ops_options(sp, default: str) -> None:
     sp.add_argument("--ops", default=default,
                     help="operation kinds: a comma list of raveling, arranging, crossing, "
@@ -168,6 +274,36 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp, ("text", "json", "dot", "graphml"))
     sp.set_defaults(func=cmd_network)
+
+    sp = sub.add_parser("solve", help="plan from the initial state to the goal",
+                        description="Find a plan with the fewest transitions N_t from a knot "
+                                    "file's initial state, through its via states, to its "
+                                    "goal, by clingo with an incremental horizon; N_t is "
+                                    "proven minimal.  Exit status 1 when there is no plan.")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    _add_ops_options(sp, "all")
+    sp.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="H",
+                    help=f"largest number of transitions to try (default: {MAX_STEPS})")
+    sp.add_argument("--max-crossings", type=int, metavar="N",
+                    help="no state of the plan has more than N crossings (default: the "
+                         "most crossings among the initial, via and goal states)")
+    sp.add_argument("--manipulators", type=int, metavar="N",
+                    help="available manipulators (overrides the file's 'manipulators')")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    fmt(sp)
+    sp.set_defaults(func=cmd_solve)
+
+    sp = sub.add_parser("check-plan", help="replay a plan and report the first invalid step",
+                        description="Replay a plan (the JSON of 'knotasp solve', or any "
+                                    "{\"operations\": [...], \"states\": [...]}) from a knot "
+                                    "file's initial state with the same encodings, and "
+                                    "report the first step that does not apply.  Exit "
+                                    "status 0 valid, 1 invalid, 2 bad input.")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    sp.add_argument("plan", help="plan file (JSON)")
+    _add_ops_options(sp, "all")
+    fmt(sp)
+    sp.set_defaults(func=cmd_check_plan)
 
     sp = sub.add_parser("knots", help="list the bundled knot files",
                         description="List the knot files shipped with knotasp.")

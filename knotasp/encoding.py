@@ -19,6 +19,8 @@ from .resources import encoding_text, encodings_dir
 from .state import State
 
 KINDS = ("raveling", "arranging", "crossing")
+#: the planning files, in load order (encodings/plan/)
+PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "show.lp")
 _PREFIX = {"raveling": "ravel_", "arranging": "arrange_", "crossing": "cross_"}
 
 
@@ -43,11 +45,13 @@ class Encoding:
     kinds: tuple[str, ...] = ("raveling",)
     extra: tuple[str, ...] = field(default_factory=tuple)
 
-    def texts(self) -> list[tuple[str, str]]:
+    def texts(self, plan: bool = False) -> list[tuple[str, str]]:
         """``(name, text)`` of every file to load, in order.
 
-        Built-in files are read once per process; extension files are read at every
-        call, so that an edited file is seen (e.g. in a notebook)."""
+        With ``plan``, the planning files of ``encodings/plan/`` (horizon, effects,
+        goal, what to show) replace ``show.lp``.  Built-in files are read once per
+        process; extension files are read at every call, so that an edited file is
+        seen (e.g. in a notebook)."""
         out = [("state.lp", _builtin("state.lp"))]
         if "crossing" in self.kinds or self.extra:
             out.append(("faces.lp", _builtin("faces.lp")))
@@ -63,8 +67,22 @@ class Encoding:
             else:
                 raise KnotaspInputError(f"no such encoding file: {name}", kind="missing-file",
                                         source=name)
-        out.append(("show.lp", _builtin("show.lp")))
+        if plan:
+            out.extend((f"plan/{n}", _builtin(f"plan/{n}")) for n in PLAN_FILES)
+        else:
+            out.append(("show.lp", _builtin("show.lp")))
         return out
+
+
+    def add_to(self, ctl, plan: bool = False) -> None:
+        """Add every file to the ``base`` part of a clingo Control (each file opens its
+        own ``#program`` parts).  A syntax error names the file."""
+        for name, text in self.texts(plan):
+            try:
+                ctl.add("base", [], text)
+            except RuntimeError as e:
+                raise KnotaspInputError(f"cannot parse encoding {name}: {e}",
+                                        kind="bad-encoding", source=name) from None
 
 
 #: text of a built-in encoding file, read once per process

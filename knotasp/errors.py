@@ -45,3 +45,18 @@ class KnotaspInputError(KnotaspError):
                 where += f":{self.line}"
             where += ": "
         return where + self.message
+
+
+class NoPlanError(KnotaspError):
+    """The planner found no plan: a result, not bad input (exit status 1).
+
+    ``kind`` is ``"impossible-goal"`` when no plan can exist at any horizon (with a
+    proof in the message), ``"horizon-exhausted"`` when none exists within the
+    ``--max-steps`` given.  ``horizon`` is the largest horizon searched.
+    """
+
+    def __init__(self, message: str, *, kind: str, horizon: int | None = None):
+        super().__init__(message)
+        self.message = message
+        self.kind = kind
+        self.horizon = horizon

@@ -16,7 +16,7 @@ import time
 import clingo
 
 from .encoding import Encoding, fixed_facts, state_facts
-from .errors import KnotaspError, KnotaspInputError
+from .errors import KnotaspError
 from .state import Passage, State
 
 
@@ -51,14 +51,10 @@ STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
 
 def _control(encoding: Encoding, facts: list[str], steps: list[int]) -> clingo.Control:
     ctl = clingo.Control(["--warn=none"])
-    for name, text in encoding.texts():
-        try:
-            ctl.add("base", [], text)
-        except RuntimeError as e:
-            raise KnotaspInputError(f"cannot parse encoding {name}: {e}", kind="bad-encoding",
-                                    source=name) from None
+    encoding.add_to(ctl)
     ctl.add("base", [], "\n".join(facts))
-    ctl.ground([("base", [])] + [("step", [clingo.Number(t)]) for t in steps])
+    ctl.ground([("base", [])] + [(part, [clingo.Number(t)]) for t in steps
+                                 for part in ("step", "name")])
     return ctl
 
 
@@ -85,18 +81,21 @@ def _apply(state: State, e: _Edit) -> tuple[State, dict]:
     return State(tuple(ps)), ids
 
 
-def _name(sym: clingo.Symbol, new_ids: dict, target_renumber: dict) -> str:
-    """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``; ``new(1)`` arguments name target crossings."""
+def operation_name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
+    """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``.
+
+    Number arguments are crossings of the source state; ``new(I)`` arguments are new
+    crossings, named by their numbers in the target (``new_number``), in that order."""
     args = []
     new = []
     for a in sym.arguments:
         if a.type == clingo.SymbolType.Number:
             args.append(f"C{a.number}")
         elif a.type == clingo.SymbolType.Function and a.name == "new":
-            new.append(target_renumber[new_ids[str(a)]])
+            new.append(new_number[str(a)])
         else:
             args.append(str(a))
-    args += [f"C{n}" for n in sorted(new)]  # new crossings, in the target's numbering
+    args += [f"C{n}" for n in sorted(new)]
     return sym.name.upper() + (f"({','.join(args)})" if args else "")
 
 
@@ -145,7 +144,8 @@ def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[M
             raw, new_ids = _apply(s, e)
             renum = raw.numbering()
             target = raw.renumbered(renum)
-            moves.append(Move(_name(e.label or e.term, new_ids, renum), e.type, e.kind,
+            new_number = {x: renum[i] for x, i in new_ids.items()}
+            moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
                               target, key))
         moves.sort(key=lambda m: m.term)
         result.append(moves)

@@ -23,12 +23,15 @@ tri_ok(t,K1,K2,K3) :- triangle(t,K1,K2,K3), #count{ C : tri_cross(t,K1,K2,K3,C) 
     1 { above_both(t,K1); above_both(t,K2); above_both(t,K3) },
     1 { below_both(t,K1); below_both(t,K2); below_both(t,K3) }.
 
-% the operation is known by its segments; it is named by its crossings
-% label(t,O,N): O is written N in output (crossing numbers of the state at t)
+% the operation is known by its segments; it is named by its crossings (below)
 op(t,ao_iii(K1,K2,K3),"III",arranging) :- tri_ok(t,K1,K2,K3).
-label(t,ao_iii(K1,K2,K3),ao_iii(I,J,K)) :- tri_ok(t,K1,K2,K3),
-    I = #min{ C : tri_cross(t,K1,K2,K3,C) }, K = #max{ C : tri_cross(t,K1,K2,K3,C) },
-    tri_cross(t,K1,K2,K3,J), J != I, J != K.
 
 % swap(t,O,K): O swaps the passages at positions K and K+1
 swap(t,ao_iii(K1,K2,K3),(K1;K2;K3)) :- tri_ok(t,K1,K2,K3).
+
+#program name(t).
+
+% label(t,O,N): O is written N in output, here AO_III(Ci,Cj,Ck) with i < j < k
+label(t,ao_iii(K1,K2,K3),ao_iii(I,J,K)) :- tri_ok(t,K1,K2,K3),
+    I = #min{ C : tri_cross(t,K1,K2,K3,C) }, K = #max{ C : tri_cross(t,K1,K2,K3,C) },
+    tri_cross(t,K1,K2,K3,J), J != I, J != K.

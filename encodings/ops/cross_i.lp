@@ -12,7 +12,11 @@
 %                   as the R-th new passage from the segment's start
 % new_sign(t,O,X,G): the new crossing X has the paper's type G
 op(t,co_i(K,G,L),"I",crossing) :- seg(t,K), G = ("+";"-"), flip(L,_).
-label(t,co_i(K,G,L),co_i(new(1))) :- op(t,co_i(K,G,L),"I",crossing).
 ins(t,co_i(K,G,L),K,1,new(1),L)  :- op(t,co_i(K,G,L),"I",crossing).
 ins(t,co_i(K,G,L),K,2,new(1),L2) :- op(t,co_i(K,G,L),"I",crossing), flip(L,L2).
 new_sign(t,co_i(K,G,L),new(1),G) :- op(t,co_i(K,G,L),"I",crossing).
+
+#program name(t).
+
+% CO_I(X): named by the new crossing, numbered as in the result
+label(t,co_i(K,G,L),co_i(new(1))) :- op(t,co_i(K,G,L),"I",crossing).

@@ -19,7 +19,6 @@ pair2(t,d(K,X1),d(K,X2),(1;2)) :- inface(t,d(K,X1),d(K,X2)), X1 != X2.
 pair2(t,D,D,(1;2)) :- dart(t,D).
 
 op(t,co_ii(K1,X1,K2,X2,V),"II",crossing) :- pair2(t,d(K1,X1),d(K2,X2),V).
-label(t,O,co_ii(new(1),new(2))) :- op(t,O,"II",crossing), O = co_ii(_,_,_,_,_).
 
 % -- two different sides: dart order P,Q on D1 and Q,P on D2 --------------------------
 % rank(X,First,Second,R1,R2): on a side walked forward the first in dart order comes
@@ -56,3 +55,8 @@ fold(1,new(2),first). fold(2,new(1),first). fold(3,new(1),second). fold(4,new(2)
 fold_layer(1,first,a). fold_layer(1,second,b). fold_layer(2,first,b). fold_layer(2,second,a).
 ins(t,co_ii(K,f,K,f,V),K,R,Y,L) :- pair2(t,d(K,f),d(K,f),V), fold(R,Y,W), fold_layer(V,W,L).
 ins(t,co_ii(K,b,K,b,V),K,5-R,Y,L) :- pair2(t,d(K,b),d(K,b),V), fold(R,Y,W), fold_layer(V,W,L).
+
+#program name(t).
+
+% CO_II(P,Q): named by the two new crossings, numbered as in the result
+label(t,O,co_ii(new(1),new(2))) :- op(t,O,"II",crossing), O = co_ii(_,_,_,_,_).

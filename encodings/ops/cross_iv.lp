@@ -20,7 +20,6 @@ tail_cross(t,E,K,X,Lt,S*A*B) :- end_dart(t,E,D,S), inface(t,D,d(K,X)), lsign(Lt,
     dsign(X,B).
 
 op(t,co_iv(E,K,X,Lt),"IV",crossing) :- tail_cross(t,E,K,X,Lt,_).
-label(t,co_iv(E,K,X,Lt),co_iv(new(1))) :- tail_cross(t,E,K,X,Lt,_).
 new_sign(t,co_iv(E,K,X,Lt),new(1),G) :- tail_cross(t,E,K,X,Lt,Eps), ptype(Eps,G).
 
 % E_l: the tail is the first passage of the walk; crossing its own first segment puts
@@ -32,3 +31,8 @@ ins(t,co_iv(left,K,X,Lt),K,1,new(1),L2) :- tail_cross(t,left,K,X,Lt,_), flip(Lt,
 ins(t,co_iv(right,M,X,Lt),M,2,new(1),Lt) :- tail_cross(t,right,M,X,Lt,_), len(t,M).
 ins(t,co_iv(right,K,X,Lt),M,1,new(1),Lt) :- tail_cross(t,right,K,X,Lt,_), len(t,M), K < M.
 ins(t,co_iv(right,K,X,Lt),K,1,new(1),L2) :- tail_cross(t,right,K,X,Lt,_), flip(Lt,L2).
+
+#program name(t).
+
+% CO_IV(X): named by the new crossing, numbered as in the result
+label(t,co_iv(E,K,X,Lt),co_iv(new(1))) :- tail_cross(t,E,K,X,Lt,_).

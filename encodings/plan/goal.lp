@@ -1,0 +1,51 @@
+% goal.lp -- the targets of a plan: via states in order, then the goal.
+%
+% Input (facts given by knotasp), for target I = 1..G (the vias in order, then the goal):
+%   target(I,M)          target I has M passages
+%   t_pair(I,P,Q)        in target I, positions P != Q are the two passages of a crossing
+%   t_layer(I,P,L)       ... position P has layer L
+%   t_sign(I,P,G)        ... position P is a passage of a crossing of type G
+%   goal(G)              target G is the goal, the last one
+% A state is a target when they agree after renumbering, or after renumbering and
+% flipping every layer (MODEL.md section 2): the same pairs of positions, the same
+% types at each position, and the same layers or all the opposite ones.
+
+#program step(t).
+
+% ---- Define: which targets the state at t is --------------------------------------
+% mismatch(t,I): the state at t pairs, or types, the positions differently from target I
+mismatch(t,I) :- t_pair(I,P,Q), at(t,P,C,_), not at(t,Q,C,_).
+mismatch(t,I) :- t_sign(I,P,G), at(t,P,C,_), sign(t,C,G2), G != G2.
+% layers_differ(t,I,same|flipped): some layer differs from target I as given / flipped
+layers_differ(t,I,same)    :- t_layer(I,P,L), at(t,P,_,L2), L != L2.
+layers_differ(t,I,flipped) :- t_layer(I,P,L), at(t,P,_,L).
+% meets(t,I): the state at t is target I
+meets(t,I) :- target(I,M), len(t,M), not mismatch(t,I), not layers_differ(t,I,same).
+meets(t,I) :- target(I,M), len(t,M), not mismatch(t,I), not layers_differ(t,I,flipped).
+
+% reached(t,I): targets 1..I have been met in order at steps 0..t
+reached(t,0).
+reached(t,I) :- reached(t-1,I), t > 0.
+reached(t,I) :- reached(t,I-1), meets(t,I).
+
+#program check(t).
+
+% ---- Test: at the horizon the goal is reached, every via before it ---------------
+% query(t): t is the current horizon (set by knotasp, released when t is too short)
+#external query(t).
+:- query(t), goal(G), not reached(t,G).
+
+% ---- Test: a shortest plan never comes back to a state ---------------------------
+% A plan that meets the same state twice with the same targets met in between can
+% be cut short, so it is never the shortest: forbidding it prunes the search and
+% loses no plan of fewest transitions.
+% progress(t,I): I targets, and not I+1, are met at steps 0..t
+progress(t,I) :- reached(t,I), not reached(t,I+1).
+% differ(T,t): the states at T < t are not the same state, even flipped (both are
+% numbered by first appearance, so the same state has the same crossing numbers)
+differ(T,t,V) :- len(T,M), len(t,M2), M != M2, T = 0..t-1, V = (same;flipped).
+differ(T,t,V) :- sign(T,C,G), sign(t,C,G2), G != G2, V = (same;flipped).
+differ(T,t,same)    :- at(T,P,C,L), not at(t,P,C,L), T < t.
+differ(T,t,flipped) :- at(T,P,C,L), flip(L,L2), not at(t,P,C,L2), T < t.
+:- progress(T,I), progress(t,I), T < t, not differ(T,t,same).
+:- progress(T,I), progress(t,I), T < t, not differ(T,t,flipped).

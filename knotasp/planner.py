@@ -1,0 +1,236 @@
+"""Bounded-horizon planning with clingo: the fewest transitions N_t, proven.
+
+The planning encodings (``encodings/plan/``) reuse the state and operation rules
+unchanged: ``step(t)`` describes the state at t and its operations, ``trans(t)``
+applies one operation to the state at t-1 and yields the state at t, ``check(t)``
+asks for the goal at horizon t under the external ``query(t)``.
+
+Multi-shot (the default) keeps one clingo Control and grounds one more step per
+horizon, as in clingo's incmode; one-shot (``mode="oneshot"``, for the bench)
+grounds every horizon from scratch.  Either way the horizons are tried 0, 1, 2, ...,
+so the first plan found has the fewest transitions, and every shorter horizon was
+proved to have none.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import clingo
+
+from .encoding import KINDS, Encoding, fixed_facts, state_facts
+from .errors import KnotaspError, NoPlanError
+from .state import Passage, State
+from .successors import successors
+
+#: default largest horizon (``--max-steps``)
+MAX_STEPS = 20
+
+
+@dataclass(frozen=True)
+class Step:
+    """One transition of a plan: the operation's printed name, type and kind."""
+
+    operation: str
+    type: str
+    kind: str
+    #: other operations that make the same step (same source and target)
+    alternatives: tuple[str, ...] = ()
+
+
+@dataclass
+class Plan:
+    """A sequence of states, ``states[0]`` the initial one, and the steps between."""
+
+    states: list[State]
+    steps: list[Step]
+
+    @property
+    def N_t(self) -> int:
+        """Number of transitions."""
+        return len(self.steps)
+
+    @property
+    def operations(self) -> list[str]:
+        return [s.operation for s in self.steps]
+
+    def to_json(self) -> dict:
+        return {"operations": self.operations,
+                "states": [s.notation() for s in self.states],
+                "steps": [{"operation": s.operation, "type": s.type, "kind": s.kind,
+                           "alternatives": list(s.alternatives)} for s in self.steps],
+                "N_t": self.N_t}
+
+
+@dataclass
+class PlanResult:
+    """The plans found, whether N_t is proven minimal, and where the time went."""
+
+    plans: list[Plan]
+    optimal: bool
+    horizon: int
+    #: per horizon tried: {"horizon", "ground", "solve", "result"} (seconds)
+    log: list[dict] = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
+                "N_t": self.horizon,
+                "time": {"ground": round(sum(r["ground"] for r in self.log), 4),
+                         "solve": round(sum(r["solve"] for r in self.log), 4)}}
+
+
+# -- facts ----------------------------------------------------------------------------
+def target_facts(i: int, state: State, out: list[str]) -> None:
+    """Append the facts of ``state`` as target ``i`` (see plan/goal.lp)."""
+    out.append(f"target({i},{len(state.passages)}).")
+    pos = state.positions()
+    for k, p in enumerate(state.passages, start=1):
+        a, b = pos[p.crossing]
+        out.append(f"t_pair({i},{k},{b if k == a else a}).")
+        out.append(f"t_layer({i},{k},{p.layer}).")
+        out.append(f't_sign({i},{k},"{p.sign}").')
+
+
+def problem_facts(initial: State, targets: list[State], fixed=(),
+                  max_crossings: int | None = None) -> list[str]:
+    """Facts of a planning problem: the state at 0, the targets in order, fixed ends,
+    and the crossing bound (default: the most crossings among the given states)."""
+    if max_crossings is None:
+        max_crossings = max(s.n for s in [initial, *targets])
+    facts = fixed_facts(fixed)
+    facts.append(f"max_len({2 * max_crossings}).")
+    state_facts(0, initial.renumbered(), facts)
+    for i, s in enumerate(targets, start=1):
+        target_facts(i, s, facts)
+    facts.append(f"goal({len(targets)}).")
+    return facts
+
+
+# -- reading a plan back ----------------------------------------------------------------
+def _read_states(symbols, horizon: int) -> tuple[list[State], dict[int, str]]:
+    """The state at every step, and the operation term done at every step."""
+    walks: dict[int, dict[int, tuple[int, str]]] = {t: {} for t in range(horizon + 1)}
+    signs: dict[tuple[int, int], str] = {}
+    done: dict[int, str] = {}
+    for sym in symbols:
+        a = sym.arguments
+        if sym.name == "at":
+            walks[a[0].number][a[1].number] = (a[2].number, a[3].name)
+        elif sym.name == "sign":
+            signs[(a[0].number, a[1].number)] = a[2].string
+        elif sym.name == "do":
+            done[a[0].number] = str(a[1])
+    states = [State(tuple(Passage(c, signs[(t, c)], lay) for _, (c, lay) in sorted(w.items())))
+              for t, w in sorted(walks.items())]
+    return states, done
+
+
+#: the order in which operation types are preferred when several make one step
+TYPE_ORDER = ("I", "II", "III", "IV")
+
+
+def _type_rank(t: str) -> tuple:
+    return (TYPE_ORDER.index(t), "") if t in TYPE_ORDER else (len(TYPE_ORDER), t)
+
+
+def name_steps(states: list[State], done: dict[int, str], encoding: Encoding,
+               fixed=()) -> Plan:
+    """Name each step of a state sequence, with the same rules (one clingo call).
+
+    The operation chosen at step t (its term ``done[t]``) must be among the
+    successors of ``states[t]`` and lead to ``states[t+1]``; this checks the planning
+    effects (``plan/effects.lp``) against the network's reading of the same edit.
+    When several operations make the same step (RO_I(C1) and RO_IV(C1) both delete a
+    loop at a free end), the step is named by the one of lowest type, as the paper
+    does, and the others are kept as ``alternatives``."""
+    steps = []
+    for t, moves in enumerate(successors(states[:-1], encoding, fixed)):
+        chosen = next((m for m in moves if m.term == done[t]), None)
+        key = states[t + 1].key()
+        if chosen is None or chosen.target.key() != key:
+            raise KnotaspError(f"internal error: step {t + 1} ({done[t]}) of the plan does "
+                               f"not replay")
+        same = sorted((m for m in moves if m.target.key() == key),
+                      key=lambda m: (_type_rank(m.type), m.name))
+        best = same[0]
+        steps.append(Step(best.name, best.type, best.kind,
+                          tuple(m.name for m in same[1:])))
+    return Plan(states, steps)
+
+
+# -- impossibility ------------------------------------------------------------------------
+def impossible_reason(initial: State, targets: list[State], encoding: Encoding) -> str | None:
+    """Why no plan can exist, from the crossing counts alone; ``None`` if it may exist.
+
+    Without crossing operations no operation adds a crossing, without raveling
+    operations none removes one (extension files may do either, so with extensions
+    nothing is concluded)."""
+    if encoding.extra:
+        return None
+    ops = ",".join(encoding.kinds)
+    prev, prev_name = initial, "the initial state"
+    for i, s in enumerate(targets, start=1):
+        name = "the goal" if i == len(targets) else f"via state {i}"
+        if s.n > prev.n and "crossing" not in encoding.kinds:
+            return (f"{name} has {s.n} crossings and {prev_name} {prev.n}; only crossing "
+                    f"operations add crossings, and --ops {ops} has none")
+        if s.n < prev.n and "raveling" not in encoding.kinds:
+            return (f"{name} has {s.n} crossings and {prev_name} {prev.n}; only raveling "
+                    f"operations remove crossings, and --ops {ops} has none")
+        prev, prev_name = s, name
+    return None
+
+
+# -- the search ---------------------------------------------------------------------------
+def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
+         fixed=(), max_steps: int = MAX_STEPS, max_crossings: int | None = None,
+         mode: str = "multishot",
+         progress: Callable[[int, float], None] | None = None) -> PlanResult:
+    """A plan with the fewest transitions from ``initial`` through ``via`` to ``goal``.
+
+    Raises :class:`NoPlanError` when none exists within ``max_steps`` (or none can
+    exist at all).  ``progress(horizon, seconds)`` is called before each horizon."""
+    encoding = encoding or Encoding(KINDS)
+    targets = [*via, goal]
+    why = impossible_reason(initial, targets, encoding)
+    if why:
+        raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
+    facts = problem_facts(initial, targets, fixed, max_crossings)
+    log: list[dict] = []
+    start = time.perf_counter()
+    ctl = None
+    for h in range(max_steps + 1):
+        if progress:
+            progress(h, time.perf_counter() - start)
+        t0 = time.perf_counter()
+        if mode == "oneshot" or ctl is None:
+            ctl = clingo.Control(["--warn=none"])
+            encoding.add_to(ctl, plan=True)
+            ctl.add("base", [], "\n".join(facts))
+            parts = [("base", []), ("step", [clingo.Number(0)])]
+            for t in range(1, h + 1):
+                parts += [("trans", [clingo.Number(t)]), ("step", [clingo.Number(t)])]
+            parts.append(("check", [clingo.Number(h)]))
+            ctl.ground(parts)
+        else:
+            ctl.ground([("trans", [clingo.Number(h)]), ("step", [clingo.Number(h)]),
+                        ("check", [clingo.Number(h)])])
+        query = clingo.Function("query", [clingo.Number(h)])
+        ctl.assign_external(query, True)
+        t1 = time.perf_counter()
+        found: list = []
+        res = ctl.solve(on_model=lambda m: found.append(m.symbols(shown=True)))
+        t2 = time.perf_counter()
+        log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
+                    "result": "plan" if res.satisfiable else "none"})
+        if res.satisfiable:
+            states, done = _read_states(found[-1], h)
+            p = name_steps(states, done, encoding, fixed)
+            return PlanResult([p], optimal=True, horizon=h, log=log)
+        if mode == "multishot":
+            ctl.release_external(query)
+    raise NoPlanError(f"no plan within {max_steps} steps (--max-steps {max_steps}); every "
+                      f"horizon up to {max_steps} was searched", kind="horizon-exhausted",
+                      horizon=max_steps)
