@@ -234,3 +234,16 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     raise NoPlanError(f"no plan within {max_steps} steps (--max-steps {max_steps}); every "
                       f"horizon up to {max_steps} was searched", kind="horizon-exhausted",
                       horizon=max_steps)
+
+
+def solve(task, ops="all", *, encodings=(), max_steps: int = MAX_STEPS,
+          max_crossings: int | None = None) -> PlanResult:
+    """Plan a knot file's task (a :class:`~knotasp.knotfile.KnotTask` or a file/bundled
+    name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds)."""
+    from .encoding import parse_kinds
+    from .knotfile import KnotTask, load
+    if not isinstance(task, KnotTask):
+        task = load(task)
+    kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
+    return plan(task.initial, task.goal, via=task.via, encoding=Encoding(kinds, tuple(encodings)),
+                fixed=task.fixed, max_steps=max_steps, max_crossings=max_crossings)

@@ -87,14 +87,26 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
     met = meet(cur)
     for i, name in enumerate(operations, start=1):
         moves = successors([cur], encoding, task.fixed)[0]
-        m = next((m for m in moves if m.name == name), None)
-        if m is None:
+        named = [m for m in moves if m.name == name]
+        if not named:
             allowed = ", ".join(sorted({m.name for m in moves})) or "none"
             return Verdict(False, f"step {i}: {name} does not apply to {cur} "
                                   f"(applicable: {allowed})", i, seq)
-        if stated is not None and not stated[i].same_as(m.target):
-            return Verdict(False, f"step {i}: {name} gives {m.target}, the plan says "
-                                  f"{stated[i]}", i, seq)
+        # a crossing operation is named by its new crossings only, so one name may
+        # stand for several results: the stated state tells them apart
+        if stated is not None:
+            m = next((m for m in named if stated[i].same_as(m.target)), None)
+            if m is None:
+                results = sorted({str(m.target) for m in named})
+                gives = (" or ".join(results) if len(results) <= 3
+                         else f"one of {len(results)} states")
+                return Verdict(False, f"step {i}: {name} gives {gives}, the plan says "
+                                      f"{stated[i]}", i, seq)
+        else:
+            m = named[0]
+            if len({x.target.key() for x in named}) > 1:
+                return Verdict(False, f"step {i}: {name} has {len(named)} different results "
+                                      f"from {cur}; the plan must give its \"states\"", i, seq)
         cur = stated[i] if stated is not None else m.target
         seq.append(cur)
         met = meet(cur)
