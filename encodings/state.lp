@@ -37,6 +37,9 @@ seg(t,0..M) :- len(t,M).
 % joins(t,K,P,Q): segment K joins the passages at P = K and Q = K+1, both crossings
 joins(t,K,K,K+1) :- at(t,K,_,_), at(t,K+1,_,_).
 
+% partner(t,P,Q): the passages at P != Q belong to one crossing
+partner(t,P,Q) :- at(t,P,C,_), at(t,Q,C,_), P != Q.
+
 % over(t,P) / under(t,P): the passage at P is above / below the other one
 over(t,P)  :- at(t,P,_,a).
 under(t,P) :- at(t,P,_,b).

@@ -25,6 +25,9 @@ from .errors import KnotaspError, NoPlanError
 from .state import Passage, State
 from .successors import successors
 
+#: clingo options of the planner: the domain heuristic of plan/horizon.lp
+SOLVER_OPTIONS = ("--heuristic=Domain",)
+
 #: default largest horizon (``--max-steps``)
 MAX_STEPS = 20
 
@@ -184,6 +187,16 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
 
 
 # -- the search ---------------------------------------------------------------------------
+def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
+    """The fewest transitions the crossing counts allow: with change_bound(D) of
+    plan/goal.lp (no operation changes the count by more than D), |n0 - n_goal| / D
+    rounded up.  Shorter horizons fail goal.lp's redundant test, so they need no
+    solving."""
+    d = max((a.symbol.arguments[0].number
+             for a in ctl.symbolic_atoms.by_signature("change_bound", 1)), default=0)
+    return -(-abs(initial.n - goal.n) // d) if d > 0 else 0
+
+
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
          fixed=(), max_steps: int = MAX_STEPS, max_crossings: int | None = None,
          mode: str = "multishot",
@@ -201,12 +214,13 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     log: list[dict] = []
     start = time.perf_counter()
     ctl = None
+    shortest = 0  # no plan is shorter (crossing count bound, known after grounding base)
     for h in range(max_steps + 1):
-        if progress:
+        if progress and h >= shortest:
             progress(h, time.perf_counter() - start)
         t0 = time.perf_counter()
         if mode == "oneshot" or ctl is None:
-            ctl = clingo.Control(["--warn=none"])
+            ctl = clingo.Control(["--warn=none", *SOLVER_OPTIONS])
             encoding.add_to(ctl, plan=True)
             ctl.add("base", [], "\n".join(facts))
             parts = [("base", []), ("step", [clingo.Number(0)])]
@@ -214,12 +228,16 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
                 parts += [("trans", [clingo.Number(t)]), ("step", [clingo.Number(t)])]
             parts.append(("check", [clingo.Number(h)]))
             ctl.ground(parts)
+            shortest = _crossing_bound(ctl, initial, goal)
         else:
             ctl.ground([("trans", [clingo.Number(h)]), ("step", [clingo.Number(h)]),
                         ("check", [clingo.Number(h)])])
+        t1 = time.perf_counter()
+        if h < shortest:  # refuted by goal.lp's redundant bound: ground only
+            log.append({"horizon": h, "ground": t1 - t0, "solve": 0.0, "result": "bound"})
+            continue
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)
-        t1 = time.perf_counter()
         found: list = []
         res = ctl.solve(on_model=lambda m: found.append(m.symbols(shown=True)))
         t2 = time.perf_counter()

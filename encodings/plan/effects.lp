@@ -60,7 +60,7 @@ later(t,N) :- raw(t,N,C,_), raw(t,N2,C,_), N2 < N.
 first(t,N) :- raw(t,N,_,_), not later(t,N).
 % firsts(t,N,K): K crossings appear first at positions 1..N
 firsts(t,0,0) :- len(t,_).
-firsts(t,N,K+1) :- firsts(t,N-1,K), first(t,N).
+firsts(t,N,K+1) :- firsts(t,N-1,K), first(t,N), max_len(L), 2*(K+1) <= L.
 firsts(t,N,K)   :- firsts(t,N-1,K), raw(t,N,_,_), not first(t,N).
 % renum(t,C,K): crossing C of the new walk is numbered K
 renum(t,C,K) :- raw(t,N,C,_), first(t,N), firsts(t,N,K).

@@ -28,13 +28,6 @@ reached(t,0).
 reached(t,I) :- reached(t-1,I), t > 0.
 reached(t,I) :- reached(t,I-1), meets(t,I).
 
-#program check(t).
-
-% ---- Test: at the horizon the goal is reached, every via before it ---------------
-% query(t): t is the current horizon (set by knotasp, released when t is too short)
-#external query(t).
-:- query(t), goal(G), not reached(t,G).
-
 % ---- Test: a shortest plan never comes back to a state ---------------------------
 % A plan that meets the same state twice with the same targets met in between can
 % be cut short, so it is never the shortest: forbidding it prunes the search and
@@ -49,3 +42,22 @@ differ(T,t,same)    :- at(T,P,C,L), not at(t,P,C,L), T < t.
 differ(T,t,flipped) :- at(T,P,C,L), flip(L,L2), not at(t,P,C,L2), T < t.
 :- progress(T,I), progress(t,I), T < t, not differ(T,t,same).
 :- progress(T,I), progress(t,I), T < t, not differ(T,t,flipped).
+
+#program base.
+
+% change_bound(D): the largest max_change/1 declared (horizon.lp, extensions)
+change_bound(D) :- D = #max{ X : max_change(X) }.
+
+#program check(t).
+
+% ---- Test: at the horizon the goal is reached, every via before it ---------------
+% query(t): t is the current horizon (set by knotasp, released when t is too short)
+#external query(t).
+:- query(t), goal(G), not reached(t,G).
+
+% ---- Test (redundant): the goal's crossings are within reach ----------------------
+% No operation changes the number of crossings by more than max_change(D) (horizon.lp),
+% so at step T the state is at most D*(t-T) crossings away from the goal; with M = 2n
+% passages that is 2*D*(t-T).  Implied by the goal test, but known to the solver early.
+:- query(t), goal(G), target(G,MG), len(T,M), T = 0..t, change_bound(D),
+   |M - MG| > 2*D*(t-T).

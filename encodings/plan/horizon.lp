@@ -20,3 +20,28 @@
 % do(T,O): operation O is applied to the state at step T (the transition T -> T+1).
 % Exactly one per transition: a plan of horizon t has N_t = t.
 1 { do(t-1,O) : op(t-1,O,_,_) } 1.
+
+#program base.
+
+% max_change(D): no operation changes the number of crossings by more than D.  The
+% built-in ones change it by at most 2 (RO_II, CO_II).  goal.lp uses it to bound how
+% far from the goal a plan of horizon t can be at each step, which makes proofs that
+% no shorter plan exists much faster.  An extension whose operations add or delete
+% more than two crossings at once must raise it, e.g. with a fact max_change(3).
+max_change(2).
+
+#program trans(t).
+
+% ---- Heuristic (clingo --heuristic=Domain): search toward the goal's crossings ---
+% Which operations are tried first changes how fast a plan is found, never which
+% plans exist nor the proof that no shorter one does.  When the goal has fewer
+% crossings than the initial state, the operations that delete the most are tried
+% first; when it has more, those that add the most.
+% toward(fewer|more): the goal has fewer / more crossings than the initial state
+toward(fewer) :- goal(G), target(G,MG), len(0,M), MG < M.
+toward(more)  :- goal(G), target(G,MG), len(0,M), MG > M.
+% deletes(T,O,N) / adds(T,O,N): operation O of the state at T deletes / adds N crossings
+deletes(t-1,O,N) :- op(t-1,O,_,_), toward(fewer), N = #count{ C : del(t-1,O,C) }, N > 0.
+adds(t-1,O,N)    :- op(t-1,O,_,_), toward(more), N = #count{ X : new_sign(t-1,O,X,_) }, N > 0.
+#heuristic do(t-1,O) : deletes(t-1,O,N). [N,true]
+#heuristic do(t-1,O) : adds(t-1,O,N).    [N,true]
