@@ -163,6 +163,9 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
     bound = f" among states of at most {max_crossings} crossings" if max_crossings else ""
     lines.append(f"N_t = {p.N_t}" + (f" (optimal: no plan has fewer transitions{bound})"
                                      if result.optimal else ""))
+    if result.direction == "backward":
+        lines.append("found backwards, as the paper plans knotting: the goal raveled down "
+                     "to the initial state, then reversed")
     for i, st in enumerate(p.states):
         lines.append(f"  S{i}  {st.notation()}")
         if i < len(p.steps):

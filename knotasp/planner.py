@@ -76,10 +76,12 @@ class PlanResult:
     horizon: int
     #: per horizon tried: {"horizon", "ground", "solve", "result"} (seconds)
     log: list[dict] = field(default_factory=list)
+    #: "forward" from the initial state, or "backward" from the goal (then reversed)
+    direction: str = "forward"
 
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
-                "N_t": self.horizon,
+                "N_t": self.horizon, "direction": self.direction,
                 "time": {"ground": round(sum(r["ground"] for r in self.log), 4),
                          "solve": round(sum(r["solve"] for r in self.log), 4)}}
 
@@ -138,28 +140,28 @@ def _type_rank(t: str) -> tuple:
     return (TYPE_ORDER.index(t), "") if t in TYPE_ORDER else (len(TYPE_ORDER), t)
 
 
-def name_steps(states: list[State], done: dict[int, str], encoding: Encoding,
+def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encoding,
                fixed=()) -> Plan:
     """Name each step of a state sequence, with the same rules (one clingo call).
 
     The operation chosen at step t (its term ``done[t]``) must be among the
     successors of ``states[t]`` and lead to ``states[t+1]``; this checks the planning
     effects (``plan/effects.lp``) against the network's reading of the same edit.
+    With ``done=None`` (a plan found backwards) some successor must lead there.
     When several operations make the same step (RO_I(C1) and RO_IV(C1) both delete a
     loop at a free end), the step is named by the one of lowest type, as the paper
     does, and the others are kept as ``alternatives``."""
     steps = []
     for t, moves in enumerate(successors(states[:-1], encoding, fixed)):
-        chosen = next((m for m in moves if m.term == done[t]), None)
         key = states[t + 1].key()
-        if chosen is None or chosen.target.key() != key:
-            raise KnotaspError(f"internal error: step {t + 1} ({done[t]}) of the plan does "
-                               f"not replay")
         same = sorted((m for m in moves if m.target.key() == key),
                       key=lambda m: (_type_rank(m.type), m.name))
+        if not same or (done is not None and done[t] not in {m.term for m in same}):
+            raise KnotaspError(f"internal error: step {t + 1} of the plan does not replay "
+                               f"({states[t]} -> {states[t + 1]})")
         best = same[0]
-        steps.append(Step(best.name, best.type, best.kind,
-                          tuple(m.name for m in same[1:])))
+        others = dict.fromkeys(m.name for m in same[1:] if m.name != best.name)
+        steps.append(Step(best.name, best.type, best.kind, tuple(others)))
     return Plan(states, steps)
 
 
@@ -199,9 +201,12 @@ def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
 
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
          fixed=(), max_steps: int = MAX_STEPS, max_crossings: int | None = None,
-         mode: str = "multishot",
+         mode: str = "multishot", direction: str = "auto",
          progress: Callable[[int, float], None] | None = None) -> PlanResult:
     """A plan with the fewest transitions from ``initial`` through ``via`` to ``goal``.
+
+    ``direction="auto"`` plans backwards when :func:`backwards` says so, else forwards;
+    ``"forward"`` always plans forwards (for comparison).
 
     Raises :class:`NoPlanError` when none exists within ``max_steps`` (or none can
     exist at all).  ``progress(horizon, seconds)`` is called before each horizon."""
@@ -210,6 +215,43 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     why = impossible_reason(initial, targets, encoding)
     if why:
         raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
+    if max_crossings is None:
+        max_crossings = max(s.n for s in [initial, *targets])
+    if direction == "auto" and backwards(encoding):
+        # the paper's way: ravel the goal down to the initial state, then reverse
+        inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
+                                        key=KINDS.index)))
+        states, _, log = _search(goal, [*reversed(via), initial], inverse, fixed,
+                                 max_steps, max_crossings, mode, progress)
+        states = states[::-1]
+        if states[0] != initial.renumbered() and states[0].flipped() == initial.renumbered():
+            states = [s.flipped() for s in states]  # keep the user's orientation
+        p = name_steps(states, None, encoding, fixed)
+        return PlanResult([p], optimal=True, horizon=p.N_t, log=log, direction="backward")
+    states, done, log = _search(initial, targets, encoding, fixed, max_steps, max_crossings,
+                                mode, progress)
+    p = name_steps(states, done, encoding, fixed)
+    return PlanResult([p], optimal=True, horizon=p.N_t, log=log)
+
+
+#: the kind that undoes each kind (MODEL.md section 3: CO_x is the inverse of RO_x)
+INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
+
+
+def backwards(encoding: Encoding) -> bool:
+    """Plan backwards when the kinds add crossings but never remove any (knotting by
+    crossing operations): the inverse kinds ravel, which grounds far less (no whole
+    faces), and a plan of RO steps from the goal is exactly a plan of CO steps to it.
+    Extension files are not inverted, so with them knotasp plans forwards."""
+    return ("crossing" in encoding.kinds and "raveling" not in encoding.kinds
+            and not encoding.extra)
+
+
+def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
+            max_crossings: int, mode: str, progress):
+    """Iterative deepening; returns the plan's states, the operation term done at each
+    step, and the log of horizons."""
+    goal = targets[-1]
     facts = problem_facts(initial, targets, fixed, max_crossings)
     log: list[dict] = []
     start = time.perf_counter()
@@ -245,8 +287,7 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
                     "result": "plan" if res.satisfiable else "none"})
         if res.satisfiable:
             states, done = _read_states(found[-1], h)
-            p = name_steps(states, done, encoding, fixed)
-            return PlanResult([p], optimal=True, horizon=h, log=log)
+            return states, done, log
         if mode == "multishot":
             ctl.release_external(query)
     raise NoPlanError(f"no plan within {max_steps} steps (--max-steps {max_steps}); every "

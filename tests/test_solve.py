@@ -213,3 +213,29 @@ def test_solve_matches_network_shortest_path(s, fixed):
     assert r.horizon == dist[goal_node], (s, goal, fixed)
     p = r.plans[0]
     assert p.states[0].same_as(s) and p.states[-1].same_as(goal)
+
+
+def test_knotting_by_crossing_operations_is_planned_backwards(cli):
+    doc = solve_json(cli, "tie-overhand", "--ops", "crossing")
+    assert doc["direction"] == "backward" and doc["N_t"] == 3
+    p = doc["plans"][0]
+    assert p["states"][0] == "E_l-E_r"
+    assert parse(p["states"][-1]).same_as(load("tie-overhand").goal)
+    assert_checks(load("tie-overhand"), p, Encoding(("crossing",)))
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(max_ops=2), st.sampled_from([(), ("left",), ("right",)]))
+def test_backward_knotting_matches_forward(s, fixed):
+    """Raveling the goal and reversing finds plans exactly as short as planning with
+    crossing operations forwards (CO_x is the inverse of RO_x)."""
+    enc = Encoding(("crossing", "arranging"))
+    try:
+        fwd = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4, direction="forward")
+    except NoPlanError:
+        with pytest.raises(NoPlanError):
+            plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4)
+        return
+    back = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4)
+    assert back.direction == "backward" and back.horizon == fwd.horizon
+    assert back.plans[0].states[-1].same_as(s)

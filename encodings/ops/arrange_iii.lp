@@ -24,6 +24,7 @@ corner(t,K1,K2,K3,K+H) :- triangle(t,K1,X1,K2,X2,K3,X3), (K,X) = ((K1,X1);(K2,X2
 % shared(t,K1,K2,K3): two corners of the face are one crossing (it is not a triangle
 % of three crossings); a corner is met through either passage of its crossing
 shared(t,K1,K2,K3) :- corner(t,K1,K2,K3,P), corner(t,K1,K2,K3,Q), partner(t,P,Q).
+shared(t,K1,K2,K3) :- triangle(t,K1,_,K2,_,K3,_), #count{ P : corner(t,K1,K2,K3,P) } < 3.
 
 % tri_ok(t,K1,K2,K3): three corners, three crossings, and the layer pattern of RO_III
 tri_ok(t,K1,K2,K3) :- triangle(t,K1,_,K2,_,K3,_), not shared(t,K1,K2,K3),
