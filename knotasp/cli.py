@@ -90,18 +90,26 @@ def cmd_knots(args) -> int:
     return 0
 
 
-# -- network ------------------------------------------------------------------------------
-def _progress(enabled: bool):
-    """A progress line on stderr for long runs (only when stderr is a terminal)."""
+# -- progress -----------------------------------------------------------------------------
+def _progress(enabled: bool, line):
+    """A progress reporter for long runs: ``line(*args)`` rewritten in place on stderr,
+    only when stderr is a terminal (never in pipes, files or tests)."""
     if not enabled or not sys.stderr.isatty():
         return None
 
-    def report(states: int, transitions: int) -> None:
-        sys.stderr.write(f"\r  {states} states, {transitions} transitions ...")
+    def report(*args) -> None:
+        sys.stderr.write("\r  " + line(*args) + " ...")
         sys.stderr.flush()
 
     return report
 
+
+def _clear_progress(args) -> None:
+    if sys.stderr.isatty() and not args.quiet:
+        sys.stderr.write("\r" + " " * 60 + "\r")
+
+
+# -- network ------------------------------------------------------------------------------
 
 def cmd_network(args) -> int:
     task = load(args.file)
@@ -112,9 +120,9 @@ def cmd_network(args) -> int:
                                 f"{start.n} crossings of the {args.start} state", kind="usage")
     enc = Encoding(kinds, tuple(args.encoding or ()))
     g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
-                progress=_progress(not args.quiet))
-    if sys.stderr.isatty() and not args.quiet:
-        sys.stderr.write("\r" + " " * 60 + "\r")
+                progress=_progress(not args.quiet,
+                                   lambda n, m: f"{n} states, {m} transitions"))
+    _clear_progress(args)
     if args.format == "json":
         _emit_json(to_json(g))
     elif args.format == "dot":
@@ -127,18 +135,6 @@ def cmd_network(args) -> int:
 
 
 # -- solve --------------------------------------------------------------------------------
-def _horizon_progress(enabled: bool):
-    """``horizon h ...`` on stderr while the planner deepens (only on a terminal)."""
-    if not enabled or not sys.stderr.isatty():
-        return None
-
-    def report(h: int, seconds: float) -> None:
-        sys.stderr.write(f"\r  trying {h} transitions ({seconds:.1f} s) ...")
-        sys.stderr.flush()
-
-    return report
-
-
 def _check_bounds(args, task) -> None:
     if args.max_steps < 0:
         raise KnotaspInputError("--max-steps must be 0 or more", kind="usage",
@@ -187,7 +183,8 @@ def cmd_solve(args) -> int:
     try:
         result = plan(task.initial, task.goal, via=task.via, encoding=enc, fixed=task.fixed,
                       max_steps=args.max_steps, max_crossings=max_crossings,
-                      progress=_horizon_progress(not args.quiet))
+                      progress=_progress(not args.quiet,
+                                         lambda h, sec: f"trying {h} transitions ({sec:.1f} s)"))
     except NoPlanError as e:
         _clear_progress(args)
         if args.format == "json":
@@ -207,11 +204,6 @@ def cmd_solve(args) -> int:
         print(render_plan(task, result, ",".join(kinds), manipulators,
                           max_crossings if bounded else None))
     return 0
-
-
-def _clear_progress(args) -> None:
-    if sys.stderr.isatty() and not args.quiet:
-        sys.stderr.write("\r" + " " * 60 + "\r")
 
 
 # -- check-plan ---------------------------------------------------------------------------

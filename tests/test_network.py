@@ -1,7 +1,6 @@
 """State transition networks from the ASP rules (paper Fig. 5, 6; MODEL.md section 4)."""
 
 import networkx as nx
-import pytest
 
 from knotasp import parse
 from knotasp.encoding import Encoding

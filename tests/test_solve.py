@@ -239,3 +239,14 @@ def test_backward_knotting_matches_forward(s, fixed):
     back = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4)
     assert back.direction == "backward" and back.horizon == fwd.horizon
     assert back.plans[0].states[-1].same_as(s)
+
+
+def test_an_extension_operation_is_planned_with(cli):
+    """RO_IV2 (encodings/extensions/pull_end_two.lp) pulls the free end across two
+    crossings at once: the case study then takes two transitions, not three."""
+    doc = solve_json(cli, "overhand", "--encoding", "pull_end_two.lp")
+    p = doc["plans"][0]
+    assert p["N_t"] == 2 and p["steps"][0]["type"] == "IV2"
+    assert p["operations"][0] == "RO_IV2(C2,C3)"
+    assert_checks(load("overhand"), p, Encoding(("raveling", "arranging", "crossing"),
+                                                ("pull_end_two.lp",)))
