@@ -40,6 +40,9 @@ joins(t,K,K,K+1) :- at(t,K,_,_), at(t,K+1,_,_).
 % partner(t,P,Q): the passages at P != Q belong to one crossing
 partner(t,P,Q) :- at(t,P,C,_), at(t,Q,C,_), P != Q.
 
+% loop(t,K): segment K joins the two passages of one crossing (a loop)
+loop(t,K) :- at(t,K,C,_), at(t,K+1,C,_).
+
 % over(t,P) / under(t,P): the passage at P is above / below the other one
 over(t,P)  :- at(t,P,_,a).
 under(t,P) :- at(t,P,_,b).
@@ -58,14 +61,18 @@ below_both(t,K) :- joins(t,K,P,Q), under(t,P), under(t,Q).
 %   knot sign -1 (paper's "+"):  O forward, U backward, O backward, U forward
 % (README, "Sign convention": the paper's "+" is the left-hand helix, sign -1.)
 
-ccw(t,d(O,f),d(U,f))     :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"-").
-ccw(t,d(U,f),d(O-1,b))   :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"-").
-ccw(t,d(O-1,b),d(U-1,b)) :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"-").
-ccw(t,d(U-1,b),d(O,f))   :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"-").
-ccw(t,d(O,f),d(U-1,b))   :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"+").
-ccw(t,d(U-1,b),d(O-1,b)) :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"+").
-ccw(t,d(O-1,b),d(U,f))   :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"+").
-ccw(t,d(U,f),d(O,f))     :- at(t,O,C,a), at(t,U,C,b), sign(t,C,"+").
+% cross(t,O,U,G): the over passage at O and the under passage at U make a crossing of
+% type G (one atom per pair of positions, whichever crossing it is)
+cross(t,O,U,G) :- at(t,O,C,a), at(t,U,C,b), sign(t,C,G).
+
+ccw(t,d(O,f),d(U,f))     :- cross(t,O,U,"-").
+ccw(t,d(U,f),d(O-1,b))   :- cross(t,O,U,"-").
+ccw(t,d(O-1,b),d(U-1,b)) :- cross(t,O,U,"-").
+ccw(t,d(U-1,b),d(O,f))   :- cross(t,O,U,"-").
+ccw(t,d(O,f),d(U-1,b))   :- cross(t,O,U,"+").
+ccw(t,d(U-1,b),d(O-1,b)) :- cross(t,O,U,"+").
+ccw(t,d(O-1,b),d(U,f))   :- cross(t,O,U,"+").
+ccw(t,d(U,f),d(O,f))     :- cross(t,O,U,"+").
 
 % ---- Define: faces ----------------------------------------------------------------
 % next(t,D,E): E follows D on the boundary of the face on D's left.  D arrives at a

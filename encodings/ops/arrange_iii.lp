@@ -9,25 +9,15 @@
 
 #program step(t).
 
-% triangle(t,K1,X1,K2,X2,K3,X3): the darts d(K1,X1), d(K2,X2), d(K3,X3) go round a face
-% of three sides, K1 < K2, K3 (each face is found once)
-triangle(t,K1,X1,K2,X2,K3,X3) :- next(t,d(K1,X1),d(K2,X2)), next(t,d(K2,X2),d(K3,X3)),
+% triangle(t,K1,K2,K3): segments K1 < K2, K3 are the sides of a face of three sides
+triangle(t,K1,K2,K3) :- next(t,d(K1,X1),d(K2,X2)), next(t,d(K2,X2),d(K3,X3)),
     next(t,d(K3,X3),d(K1,X1)), K1 < K2, K1 < K3, K2 != K3,
     joins(t,K1,_,_), joins(t,K2,_,_), joins(t,K3,_,_).
 
-% corner(t,K1,K2,K3,P): the face turns at the crossing of position P, where one of its
-% darts arrives (d(K,f) arrives at K+1, d(K,b) at K)
-arrives(f,1).  arrives(b,0).
-corner(t,K1,K2,K3,K+H) :- triangle(t,K1,X1,K2,X2,K3,X3), (K,X) = ((K1,X1);(K2,X2);(K3,X3)),
-    arrives(X,H).
-
-% shared(t,K1,K2,K3): two corners of the face are one crossing (it is not a triangle
-% of three crossings); a corner is met through either passage of its crossing
-shared(t,K1,K2,K3) :- corner(t,K1,K2,K3,P), corner(t,K1,K2,K3,Q), partner(t,P,Q).
-shared(t,K1,K2,K3) :- triangle(t,K1,_,K2,_,K3,_), #count{ P : corner(t,K1,K2,K3,P) } < 3.
-
-% tri_ok(t,K1,K2,K3): three corners, three crossings, and the layer pattern of RO_III
-tri_ok(t,K1,K2,K3) :- triangle(t,K1,_,K2,_,K3,_), not shared(t,K1,K2,K3),
+% tri_ok(t,K1,K2,K3): three corners at three crossings, and the layer pattern of RO_III.
+% Each pair of corners are the two ends of one side, so the corners are three
+% different crossings exactly when no side is a loop.
+tri_ok(t,K1,K2,K3) :- triangle(t,K1,K2,K3), not loop(t,K1), not loop(t,K2), not loop(t,K3),
     1 { above_both(t,K1); above_both(t,K2); above_both(t,K3) },
     1 { below_both(t,K1); below_both(t,K2); below_both(t,K3) }.
 

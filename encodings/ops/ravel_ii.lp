@@ -11,8 +11,14 @@
 bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y)), next(t,d(K2,Y),d(K1,X)), K1 < K2,
                   joins(t,K1,_,_), joins(t,K2,_,_).
 
-op(t,ro_ii(I,J),"II",raveling) :-
-    bigon(t,K1,K2), 1 { above_both(t,K1); above_both(t,K2) },
-    at(t,K1,C1,_), at(t,K1+1,C2,_), C1 != C2, I = #min{C1;C2}, J = #max{C1;C2}.
-del(t,ro_ii(I,J),I) :- op(t,ro_ii(I,J),"II",raveling).
-del(t,ro_ii(I,J),J) :- op(t,ro_ii(I,J),"II",raveling).
+% the operation is known by its two segments; it is named by its crossings (below)
+op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1),
+    1 { above_both(t,K1); above_both(t,K2) }.
+% it deletes the two crossings at the ends of its sides
+del(t,ro_ii(K1,K2),C) :- op(t,ro_ii(K1,K2),"II",raveling), at(t,(K1;K1+1),C,_).
+
+#program name(t).
+
+% RO_II(Ci,Cj), i < j
+label(t,ro_ii(K1,K2),ro_ii(I,J)) :- op(t,ro_ii(K1,K2),"II",raveling),
+    at(t,K1,C1,_), at(t,K1+1,C2,_), I = #min{C1;C2}, J = #max{C1;C2}.
