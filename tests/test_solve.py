@@ -250,3 +250,26 @@ def test_an_extension_operation_is_planned_with(cli):
     assert p["operations"][0] == "RO_IV2(C2,C3)"
     assert_checks(load("overhand"), p, Encoding(("raveling", "arranging", "crossing"),
                                                 ("pull_end_two.lp",)))
+
+
+@pytest.mark.parametrize("command", ["show", "knots", "network", "solve", "check-plan"])
+def test_every_command_has_help(cli, command):
+    r = cli(command, "--help")
+    assert r.code == 0 and "usage: knotasp " + command in r.out and "--format" in r.out
+
+
+def test_backward_plan_meets_via_states_in_order(tmp_path, cli):
+    """Knotting through a via state: planned backwards, the via still comes first."""
+    via = "E_l-C1+a-C2+b-C1+b-C2+a-E_r"
+    f = tmp_path / "via.yaml"
+    f.write_text(task_with("tie-overhand", via=[via]))
+    doc = solve_json(cli, f, "--ops", "crossing")
+    p = doc["plans"][0]
+    assert doc["direction"] == "backward"
+    assert any(parse(s).same_as(parse(via)) for s in p["states"])
+    assert_checks(loads(f.read_text(), str(f)), p, Encoding(("crossing",)))
+
+
+def test_impossible_goal_in_json(cli):
+    r = cli("solve", "overhand", "--ops", "arranging", "--format", "json")
+    assert r.code == 1 and r.json()["reason"] == "impossible-goal"
