@@ -4,6 +4,8 @@
 %   ins/6, new_sign/4        passages inserted: ins(t,O,K,R,X,L) puts a passage of the
 %                            new crossing X with layer L into segment K, R-th from its
 %                            start; new_sign(t,O,X,G) gives X's type
+%   region/4                 the crossing region of each operation (only when knotasp
+%                            grounds the region(t) parts, for the steps of a plan)
 
 #show op/4.
 #show label/3.
@@ -11,3 +13,4 @@
 #show swap/3.
 #show ins/6.
 #show new_sign/4.
+#show region/4.

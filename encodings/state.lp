@@ -21,6 +21,10 @@
 %             crossing, named by its number in the result.  Optional: without a
 %             label, O itself is printed.  knotasp grounds name(t) only for output,
 %             so a plan search never pays for names.
+%   region(t) region(t,O,R,K): segment K of the state at t belongs to the crossing
+%             region of operation O, in role R (paper section 4: the segments a
+%             manipulator may grasp to perform O); e.g. RO_I's before, loop, after.
+%             Grounded for the steps of a plan.
 % ---------------------------------------------------------------------------------
 
 #program step(t).

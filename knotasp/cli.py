@@ -165,9 +165,13 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
     for i, st in enumerate(p.states):
         lines.append(f"  S{i}  {st.notation()}")
         if i < len(p.steps):
-            alt = p.steps[i].alternatives
-            lines.append(f"        {p.steps[i].operation}"
+            step = p.steps[i]
+            alt = step.alternatives
+            lines.append(f"        {step.operation}"
                          + (f"   (also: {', '.join(alt)})" if alt else ""))
+            if step.region:
+                lines.append("          region: " + ", ".join(f"{g} ({r})"
+                                                             for r, g in step.region))
     return "\n".join(lines)
 
 

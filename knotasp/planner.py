@@ -41,6 +41,8 @@ class Step:
     kind: str
     #: other operations that make the same step (same source and target)
     alternatives: tuple[str, ...] = ()
+    #: the crossing region of the operation: ``(role, segment)`` pairs, in walk order
+    region: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass
@@ -63,7 +65,9 @@ class Plan:
         return {"operations": self.operations,
                 "states": [s.notation() for s in self.states],
                 "steps": [{"operation": s.operation, "type": s.type, "kind": s.kind,
-                           "alternatives": list(s.alternatives)} for s in self.steps],
+                           "alternatives": list(s.alternatives),
+                           "region": [{"role": r, "segment": g} for r, g in s.region]}
+                          for s in self.steps],
                 "N_t": self.N_t}
 
 
@@ -152,7 +156,7 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     loop at a free end), the step is named by the one of lowest type, as the paper
     does, and the others are kept as ``alternatives``."""
     steps = []
-    for t, moves in enumerate(successors(states[:-1], encoding, fixed)):
+    for t, moves in enumerate(successors(states[:-1], encoding, fixed, regions=True)):
         key = states[t + 1].key()
         same = sorted((m for m in moves if m.target.key() == key),
                       key=lambda m: (_type_rank(m.type), m.name))
@@ -161,7 +165,7 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
                                f"({states[t]} -> {states[t + 1]})")
         best = same[0]
         others = dict.fromkeys(m.name for m in same[1:] if m.name != best.name)
-        steps.append(Step(best.name, best.type, best.kind, tuple(others)))
+        steps.append(Step(best.name, best.type, best.kind, tuple(others), best.region))
     return Plan(states, steps)
 
 

@@ -29,6 +29,8 @@ class Move:
     kind: str
     target: State
     term: str  # the operation as the encoding knows it (unique within a state)
+    #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
+    region: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass
@@ -43,18 +45,20 @@ class _Edit:
     swaps: list = field(default_factory=list)
     ins: list = field(default_factory=list)
     signs: dict = field(default_factory=dict)
+    region: list = field(default_factory=list)
 
 
 #: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python"
 STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
 
 
-def _control(encoding: Encoding, facts: list[str], steps: list[int]) -> clingo.Control:
+def _control(encoding: Encoding, facts: list[str], steps: list[int],
+             parts=("step", "name")) -> clingo.Control:
     ctl = clingo.Control(["--warn=none"])
     encoding.add_to(ctl)
     ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])] + [(part, [clingo.Number(t)]) for t in steps
-                                 for part in ("step", "name")])
+                                 for part in parts])
     return ctl
 
 
@@ -99,14 +103,17 @@ def operation_name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
     return sym.name.upper() + (f"({','.join(args)})" if args else "")
 
 
-def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[Move]]:
-    """For each state, every applicable operation with its renumbered target."""
+def successors(states: list[State], encoding: Encoding, fixed=(),
+               regions: bool = False) -> list[list[Move]]:
+    """For each state, every applicable operation with its renumbered target; with
+    ``regions``, also each operation's crossing region (program part region(t))."""
     t0 = time.perf_counter()
     facts = fixed_facts(fixed)
     for t, s in enumerate(states):
         state_facts(t, s, facts)
     t1 = time.perf_counter()
-    ctl = _control(encoding, facts, list(range(len(states))))
+    parts = ("step", "name", "region") if regions else ("step", "name")
+    ctl = _control(encoding, facts, list(range(len(states))), parts)
     t2 = time.perf_counter()
     edits: list[dict] = [dict() for _ in states]
     with ctl.solve(yield_=True) as handle:
@@ -135,6 +142,8 @@ def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[M
                 e.ins.append((args[2].number, args[3].number, args[4], args[5].name))
             elif name == "new_sign":
                 e.signs[str(args[2])] = args[3].string
+            elif name == "region":
+                e.region.append((args[2].name, args[3].number))
     result = []
     for s, per in zip(states, edits):
         moves = []
@@ -145,8 +154,10 @@ def successors(states: list[State], encoding: Encoding, fixed=()) -> list[list[M
             renum = raw.numbering()
             target = raw.renumbered(renum)
             new_number = {x: renum[i] for x, i in new_ids.items()}
+            region = tuple((role, s.segment_name(k)) for role, k in sorted(
+                e.region, key=lambda r: (r[1], r[0])))
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              target, key))
+                              target, key, region))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()

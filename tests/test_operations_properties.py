@@ -107,3 +107,20 @@ def test_crossing_operations_of_known_states_agree_with_brute_force(text):
     s = parse(text)
     got = {(m.type, m.target.key()) for m in succ(s, Encoding(("crossing",)))}
     assert got == ref.crossing(s)
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(), FIXED)
+def test_every_operation_has_a_crossing_region(s, fixed):
+    """Every built-in operation names the segments a manipulator may grasp, each a
+    segment of the state, with the roles of its type."""
+    roles = {"I": {"before", "loop", "after", "twisted"},
+             "II": {"upper", "lower", "upper_before", "upper_after", "lower_before",
+                    "lower_after", "over", "under"},
+             "III": {"top", "middle", "bottom"},
+             "IV": {"tail", "behind", "crossed"}}
+    names = set(s.segments())
+    for m in successors([s], ALL, fixed, regions=True)[0]:
+        assert m.region, m
+        assert {g for _, g in m.region} <= names, (s, m)
+        assert {r for r, _ in m.region} <= roles[m.type], (s, m)

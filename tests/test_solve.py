@@ -273,3 +273,14 @@ def test_backward_plan_meets_via_states_in_order(tmp_path, cli):
 def test_impossible_goal_in_json(cli):
     r = cli("solve", "overhand", "--ops", "arranging", "--format", "json")
     assert r.code == 1 and r.json()["reason"] == "impossible-goal"
+
+
+def test_case_study_regions_hold_the_segments_of_table_2(cli):
+    """Each step's crossing region holds the segments the paper's Table 2 grasps:
+    3->2 L_{3b,r} (plans 1, 3) or L_{2a,3b} (plan 2); 2->1 L_{2a,r} (plans 1, 2) or
+    L_{1b,2a} (plan 3); 1->0 L_{1b,r}."""
+    p = solve_json(cli, "overhand")["plans"][0]
+    regions = [{r["segment"]: r["role"] for r in s["region"]} for s in p["steps"]]
+    assert regions[0] == {"L_{3b,r}": "tail", "L_{2a,3b}": "behind"}
+    assert regions[1] == {"L_{2a,r}": "tail", "L_{1b,2a}": "behind"}
+    assert regions[2] == {"L_{l,1a}": "before", "L_{1a,1b}": "loop", "L_{1b,r}": "after"}

@@ -27,6 +27,14 @@ op(t,ao_iii(K1,K2,K3),"III",arranging) :- tri_ok(t,K1,K2,K3).
 % swap(t,O,K): O swaps the passages at positions K and K+1
 swap(t,ao_iii(K1,K2,K3),(K1;K2;K3)) :- tri_ok(t,K1,K2,K3).
 
+#program region(t).
+
+% the three sides: top (above at both ends), bottom (below at both), middle
+region(t,ao_iii(K1,K2,K3),top,K)    :- tri_ok(t,K1,K2,K3), K = (K1;K2;K3), above_both(t,K).
+region(t,ao_iii(K1,K2,K3),bottom,K) :- tri_ok(t,K1,K2,K3), K = (K1;K2;K3), below_both(t,K).
+region(t,ao_iii(K1,K2,K3),middle,K) :- tri_ok(t,K1,K2,K3), K = (K1;K2;K3),
+    not above_both(t,K), not below_both(t,K).
+
 #program name(t).
 
 % tri_cross(t,K1,K2,K3,C): C is a crossing at a corner of the triangle

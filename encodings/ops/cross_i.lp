@@ -16,6 +16,11 @@ ins(t,co_i(K,G,L),K,1,new(1),L)  :- op(t,co_i(K,G,L),"I",crossing).
 ins(t,co_i(K,G,L),K,2,new(1),L2) :- op(t,co_i(K,G,L),"I",crossing), flip(L,L2).
 new_sign(t,co_i(K,G,L),new(1),G) :- op(t,co_i(K,G,L),"I",crossing).
 
+#program region(t).
+
+% the segment that is twisted into a loop
+region(t,co_i(K,G,L),twisted,K) :- op(t,co_i(K,G,L),"I",crossing).
+
 #program name(t).
 
 % CO_I(X): named by the new crossing, numbered as in the result

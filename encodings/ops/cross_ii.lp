@@ -56,6 +56,11 @@ fold_layer(1,first,a). fold_layer(1,second,b). fold_layer(2,first,b). fold_layer
 ins(t,co_ii(K,f,K,f,V),K,R,Y,L) :- pair2(t,d(K,f),d(K,f),V), fold(R,Y,W), fold_layer(V,W,L).
 ins(t,co_ii(K,b,K,b,V),K,5-R,Y,L) :- pair2(t,d(K,b),d(K,b),V), fold(R,Y,W), fold_layer(V,W,L).
 
+#program region(t).
+
+% the segment pushed across (its finger goes over) and the segment it crosses
+region(t,O,over,K1; t,O,under,K2) :- op(t,O,"II",crossing), O = co_ii(K1,_,K2,_,_).
+
 #program name(t).
 
 % CO_II(P,Q): named by the two new crossings, numbered as in the result

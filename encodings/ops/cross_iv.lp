@@ -32,6 +32,13 @@ ins(t,co_iv(right,M,X,Lt),M,2,new(1),Lt) :- tail_cross(t,right,M,X,Lt,_), len(t,
 ins(t,co_iv(right,K,X,Lt),M,1,new(1),Lt) :- tail_cross(t,right,K,X,Lt,_), len(t,M), K < M.
 ins(t,co_iv(right,K,X,Lt),K,1,new(1),L2) :- tail_cross(t,right,K,X,Lt,_), flip(Lt,L2).
 
+#program region(t).
+
+% the tail that is passed across, and the segment it crosses
+region(t,O,tail,0; t,O,crossed,K) :- op(t,O,"IV",crossing), O = co_iv(left,K,_,_).
+region(t,O,tail,M; t,O,crossed,K) :- op(t,O,"IV",crossing), O = co_iv(right,K,_,_),
+    len(t,M).
+
 #program name(t).
 
 % CO_IV(X): named by the new crossing, numbered as in the result

@@ -11,3 +11,10 @@
 % del(t,O,C): O deletes crossing C.
 op(t,ro_i(C),"I",raveling) :- at(t,P,C,_), at(t,P+1,C,_).
 del(t,ro_i(C),C)           :- op(t,ro_i(C),"I",raveling).
+
+#program region(t).
+
+% the loop K and the segments just before and after it (Fig. 4(a-2): L_{x,ib},
+% L_{ib,if}, L_{if,y})
+region(t,ro_i(C),before,K-1; t,ro_i(C),loop,K; t,ro_i(C),after,K+1) :-
+    op(t,ro_i(C),"I",raveling), at(t,K,C,_), at(t,K+1,C,_).

@@ -17,6 +17,21 @@ op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1),
 % it deletes the two crossings at the ends of its sides
 del(t,ro_ii(K1,K2),C) :- op(t,ro_ii(K1,K2),"II",raveling), at(t,(K1;K1+1),C,_).
 
+#program region(t).
+
+% the two sides of the bigon, the upper (above at both crossings) and the lower, and
+% the segments on either side of each ("increase the distance between both sides of
+% the lower part", paper section 4)
+side(t,ro_ii(K1,K2),upper,K1) :- op(t,ro_ii(K1,K2),"II",raveling), above_both(t,K1).
+side(t,ro_ii(K1,K2),lower,K2) :- op(t,ro_ii(K1,K2),"II",raveling), above_both(t,K1).
+side(t,ro_ii(K1,K2),upper,K2) :- op(t,ro_ii(K1,K2),"II",raveling), not above_both(t,K1).
+side(t,ro_ii(K1,K2),lower,K1) :- op(t,ro_ii(K1,K2),"II",raveling), not above_both(t,K1).
+region(t,O,S,K) :- side(t,O,S,K).
+region(t,O,S_before,K-1) :- side(t,O,S,K), before_name(S,S_before).
+region(t,O,S_after,K+1)  :- side(t,O,S,K), after_name(S,S_after).
+before_name(upper,upper_before).  before_name(lower,lower_before).
+after_name(upper,upper_after).    after_name(lower,lower_after).
+
 #program name(t).
 
 % RO_II(Ci,Cj), i < j
