@@ -15,6 +15,7 @@ orientation it was given.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 SIGNS = ("+", "-")
 LAYERS = ("a", "b")
@@ -93,9 +94,21 @@ class State:
         f = r.flipped()
         return r if r._code() <= f._code() else f
 
+    @cached_property
+    def _key(self) -> tuple:
+        # the codes of the renumbered walk and of its flip, in one pass
+        num: dict[int, int] = {}
+        code, flip = [], []
+        for p in self.passages:
+            n = num.setdefault(p.crossing, len(num) + 1)
+            code.append((n, p.sign, p.layer or ""))
+            flip.append((n, p.sign, FLIP[p.layer] or ""))
+        return min(tuple(code), tuple(flip))
+
     def key(self) -> tuple:
-        """A hashable key; equal keys mean the same state (MODEL.md section 2)."""
-        return self.canonical()._code()
+        """A hashable key; equal keys mean the same state (MODEL.md section 2).
+        It is the code of :meth:`canonical`, computed once per state."""
+        return self._key
 
     def same_as(self, other: "State") -> bool:
         return self.key() == other.key()

@@ -125,7 +125,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
         for sym in model.symbols(shown=True):
             args = sym.arguments
             t = args[0].number
-            key = str(args[1])
+            key = args[1]  # a Symbol: hashable, no string conversion
             e = edits[t].get(key)
             if e is None:
                 e = edits[t][key] = _Edit()
@@ -157,7 +157,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             region = tuple((role, s.segment_name(k)) for role, k in sorted(
                 e.region, key=lambda r: (r[1], r[0])))
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              target, key, region))
+                              target, str(key), region))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()
