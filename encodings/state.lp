@@ -41,9 +41,6 @@ seg(t,0..M) :- len(t,M).
 % joins(t,K,P,Q): segment K joins the passages at P = K and Q = K+1, both crossings
 joins(t,K,K,K+1) :- at(t,K,_,_), at(t,K+1,_,_).
 
-% partner(t,P,Q): the passages at P != Q belong to one crossing
-partner(t,P,Q) :- at(t,P,C,_), at(t,Q,C,_), P != Q.
-
 % loop(t,K): segment K joins the two passages of one crossing (a loop)
 loop(t,K) :- at(t,K,C,_), at(t,K+1,C,_).
 
@@ -88,7 +85,9 @@ next(t,d(K,b),E) :- ccw(t,E,d(K,f)).
 next(t,d(M,f),d(M,b)) :- len(t,M).
 next(t,d(0,b),d(0,f)) :- len(t,_).
 
-% ---- Define: small helpers --------------------------------------------------------
+#program base.
+
+% ---- Define: small helpers (constants, the same at every step) --------------------
 % flip(L,L2): the other layer;  ptype(S,G): knot sign S is the paper's type G
 flip(a,b).  flip(b,a).
 ptype(1,"-").  ptype(-1,"+").

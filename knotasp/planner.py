@@ -193,6 +193,14 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
 
 
 # -- the search ---------------------------------------------------------------------------
+def _horizon_parts(t: int) -> list:
+    """The program parts horizon ``t`` adds (plan/horizon.lp): the operations of the
+    state at t-1, the transition to t, the targets met at t, and the goal test."""
+    n = clingo.Number
+    parts = [("step", [n(t - 1)]), ("trans", [n(t)])] if t > 0 else []
+    return parts + [("target", [n(t)]), ("check", [n(t)])]
+
+
 def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
     """The fewest transitions the crossing counts allow: with change_bound(D) of
     plan/goal.lp (no operation changes the count by more than D), |n0 - n_goal| / D
@@ -269,15 +277,13 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             ctl = clingo.Control(["--warn=none", *SOLVER_OPTIONS])
             encoding.add_to(ctl, plan=True)
             ctl.add("base", [], "\n".join(facts))
-            parts = [("base", []), ("step", [clingo.Number(0)])]
-            for t in range(1, h + 1):
-                parts += [("trans", [clingo.Number(t)]), ("step", [clingo.Number(t)])]
-            parts.append(("check", [clingo.Number(h)]))
+            parts = [("base", [])]
+            for t in range(h + 1):
+                parts += _horizon_parts(t)
             ctl.ground(parts)
             shortest = _crossing_bound(ctl, initial, goal)
         else:
-            ctl.ground([("trans", [clingo.Number(h)]), ("step", [clingo.Number(h)]),
-                        ("check", [clingo.Number(h)])])
+            ctl.ground(_horizon_parts(h))
         t1 = time.perf_counter()
         if h < shortest:  # refuted by goal.lp's redundant bound: ground only
             log.append({"horizon": h, "ground": t1 - t0, "solve": 0.0, "result": "bound"})

@@ -10,7 +10,7 @@
 % flipping every layer (MODEL.md section 2): the same pairs of positions, the same
 % types at each position, and the same layers or all the opposite ones.
 
-#program step(t).
+#program target(t).
 
 % ---- Define: which targets the state at t is --------------------------------------
 % mismatch(t,I): the state at t pairs, or types, the positions differently from target I

@@ -1,9 +1,12 @@
 % horizon.lp -- the plan: one operation per time step (MODEL.md sections 3 and 4).
 %
-% Planning grounds, for t = 0, 1, 2, ... (clingo multi-shot, incremental horizon):
-%   step(t)   the state at t and the operations that apply to it (state.lp, ops/*.lp)
+% Planning grounds, for horizon t = 0, 1, 2, ... (clingo multi-shot, incremental):
+%   step(t-1) for t >= 1: the operations that apply to the state at t-1 (state.lp,
+%             ops/*.lp); grounded only once the horizon passes t-1, so the state at
+%             the horizon never pays for operations it cannot use
 %   trans(t)  for t >= 1: one operation applied to the state at t-1 (this file), and
 %             its effect, the state at t (effects.lp)
+%   target(t) which via states and goal the state at t is (goal.lp)
 %   check(t)  the goal at horizon t, under the external query(t) (goal.lp)
 % The state at 0 is given as facts at(0,P,C,L), sign(0,C,G), len(0,M) (see state.lp),
 % with
