@@ -193,6 +193,19 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
 
 
 # -- the search ---------------------------------------------------------------------------
+def _solve(ctl: clingo.Control, on_model) -> clingo.SolveResult:
+    """Solve in clingo's own thread and wait here, so that Ctrl-C stops the search at
+    once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130)."""
+    with ctl.solve(on_model=on_model, async_=True) as handle:
+        try:
+            while not handle.wait(0.2):
+                pass
+        except KeyboardInterrupt:
+            handle.cancel()
+            raise
+        return handle.get()
+
+
 def _horizon_parts(t: int) -> list:
     """The program parts horizon ``t`` adds (plan/horizon.lp): the operations of the
     state at t-1, the transition to t, the targets met at t, and the goal test."""
@@ -291,7 +304,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)
         found: list = []
-        res = ctl.solve(on_model=lambda m: found.append(m.symbols(shown=True)))
+        res = _solve(ctl, lambda m: found.append(m.symbols(shown=True)))
         t2 = time.perf_counter()
         log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
                     "result": "plan" if res.satisfiable else "none"})

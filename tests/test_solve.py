@@ -284,3 +284,24 @@ def test_case_study_regions_hold_the_segments_of_table_2(cli):
     assert regions[0] == {"L_{3b,r}": "tail", "L_{2a,3b}": "behind"}
     assert regions[1] == {"L_{2a,r}": "tail", "L_{1b,2a}": "behind"}
     assert regions[2] == {"L_{l,1a}": "before", "L_{1a,1b}": "loop", "L_{1b,r}": "after"}
+
+
+def test_ctrl_c_stops_a_long_search_cleanly(tmp_path):
+    """SIGINT during a long search: the message "interrupted", status 130, nothing on
+    stdout, no traceback (the search runs in clingo's thread and is cancelled)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    f = tmp_path / "long.yaml"
+    f.write_text("initial: " + load("stevedore").initial.notation() + "\n"
+                 "goal: " + load("overhand").initial.notation() + "\nfixed: [left]\n")
+    proc = subprocess.Popen([sys.executable, "-m", "knotasp", "solve", str(f), "-q"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(4)  # well inside the search: no plan of 5 steps takes over a minute to rule out
+    assert proc.poll() is None, proc.communicate()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130 and out == ""
+    assert "interrupted" in err and "Traceback" not in err
