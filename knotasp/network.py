@@ -45,13 +45,13 @@ def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | 
             for u, moves in zip(chunk, successors([g.nodes[u]["state"] for u in chunk],
                                                   encoding, fixed)):
                 for m in moves:
-                    if max_crossings is not None and m.target.n > max_crossings:
+                    if max_crossings is not None and m.n > max_crossings:
                         continue
-                    k = m.target.key()
+                    k = m.key
                     v = ids.get(k)
                     if v is None:
                         v = ids[k] = len(ids)
-                        g.add_node(v, state=m.target, crossings=m.target.n)
+                        g.add_node(v, state=m.target, crossings=m.n)
                         nxt.append(v)
                     if g.has_edge(u, v, m.type):
                         ops = g.edges[u, v, m.type]["operations"]

@@ -158,7 +158,7 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     steps = []
     for t, moves in enumerate(successors(states[:-1], encoding, fixed, regions=True)):
         key = states[t + 1].key()
-        same = sorted((m for m in moves if m.target.key() == key),
+        same = sorted((m for m in moves if m.key == key),
                       key=lambda m: (_type_rank(m.type), m.name))
         if not same or (done is not None and done[t] not in {m.term for m in same}):
             raise KnotaspError(f"internal error: step {t + 1} of the plan does not replay "

@@ -10,6 +10,7 @@ operation; it decides nothing about which operations apply.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import time
 
@@ -17,20 +18,39 @@ import clingo
 
 from .encoding import Encoding, fixed_facts, state_facts
 from .errors import KnotaspError
-from .state import Passage, State
+from .state import FLIP, Passage, State
 
 
 @dataclass(frozen=True)
 class Move:
-    """One applicable operation: its printed name, type, kind and result."""
+    """One applicable operation: its printed name, type, kind and result.
+
+    The result is kept as its renumbered code, ``(crossing, sign, layer)`` triples;
+    :attr:`target` builds the :class:`State` only when asked (a network asks only
+    for new states), :attr:`key` identifies it."""
 
     name: str
     type: str
     kind: str
-    target: State
+    code: tuple[tuple[int, str, str], ...]
     term: str  # the operation as the encoding knows it (unique within a state)
     #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
     region: tuple[tuple[str, str], ...] = ()
+
+    @cached_property
+    def target(self) -> State:
+        return State.from_tuples(self.code)
+
+    @cached_property
+    def key(self) -> tuple:
+        """The target's :meth:`State.key`, from the code."""
+        flip = tuple((c, g, FLIP[layer]) for c, g, layer in self.code)
+        return min(self.code, flip)
+
+    @property
+    def n(self) -> int:
+        """Crossings of the target."""
+        return len(self.code) // 2
 
 
 @dataclass
@@ -152,12 +172,12 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                 continue  # effect atoms of an operation that is not applicable
             raw, new_ids = _apply(s, e)
             renum = raw.numbering()
-            target = raw.renumbered(renum)
+            code = tuple((renum[p.crossing], p.sign, p.layer) for p in raw.passages)
             new_number = {x: renum[i] for x, i in new_ids.items()}
             region = tuple((role, s.segment_name(k)) for role, k in sorted(
                 e.region, key=lambda r: (r[1], r[0])))
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              target, str(key), region))
+                              code, str(key), region))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()

@@ -50,6 +50,7 @@ def states(draw, max_ops=3):
 def test_every_successor_is_realizable(s, fixed):
     for m in succ(s, ALL, fixed):
         assert is_realizable(m.target), (s, m)
+        assert m.key == m.target.key() and m.n == m.target.n
 
 
 @SETTINGS
