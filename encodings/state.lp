@@ -31,10 +31,6 @@
 
 % ---- Define: positions, segments, layers -----------------------------------------
 
-% end(t,P,E): position P is the end E (left = E_l, right = E_r)
-end(t,0,left) :- len(t,_).
-end(t,M+1,right) :- len(t,M).
-
 % seg(t,K): segment K joins positions K and K+1; the paper names it L_{x,y}
 seg(t,0..M) :- len(t,M).
 

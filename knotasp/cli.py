@@ -16,7 +16,7 @@ from .errors import KnotaspError, KnotaspInputError, NoPlanError
 from .encoding import Encoding, parse_kinds
 from .knotfile import load
 from .network import network, to_dot, to_graphml, to_json, to_text
-from .planner import MAX_STEPS, plan
+from .planner import MAX_STEPS, default_max_crossings, plan
 from .validate import check_plan, load_plan
 from .notation import parse_state
 from .planarity import infer_layers
@@ -142,7 +142,7 @@ def _check_bounds(args, task) -> None:
     if args.manipulators is not None and args.manipulators < 1:
         raise KnotaspInputError("--manipulators must be 1 or more", kind="usage",
                                 token=str(args.manipulators))
-    most = max(s.n for s in [task.initial, *task.via, task.goal])
+    most = default_max_crossings(task.initial, [*task.via, task.goal])
     if args.max_crossings is not None and args.max_crossings < most:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the {most} "
                                 "crossings of a state of the task", kind="usage")
@@ -181,12 +181,9 @@ def cmd_solve(args) -> int:
     kinds = parse_kinds(args.ops)
     enc = Encoding(kinds, tuple(args.encoding or ()))
     manipulators = args.manipulators if args.manipulators is not None else task.manipulators
-    max_crossings = args.max_crossings
-    if max_crossings is None:
-        max_crossings = max(s.n for s in [task.initial, *task.via, task.goal])
     try:
         result = plan(task.initial, task.goal, via=task.via, encoding=enc, fixed=task.fixed,
-                      max_steps=args.max_steps, max_crossings=max_crossings,
+                      max_steps=args.max_steps, max_crossings=args.max_crossings,
                       progress=_progress(not args.quiet,
                                          lambda h, sec: f"trying {h} transitions ({sec:.1f} s)"))
     except NoPlanError as e:
@@ -199,14 +196,14 @@ def cmd_solve(args) -> int:
     _clear_progress(args)
     if args.format == "json":
         doc = {"file": task.path, **result.to_json(), "ops": list(kinds),
-               "max_crossings": max_crossings, "manipulators": manipulators,
+               "max_crossings": result.max_crossings, "manipulators": manipulators,
                "fixed": task.fixed}
         _emit_json(doc)
     else:
         # the crossing bound restricts the search only if some operation adds crossings
         bounded = "crossing" in kinds or bool(enc.extra)
         print(render_plan(task, result, ",".join(kinds), manipulators,
-                          max_crossings if bounded else None))
+                          result.max_crossings if bounded else None))
     return 0
 
 

@@ -73,7 +73,6 @@ class Encoding:
             out.append(("show.lp", _builtin("show.lp")))
         return out
 
-
     def add_to(self, ctl, plan: bool = False) -> None:
         """Add every file to the ``base`` part of a clingo Control (each file opens its
         own ``#program`` parts).  A syntax error names the file."""

@@ -1,9 +1,10 @@
 """Bounded-horizon planning with clingo: the fewest transitions N_t, proven.
 
 The planning encodings (``encodings/plan/``) reuse the state and operation rules
-unchanged: ``step(t)`` describes the state at t and its operations, ``trans(t)``
-applies one operation to the state at t-1 and yields the state at t, ``check(t)``
-asks for the goal at horizon t under the external ``query(t)``.
+unchanged.  Horizon t grounds ``step(t-1)`` (the operations of the state at t-1),
+``trans(t)`` (one of them applied, giving the state at t), ``target(t)`` (which
+targets the state at t is) and ``check(t)`` (the goal at horizon t, under the
+external ``query(t)``); see docs/planning.md.
 
 Multi-shot (the default) keeps one clingo Control and grounds one more step per
 horizon, as in clingo's incmode; one-shot (``mode="oneshot"``, for the bench)
@@ -20,8 +21,9 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from .encoding import KINDS, Encoding, fixed_facts, state_facts
+from .encoding import KINDS, Encoding, fixed_facts, parse_kinds, state_facts
 from .errors import KnotaspError, NoPlanError
+from .knotfile import KnotTask, load
 from .state import Passage, State
 from .successors import successors
 
@@ -82,6 +84,8 @@ class PlanResult:
     log: list[dict] = field(default_factory=list)
     #: "forward" from the initial state, or "backward" from the goal (then reversed)
     direction: str = "forward"
+    #: no state of the plans has more crossings (the bound of the search)
+    max_crossings: int | None = None
 
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
@@ -102,12 +106,14 @@ def target_facts(i: int, state: State, out: list[str]) -> None:
         out.append(f't_sign({i},{k},"{p.sign}").')
 
 
-def problem_facts(initial: State, targets: list[State], fixed=(),
-                  max_crossings: int | None = None) -> list[str]:
+def default_max_crossings(initial: State, targets) -> int:
+    """The default crossing bound: the most crossings among the task's states."""
+    return max(s.n for s in [initial, *targets])
+
+
+def problem_facts(initial: State, targets: list[State], fixed, max_crossings: int) -> list[str]:
     """Facts of a planning problem: the state at 0, the targets in order, fixed ends,
-    and the crossing bound (default: the most crossings among the given states)."""
-    if max_crossings is None:
-        max_crossings = max(s.n for s in [initial, *targets])
+    and the crossing bound."""
     facts = fixed_facts(fixed)
     facts.append(f"max_len({2 * max_crossings}).")
     state_facts(0, initial.renumbered(), facts)
@@ -241,7 +247,7 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     if why:
         raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
     if max_crossings is None:
-        max_crossings = max(s.n for s in [initial, *targets])
+        max_crossings = default_max_crossings(initial, targets)
     if direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
@@ -252,11 +258,12 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         if states[0] != initial.renumbered() and states[0].flipped() == initial.renumbered():
             states = [s.flipped() for s in states]  # keep the user's orientation
         p = name_steps(states, None, encoding, fixed)
-        return PlanResult([p], optimal=True, horizon=p.N_t, log=log, direction="backward")
+        return PlanResult([p], optimal=True, horizon=p.N_t, log=log, direction="backward",
+                          max_crossings=max_crossings)
     states, done, log = _search(initial, targets, encoding, fixed, max_steps, max_crossings,
                                 mode, progress)
     p = name_steps(states, done, encoding, fixed)
-    return PlanResult([p], optimal=True, horizon=p.N_t, log=log)
+    return PlanResult([p], optimal=True, horizon=p.N_t, log=log, max_crossings=max_crossings)
 
 
 #: the kind that undoes each kind (MODEL.md section 3: CO_x is the inverse of RO_x)
@@ -322,8 +329,6 @@ def solve(task, ops="all", *, encodings=(), max_steps: int = MAX_STEPS,
           max_crossings: int | None = None) -> PlanResult:
     """Plan a knot file's task (a :class:`~knotasp.knotfile.KnotTask` or a file/bundled
     name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds)."""
-    from .encoding import parse_kinds
-    from .knotfile import KnotTask, load
     if not isinstance(task, KnotTask):
         task = load(task)
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)

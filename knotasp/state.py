@@ -19,7 +19,14 @@ from functools import cached_property
 
 SIGNS = ("+", "-")
 LAYERS = ("a", "b")
-FLIP = {"a": "b", "b": "a", None: None}
+FLIP = {"a": "b", "b": "a", None: None, "": ""}
+
+
+def code_key(code: tuple) -> tuple:
+    """The identity key of a renumbered walk given as ``(crossing, sign, layer)``
+    triples (layer ``""`` when unknown): the smaller of its code and its flip's."""
+    flip = tuple((c, g, FLIP[layer]) for c, g, layer in code)
+    return min(code, flip)
 
 
 @dataclass(frozen=True, order=True)
@@ -96,14 +103,9 @@ class State:
 
     @cached_property
     def _key(self) -> tuple:
-        # the codes of the renumbered walk and of its flip, in one pass
         num: dict[int, int] = {}
-        code, flip = [], []
-        for p in self.passages:
-            n = num.setdefault(p.crossing, len(num) + 1)
-            code.append((n, p.sign, p.layer or ""))
-            flip.append((n, p.sign, FLIP[p.layer] or ""))
-        return min(tuple(code), tuple(flip))
+        return code_key(tuple((num.setdefault(p.crossing, len(num) + 1), p.sign, p.layer or "")
+                              for p in self.passages))
 
     def key(self) -> tuple:
         """A hashable key; equal keys mean the same state (MODEL.md section 2).

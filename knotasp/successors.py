@@ -18,7 +18,7 @@ import clingo
 
 from .encoding import Encoding, fixed_facts, state_facts
 from .errors import KnotaspError
-from .state import FLIP, Passage, State
+from .state import Passage, State, code_key
 
 
 @dataclass(frozen=True)
@@ -44,8 +44,7 @@ class Move:
     @cached_property
     def key(self) -> tuple:
         """The target's :meth:`State.key`, from the code."""
-        flip = tuple((c, g, FLIP[layer]) for c, g, layer in self.code)
-        return min(self.code, flip)
+        return code_key(self.code)
 
     @property
     def n(self) -> int:
