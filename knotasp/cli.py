@@ -139,26 +139,73 @@ def _check_bounds(args, task) -> None:
     if args.max_steps < 0:
         raise KnotaspInputError("--max-steps must be 0 or more", kind="usage",
                                 token=str(args.max_steps))
-    if args.manipulators is not None and args.manipulators < 1:
-        raise KnotaspInputError("--manipulators must be 1 or more", kind="usage",
+    if args.manipulators is not None and args.manipulators < 0:
+        raise KnotaspInputError("--manipulators must be 0 or more", kind="usage",
                                 token=str(args.manipulators))
+    if args.plans < 1:
+        raise KnotaspInputError("--plans must be 1 or more", kind="usage",
+                                token=str(args.plans))
     most = default_max_crossings(task.initial, [*task.via, task.goal])
     if args.max_crossings is not None and args.max_crossings < most:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the {most} "
                                 "crossings of a state of the task", kind="usage")
 
 
+def _fmt_value(v) -> str:
+    return "-" if v is None else f"{v:g}"
+
+
+def _grasp_cell(step) -> str:
+    """A step's grasps as in paper Table 2: ``T_c- of L_{3b,r}``; a new grasp is
+    marked ``*``, a grasp held still ``hold L_x``."""
+    if step.no_grasp_data:
+        return "(no grasp data)"
+    return " + ".join(str(g) + ("*" if g.new else "") for g in step.grasps)
+
+
+def render_ranking(plans) -> list[str]:
+    """The plans as rows of paper Table 2: a column per transition (headed by the
+    crossing counts when every plan has the same), then max N_m, N_t, N_c and
+    realizability; under each row, the operations."""
+    n = max(p.N_t for p in plans)
+    counts = {tuple(s.n for s in p.states) for p in plans}
+    if len(counts) == 1:
+        (c,) = counts
+        heads = [f"{c[i]}\u2192{c[i + 1]}" for i in range(n)]
+    else:
+        heads = [f"step {i + 1}" for i in range(n)]
+    rows = [["plan", *heads, "max N_m", "N_t", "N_c", "realizability"]]
+    for i, p in enumerate(plans, 1):
+        cells = [_grasp_cell(s) for s in p.steps] + [""] * (n - p.N_t)
+        rows.append([str(i), *cells, _fmt_value(p.N_m), str(p.N_t), _fmt_value(p.N_c),
+                     _fmt_value(p.realizability)])
+        rows.append(["", *p.operations, *[""] * (n - p.N_t), "", "", "", ""])
+    widths = [max(len(r[j]) for r in rows) for j in range(len(rows[0]))]
+    return ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
+
+
 def render_plan(task, result, ops: str, manipulators, max_crossings: int | None) -> str:
-    """The plan as text: the operations on one line, then the states between them."""
+    """The plan as text: the operations on one line, the criteria, then the states
+    with each step's grasps; with several plans, first their ranking (Table 2)."""
     p = result.plans[0]
     lines = [f"{task.name} ({task.path}): {p.states[0].n} -> {p.states[-1].n} crossings, "
              f"--ops {ops}" + (f", fixed: {', '.join(task.fixed)}" if task.fixed else "")
+             + (f", grasped: {', '.join(task.grasped)}" if task.grasped else "")
              + (f", manipulators: {manipulators}" if manipulators else "")]
+    bound = f" among states of at most {max_crossings} crossings" if max_crossings else ""
+    if len(result.plans) > 1:
+        lines.append(f"{len(result.plans)} plans, best first: fewest N_t, then N_c, then "
+                     f"best realizability, then fewest max N_m (* = a new grasp)")
+        lines += render_ranking(result.plans)
+        lines.append("")
+        lines.append("plan 1:")
     lines.append("plan: " + (" \u2192 ".join(p.operations) or "(empty: the initial state "
                                                               "is the goal)"))
-    bound = f" among states of at most {max_crossings} crossings" if max_crossings else ""
     lines.append(f"N_t = {p.N_t}" + (f" (optimal: no plan has fewer transitions{bound})"
                                      if result.optimal else ""))
+    if p.graded:
+        lines.append(f"N_c = {p.N_c}, max N_m = {p.N_m}, realizability = "
+                     f"{_fmt_value(p.realizability)}")
     if result.direction == "backward":
         lines.append("found backwards, as the paper plans knotting: the goal raveled down "
                      "to the initial state, then reversed")
@@ -169,6 +216,11 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
             alt = step.alternatives
             lines.append(f"        {step.operation}"
                          + (f"   (also: {', '.join(alt)})" if alt else ""))
+            if p.graded:
+                how = _grasp_cell(step)
+                if step.moving:
+                    how += f"   (realizability {_fmt_value(step.realizability)})"
+                lines.append(f"          grasp: {how}")
             if step.region:
                 lines.append("          region: " + ", ".join(f"{g} ({r})"
                                                              for r, g in step.region))
@@ -183,9 +235,9 @@ def cmd_solve(args) -> int:
     manipulators = args.manipulators if args.manipulators is not None else task.manipulators
     try:
         result = plan(task.initial, task.goal, via=task.via, encoding=enc, fixed=task.fixed,
+                      grasped=task.grasped, manipulators=manipulators, plans=args.plans,
                       max_steps=args.max_steps, max_crossings=args.max_crossings,
-                      progress=_progress(not args.quiet,
-                                         lambda h, sec: f"trying {h} transitions ({sec:.1f} s)"))
+                      progress=_progress(not args.quiet, lambda text: text))
     except NoPlanError as e:
         _clear_progress(args)
         if args.format == "json":
@@ -284,7 +336,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="no state of the plan has more than N crossings (default: the "
                          "most crossings among the initial, via and goal states)")
     sp.add_argument("--manipulators", type=int, metavar="N",
-                    help="available manipulators (overrides the file's 'manipulators')")
+                    help="available manipulators: no plan needs more at once (default: "
+                         "the file's 'manipulators', else no limit)")
+    sp.add_argument("--plans", type=int, default=1, metavar="K",
+                    help="print the K best plans, ranked as in paper Table 2 (default: 1)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp)
     sp.set_defaults(func=cmd_solve)

@@ -3,7 +3,8 @@
 The built-in encodings live in ``encodings/`` (package data): ``state.lp`` (the
 state at step t), ``faces.lp`` (whole faces, for crossing operations), one file per
 operation in ``encodings/ops/`` named by its kind (``ravel_*``, ``arrange_*``,
-``cross_*``), and ``show.lp``.  Extra files given with ``--encoding`` are loaded
+``cross_*``), the grasp files of ``encodings/grasp/`` (unit motions, the
+realizability table, grasp sets) and ``show.lp``.  Extra files given with ``--encoding`` are loaded
 beside them: an operation they define appears in networks and plans under its own
 name, with no change to Python.
 """
@@ -20,7 +21,10 @@ from .state import State
 
 KINDS = ("raveling", "arranging", "crossing")
 #: the planning files, in load order (encodings/plan/)
-PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "show.lp")
+PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "grasps.lp", "criteria.lp", "show.lp")
+#: the grasp files (encodings/grasp/): unit motions, the realizability table, and the
+#: grasp sets of each operation (program part region(t))
+GRASP_FILES = ("motions.lp", "realizability.lp", "options.lp")
 _PREFIX = {"raveling": "ravel_", "arranging": "arrange_", "crossing": "cross_"}
 
 
@@ -49,7 +53,7 @@ class Encoding:
         """``(name, text)`` of every file to load, in order.
 
         With ``plan``, the planning files of ``encodings/plan/`` (horizon, effects,
-        goal, what to show) replace ``show.lp``.  Built-in files are read once per
+        goal, grasps, criteria, what to show) replace ``show.lp``.  Built-in files are read once per
         process; extension files are read at every call, so that an edited file is
         seen (e.g. in a notebook)."""
         out = [("state.lp", _builtin("state.lp"))]
@@ -58,6 +62,7 @@ class Encoding:
         for name in _builtin_ops():
             if any(name.startswith(_PREFIX[k]) for k in self.kinds):
                 out.append((f"ops/{name}", _builtin(f"ops/{name}")))
+        out.extend((f"grasp/{n}", _builtin(f"grasp/{n}")) for n in GRASP_FILES)
         for name in self.extra:
             path = Path(name)
             if path.is_file():

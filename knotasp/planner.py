@@ -17,13 +17,14 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import clingo
 
 from .encoding import KINDS, Encoding, fixed_facts, parse_kinds, state_facts
 from .errors import KnotaspError, NoPlanError
 from .knotfile import KnotTask, load
+from .manipulation import GraspModel, Plan, Step, with_grasps
 from .state import Passage, State
 from .successors import successors
 
@@ -32,45 +33,6 @@ SOLVER_OPTIONS = ("--heuristic=Domain",)
 
 #: default largest horizon (``--max-steps``)
 MAX_STEPS = 20
-
-
-@dataclass(frozen=True)
-class Step:
-    """One transition of a plan: the operation's printed name, type and kind."""
-
-    operation: str
-    type: str
-    kind: str
-    #: other operations that make the same step (same source and target)
-    alternatives: tuple[str, ...] = ()
-    #: the crossing region of the operation: ``(role, segment)`` pairs, in walk order
-    region: tuple[tuple[str, str], ...] = ()
-
-
-@dataclass
-class Plan:
-    """A sequence of states, ``states[0]`` the initial one, and the steps between."""
-
-    states: list[State]
-    steps: list[Step]
-
-    @property
-    def N_t(self) -> int:
-        """Number of transitions."""
-        return len(self.steps)
-
-    @property
-    def operations(self) -> list[str]:
-        return [s.operation for s in self.steps]
-
-    def to_json(self) -> dict:
-        return {"operations": self.operations,
-                "states": [s.notation() for s in self.states],
-                "steps": [{"operation": s.operation, "type": s.type, "kind": s.kind,
-                           "alternatives": list(s.alternatives),
-                           "region": [{"role": r, "segment": g} for r, g in s.region]}
-                          for s in self.steps],
-                "N_t": self.N_t}
 
 
 @dataclass
@@ -111,21 +73,40 @@ def default_max_crossings(initial: State, targets) -> int:
     return max(s.n for s in [initial, *targets])
 
 
-def problem_facts(initial: State, targets: list[State], fixed, max_crossings: int) -> list[str]:
+def problem_facts(initial: State, targets: list[State], fixed, max_crossings: int,
+                  grasped=(), manipulators: int | None = None) -> list[str]:
     """Facts of a planning problem: the state at 0, the targets in order, fixed ends,
-    and the crossing bound."""
+    the crossing bound, the initial grasps (segment numbers of ``initial``) and the
+    manipulator limit."""
     facts = fixed_facts(fixed)
     facts.append(f"max_len({2 * max_crossings}).")
     state_facts(0, initial.renumbered(), facts)
     for i, s in enumerate(targets, start=1):
         target_facts(i, s, facts)
     facts.append(f"goal({len(targets)}).")
+    facts.extend(f"grasped({k})." for k in grasped)
+    if manipulators is not None:
+        facts.append(f"manipulators({manipulators}).")
     return facts
 
 
+def grasped_segments(state: State, grasped) -> list[int]:
+    """The knot file's ``grasped`` entries (ends or segment names) as segment numbers
+    of ``state``: an end is the segment at that end."""
+    names = state.segments()
+    out = []
+    for g in grasped:
+        k = 0 if g == "left" else len(names) - 1 if g == "right" else names.index(g)
+        if k not in out:
+            out.append(k)
+    return out
+
+
 # -- reading a plan back ----------------------------------------------------------------
-def _read_states(symbols, horizon: int) -> tuple[list[State], dict[int, str]]:
-    """The state at every step, and the operation term done at every step."""
+def _read_states(symbols, horizon: int, grasps: GraspModel | None = None
+                 ) -> tuple[list[State], dict[int, str]]:
+    """The state at every step, and the operation term done at every step; the
+    grasp atoms go into ``grasps``."""
     walks: dict[int, dict[int, tuple[int, str]]] = {t: {} for t in range(horizon + 1)}
     signs: dict[tuple[int, int], str] = {}
     done: dict[int, str] = {}
@@ -137,6 +118,8 @@ def _read_states(symbols, horizon: int) -> tuple[list[State], dict[int, str]]:
             signs[(a[0].number, a[1].number)] = a[2].string
         elif sym.name == "do":
             done[a[0].number] = str(a[1])
+        elif grasps is not None:
+            grasps.add(sym)
     states = [State(tuple(Passage(c, signs[(t, c)], lay) for _, (c, lay) in sorted(w.items())))
               for t, w in sorted(walks.items())]
     return states, done
@@ -157,16 +140,18 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     The operation chosen at step t (its term ``done[t]``) must be among the
     successors of ``states[t]`` and lead to ``states[t+1]``; this checks the planning
     effects (``plan/effects.lp``) against the network's reading of the same edit.
-    With ``done=None`` (a plan found backwards) some successor must lead there.
-    When several operations make the same step (RO_I(C1) and RO_IV(C1) both delete a
-    loop at a free end), the step is named by the one of lowest type, as the paper
-    does, and the others are kept as ``alternatives``."""
+    The step is named by that operation, and the others that make the same step
+    (RO_I(C1) and RO_IV(C1) both delete a loop at a free end) are kept as
+    ``alternatives``.  With ``done=None`` (a plan found backwards) some successor
+    must lead there, and the one of lowest type names the step, as the paper does."""
     steps = []
     for t, moves in enumerate(successors(states[:-1], encoding, fixed, regions=True)):
         key = states[t + 1].key()
         same = sorted((m for m in moves if m.key == key),
                       key=lambda m: (_type_rank(m.type), m.name))
-        if not same or (done is not None and done[t] not in {m.term for m in same}):
+        if done is not None:
+            same.sort(key=lambda m: m.term != done[t])
+        if not same or (done is not None and same[0].term != done[t]):
             raise KnotaspError(f"internal error: step {t + 1} of the plan does not replay "
                                f"({states[t]} -> {states[t + 1]})")
         best = same[0]
@@ -220,6 +205,17 @@ def _horizon_parts(t: int) -> list:
     return parts + [("target", [n(t)]), ("check", [n(t)])]
 
 
+def _grasp_parts(t: int) -> list:
+    """The program parts that plan the grasps of transition t-1 -> t (plan/grasps.lp):
+    the crossing regions and grasp sets of the state at t-1, and the grasps."""
+    n = clingo.Number
+    return [("region", [n(t - 1)]), ("grasps", [n(t)])] if t > 0 else []
+
+
+def _criteria_part(h: int) -> list:
+    return [("criteria", [clingo.Number(h)])]
+
+
 def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
     """The fewest transitions the crossing counts allow: with change_bound(D) of
     plan/goal.lp (no operation changes the count by more than D), |n0 - n_goal| / D
@@ -231,39 +227,68 @@ def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
 
 
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
-         fixed=(), max_steps: int = MAX_STEPS, max_crossings: int | None = None,
+         fixed=(), grasped=(), manipulators: int | None = None, plans: int = 1,
+         grasps: bool = True, max_steps: int = MAX_STEPS, max_crossings: int | None = None,
          mode: str = "multishot", direction: str = "auto",
-         progress: Callable[[int, float], None] | None = None) -> PlanResult:
-    """A plan with the fewest transitions from ``initial`` through ``via`` to ``goal``.
+         progress: Callable[[str], None] | None = None) -> PlanResult:
+    """The ``plans`` best plans from ``initial`` through ``via`` to ``goal``.
+
+    Plans are ranked by the criteria of ``encodings/plan/criteria.lp``: fewest
+    transitions N_t, then fewest grasp changes N_c, then best realizability, then
+    fewest manipulators at once, under the hard limit ``manipulators``.  ``grasped``
+    lists the knot file's initial grasps (ends or segment names).  With
+    ``grasps=False`` only the crossing states are planned (one plan, fewest N_t).
 
     ``direction="auto"`` plans backwards when :func:`backwards` says so, else forwards;
-    ``"forward"`` always plans forwards (for comparison).
+    ``"forward"`` always plans forwards (for comparison).  A plan found backwards is
+    then graded forwards along its own states.
 
     Raises :class:`NoPlanError` when none exists within ``max_steps`` (or none can
-    exist at all).  ``progress(horizon, seconds)`` is called before each horizon."""
+    exist at all).  ``progress(message)`` is called before each horizon."""
     encoding = encoding or Encoding(KINDS)
     targets = [*via, goal]
     why = impossible_reason(initial, targets, encoding)
     if why:
         raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
+    if manipulators == 0 and initial.key() != goal.key() and grasps:
+        raise NoPlanError("impossible goal: with no manipulator (--manipulators 0) no "
+                          "operation can be performed", kind="manipulator-limit")
     if max_crossings is None:
         max_crossings = default_max_crossings(initial, targets)
+    grasp_facts = dict(grasped=grasped_segments(initial.renumbered(), grasped),
+                       manipulators=manipulators)
     if direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
                                         key=KINDS.index)))
-        states, _, log = _search(goal, [*reversed(via), initial], inverse, fixed,
-                                 max_steps, max_crossings, mode, progress)
-        states = states[::-1]
+        found, log = _search(goal, [*reversed(via), initial], inverse, fixed, max_steps,
+                             max_crossings, mode, progress, grasp=False)
+        states = found[0][0][::-1]
         if states[0] != initial.renumbered() and states[0].flipped() == initial.renumbered():
             states = [s.flipped() for s in states]  # keep the user's orientation
-        p = name_steps(states, None, encoding, fixed)
-        return PlanResult([p], optimal=True, horizon=p.N_t, log=log, direction="backward",
-                          max_crossings=max_crossings)
-    states, done, log = _search(initial, targets, encoding, fixed, max_steps, max_crossings,
-                                mode, progress)
+        if not grasps:
+            p = name_steps(states, None, encoding, fixed)
+            return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
+                              direction="backward", max_crossings=max_crossings)
+        # grade it forwards: the same states, as via states, at their own horizon
+        found, log2 = _search(initial, states[1:] or states, encoding, fixed, len(states) - 1,
+                              max_crossings, mode, progress, grasp=True, plans=plans,
+                              min_horizon=len(states) - 1, **grasp_facts)
+        ranked = [_graded(f, encoding, fixed) for f in found]
+        return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log + log2,
+                          direction="backward", max_crossings=max_crossings)
+    found, log = _search(initial, targets, encoding, fixed, max_steps, max_crossings, mode,
+                         progress, grasp=grasps, plans=plans, **grasp_facts)
+    ranked = [_graded(f, encoding, fixed) for f in found]
+    return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log,
+                      max_crossings=max_crossings)
+
+
+def _graded(found, encoding: Encoding, fixed) -> Plan:
+    """A found plan, named, with its grasps if it has them."""
+    states, done, gm, cost = found
     p = name_steps(states, done, encoding, fixed)
-    return PlanResult([p], optimal=True, horizon=p.N_t, log=log, max_crossings=max_crossings)
+    return with_grasps(p, gm, cost) if gm is not None else p
 
 
 #: the kind that undoes each kind (MODEL.md section 3: CO_x is the inverse of RO_x)
@@ -280,18 +305,26 @@ def backwards(encoding: Encoding) -> bool:
 
 
 def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
-            max_crossings: int, mode: str, progress):
-    """Iterative deepening; returns the plan's states, the operation term done at each
-    step, and the log of horizons."""
+            max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
+            grasped=(), manipulators: int | None = None, min_horizon: int = 0):
+    """Iterative deepening, then ranking.
+
+    Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
+    plan; from then on every horizon also grounds the grasps and criteria, and its
+    plans are taken best first (clingo optimization, each found plan then excluded)
+    until ``plans`` are found or the horizon has no more.  Returns the found plans as
+    ``(states, done, grasps, cost)`` and the log of horizons."""
     goal = targets[-1]
-    facts = problem_facts(initial, targets, fixed, max_crossings)
+    facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
     log: list[dict] = []
     start = time.perf_counter()
     ctl = None
-    shortest = 0  # no plan is shorter (crossing count bound, known after grounding base)
+    graded_from = None  # the first horizon whose grasps are grounded
+    shortest = min_horizon  # no plan is shorter (crossing count bound, known after base)
+    found: list = []
     for h in range(max_steps + 1):
         if progress and h >= shortest:
-            progress(h, time.perf_counter() - start)
+            progress(f"trying {h} transitions ({time.perf_counter() - start:.1f} s)")
         t0 = time.perf_counter()
         if mode == "oneshot" or ctl is None:
             ctl = clingo.Control(["--warn=none", *SOLVER_OPTIONS])
@@ -300,37 +333,98 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             parts = [("base", [])]
             for t in range(h + 1):
                 parts += _horizon_parts(t)
+            if graded_from is not None:
+                for t in range(1, h + 1):
+                    parts += _grasp_parts(t)
+                parts += _criteria_part(h)
             ctl.ground(parts)
-            shortest = _crossing_bound(ctl, initial, goal)
+            shortest = max(shortest, _crossing_bound(ctl, initial, goal))
         else:
-            ctl.ground(_horizon_parts(h))
+            ctl.ground(_horizon_parts(h) + (_grasp_parts(h) + _criteria_part(h)
+                                            if graded_from is not None else []))
         t1 = time.perf_counter()
         if h < shortest:  # refuted by goal.lp's redundant bound: ground only
             log.append({"horizon": h, "ground": t1 - t0, "solve": 0.0, "result": "bound"})
             continue
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)
-        found: list = []
-        res = _solve(ctl, lambda m: found.append(m.symbols(shown=True)))
-        t2 = time.perf_counter()
-        log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
-                    "result": "plan" if res.satisfiable else "none"})
-        if res.satisfiable:
-            states, done = _read_states(found[-1], h)
-            return states, done, log
+        if graded_from is None:
+            states_only: list = []
+            res = _solve(ctl, lambda m: states_only.append(m.symbols(shown=True)))
+            t2 = time.perf_counter()
+            log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
+                        "result": "plan" if res.satisfiable else "none"})
+            if res.satisfiable and not grasp:
+                states, done = _read_states(states_only[-1], h)
+                return [(states, done, None, ())], log
+            if res.satisfiable:
+                graded_from = h
+                t1 = time.perf_counter()
+                ground = ([p for t in range(1, h + 1) for p in _grasp_parts(t)]
+                          + _criteria_part(h))
+                ctl.ground(ground)
+                t2 = time.perf_counter()
+                log[-1]["ground"] += t2 - t1
+        if graded_from is not None:
+            if progress:
+                progress(f"ranking plans of {h} transitions "
+                         f"({time.perf_counter() - start:.1f} s)")
+            t2 = time.perf_counter()
+            before = len(found)
+            found += _ranked(ctl, h, query, plans - len(found))
+            log.append({"horizon": h, "ground": 0.0, "solve": time.perf_counter() - t2,
+                        "result": f"{len(found) - before} ranked"})
+            if len(found) >= plans:
+                return found, log
         if mode == "multishot":
             ctl.release_external(query)
+    if found:
+        return found, log
+    if graded_from is not None and manipulators is not None:
+        raise NoPlanError(f"no plan within {max_steps} steps with at most {manipulators} "
+                          f"manipulator{'s' if manipulators != 1 else ''} (--manipulators "
+                          f"{manipulators}): plans of crossing states exist from "
+                          f"{graded_from} transitions on, but every one needs more "
+                          f"manipulators at once", kind="manipulator-limit",
+                          horizon=max_steps)
     raise NoPlanError(f"no plan within {max_steps} steps (--max-steps {max_steps}); every "
                       f"horizon up to {max_steps} was searched", kind="horizon-exhausted",
                       horizon=max_steps)
 
 
-def solve(task, ops="all", *, encodings=(), max_steps: int = MAX_STEPS,
+def _ranked(ctl: clingo.Control, h: int, query, k: int) -> list:
+    """Up to ``k`` plans of horizon ``h``, best first: each is an optimal model of
+    what is left once the plans before it are excluded (by their operations and
+    grasp sets, under ``query``, so longer horizons are not affected)."""
+    out = []
+    ctl.configuration.solve.opt_mode = "opt"
+    while len(out) < k:
+        best: list = []
+        res = _solve(ctl, lambda m: best.append((m.symbols(shown=True), tuple(m.cost))))
+        if not res.satisfiable:
+            break
+        symbols, cost = best[-1]
+        gm = GraspModel()
+        states, done = _read_states(symbols, h, gm)
+        out.append((states, done, gm, cost))
+        chosen = [s for s in symbols if s.name in ("do", "use")]
+        with ctl.backend() as backend:
+            lits = [ctl.symbolic_atoms[s].literal for s in [query, *chosen]]
+            backend.add_rule([], lits)
+    return out
+
+
+def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
+          plans: int = 1, max_steps: int = MAX_STEPS,
           max_crossings: int | None = None) -> PlanResult:
     """Plan a knot file's task (a :class:`~knotasp.knotfile.KnotTask` or a file/bundled
-    name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds)."""
+    name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds):
+    the ``plans`` best plans, with at most ``manipulators`` (default: the file's)."""
     if not isinstance(task, KnotTask):
         task = load(task)
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
+    if manipulators is None:
+        manipulators = task.manipulators
     return plan(task.initial, task.goal, via=task.via, encoding=Encoding(kinds, tuple(encodings)),
-                fixed=task.fixed, max_steps=max_steps, max_crossings=max_crossings)
+                fixed=task.fixed, grasped=task.grasped, manipulators=manipulators,
+                plans=plans, max_steps=max_steps, max_crossings=max_crossings)

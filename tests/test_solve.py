@@ -148,7 +148,8 @@ def test_a_plan_for_the_goal_itself_is_empty():
 
 @pytest.mark.parametrize("args, token", [
     (["--max-steps", "-1"], "--max-steps"),
-    (["--manipulators", "0"], "--manipulators"),
+    (["--manipulators", "-1"], "--manipulators"),
+    (["--plans", "0"], "--plans"),
     (["--max-crossings", "1"], "--max-crossings 1"),
     (["--ops", "knotting"], "knotting"),
 ])

@@ -20,6 +20,8 @@ new_sign(t,co_i(K,G,L),new(1),G) :- op(t,co_i(K,G,L),"I",crossing).
 
 % the segment that is twisted into a loop
 region(t,co_i(K,G,L),twisted,K) :- op(t,co_i(K,G,L),"I",crossing).
+% the table is mirrored by the type of the new loop
+ref_sign(t,co_i(K,G,L),G) :- op(t,co_i(K,G,L),"I",crossing).
 
 #program name(t).
 

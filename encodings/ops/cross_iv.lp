@@ -38,6 +38,9 @@ ins(t,co_iv(right,K,X,Lt),K,1,new(1),L2) :- tail_cross(t,right,K,X,Lt,_), flip(L
 region(t,O,tail,0; t,O,crossed,K) :- op(t,O,"IV",crossing), O = co_iv(left,K,_,_).
 region(t,O,tail,M; t,O,crossed,K) :- op(t,O,"IV",crossing), O = co_iv(right,K,_,_),
     len(t,M).
+% the table is mirrored by the type of the new crossing, and written for E_r
+ref_sign(t,O,G) :- op(t,O,"IV",crossing), new_sign(t,O,new(1),G).
+reversed(t,O)   :- op(t,O,"IV",crossing), O = co_iv(left,_,_,_).
 
 #program name(t).
 

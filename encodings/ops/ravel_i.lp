@@ -18,3 +18,5 @@ del(t,ro_i(C),C)           :- op(t,ro_i(C),"I",raveling).
 % L_{ib,if}, L_{if,y})
 region(t,ro_i(C),before,K-1; t,ro_i(C),loop,K; t,ro_i(C),after,K+1) :-
     op(t,ro_i(C),"I",raveling), at(t,K,C,_), at(t,K+1,C,_).
+% the realizability table is mirrored by the type of the loop's crossing
+ref_sign(t,ro_i(C),G) :- op(t,ro_i(C),"I",raveling), sign(t,C,G).

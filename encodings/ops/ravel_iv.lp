@@ -20,6 +20,9 @@ del(t,ro_iv(E,C),C)            :- tail(t,E,C).
 region(t,ro_iv(left,C),tail,0; t,ro_iv(left,C),behind,1) :- op(t,ro_iv(left,C),"IV",raveling).
 region(t,ro_iv(right,C),tail,M; t,ro_iv(right,C),behind,M-1) :-
     op(t,ro_iv(right,C),"IV",raveling), len(t,M).
+% the table is mirrored by the type of C, and written for E_r (reversed at E_l)
+ref_sign(t,ro_iv(E,C),G) :- op(t,ro_iv(E,C),"IV",raveling), sign(t,C,G).
+reversed(t,ro_iv(left,C)) :- op(t,ro_iv(left,C),"IV",raveling).
 
 #program name(t).
 

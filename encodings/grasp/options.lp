@@ -1,0 +1,61 @@
+% options.lp -- the grasp sets that can perform each operation (paper section 4).
+%
+% An operation is performed by one manipulator grasping one segment of its crossing
+% region and moving it by a unit motion, or by two moving together
+% (realizability_pair/9).  This file turns the realizability table (written for a
+% reference case, see realizability.lp) into the grasp sets of each operation of the
+% state at t.
+%
+% Input, from each operation file's region(t) part:
+%   region(t,O,R,K)    segment K is in O's crossing region in role R
+%   ref_sign(t,O,G)    the type of O's own crossing (types I and IV), by which the
+%                      table is mirrored
+%   reversed(t,O)      O works at E_l, while the table is written for E_r
+% An operation whose type has no entries in the table has no grasp sets; a plan may
+% still use it, with no grasp (printed "no grasp data").
+
+#program region(t).
+
+% ---- Define: which segments a manipulator may grasp ------------------------------
+% graspable(t,K): segment K of the state at t may be grasped.  The segment at a fixed
+% end is held by the fixture, and a fixed end is never moved.
+graspable(t,K) :- seg(t,K), len(t,M), K > 0, K < M.
+graspable(t,0) :- len(t,M), M > 0, not fixed(left).
+graspable(t,M) :- len(t,M), M > 0, not fixed(right).
+graspable(t,0) :- len(t,0), not fixed(left), not fixed(right).
+
+% ---- Define: the table's directions, turned for O --------------------------------
+% turned(t,O,M,Why): for O, the table's direction of motion M is reversed, because
+% O's crossing has type "-" (Why = mirror; rotations are helix handedness), or O
+% works at E_l (Why = reverse; directions along the central axis)
+turned(t,O,M,mirror)  :- ref_sign(t,O,"-"), rotation(M).
+turned(t,O,M,reverse) :- reversed(t,O), along_axis(M).
+% moves_as(t,O,M,D,D2): the table's motion M,D is motion M,D2 for O (turned once, it
+% goes the other way; turned twice, it is back)
+moves_as(t,O,M,D,D)  :- op(t,O,_,_), motion(M,D), #count{ W : turned(t,O,M,W) } != 1.
+moves_as(t,O,M,D,D2) :- op(t,O,_,_), motion(M,D), #count{ W : turned(t,O,M,W) } = 1,
+                        opposite(D,D2).
+
+% ---- Define: the grasp sets ------------------------------------------------------
+% can(t,O,K,M,D,V): one manipulator grasping segment K and moving it by M,D performs
+% O with realizability V > 0 (in some role of K in O's region)
+can(t,O,K,M,D2,V) :- region(t,O,R,K), graspable(t,K), op(t,O,Ty,Ki),
+                     realizability(Ty,Ki,R,M,D,V), V > 0, moves_as(t,O,M,D,D2).
+
+% grasp_option(t,O,S,V): grasp set S performs O with realizability V (the best over
+% the roles its segments have), where S is
+%   one(K,M,D)               one manipulator on segment K, moving by M,D
+%   two(K1,M1,D1,K2,M2,D2)   two manipulators, on K1 and K2 (K1 != K2), together
+% grasp_of(t,O,S,K,M,D): set S grasps segment K and moves it by M,D
+grasp_option(t,O,one(K,M,D),V) :- can(t,O,K,M,D,_), V = #max{ X : can(t,O,K,M,D,X) }.
+grasp_of(t,O,one(K,M,D),K,M,D) :- grasp_option(t,O,one(K,M,D),_).
+
+can_pair(t,O,two(K1,M1,E1,K2,M2,E2),V) :-
+    op(t,O,Ty,Ki), realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,V), V > 0,
+    region(t,O,R1,K1), region(t,O,R2,K2), K1 != K2, graspable(t,K1), graspable(t,K2),
+    moves_as(t,O,M1,D1,E1), moves_as(t,O,M2,D2,E2).
+grasp_option(t,O,S,V) :- can_pair(t,O,S,_), V = #max{ X : can_pair(t,O,S,X) }.
+grasp_of(t,O,S,K1,M1,D1; t,O,S,K2,M2,D2) :- can_pair(t,O,S,_), S = two(K1,M1,D1,K2,M2,D2).
+
+% graded(t,O): O has a grasp set (its type is in the table)
+graded(t,O) :- grasp_option(t,O,_,_).
