@@ -24,7 +24,12 @@
 %   region(t) region(t,O,R,K): segment K of the state at t belongs to the crossing
 %             region of operation O, in role R (paper section 4: the segments a
 %             manipulator may grasp to perform O); e.g. RO_I's before, loop, after.
-%             Grounded for the steps of a plan.
+%             Two more facts there say how the realizability table (grasp/) applies:
+%             ref_sign(t,O,G): O's own crossing has type G (types I and IV), and
+%             reversed(t,O): O works at E_l (the table is written for E_r).
+%             grasp/options.lp turns these into O's grasp sets.  Grounded for the
+%             steps of a plan.
+%   grasps(t) the grasps of transition t-1 -> t (plan/grasps.lp, plan/criteria.lp)
 % ---------------------------------------------------------------------------------
 
 #program step(t).

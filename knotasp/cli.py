@@ -268,9 +268,11 @@ def cmd_check_plan(args) -> int:
     except (OSError, UnicodeDecodeError) as e:
         raise KnotaspInputError(f"cannot read plan file: {e}", kind="missing-file",
                                 source=args.plan) from None
-    operations, states = load_plan(text, args.plan)
+    doc = load_plan(text, args.plan)
     enc = Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
-    verdict = check_plan(task, operations, states, enc, source=args.plan)
+    verdict = check_plan(task, doc.operations, doc.states, enc, source=args.plan,
+                         grasps=doc.grasps, criteria=doc.criteria,
+                         manipulators=args.manipulators)
     if args.format == "json":
         _emit_json(verdict.to_json())
     else:
@@ -348,11 +350,14 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Replay a plan (the JSON of 'knotasp solve', or any "
                                     "{\"operations\": [...], \"states\": [...]}) from a knot "
                                     "file's initial state with the same encodings, and "
-                                    "report the first step that does not apply.  Exit "
+                                    "report the first step that does not apply; its grasps and unit motions too, when the plan gives them.  Exit "
                                     "status 0 valid, 1 invalid, 2 bad input.")
     sp.add_argument("file", help="knot file, or the name of a bundled knot")
     sp.add_argument("plan", help="plan file (JSON)")
     _add_ops_options(sp, "all")
+    sp.add_argument("--manipulators", type=int, metavar="N",
+                    help="available manipulators, for checking the plan's grasps "
+                         "(default: the file's 'manipulators')")
     fmt(sp)
     sp.set_defaults(func=cmd_check_plan)
 

@@ -141,6 +141,10 @@ def loads(text: str, source: str = "<string>") -> KnotTask:
                         if _SEGMENT.fullmatch(value) else "'left', 'right' or a segment name")
                 raise _err(f"'grasped' entry '{value}' is not an end or a segment of the "
                            f"initial state: expected {hint}", "bad-value", source, n, token=value)
+            if value in task.fixed or (value in names and _at_fixed_end(task, value)):
+                raise _err(f"'grasped' entry '{value}' is held by the fixture ('fixed' lists "
+                           f"that end): a manipulator cannot grasp it", "bad-value", source,
+                           n, token=value)
             task.grasped.append(value)
     if "manipulators" in nodes:
         n = nodes["manipulators"]
@@ -148,6 +152,13 @@ def loads(text: str, source: str = "<string>") -> KnotTask:
             raise _err("'manipulators' must be a whole number (0 or more)", "wrong-type", source, n)
         task.manipulators = int(n.value)
     return task
+
+
+def _at_fixed_end(task: KnotTask, segment: str) -> bool:
+    """Is ``segment`` the initial state's segment at a fixed end?"""
+    names = task.initial.segments()
+    return ((segment == names[0] and "left" in task.fixed)
+            or (segment == names[-1] and "right" in task.fixed))
 
 
 def load(path: str | Path) -> KnotTask:

@@ -36,6 +36,10 @@ class Move:
     term: str  # the operation as the encoding knows it (unique within a state)
     #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
     region: tuple[tuple[str, str], ...] = ()
+    #: the grasp sets that perform it (only with ``regions=True``): ``(value, grasps)``
+    #: with value the realizability in percent and grasps ``(segment number, motion
+    #: term, direction)`` triples (grasp/options.lp)
+    grasp_sets: tuple[tuple[int, frozenset], ...] = ()
 
     @cached_property
     def target(self) -> State:
@@ -65,6 +69,7 @@ class _Edit:
     ins: list = field(default_factory=list)
     signs: dict = field(default_factory=dict)
     region: list = field(default_factory=list)
+    options: dict = field(default_factory=dict)  # set term -> [value, {(K, M, D)}]
 
 
 #: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python"
@@ -163,6 +168,11 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                 e.signs[str(args[2])] = args[3].string
             elif name == "region":
                 e.region.append((args[2].name, args[3].number))
+            elif name == "grasp_option":
+                e.options.setdefault(args[2], [0, set()])[0] = args[3].number
+            elif name == "grasp_of":
+                e.options.setdefault(args[2], [0, set()])[1].add(
+                    (args[3].number, args[4].name, args[5].string))
     result = []
     for s, per in zip(states, edits):
         moves = []
@@ -175,8 +185,9 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             new_number = {x: renum[i] for x, i in new_ids.items()}
             region = tuple((role, s.segment_name(k)) for role, k in sorted(
                 e.region, key=lambda r: (r[1], r[0])))
+            sets = tuple(sorted((v, frozenset(g)) for v, g in e.options.values()))
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              code, str(key), region))
+                              code, str(key), region, sets))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()

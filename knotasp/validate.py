@@ -5,6 +5,9 @@ with the state expected after each step.  Each step is checked against the
 successors that the same encodings give for the current state (one clingo call per
 step); the first step that does not apply, or that does not give the stated state,
 is reported.  At the end the goal must be reached, after the via states in order.
+When the plan lists each step's grasps (``"steps": [{"grasps": [...]}]``, as
+``knotasp solve --format json`` writes them), they are checked too
+(:mod:`knotasp.grasp_check`).
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ from dataclasses import dataclass
 
 from .encoding import Encoding
 from .errors import KnotaspInputError
+from .grasp_check import GraspError, check_grasps
 from .knotfile import KnotTask
 from .notation import parse_state
 from .planarity import infer_layers
@@ -29,17 +33,35 @@ class Verdict:
     message: str
     step: int | None = None
     states: list[State] | None = None
+    #: N_c, N_m and realizability, when the plan's grasps were checked
+    criteria: dict | None = None
 
     def to_json(self) -> dict:
         return {"valid": self.valid, "message": self.message, "step": self.step,
-                "states": [s.notation() for s in self.states or []]}
+                "states": [s.notation() for s in self.states or []],
+                "criteria": self.criteria}
 
 
-def load_plan(text: str, source: str) -> tuple[list[str], list[str] | None]:
-    """Operation names (and stated states, if any) of the first plan in a JSON text.
+@dataclass
+class PlanDoc:
+    """A plan as read from JSON: operation names, and optionally the stated states,
+    each step's grasps and the stated criteria."""
+
+    operations: list[str]
+    states: list[str] | None = None
+    grasps: list[list[dict]] | None = None
+    criteria: dict | None = None
+
+
+def _bad(msg: str, source: str) -> KnotaspInputError:
+    return KnotaspInputError(msg, kind="bad-plan", source=source)
+
+
+def load_plan(text: str, source: str) -> PlanDoc:
+    """The first plan in a JSON text.
 
     Accepts the output of ``knotasp solve --format json`` (``{"plans": [...]}``) or
-    one plan object ``{"operations": [...], "states": [...]}``."""
+    one plan object ``{"operations": [...], "states": [...], "steps": [...]}``."""
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as e:
@@ -47,24 +69,48 @@ def load_plan(text: str, source: str) -> tuple[list[str], list[str] | None]:
                                 kind="bad-plan", source=source, line=e.lineno) from None
     if isinstance(doc, dict) and "plans" in doc:
         if not isinstance(doc["plans"], list) or not doc["plans"]:
-            raise KnotaspInputError('"plans" holds no plan', kind="bad-plan", source=source)
+            raise _bad('"plans" holds no plan', source)
         doc = doc["plans"][0]
     if not isinstance(doc, dict) or not isinstance(doc.get("operations"), list) \
             or not all(isinstance(o, str) for o in doc["operations"]):
-        raise KnotaspInputError('expected a plan object with "operations": a list of '
-                                'names such as "RO_IV(C3)"', kind="bad-plan", source=source)
+        raise _bad('expected a plan object with "operations": a list of names such as '
+                   '"RO_IV(C3)"', source)
+    n = len(doc["operations"])
     states = doc.get("states")
-    if states is not None and (not isinstance(states, list)
-                               or len(states) != len(doc["operations"]) + 1
+    if states is not None and (not isinstance(states, list) or len(states) != n + 1
                                or not all(isinstance(s, str) for s in states)):
-        raise KnotaspInputError('"states" must list one state more than "operations" '
-                                '(the initial state first)', kind="bad-plan", source=source)
-    return doc["operations"], states
+        raise _bad('"states" must list one state more than "operations" (the initial '
+                   'state first)', source)
+    grasps = None
+    steps = doc.get("steps")
+    if steps is not None:
+        if not isinstance(steps, list) or len(steps) != n:
+            raise _bad('"steps" must list one step per operation', source)
+        if any(isinstance(st, dict) and "grasps" in st for st in steps):
+            grasps = []
+            for i, st in enumerate(steps, 1):
+                gs = st.get("grasps") if isinstance(st, dict) else None
+                if not isinstance(gs, list) or not all(
+                        isinstance(g, dict) and isinstance(g.get("segment"), str)
+                        and (g.get("motion") is None or isinstance(g.get("motion"), str))
+                        for g in gs):
+                    raise _bad(f'step {i}: "grasps" must be a list of {{"segment": '
+                               f'"L_{{3b,r}}", "motion": "T_c-"}} (motion null for a grasp '
+                               f'held still)', source)
+                grasps.append(gs)
+    criteria = {k: doc[k] for k in ("N_c", "N_m", "realizability")
+                if isinstance(doc.get(k), (int, float)) and not isinstance(doc.get(k), bool)}
+    return PlanDoc(doc["operations"], states, grasps, criteria or None)
 
 
 def check_plan(task: KnotTask, operations: list[str], states: list[str] | None = None,
-               encoding: Encoding | None = None, source: str = "plan") -> Verdict:
-    """Replay ``operations`` from the task's initial state; the first invalid step."""
+               encoding: Encoding | None = None, source: str = "plan", *,
+               grasps: list[list[dict]] | None = None, criteria: dict | None = None,
+               manipulators: int | None = None) -> Verdict:
+    """Replay ``operations`` from the task's initial state; the first invalid step.
+
+    With ``grasps`` (per step, ``{"segment", "motion"}``), they are checked as well,
+    under ``manipulators`` (default: the task's), and so are stated ``criteria``."""
     encoding = encoding or Encoding()
     stated = None
     if states is not None:
@@ -75,6 +121,7 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
                                   f"{task.initial}", 0)
     cur = task.initial
     seq = [cur]
+    terms, sets = [], []
     vias = list(task.via)
     met = 0  # via states met so far, in order
 
@@ -86,7 +133,7 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
 
     met = meet(cur)
     for i, name in enumerate(operations, start=1):
-        moves = successors([cur], encoding, task.fixed)[0]
+        moves = successors([cur], encoding, task.fixed, regions=grasps is not None)[0]
         named = [m for m in moves if m.name == name]
         if not named:
             allowed = ", ".join(sorted({m.name for m in moves})) or "none"
@@ -109,6 +156,8 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
                                       f"from {cur}; the plan must give its \"states\"", i, seq)
         cur = stated[i] if stated is not None else m.target
         seq.append(cur)
+        terms.append(m.term)
+        sets.append(m.grasp_sets)
         met = meet(cur)
     if met < len(vias):
         return Verdict(False, f"the plan never meets via state {met + 1} "
@@ -116,4 +165,14 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
     if not cur.same_as(task.goal):
         return Verdict(False, f"the plan ends at {cur}, not at the goal {task.goal}",
                        None, seq)
-    return Verdict(True, f"valid: {len(operations)} steps reach the goal", None, seq)
+    if grasps is None:
+        return Verdict(True, f"valid: {len(operations)} steps reach the goal", None, seq)
+    limit = manipulators if manipulators is not None else task.manipulators
+    try:
+        got = check_grasps(seq, terms, sets, grasps, encoding, task.fixed, task.grasped, limit,
+                           criteria, operations)
+    except GraspError as e:
+        return Verdict(False, e.message, e.step, seq)
+    return Verdict(True, f"valid: {len(operations)} steps reach the goal, with their grasps "
+                         f"(N_c = {got['N_c']}, max N_m = {got['N_m']}, realizability = "
+                         f"{got['realizability']:g})", None, seq, got)

@@ -61,16 +61,16 @@ realizability("I",raveling,after,r_p,"-",  0).   % the same, the other way
 % Turning the rope over swaps upper and lower, so their entries are the same.
 realizability("II",raveling,lower,t_c,"+",  0).  % sliding the lower part along itself keeps it under the upper one
 realizability("II",raveling,lower,t_c,"-",  0).  % the same, the other way
-realizability("II",raveling,lower,t_p,"+",  0).  % towards the upper part: pushes it further under
-realizability("II",raveling,lower,t_p,"-",100).  % paper: moving the middle of the lower part away ("down") ravels it
+realizability("II",raveling,lower,t_p,"+",100).  % paper: moving the middle of the lower part "down", towards and across the upper part, closes the bigon
+realizability("II",raveling,lower,t_p,"-",  0).  % away from the upper part: the bigon only grows
 realizability("II",raveling,lower,r_c,"+",  0).  % twisting the middle in place keeps both crossings
 realizability("II",raveling,lower,r_c,"-",  0).  % the same, the other way
 realizability("II",raveling,lower,r_p,"+",  0).  % swinging the middle keeps it under both crossings
 realizability("II",raveling,lower,r_p,"-",  0).  % the same, the other way
 realizability("II",raveling,upper,t_c,"+",  0).  % as the lower part (the rope turned over)
 realizability("II",raveling,upper,t_c,"-",  0).  % as the lower part
-realizability("II",raveling,upper,t_p,"+",  0).  % as the lower part
-realizability("II",raveling,upper,t_p,"-",100).  % moving the middle of the upper part away ("up") ravels it
+realizability("II",raveling,upper,t_p,"+",100).  % moving the middle of the upper part towards and across the lower one
+realizability("II",raveling,upper,t_p,"-",  0).  % as the lower part
 realizability("II",raveling,upper,r_c,"+",  0).  % as the lower part
 realizability("II",raveling,upper,r_c,"-",  0).  % as the lower part
 realizability("II",raveling,upper,r_p,"+",  0).  % as the lower part
