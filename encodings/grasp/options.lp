@@ -11,18 +11,12 @@
 %   ref_sign(t,O,G)    the type of O's own crossing (types I and IV), by which the
 %                      table is mirrored
 %   reversed(t,O)      O works at E_l, while the table is written for E_r
-% An operation whose type has no entries in the table has no grasp sets; a plan may
-% still use it, with no grasp (printed "no grasp data").
+% Any segment may be grasped, the one next to a fixture too: a fixed end is never
+% moved because no operation moves it (RO_IV and CO_IV need a free end) and the knot
+% file may not list it as grasped.  An operation whose type has no entries in the
+% table is not graded: a plan may still use it, with no grasp ("no grasp data").
 
 #program region(t).
-
-% ---- Define: which segments a manipulator may grasp ------------------------------
-% graspable(t,K): segment K of the state at t may be grasped.  The segment at a fixed
-% end is held by the fixture, and a fixed end is never moved.
-graspable(t,K) :- seg(t,K), len(t,M), K > 0, K < M.
-graspable(t,0) :- len(t,M), M > 0, not fixed(left).
-graspable(t,M) :- len(t,M), M > 0, not fixed(right).
-graspable(t,0) :- len(t,0), not fixed(left), not fixed(right).
 
 % ---- Define: the table's directions, turned for O --------------------------------
 % turned(t,O,M,Why): for O, the table's direction of motion M is reversed, because
@@ -39,7 +33,7 @@ moves_as(t,O,M,D,D2) :- op(t,O,_,_), motion(M,D), #count{ W : turned(t,O,M,W) } 
 % ---- Define: the grasp sets ------------------------------------------------------
 % can(t,O,K,M,D,V): one manipulator grasping segment K and moving it by M,D performs
 % O with realizability V > 0 (in some role of K in O's region)
-can(t,O,K,M,D2,V) :- region(t,O,R,K), graspable(t,K), op(t,O,Ty,Ki),
+can(t,O,K,M,D2,V) :- region(t,O,R,K), op(t,O,Ty,Ki),
                      realizability(Ty,Ki,R,M,D,V), V > 0, moves_as(t,O,M,D,D2).
 
 % grasp_option(t,O,S,V): grasp set S performs O with realizability V (the best over
@@ -52,10 +46,11 @@ grasp_of(t,O,one(K,M,D),K,M,D) :- grasp_option(t,O,one(K,M,D),_).
 
 can_pair(t,O,two(K1,M1,E1,K2,M2,E2),V) :-
     op(t,O,Ty,Ki), realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,V), V > 0,
-    region(t,O,R1,K1), region(t,O,R2,K2), K1 != K2, graspable(t,K1), graspable(t,K2),
+    region(t,O,R1,K1), region(t,O,R2,K2), K1 != K2,
     moves_as(t,O,M1,D1,E1), moves_as(t,O,M2,D2,E2).
 grasp_option(t,O,S,V) :- can_pair(t,O,S,_), V = #max{ X : can_pair(t,O,S,X) }.
 grasp_of(t,O,S,K1,M1,D1; t,O,S,K2,M2,D2) :- can_pair(t,O,S,_), S = two(K1,M1,D1,K2,M2,D2).
 
-% graded(t,O): O has a grasp set (its type is in the table)
-graded(t,O) :- grasp_option(t,O,_,_).
+% graded(t,O): O's type and kind are in the table, so a plan performs O by one of its
+% grasp sets (with none, O cannot be performed)
+graded(t,O) :- op(t,O,Ty,Ki), realizability(Ty,Ki,_,_,_,_).
