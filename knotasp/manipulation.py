@@ -135,6 +135,7 @@ class GraspModel:
     new: set[tuple[int, int]] = field(default_factory=set)
     value: dict[int, int] = field(default_factory=dict)
     used: set[int] = field(default_factory=set)
+    region: dict[int, list[tuple[str, int]]] = field(default_factory=dict)
 
     def add(self, sym) -> bool:
         """Take one shown symbol; ``False`` if it is not about grasps."""
@@ -150,13 +151,16 @@ class GraspModel:
             self.value[a[0].number] = a[1].number
         elif sym.name == "use":
             self.used.add(a[0].number)
+        elif sym.name == "region":
+            self.region.setdefault(a[0].number, []).append((a[2].name, a[3].number))
         else:
             return False
         return True
 
 
 def with_grasps(plan: Plan, gm: GraspModel, cost=()) -> Plan:
-    """``plan`` with the grasps of ``gm`` on its steps, by segment name."""
+    """``plan`` with the grasps of ``gm`` on its steps, by segment name, and the
+    crossing region of each operation done."""
     steps = []
     for t, step in enumerate(plan.steps):
         names = plan.states[t].segments()
@@ -165,5 +169,8 @@ def with_grasps(plan: Plan, gm: GraspModel, cost=()) -> Plan:
                         (t, k) in gm.new)
                   for k, m, d in sorted(gm.moved.get(t, []))]
         grasps += [Grasp(names[k], None, None, False) for k in sorted(gm.held.get(t, []))]
-        steps.append(replace(step, grasps=tuple(grasps), no_grasp_data=t not in gm.used))
+        region = tuple((role, names[k]) for role, k in sorted(
+            gm.region.get(t, []), key=lambda r: (r[1], r[0])))
+        steps.append(replace(step, grasps=tuple(grasps), no_grasp_data=t not in gm.used,
+                             region=region or step.region))
     return Plan(plan.states, steps, graded=True, cost=tuple(cost))

@@ -134,7 +134,7 @@ def _type_rank(t: str) -> tuple:
 
 
 def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encoding,
-               fixed=()) -> Plan:
+               fixed=(), regions: bool = True, moves: list | None = None) -> Plan:
     """Name each step of a state sequence, with the same rules (one clingo call).
 
     The operation chosen at step t (its term ``done[t]``) must be among the
@@ -143,9 +143,13 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     The step is named by that operation, and the others that make the same step
     (RO_I(C1) and RO_IV(C1) both delete a loop at a free end) are kept as
     ``alternatives``.  With ``done=None`` (a plan found backwards) some successor
-    must lead there, and the one of lowest type names the step, as the paper does."""
+    must lead there, and the one of lowest type names the step, as the paper does.
+    With ``regions``, each step gets its operation's crossing region.  ``moves``, if
+    given, are the successors of ``states[:-1]`` (see :func:`_name_all`)."""
     steps = []
-    for t, moves in enumerate(successors(states[:-1], encoding, fixed, regions=True)):
+    if moves is None:
+        moves = successors(states[:-1], encoding, fixed, regions=regions)
+    for t, moves in enumerate(moves):
         key = states[t + 1].key()
         same = sorted((m for m in moves if m.key == key),
                       key=lambda m: (_type_rank(m.type), m.name))
@@ -274,21 +278,35 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         found, log2 = _search(initial, states[1:] or states, encoding, fixed, len(states) - 1,
                               max_crossings, mode, progress, grasp=True, plans=plans,
                               min_horizon=len(states) - 1, **grasp_facts)
-        ranked = [_graded(f, encoding, fixed) for f in found]
+        ranked = _name_all(found, encoding, fixed)
         return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log + log2,
                           direction="backward", max_crossings=max_crossings)
     found, log = _search(initial, targets, encoding, fixed, max_steps, max_crossings, mode,
                          progress, grasp=grasps, plans=plans, **grasp_facts)
-    ranked = [_graded(f, encoding, fixed) for f in found]
+    if not grasps:
+        states, done, _, _ = found[0]
+        p = name_steps(states, done, encoding, fixed)
+        return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
+                          max_crossings=max_crossings)
+    ranked = _name_all(found, encoding, fixed)
     return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log,
                       max_crossings=max_crossings)
 
 
-def _graded(found, encoding: Encoding, fixed) -> Plan:
-    """A found plan, named, with its grasps if it has them."""
-    states, done, gm, cost = found
-    p = name_steps(states, done, encoding, fixed)
-    return with_grasps(p, gm, cost) if gm is not None else p
+def _name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:
+    """Name the found plans (one clingo call for the states of all of them), with
+    their grasps."""
+    distinct: dict = {}
+    for states, *_ in found:
+        for s in states[:-1]:
+            distinct.setdefault(s, None)
+    order = list(distinct)
+    moves = dict(zip(order, successors(order, encoding, fixed))) if order else {}
+    out = []
+    for states, done, gm, cost in found:
+        p = name_steps(states, done, encoding, fixed, moves=[moves[s] for s in states[:-1]])
+        out.append(with_grasps(p, gm, cost))
+    return out
 
 
 #: the kind that undoes each kind (MODEL.md section 3: CO_x is the inverse of RO_x)

@@ -24,17 +24,17 @@
 % works at E_l (Why = reverse; directions along the central axis)
 turned(t,O,M,mirror)  :- ref_sign(t,O,"-"), rotation(M).
 turned(t,O,M,reverse) :- reversed(t,O), along_axis(M).
-% moves_as(t,O,M,D,D2): the table's motion M,D is motion M,D2 for O (turned once, it
-% goes the other way; turned twice, it is back)
-moves_as(t,O,M,D,D)  :- op(t,O,_,_), motion(M,D), #count{ W : turned(t,O,M,W) } != 1.
-moves_as(t,O,M,D,D2) :- op(t,O,_,_), motion(M,D), #count{ W : turned(t,O,M,W) } = 1,
-                        opposite(D,D2).
+% turns(t,O,M): for O, motion M goes the other way from the table (turned once; turned
+% twice, it is back)
+turns(t,O,M) :- turned(t,O,M,_), #count{ W : turned(t,O,M,W) } = 1.
 
 % ---- Define: the grasp sets ------------------------------------------------------
 % can(t,O,K,M,D,V): one manipulator grasping segment K and moving it by M,D performs
 % O with realizability V > 0 (in some role of K in O's region)
+can(t,O,K,M,D,V)  :- region(t,O,R,K), op(t,O,Ty,Ki),
+                     realizability(Ty,Ki,R,M,D,V), V > 0, not turns(t,O,M).
 can(t,O,K,M,D2,V) :- region(t,O,R,K), op(t,O,Ty,Ki),
-                     realizability(Ty,Ki,R,M,D,V), V > 0, moves_as(t,O,M,D,D2).
+                     realizability(Ty,Ki,R,M,D,V), V > 0, turns(t,O,M), opposite(D,D2).
 
 % grasp_option(t,O,S,V): grasp set S performs O with realizability V (the best over
 % the roles its segments have), where S is
@@ -44,10 +44,14 @@ can(t,O,K,M,D2,V) :- region(t,O,R,K), op(t,O,Ty,Ki),
 grasp_option(t,O,one(K,M,D),V) :- can(t,O,K,M,D,_), V = #max{ X : can(t,O,K,M,D,X) }.
 grasp_of(t,O,one(K,M,D),K,M,D) :- grasp_option(t,O,one(K,M,D),_).
 
+% as_turned(t,O,M,D,D2): for O, the table's motion M,D is M,D2 (for pairs)
+as_turned(t,O,M,D,D)  :- op(t,O,Ty,Ki), realizability_pair(Ty,Ki,_,_,_,_,_,_,_), motion(M,D),
+                         not turns(t,O,M).
+as_turned(t,O,M,D,D2) :- turns(t,O,M), motion(M,D), opposite(D,D2).
 can_pair(t,O,two(K1,M1,E1,K2,M2,E2),V) :-
     op(t,O,Ty,Ki), realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,V), V > 0,
     region(t,O,R1,K1), region(t,O,R2,K2), K1 != K2,
-    moves_as(t,O,M1,D1,E1), moves_as(t,O,M2,D2,E2).
+    as_turned(t,O,M1,D1,E1), as_turned(t,O,M2,D2,E2).
 grasp_option(t,O,S,V) :- can_pair(t,O,S,_), V = #max{ X : can_pair(t,O,S,X) }.
 grasp_of(t,O,S,K1,M1,D1; t,O,S,K2,M2,D2) :- can_pair(t,O,S,_), S = two(K1,M1,D1,K2,M2,D2).
 

@@ -68,3 +68,6 @@ held(t,J) :- carry(t,_,J).
 % ---- Display -----------------------------------------------------------------------
 % step_value(t-1,V): the realizability (percent) of the grasp set used at t-1
 step_value(t-1,V) :- use(t-1,S), do(t-1,O), grasp_option(t-1,O,S,V).
+% the crossing region of the operation done (shown here: a #show of plan/show.lp, in
+% the base part, would be grounded before any region exists)
+#show region(t-1,O,R,K) : region(t-1,O,R,K), do(t-1,O).
