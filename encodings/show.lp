@@ -6,8 +6,8 @@
 %                            start; new_sign(t,O,X,G) gives X's type
 %   region/4                 the crossing region of each operation (only when knotasp
 %                            grounds the region(t) parts, for the steps of a plan)
-%   grasp_option/4, grasp_of/6  the grasp sets of each operation (grasp/options.lp,
-%                            also from the region(t) parts)
+%   option/3                 the grasp sets of the operation chosen at t (only when
+%                            knotasp grounds the options(t) parts, grasp/options.lp)
 
 #show op/4.
 #show label/3.
@@ -16,5 +16,4 @@
 #show ins/6.
 #show new_sign/4.
 #show region/4.
-#show grasp_option/4.
-#show grasp_of/6.
+#show option/3.

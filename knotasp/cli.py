@@ -16,7 +16,7 @@ from .errors import KnotaspError, KnotaspInputError, NoPlanError
 from .encoding import Encoding, parse_kinds
 from .knotfile import load
 from .network import network, to_dot, to_graphml, to_json, to_text
-from .planner import MAX_STEPS, default_max_crossings, plan
+from .planner import MAX_STEPS, RANK_TIME, default_max_crossings, plan
 from .validate import check_plan, load_plan
 from .notation import parse_state
 from .planarity import infer_layers
@@ -142,6 +142,9 @@ def _check_bounds(args, task) -> None:
     if args.manipulators is not None and args.manipulators < 0:
         raise KnotaspInputError("--manipulators must be 0 or more", kind="usage",
                                 token=str(args.manipulators))
+    if args.rank_time < 0:
+        raise KnotaspInputError("--rank-time must be 0 (no limit) or more", kind="usage",
+                                token=str(args.rank_time))
     if args.plans < 1:
         raise KnotaspInputError("--plans must be 1 or more", kind="usage",
                                 token=str(args.plans))
@@ -197,6 +200,10 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
         lines.append(f"{len(result.plans)} plans, best first: fewest N_t, then N_c, then "
                      f"best realizability, then fewest max N_m (* = a new grasp)")
         lines += render_ranking(result.plans)
+        late = [str(i) for i, q in enumerate(result.plans, 1) if not q.proven]
+        if late:
+            lines.append(f"plan {', '.join(late)}: the best found within --rank-time, not "
+                         f"proven to be the next best")
         lines.append("")
         lines.append("plan 1:")
     lines.append("plan: " + (" \u2192 ".join(p.operations) or "(empty: the initial state "
@@ -205,7 +212,9 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
                                      if result.optimal else ""))
     if p.graded:
         lines.append(f"N_c = {p.N_c}, max N_m = {p.N_m}, realizability = "
-                     f"{_fmt_value(p.realizability)}")
+                     f"{_fmt_value(p.realizability)}"
+                     + ("" if p.proven else "   (best found within --rank-time, not "
+                                            "proven optimal)"))
     if result.direction == "backward":
         lines.append("found backwards, as the paper plans knotting: the goal raveled down "
                      "to the initial state, then reversed")
@@ -236,6 +245,7 @@ def cmd_solve(args) -> int:
     try:
         result = plan(task.initial, task.goal, via=task.via, encoding=enc, fixed=task.fixed,
                       grasped=task.grasped, manipulators=manipulators, plans=args.plans,
+                      rank_time=args.rank_time or None,
                       max_steps=args.max_steps, max_crossings=args.max_crossings,
                       progress=_progress(not args.quiet, lambda text: text))
     except NoPlanError as e:
@@ -342,6 +352,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "the file's 'manipulators', else no limit)")
     sp.add_argument("--plans", type=int, default=1, metavar="K",
                     help="print the K best plans, ranked as in paper Table 2 (default: 1)")
+    sp.add_argument("--rank-time", type=float, default=RANK_TIME, metavar="SEC",
+                    help="seconds for ranking plans by their grasps; past it the best "
+                         "plan found is printed, marked as not proven (default: "
+                         f"{RANK_TIME:g}; 0: no limit)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp)
     sp.set_defaults(func=cmd_solve)

@@ -21,6 +21,7 @@ from .manipulation import MOTION_NAMES, motion_name
 from .planner import (_criteria_part, _grasp_parts, _horizon_parts, grasped_segments,
                       problem_facts)
 from .state import State
+from .successors import grasp_sets
 
 _MOTION = re.compile(r"([TR]_[cp])([+-])")
 _TERMS = {v: k for k, v in MOTION_NAMES.items()}
@@ -51,15 +52,15 @@ def _segment(state: State, name: str, step: int) -> int:
     return names.index(name)
 
 
-def check_grasps(seq: list[State], terms: list[str], sets: list, claims: list[list[dict]],
+def check_grasps(seq: list[State], terms: list[str], claims: list[list[dict]],
                  encoding: Encoding, fixed=(), grasped=(), manipulators: int | None = None,
                  stated: dict | None = None, operations: list[str] | None = None) -> dict:
     """Check the grasps ``claims[t]`` (``{"segment", "motion"}``; motion ``None`` for
     a grasp held still) of a plan whose states ``seq`` and operation terms ``terms``
-    replay; ``sets[t]`` are the grasp sets of the operation done at step t
-    (:attr:`~knotasp.successors.Move.grasp_sets`).  Returns the plan's ``N_c``, ``N_m`` and ``realizability``; raises
+    replay.  Returns the plan's ``N_c``, ``N_m`` and ``realizability``; raises
     :class:`GraspError` at the first claim that does not hold."""
     n = len(terms)
+    sets = grasp_sets(list(zip(seq, terms)), encoding, fixed)
     facts = problem_facts(seq[0], seq[1:] or seq, fixed, max(s.n for s in seq),
                           grasped_segments(seq[0], grasped), manipulators)
     ctl = clingo.Control(["--warn=none"])
@@ -87,17 +88,17 @@ def check_grasps(seq: list[State], terms: list[str], sets: list, claims: list[li
                 still.add(k)
             else:
                 moving.add((k, *_parse_motion(g["motion"], step)))
-        options = [g for _, g in sets[t]]
+        options = [g for _, g in sets[t] or ()]
         names = state.segments()
         op = operations[t] if operations else "the operation"
 
         def show(gs):
             return " + ".join(f"{motion_name(m, d)} of {names[k]}" for k, m, d in sorted(gs))
 
-        if not options and moving:
+        if sets[t] is None and moving:
             raise GraspError(step, f"step {step}: the operation's type has no grasp data, "
                                    f"so no grasp can perform {op}")
-        if options and moving not in options:
+        if sets[t] is not None and moving not in options:
             listed = "; ".join(sorted(show(o) for o in options))
             raise GraspError(step, f"step {step}: {show(moving) or 'no grasp'} does not "
                                    f"perform {op} (grasp sets of realizability > 0: "
@@ -128,9 +129,13 @@ def check_grasps(seq: list[State], terms: list[str], sets: list, claims: list[li
                                "the operation's crossing region, within the manipulator limit")
     syms = found[-1]
     values = [s.arguments[1].number / 100 for s in syms if s.name == "step_value"]
-    n_m = [s.arguments[1].number for s in syms if s.name == "n_m"]
+    at_once: dict[int, set] = {}
+    for s in syms:
+        if s.name in ("moved_by", "hold"):
+            at_once.setdefault(s.arguments[0].number, set()).add(s.arguments[1].number)
     got = {"N_c": sum(1 for s in syms if s.name == "take"),
-           "N_m": max(n_m, default=0), "realizability": prod(values)}
+           "N_m": max(map(len, at_once.values()), default=0),
+           "realizability": prod(values)}
     for key, value in (stated or {}).items():
         if value is not None and key in got and abs(value - got[key]) > 1e-9:
             raise GraspError(None, f"the plan says {key} = {value:g}, its grasps give "

@@ -91,6 +91,8 @@ class Plan:
     graded: bool = False
     #: clingo's cost vector, highest priority first (encodings/plan/criteria.lp)
     cost: tuple[int, ...] = ()
+    #: its criteria are proven the best left (False: best found within --rank-time)
+    proven: bool = True
 
     @property
     def N_t(self) -> int:
@@ -123,7 +125,7 @@ class Plan:
                 "states": [s.notation() for s in self.states],
                 "steps": [s.to_json() for s in self.steps],
                 "N_t": self.N_t, "N_c": self.N_c, "N_m": self.N_m,
-                "realizability": self.realizability}
+                "realizability": self.realizability, "proven": self.proven}
 
 
 @dataclass
@@ -136,6 +138,8 @@ class GraspModel:
     value: dict[int, int] = field(default_factory=dict)
     used: set[int] = field(default_factory=set)
     region: dict[int, list[tuple[str, int]]] = field(default_factory=dict)
+    #: the model was proven optimal (False: the best found before a time limit)
+    proven: bool = True
 
     def add(self, sym) -> bool:
         """Take one shown symbol; ``False`` if it is not about grasps."""
@@ -173,4 +177,4 @@ def with_grasps(plan: Plan, gm: GraspModel, cost=()) -> Plan:
             gm.region.get(t, []), key=lambda r: (r[1], r[0])))
         steps.append(replace(step, grasps=tuple(grasps), no_grasp_data=t not in gm.used,
                              region=region or step.region))
-    return Plan(plan.states, steps, graded=True, cost=tuple(cost))
+    return Plan(plan.states, steps, graded=True, cost=tuple(cost), proven=gm.proven)

@@ -34,6 +34,10 @@ SOLVER_OPTIONS = ("--heuristic=Domain",)
 #: default largest horizon (``--max-steps``)
 MAX_STEPS = 20
 
+#: default seconds for ranking plans by their grasps (``--rank-time``): past it, the
+#: best plan found so far is given, marked as not proven optimal
+RANK_TIME = 60.0
+
 
 @dataclass
 class PlanResult:
@@ -188,17 +192,21 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
 
 
 # -- the search ---------------------------------------------------------------------------
-def _solve(ctl: clingo.Control, on_model) -> clingo.SolveResult:
+def _solve(ctl: clingo.Control, on_model, deadline: float | None = None):
     """Solve in clingo's own thread and wait here, so that Ctrl-C stops the search at
-    once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130)."""
+    once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130).
+    At ``deadline`` (``time.perf_counter()``) the search is stopped; the second value
+    returned says whether it was."""
     with ctl.solve(on_model=on_model, async_=True) as handle:
         try:
             while not handle.wait(0.2):
-                pass
+                if deadline is not None and time.perf_counter() > deadline:
+                    handle.cancel()
+                    return handle.get(), True
         except KeyboardInterrupt:
             handle.cancel()
             raise
-        return handle.get()
+        return handle.get(), False
 
 
 def _horizon_parts(t: int) -> list:
@@ -213,7 +221,8 @@ def _grasp_parts(t: int) -> list:
     """The program parts that plan the grasps of transition t-1 -> t (plan/grasps.lp):
     the crossing regions and grasp sets of the state at t-1, and the grasps."""
     n = clingo.Number
-    return [("region", [n(t - 1)]), ("grasps", [n(t)])] if t > 0 else []
+    return ([("region", [n(t - 1)]), ("options", [n(t - 1)]), ("grasps", [n(t)])]
+            if t > 0 else [])
 
 
 def _criteria_part(h: int) -> list:
@@ -232,7 +241,8 @@ def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
 
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
          fixed=(), grasped=(), manipulators: int | None = None, plans: int = 1,
-         grasps: bool = True, max_steps: int = MAX_STEPS, max_crossings: int | None = None,
+         grasps: bool = True, rank_time: float | None = RANK_TIME,
+         max_steps: int = MAX_STEPS, max_crossings: int | None = None,
          mode: str = "multishot", direction: str = "auto",
          progress: Callable[[str], None] | None = None) -> PlanResult:
     """The ``plans`` best plans from ``initial`` through ``via`` to ``goal``.
@@ -242,6 +252,8 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     fewest manipulators at once, under the hard limit ``manipulators``.  ``grasped``
     lists the knot file's initial grasps (ends or segment names).  With
     ``grasps=False`` only the crossing states are planned (one plan, fewest N_t).
+    Ranking stops after ``rank_time`` seconds (``None``: no limit); the plan found by
+    then is given with ``proven=False``.
 
     ``direction="auto"`` plans backwards when :func:`backwards` says so, else forwards;
     ``"forward"`` always plans forwards (for comparison).  A plan found backwards is
@@ -260,7 +272,7 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     if max_crossings is None:
         max_crossings = default_max_crossings(initial, targets)
     grasp_facts = dict(grasped=grasped_segments(initial.renumbered(), grasped),
-                       manipulators=manipulators)
+                       manipulators=manipulators, rank_time=rank_time)
     if direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
@@ -324,7 +336,8 @@ def backwards(encoding: Encoding) -> bool:
 
 def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
             max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
-            grasped=(), manipulators: int | None = None, min_horizon: int = 0):
+            grasped=(), manipulators: int | None = None, min_horizon: int = 0,
+            rank_time: float | None = None):
     """Iterative deepening, then ranking.
 
     Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
@@ -368,7 +381,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
         ctl.assign_external(query, True)
         if graded_from is None:
             states_only: list = []
-            res = _solve(ctl, lambda m: states_only.append(m.symbols(shown=True)))
+            res, _ = _solve(ctl, lambda m: states_only.append(m.symbols(shown=True)))
             t2 = time.perf_counter()
             log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
                         "result": "plan" if res.satisfiable else "none"})
@@ -389,10 +402,13 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                          f"({time.perf_counter() - start:.1f} s)")
             t2 = time.perf_counter()
             before = len(found)
-            found += _ranked(ctl, h, query, plans - len(found))
+            more, stopped = _ranked(ctl, h, query, plans - len(found),
+                                    None if rank_time is None else t2 + rank_time)
+            found += more
             log.append({"horizon": h, "ground": 0.0, "solve": time.perf_counter() - t2,
-                        "result": f"{len(found) - before} ranked"})
-            if len(found) >= plans:
+                        "result": f"{len(found) - before} ranked"
+                                  + (" (time limit)" if stopped else "")})
+            if len(found) >= plans or (stopped and found):
                 return found, log
         if mode == "multishot":
             ctl.release_external(query)
@@ -410,31 +426,38 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                       horizon=max_steps)
 
 
-def _ranked(ctl: clingo.Control, h: int, query, k: int) -> list:
+def _ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None):
     """Up to ``k`` plans of horizon ``h``, best first: each is an optimal model of
     what is left once the plans before it are excluded (by their operations and
-    grasp sets, under ``query``, so longer horizons are not affected)."""
+    grasp sets, under ``query``, so longer horizons are not affected).
+
+    At ``deadline`` the search stops: the best model found so far is kept, marked
+    as not proven optimal, and no more are ranked.  Returns the plans and whether
+    the deadline stopped it."""
     out = []
     ctl.configuration.solve.opt_mode = "opt"
     while len(out) < k:
         best: list = []
-        res = _solve(ctl, lambda m: best.append((m.symbols(shown=True), tuple(m.cost))))
-        if not res.satisfiable:
-            break
+        res, stopped = _solve(ctl, lambda m: best.append((m.symbols(shown=True),
+                                                         tuple(m.cost))), deadline)
+        if not best:
+            return out, stopped
         symbols, cost = best[-1]
-        gm = GraspModel()
+        gm = GraspModel(proven=not stopped)
         states, done = _read_states(symbols, h, gm)
         out.append((states, done, gm, cost))
+        if stopped:
+            return out, True
         chosen = [s for s in symbols if s.name in ("do", "use")]
         with ctl.backend() as backend:
             lits = [ctl.symbolic_atoms[s].literal for s in [query, *chosen]]
             backend.add_rule([], lits)
-    return out
+    return out, False
 
 
 def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
-          plans: int = 1, max_steps: int = MAX_STEPS,
-          max_crossings: int | None = None) -> PlanResult:
+          plans: int = 1, max_steps: int = MAX_STEPS, max_crossings: int | None = None,
+          rank_time: float | None = RANK_TIME) -> PlanResult:
     """Plan a knot file's task (a :class:`~knotasp.knotfile.KnotTask` or a file/bundled
     name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds):
     the ``plans`` best plans, with at most ``manipulators`` (default: the file's)."""
@@ -445,4 +468,5 @@ def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
         manipulators = task.manipulators
     return plan(task.initial, task.goal, via=task.via, encoding=Encoding(kinds, tuple(encodings)),
                 fixed=task.fixed, grasped=task.grasped, manipulators=manipulators,
-                plans=plans, max_steps=max_steps, max_crossings=max_crossings)
+                plans=plans, max_steps=max_steps, max_crossings=max_crossings,
+                rank_time=rank_time)

@@ -36,10 +36,6 @@ class Move:
     term: str  # the operation as the encoding knows it (unique within a state)
     #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
     region: tuple[tuple[str, str], ...] = ()
-    #: the grasp sets that perform it (only with ``regions=True``): ``(value, grasps)``
-    #: with value the realizability in percent and grasps ``(segment number, motion
-    #: term, direction)`` triples (grasp/options.lp)
-    grasp_sets: tuple[tuple[int, frozenset], ...] = ()
 
     @cached_property
     def target(self) -> State:
@@ -69,7 +65,6 @@ class _Edit:
     ins: list = field(default_factory=list)
     signs: dict = field(default_factory=dict)
     region: list = field(default_factory=list)
-    options: dict = field(default_factory=dict)  # set term -> [value, {(K, M, D)}]
 
 
 #: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python"
@@ -168,11 +163,6 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                 e.signs[str(args[2])] = args[3].string
             elif name == "region":
                 e.region.append((args[2].name, args[3].number))
-            elif name == "grasp_option":
-                e.options.setdefault(args[2], [0, set()])[0] = args[3].number
-            elif name == "grasp_of":
-                e.options.setdefault(args[2], [0, set()])[1].add(
-                    (args[3].number, args[4].name, args[5].string))
     result = []
     for s, per in zip(states, edits):
         moves = []
@@ -185,9 +175,8 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             new_number = {x: renum[i] for x, i in new_ids.items()}
             region = tuple((role, s.segment_name(k)) for role, k in sorted(
                 e.region, key=lambda r: (r[1], r[0])))
-            sets = tuple(sorted((v, frozenset(g)) for v, g in e.options.values()))
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              code, str(key), region, sets))
+                              code, str(key), region))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()
@@ -197,3 +186,36 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     STATS["calls"] += 1
     return result
 
+
+
+def _grasps_of(s: clingo.Symbol) -> frozenset:
+    """A grasp set term, ``one(K,M,D)`` or ``two(K1,M1,D1,K2,M2,D2)``, as a set of
+    ``(segment number, motion term, direction)``."""
+    a = s.arguments
+    return frozenset((a[i].number, a[i + 1].name, a[i + 2].string)
+                     for i in range(0, len(a), 3))
+
+
+def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
+               ) -> list[list[tuple[int, frozenset]] | None]:
+    """For each ``(state, operation term)``, the grasp sets that perform the
+    operation (grasp/options.lp, program part options(t)): ``(realizability in
+    percent, grasps)`` pairs, or ``None`` when its type has no realizability entries
+    (not graded).  One clingo call for all."""
+    facts = fixed_facts(fixed)
+    for t, (s, term) in enumerate(items):
+        state_facts(t, s, facts)
+        facts.append(f"chosen({t},{term}).")
+    ctl = _control(encoding, facts, list(range(len(items))), ("step", "region", "options"))
+    out: list = [[] for _ in items]
+    graded = set()
+    with ctl.solve(yield_=True) as handle:
+        model = next(iter(handle), None)
+        for sym in model.symbols(atoms=True) if model else ():
+            if sym.name == "option" and len(sym.arguments) == 3:
+                t, opt, v = sym.arguments
+                out[t.number].append((v.number, _grasps_of(opt)))
+            elif sym.name == "graded" and len(sym.arguments) == 1:
+                graded.add(sym.arguments[0].number)
+    return [sorted(o, key=lambda x: (-x[0], sorted(x[1]))) if t in graded else None
+            for t, o in enumerate(out)]

@@ -121,7 +121,7 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
                                   f"{task.initial}", 0)
     cur = task.initial
     seq = [cur]
-    terms, sets = [], []
+    terms = []
     vias = list(task.via)
     met = 0  # via states met so far, in order
 
@@ -133,7 +133,7 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
 
     met = meet(cur)
     for i, name in enumerate(operations, start=1):
-        moves = successors([cur], encoding, task.fixed, regions=grasps is not None)[0]
+        moves = successors([cur], encoding, task.fixed)[0]
         named = [m for m in moves if m.name == name]
         if not named:
             allowed = ", ".join(sorted({m.name for m in moves})) or "none"
@@ -142,7 +142,9 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
         # a crossing operation is named by its new crossings only, so one name may
         # stand for several results: the stated state tells them apart
         if stated is not None:
-            m = next((m for m in named if stated[i].same_as(m.target)), None)
+            # the same state exactly first (then its segment names are the plan's)
+            m = next((m for m in named if m.target == stated[i].renumbered()),
+                     next((m for m in named if stated[i].same_as(m.target)), None))
             if m is None:
                 results = sorted({str(m.target) for m in named})
                 gives = (" or ".join(results) if len(results) <= 3
@@ -157,7 +159,6 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
         cur = stated[i] if stated is not None else m.target
         seq.append(cur)
         terms.append(m.term)
-        sets.append(m.grasp_sets)
         met = meet(cur)
     if met < len(vias):
         return Verdict(False, f"the plan never meets via state {met + 1} "
@@ -169,7 +170,7 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
         return Verdict(True, f"valid: {len(operations)} steps reach the goal", None, seq)
     limit = manipulators if manipulators is not None else task.manipulators
     try:
-        got = check_grasps(seq, terms, sets, grasps, encoding, task.fixed, task.grasped, limit,
+        got = check_grasps(seq, terms, grasps, encoding, task.fixed, task.grasped, limit,
                            criteria, operations)
     except GraspError as e:
         return Verdict(False, e.message, e.step, seq)

@@ -17,7 +17,7 @@ from knotasp.network import network
 from knotasp.planner import plan, solve
 from knotasp.resources import encoding_text
 from knotasp.state import Passage, State
-from knotasp.successors import successors
+from knotasp.successors import grasp_sets, successors
 from knotasp.validate import check_plan
 from test_operations_properties import states
 
@@ -123,11 +123,14 @@ def test_grasp_sets_are_mirror_consistent(s, fixed):
     changes nothing else (raveling and arranging, whose operation terms do not
     carry a crossing type)."""
     enc = Encoding(("raveling", "arranging"))
-    here, there = successors([s, _mirror(s)], enc, fixed, regions=True)
-    mirrored = {_term(m): {(v, _flip_rotations(g)) for v, g in m.grasp_sets} for m in there}
-    assert {_term(m): set(m.grasp_sets) for m in here} == mirrored
-    for m in here:  # every operation can be performed
-        assert m.grasp_sets, m.name
+    here, there = successors([s, _mirror(s)], enc, fixed)
+    sets = grasp_sets([(s, m.term) for m in here] + [(_mirror(s), m.term) for m in there],
+                      enc, fixed)
+    mine, theirs = sets[:len(here)], sets[len(here):]
+    mirrored = {_term(m): {(v, _flip_rotations(g)) for v, g in gs}
+                for m, gs in zip(there, theirs)}
+    assert {_term(m): set(gs) for m, gs in zip(here, mine)} == mirrored
+    assert all(mine), "every operation can be performed"
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -135,11 +138,11 @@ def test_grasp_sets_are_mirror_consistent(s, fixed):
 def test_every_built_in_operation_has_a_grasp_set(s, fixed):
     """All kinds: each operation's grasp sets use segments of its own region, with
     realizability 50 or 100, and one or two grasps."""
-    for m in successors([s], Encoding(KINDS), fixed, regions=True)[0]:
-        assert m.grasp_sets, m.name
-        region = {s.segment_name(k) for k in range(len(s.passages) + 1)} & {
-            g for _, g in m.region}
-        for v, g in m.grasp_sets:
+    moves = successors([s], Encoding(KINDS), fixed, regions=True)[0]
+    for m, sets in zip(moves, grasp_sets([(s, m.term) for m in moves], Encoding(KINDS), fixed)):
+        assert sets, m.name
+        region = {g for _, g in m.region}
+        for v, g in sets:
             assert v in (50, 100) and 1 <= len(g) <= 2
             assert {s.segment_name(k) for k, _, _ in g} <= region
 

@@ -10,5 +10,4 @@
 #show moved_by/4.
 #show hold/2.
 #show take/2.
-#show n_m/2.
 #show step_value/2.
