@@ -29,6 +29,7 @@
 %             reversed(t,O): O works at E_l (the table is written for E_r).
 %             grasp/options.lp turns these into O's grasp sets.  Grounded for the
 %             steps of a plan.
+%   options(t) the grasp sets of the operation chosen at t (grasp/options.lp)
 %   grasps(t) the grasps of transition t-1 -> t (plan/grasps.lp, plan/criteria.lp)
 % ---------------------------------------------------------------------------------
 
