@@ -210,6 +210,9 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
                                                               "is the goal)"))
     lines.append(f"N_t = {p.N_t}" + (f" (optimal: no plan has fewer transitions{bound})"
                                      if result.optimal else ""))
+    if not p.graded and result.grasps_requested:
+        lines.append("grasps: no grasp plan found within --rank-time; the plan of "
+                     "crossing states is given alone")
     if p.graded:
         lines.append(f"N_c = {p.N_c}, max N_m = {p.N_m}, realizability = "
                      f"{_fmt_value(p.realizability)}"

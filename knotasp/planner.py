@@ -52,6 +52,8 @@ class PlanResult:
     direction: str = "forward"
     #: no state of the plans has more crossings (the bound of the search)
     max_crossings: int | None = None
+    #: grasps were asked for (a plan without them ran out of --rank-time)
+    grasps_requested: bool = True
 
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
@@ -285,7 +287,8 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         if not grasps:
             p = name_steps(states, None, encoding, fixed)
             return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
-                              direction="backward", max_crossings=max_crossings)
+                              direction="backward", max_crossings=max_crossings,
+                              grasps_requested=False)
         # grade it forwards: the same states, as via states, at their own horizon
         found, log2 = _search(initial, states[1:] or states, encoding, fixed, len(states) - 1,
                               max_crossings, mode, progress, grasp=True, plans=plans,
@@ -299,7 +302,7 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         states, done, _, _ = found[0]
         p = name_steps(states, done, encoding, fixed)
         return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
-                          max_crossings=max_crossings)
+                          max_crossings=max_crossings, grasps_requested=False)
     ranked = _name_all(found, encoding, fixed)
     return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log,
                       max_crossings=max_crossings)
@@ -313,11 +316,13 @@ def _name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:
         for s in states[:-1]:
             distinct.setdefault(s, None)
     order = list(distinct)
-    moves = dict(zip(order, successors(order, encoding, fixed))) if order else {}
+    regions = any(gm is None for _, _, gm, _ in found)
+    moves = dict(zip(order, successors(order, encoding, fixed, regions=regions))) if order else {}
     out = []
     for states, done, gm, cost in found:
-        p = name_steps(states, done, encoding, fixed, moves=[moves[s] for s in states[:-1]])
-        out.append(with_grasps(p, gm, cost))
+        p = name_steps(states, done, encoding, fixed, regions=gm is None,
+                       moves=[moves[s] for s in states[:-1]])
+        out.append(with_grasps(p, gm, cost) if gm is not None else p)
     return out
 
 
@@ -351,6 +356,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     start = time.perf_counter()
     ctl = None
     graded_from = None  # the first horizon whose grasps are grounded
+    states_only: list = []  # the model of crossing states found at graded_from
     shortest = min_horizon  # no plan is shorter (crossing count bound, known after base)
     found: list = []
     for h in range(max_steps + 1):
@@ -380,7 +386,6 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)
         if graded_from is None:
-            states_only: list = []
             res, _ = _solve(ctl, lambda m: states_only.append(m.symbols(shown=True)))
             t2 = time.perf_counter()
             log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
@@ -408,7 +413,11 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             log.append({"horizon": h, "ground": 0.0, "solve": time.perf_counter() - t2,
                         "result": f"{len(found) - before} ranked"
                                   + (" (time limit)" if stopped else "")})
-            if len(found) >= plans or (stopped and found):
+            if stopped and not found and states_only:
+                # no grasp plan within the time: give the plan of crossing states alone
+                states, done = _read_states(states_only[-1], h)
+                return [(states, done, None, ())], log
+            if len(found) >= plans or stopped:
                 return found, log
         if mode == "multishot":
             ctl.release_external(query)

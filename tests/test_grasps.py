@@ -318,3 +318,19 @@ def test_extension_without_grasp_data_is_planned_without_grasps(cli, tmp_path):
     assert "RO_IV2(C2,C3)" in r.out and "(no grasp data)" in r.out
     r = cli("solve", "overhand", "--encoding", "pull_end_two.lp", "--ops", "raveling")
     assert r.code == 0 and "grasp: T_c- of L_{3b,r}" in r.out
+
+
+def test_rank_time_gives_the_best_found_and_says_so():
+    """Ranking a 10-crossing state takes seconds (docs/bench.md); with no time for it,
+    the plan is either the best found, marked as not proven, or the plan of crossing
+    states alone, without grasps.  N_t stays proven either way."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
+    from network_bench import random_state
+
+    r = plan(random_state(10, 1), parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")),
+             rank_time=0.0)
+    p = r.plans[0]
+    assert r.optimal and p.N_t == 6
+    assert (p.graded and not p.proven) or (not p.graded and r.grasps_requested)
