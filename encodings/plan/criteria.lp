@@ -22,13 +22,16 @@ type_rank("I",1).  type_rank("II",2).  type_rank("III",3).  type_rank("IV",4).
 
 #program grasps(t).
 
+% ---- Define: what the levels count ----------------------------------------------
 % doubtful(t-1): the grasp set used at t-1 has realizability 0.5
 doubtful(t-1) :- use(t-1,S), option(t-1,S,50).
-% ---- Tie-break: the operation of lower type, for the same edit ------------------
+
+% ---- Test: a tie-break, the operation of lower type for the same edit -------------
 % RO_I(C1) and RO_IV(C1) delete the same loop at a free end: the same edit, so the
 % same step.  Such a step is done by the operation of lower type, as the paper names
-% it (for operations that delete one crossing and do nothing else).  A rule, not a #minimize level: proving a lowest level optimal means going
-% through every plan tied on all the others.
+% it (for operations that delete one crossing and do nothing else).  A rule, not a
+% #minimize level: proving a lowest level optimal means going through every plan
+% tied on all the others.
 % rank_of(T,O,R): operation O of the state at T has type rank R (others rank 5)
 rank_of(t-1,O,R) :- op(t-1,O,Ty,_), type_rank(Ty,R).
 rank_of(t-1,O,5) :- op(t-1,O,Ty,_), not type_rank(Ty,_).
@@ -41,6 +44,7 @@ outranked(t-1,O) :- deletes_one(t-1,O,C), deletes_one(t-1,O2,C), rank_of(t-1,O,R
                     rank_of(t-1,O2,R2), R2 < R.
 :- do(t-1,O), outranked(t-1,O).
 
+% ---- Optimize ----------------------------------------------------------------------
 #minimize { 1@4,t-1 : do(t-1,_) }.
 #minimize { 1@3,t-1,K : take(t-1,K) }.
 #minimize { 1@2,t-1 : doubtful(t-1) }.

@@ -2,8 +2,8 @@
 % (paper sections 4 and 5; MODEL.md sections 5 and 6).
 %
 % knotasp grounds grasps(t) with region(t-1) (the operation files' crossing regions)
-% and options(t-1) (grasp/options.lp) once the horizon has a plan of crossing states, so the search
-% for the fewest transitions never pays for grasps.
+% and options(t-1) (grasp/options.lp) once the horizon has a plan of crossing states,
+% so the search for the fewest transitions never pays for grasps.
 %
 % Input (facts given by knotasp):
 %   grasped(K)       a manipulator holds segment K of the initial state (the knot
