@@ -49,20 +49,23 @@ class Encoding:
     kinds: tuple[str, ...] = ("raveling",)
     extra: tuple[str, ...] = field(default_factory=tuple)
 
-    def texts(self, plan: bool = False) -> list[tuple[str, str]]:
+    def texts(self, plan: bool = False, grasps: bool | None = None) -> list[tuple[str, str]]:
         """``(name, text)`` of every file to load, in order.
 
         With ``plan``, the planning files of ``encodings/plan/`` (horizon, effects,
-        goal, grasps, criteria, what to show) replace ``show.lp``.  Built-in files are read once per
-        process; extension files are read at every call, so that an edited file is
-        seen (e.g. in a notebook)."""
+        goal, grasps, criteria, what to show) replace ``show.lp``.  The grasp files
+        of ``encodings/grasp/`` come with ``plan``, or when ``grasps`` says so (a
+        network never needs them).  Built-in files are read once per process;
+        extension files are read at every call, so that an edited file is seen (e.g.
+        in a notebook)."""
         out = [("state.lp", _builtin("state.lp"))]
         if "crossing" in self.kinds or self.extra:
             out.append(("faces.lp", _builtin("faces.lp")))
         for name in _builtin_ops():
             if any(name.startswith(_PREFIX[k]) for k in self.kinds):
                 out.append((f"ops/{name}", _builtin(f"ops/{name}")))
-        out.extend((f"grasp/{n}", _builtin(f"grasp/{n}")) for n in GRASP_FILES)
+        if plan if grasps is None else grasps:
+            out.extend((f"grasp/{n}", _builtin(f"grasp/{n}")) for n in GRASP_FILES)
         for name in self.extra:
             path = Path(name)
             if path.is_file():
@@ -78,10 +81,10 @@ class Encoding:
             out.append(("show.lp", _builtin("show.lp")))
         return out
 
-    def add_to(self, ctl, plan: bool = False) -> None:
+    def add_to(self, ctl, plan: bool = False, grasps: bool | None = None) -> None:
         """Add every file to the ``base`` part of a clingo Control (each file opens its
         own ``#program`` parts).  A syntax error names the file."""
-        for name, text in self.texts(plan):
+        for name, text in self.texts(plan, grasps):
             try:
                 ctl.add("base", [], text)
             except RuntimeError as e:

@@ -10,7 +10,7 @@ operation; it decides nothing about which operations apply.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 import time
 
@@ -74,7 +74,7 @@ STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
 def _control(encoding: Encoding, facts: list[str], steps: list[int],
              parts=("step", "name")) -> clingo.Control:
     ctl = clingo.Control(["--warn=none"])
-    encoding.add_to(ctl)
+    encoding.add_to(ctl, grasps="options" in parts)
     ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])] + [(part, [clingo.Number(t)]) for t in steps
                                  for part in parts])
@@ -109,6 +109,18 @@ def operation_name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
 
     Number arguments are crossings of the source state; ``new(I)`` arguments are new
     crossings, named by their numbers in the target (``new_number``), in that order."""
+    if not new_number:
+        return _plain_name(sym)
+    return _name(sym, new_number)
+
+
+@lru_cache(maxsize=1 << 16)
+def _plain_name(sym: clingo.Symbol) -> str:
+    """The name of an operation that adds no crossing (the same in every state)."""
+    return _name(sym, {})
+
+
+def _name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
     args = []
     new = []
     for a in sym.arguments:
