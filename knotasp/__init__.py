@@ -6,8 +6,11 @@ The Python API, usable from a notebook::
     s = knotasp.parse("E_l-C1+-C2+-C3+-C1+-C2+-C3+-E_r")   # layers inferred
     knotasp.describe(s)["faces"]
     task = knotasp.load("overhand")                        # a bundled knot file
-    result = knotasp.solve(task)                           # fewest transitions, proven
-    result.plans[0].operations      # ['RO_IV(C3)', 'RO_IV(C2)', 'RO_I(C1)']
+    result = knotasp.solve(task, plans=3)                  # the 3 best, ranked
+    best = result.plans[0]
+    best.operations                 # ['RO_IV(C3)', 'RO_IV(C2)', 'RO_I(C1)']
+    [str(g) for s in best.steps for g in s.grasps]   # ['T_c- of L_{3b,r}', ...]
+    best.N_t, best.N_c, best.N_m, best.realizability # (3, 0, 1, 1.0)
 """
 
 __version__ = "0.1.0"
@@ -17,7 +20,8 @@ from .errors import KnotaspError, KnotaspInputError
 from .knotfile import KnotTask, load, loads
 from .notation import parse_state
 from .planarity import faces, infer_layers, is_realizable
-from .planner import Plan, PlanResult, plan, solve
+from .manipulation import Grasp, Plan, Step
+from .planner import PlanResult, plan, solve
 from .state import Passage, State
 
 
@@ -26,6 +30,6 @@ def parse(text: str) -> State:
     return infer_layers(parse_state(text))
 
 
-__all__ = ["KnotTask", "KnotaspError", "KnotaspInputError", "Passage", "Plan", "PlanResult",
-           "State", "describe", "faces", "infer_layers", "is_realizable", "load", "loads",
-           "parse", "parse_state", "plan", "solve"]
+__all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "Passage", "Plan",
+           "PlanResult", "State", "Step", "describe", "faces", "infer_layers",
+           "is_realizable", "load", "loads", "parse", "parse_state", "plan", "solve"]
