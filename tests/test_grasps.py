@@ -334,3 +334,27 @@ def test_rank_time_gives_the_best_found_and_says_so():
     p = r.plans[0]
     assert r.optimal and p.N_t == 6
     assert (p.graded and not p.proven) or (not p.graded and r.grasps_requested)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(), st.sampled_from([(), ("left",), ("right",)]),
+       st.sampled_from([[], ["right"], ["left", "right"]]), st.sampled_from([None, 1, 2]))
+def test_every_ranked_plan_passes_check_plan(s, fixed, grasped, manipulators):
+    """Random states raveled to the straight rope, with random fixed ends, initial
+    grasps and manipulator limits: each of the 2 best plans replays in check-plan
+    with its grasps and criteria, and keeps the limit."""
+    grasped = [g for g in grasped if g not in fixed]
+    enc = Encoding(("raveling", "arranging"))
+    text = (f"initial: {s.notation()}\ngoal: E_l-E_r\nfixed: {json.dumps(list(fixed))}\n"
+            f"grasped: {json.dumps(grasped)}\n")
+    task = loads(text)
+    r = plan(task.initial, task.goal, encoding=enc, fixed=task.fixed, grasped=task.grasped,
+             manipulators=manipulators, plans=2)
+    for p in r.plans:
+        j = p.to_json()
+        assert manipulators is None or j["N_m"] <= manipulators
+        v = check_plan(task, j["operations"], j["states"], enc,
+                       grasps=[st_["grasps"] for st_ in j["steps"]],
+                       criteria={k: j[k] for k in ("N_c", "N_m", "realizability")},
+                       manipulators=manipulators)
+        assert v.valid, (v.message, j)
