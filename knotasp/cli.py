@@ -187,7 +187,8 @@ def render_ranking(plans) -> list[str]:
     return ["  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
 
 
-def render_plan(task, result, ops: str, manipulators, max_crossings: int | None) -> str:
+def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
+                asked: int = 1, max_steps: int = MAX_STEPS) -> str:
     """The plan as text: the operations on one line, the criteria, then the states
     with each step's grasps; with several plans, first their ranking (Table 2)."""
     p = result.plans[0]
@@ -196,10 +197,15 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None)
              + (f", grasped: {', '.join(task.grasped)}" if task.grasped else "")
              + (f", manipulators: {manipulators}" if manipulators else "")]
     bound = f" among states of at most {max_crossings} crossings" if max_crossings else ""
-    if len(result.plans) > 1:
+    if asked > 1:
         lines.append(f"{len(result.plans)} plans, best first: fewest N_t, then N_c, then "
                      f"best realizability, then fewest max N_m (* = a new grasp)")
         lines += render_ranking(result.plans)
+        if len(result.plans) < asked and all(q.proven for q in result.plans):
+            lines.append(f"(only {len(result.plans)} plans of up to {max_steps} transitions"
+                         + (f" through states of at most {max_crossings} crossing"
+                            + ("s" if max_crossings != 1 else "") if max_crossings else "")
+                         + ")")
         late = [str(i) for i, q in enumerate(result.plans, 1) if not q.proven]
         if late:
             lines.append(f"plan {', '.join(late)}: the best found within --rank-time, not "
@@ -268,7 +274,8 @@ def cmd_solve(args) -> int:
         # the crossing bound restricts the search only if some operation adds crossings
         bounded = "crossing" in kinds or bool(enc.extra)
         print(render_plan(task, result, ",".join(kinds), manipulators,
-                          result.max_crossings if bounded else None))
+                          result.max_crossings if bounded else None, args.plans,
+                          args.max_steps))
     return 0
 
 

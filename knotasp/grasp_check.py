@@ -52,15 +52,22 @@ def _segment(state: State, name: str, step: int) -> int:
     return names.index(name)
 
 
-def check_grasps(seq: list[State], terms: list[str], claims: list[list[dict]],
+def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dict]],
                  encoding: Encoding, fixed=(), grasped=(), manipulators: int | None = None,
                  stated: dict | None = None, operations: list[str] | None = None) -> dict:
     """Check the grasps ``claims[t]`` (``{"segment", "motion"}``; motion ``None`` for
-    a grasp held still) of a plan whose states ``seq`` and operation terms ``terms``
-    replay.  Returns the plan's ``N_c``, ``N_m`` and ``realizability``; raises
+    a grasp held still) of a plan whose states ``seq`` replay, ``terms[t]`` being the
+    operations (terms) that step t may stand for: one name with the same result.
+    Returns the plan's ``N_c``, ``N_m`` and ``realizability``; raises
     :class:`GraspError` at the first claim that does not hold."""
     n = len(terms)
-    sets = grasp_sets(list(zip(seq, terms)), encoding, fixed)
+    items = [(seq[t], term) for t, ts in enumerate(terms) for term in ts]
+    flat = dict(zip(items, grasp_sets(items, encoding, fixed)))
+    # per step: the grasp sets of any of its operations; None if none is graded
+    sets = []
+    for t, ts in enumerate(terms):
+        graded = [flat[(seq[t], term)] for term in ts if flat[(seq[t], term)] is not None]
+        sets.append([x for g in graded for x in g] if graded else None)
     facts = problem_facts(seq[0], seq[1:] or seq, fixed, max(s.n for s in seq),
                           grasped_segments(seq[0], grasped), manipulators)
     ctl = clingo.Control(["--warn=none"])
@@ -79,6 +86,7 @@ def check_grasps(seq: list[State], terms: list[str], claims: list[list[dict]],
     ctl.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
     assume = []
     for t, (term, claim) in enumerate(zip(terms, claims)):
+        term = set(term)
         step = t + 1
         state = seq[t]
         moving, still = set(), set()
@@ -107,7 +115,8 @@ def check_grasps(seq: list[State], terms: list[str], claims: list[list[dict]],
             raise GraspError(step, f"step {step}: needs {len(moving) + len(still)} "
                                    f"manipulators, the task has {manipulators}")
         for s in at_step("do", 2, t):
-            assume.append((s, str(s.arguments[1]) == term))
+            if str(s.arguments[1]) not in term:
+                assume.append((s, False))
         for s in at_step("moved_by", 4, t):
             a = s.arguments
             assume.append((s, (a[1].number, a[2].name, a[3].string) in moving))

@@ -158,7 +158,9 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
                                       f"from {cur}; the plan must give its \"states\"", i, seq)
         cur = stated[i] if stated is not None else m.target
         seq.append(cur)
-        terms.append(m.term)
+        # every operation of that name with the same result may be the one meant
+        # (RO_IV(C1) at either end of E_l-C1-...-C1-E_r)
+        terms.append([x.term for x in named if x.code == m.code])
         met = meet(cur)
     if met < len(vias):
         return Verdict(False, f"the plan never meets via state {met + 1} "
