@@ -154,7 +154,8 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     given, are the successors of ``states[:-1]`` (see :func:`_name_all`)."""
     steps = []
     if moves is None:
-        moves = successors(states[:-1], encoding, fixed, regions=regions)
+        moves = successors(states[:-1], _naming_encoding(encoding, [states]), fixed,
+                           regions=regions)
     for t, moves in enumerate(moves):
         key = states[t + 1].key()
         same = sorted((m for m in moves if m.key == key),
@@ -308,6 +309,18 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
                       max_crossings=max_crossings)
 
 
+def _naming_encoding(encoding: Encoding, sequences) -> Encoding:
+    """The encoding restricted to the kinds the steps of ``sequences`` can be: an
+    operation that makes a step from n to n' crossings is raveling (n' < n),
+    arranging (n' = n) or crossing (n' > n), so the operations making the same step
+    are all of one kind, and naming needs no other (extension files stay)."""
+    needed = set()
+    for states in sequences:
+        for a, b in zip(states, states[1:]):
+            needed.add("raveling" if b.n < a.n else "arranging" if b.n == a.n else "crossing")
+    return Encoding(tuple(k for k in encoding.kinds if k in needed), encoding.extra)
+
+
 def _name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:
     """Name the found plans (one clingo call for the states of all of them), with
     their grasps."""
@@ -317,7 +330,8 @@ def _name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:
             distinct.setdefault(s, None)
     order = list(distinct)
     regions = any(gm is None for _, _, gm, _ in found)
-    moves = dict(zip(order, successors(order, encoding, fixed, regions=regions))) if order else {}
+    enc = _naming_encoding(encoding, [states for states, *_ in found])
+    moves = dict(zip(order, successors(order, enc, fixed, regions=regions))) if order else {}
     out = []
     for states, done, gm, cost in found:
         p = name_steps(states, done, encoding, fixed, regions=gm is None,
