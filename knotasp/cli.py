@@ -211,7 +211,7 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
             lines.append(f"plan {', '.join(late)}: the best found within --rank-time, not "
                          f"proven to be the next best")
         lines.append("")
-        lines.append("plan 1:")
+        lines.append("plan 1 in detail:")
     lines.append("plan: " + (" \u2192 ".join(p.operations) or "(empty: the initial state "
                                                               "is the goal)"))
     lines.append(f"N_t = {p.N_t}" + (f" (optimal: no plan has fewer transitions{bound})"
