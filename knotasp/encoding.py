@@ -23,7 +23,7 @@ KINDS = ("raveling", "arranging", "crossing")
 #: the planning files, in load order (encodings/plan/)
 PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "grasps.lp", "criteria.lp", "show.lp")
 #: the grasp files (encodings/grasp/): unit motions, the realizability table, and the
-#: grasp sets of each operation (program part region(t))
+#: grasp sets of the operation chosen at a step (program part options(t))
 GRASP_FILES = ("motions.lp", "realizability.lp", "options.lp")
 _PREFIX = {"raveling": "ravel_", "arranging": "arrange_", "crossing": "cross_"}
 

@@ -12,12 +12,11 @@ gives N_c, max N_m and the realizability, which must agree with any the plan sta
 from __future__ import annotations
 
 import re
-from math import prod
 
 import clingo
 
 from .encoding import Encoding
-from .manipulation import MOTION_NAMES, motion_name
+from .manipulation import MOTION_NAMES, GraspModel, Plan, Step, motion_name, with_grasps
 from .planner import (_criteria_part, _grasp_parts, _horizon_parts, grasped_segments,
                       problem_facts)
 from .state import State
@@ -136,15 +135,13 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
         raise GraspError(None, "the grasps do not carry over from step to step: a grasp "
                                "held still must be on a piece of rope held before, outside "
                                "the operation's crossing region, within the manipulator limit")
-    syms = found[-1]
-    values = [s.arguments[1].number / 100 for s in syms if s.name == "step_value"]
-    at_once: dict[int, set] = {}
-    for s in syms:
-        if s.name in ("moved_by", "hold"):
-            at_once.setdefault(s.arguments[0].number, set()).add(s.arguments[1].number)
-    got = {"N_c": sum(1 for s in syms if s.name == "take"),
-           "N_m": max(map(len, at_once.values()), default=0),
-           "realizability": prod(values)}
+    gm = GraspModel()
+    for s in found[-1]:
+        gm.add(s)
+    # the criteria as a plan reports them (manipulation.Plan)
+    graded = with_grasps(Plan(seq, [Step(name, "", "") for name in operations or
+                                    ["?"] * n]), gm)
+    got = {"N_c": graded.N_c, "N_m": graded.N_m, "realizability": graded.realizability}
     for key, value in (stated or {}).items():
         if value is not None and key in got and abs(value - got[key]) > 1e-9:
             raise GraspError(None, f"the plan says {key} = {value:g}, its grasps give "

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 from math import prod
 
 from .state import State
+from .successors import named_region
 
 #: how the encodings' motion terms are printed (grasp/motions.lp)
 MOTION_NAMES = {"t_c": "T_c", "t_p": "T_p", "r_c": "R_c", "r_p": "R_p"}
@@ -173,8 +174,7 @@ def with_grasps(plan: Plan, gm: GraspModel, cost=()) -> Plan:
                         (t, k) in gm.new)
                   for k, m, d in sorted(gm.moved.get(t, []))]
         grasps += [Grasp(names[k], None, None, False) for k in sorted(gm.held.get(t, []))]
-        region = tuple((role, names[k]) for role, k in sorted(
-            gm.region.get(t, []), key=lambda r: (r[1], r[0])))
+        region = named_region(plan.states[t], gm.region.get(t, []))
         steps.append(replace(step, grasps=tuple(grasps), no_grasp_data=t not in gm.used,
                              region=region or step.region))
     return Plan(plan.states, steps, graded=True, cost=tuple(cost), proven=gm.proven)

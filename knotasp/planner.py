@@ -156,9 +156,9 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     if moves is None:
         moves = successors(states[:-1], _naming_encoding(encoding, [states]), fixed,
                            regions=regions)
-    for t, moves in enumerate(moves):
+    for t, here in enumerate(moves):
         key = states[t + 1].key()
-        same = sorted((m for m in moves if m.key == key),
+        same = sorted((m for m in here if m.key == key),
                       key=lambda m: (_type_rank(m.type), m.name))
         if done is not None:
             same.sort(key=lambda m: m.term != done[t])
@@ -334,8 +334,7 @@ def _name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:
     moves = dict(zip(order, successors(order, enc, fixed, regions=regions))) if order else {}
     out = []
     for states, done, gm, cost in found:
-        p = name_steps(states, done, encoding, fixed, regions=gm is None,
-                       moves=[moves[s] for s in states[:-1]])
+        p = name_steps(states, done, encoding, fixed, moves=[moves[s] for s in states[:-1]])
         out.append(with_grasps(p, gm, cost) if gm is not None else p)
     return out
 

@@ -104,6 +104,13 @@ def _apply(state: State, e: _Edit) -> tuple[State, dict]:
     return State(tuple(ps)), ids
 
 
+def named_region(state: State, region) -> tuple[tuple[str, str], ...]:
+    """A crossing region's ``(role, segment number)`` pairs as ``(role, segment
+    name)`` pairs of ``state``, in walk order."""
+    return tuple((role, state.segment_name(k))
+                 for role, k in sorted(region, key=lambda r: (r[1], r[0])))
+
+
 def operation_name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
     """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``.
 
@@ -185,8 +192,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             renum = raw.numbering()
             code = tuple((renum[p.crossing], p.sign, p.layer) for p in raw.passages)
             new_number = {x: renum[i] for x, i in new_ids.items()}
-            region = tuple((role, s.segment_name(k)) for role, k in sorted(
-                e.region, key=lambda r: (r[1], r[0])))
+            region = named_region(s, e.region)
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
                               code, str(key), region))
         moves.sort(key=lambda m: m.term)
