@@ -5,15 +5,19 @@
 % for planning, t is a time step.  MODEL.md sections 1 and 2.
 %
 % ---------------------------------------------------------------------------------
-% Input (facts given by knotasp)
-%   at(t,P,C,L)     position P (1..M) of the walk from E_l is a passage through
-%                   crossing C with layer L: a (above) or b (below)
-%   sign(t,C,G)     crossing C has the paper's type G: "+" (left-hand helix) or "-"
+% Input (facts given by knotasp, or derived by plan/effects.lp for a later step)
+%   crossing(t,C,O,U,G)  crossing C has the paper's type G ("+", the left-hand helix,
+%                   or "-"); the rope passes it above at position O and below at
+%                   position U of the walk from E_l (positions 1..M)
 %   len(t,M)        the walk has M = 2n passages; E_l is position 0, E_r is M+1
 %   fixed(E)        end E (left or right) is held by a fixture (the same at every t)
+% One fact per crossing rather than one per passage: a state of n crossings is n+1
+% facts, and reading facts is a good part of what clingo spends on a large network.
 % ---------------------------------------------------------------------------------
 
 % Program parts (every encoding file uses these names):
+%   state(t)  at/4 and sign/3 below, the passages of the state at t (grounded as soon
+%             as the state at t exists; for a plan, before the operations on it)
 %   step(t)   the state at t and the operations that apply to it: op(t,O,Type,Kind)
 %             and its effect (ops/*.lp, introduced in ops/ravel_i.lp)
 %   name(t)   label(t,O,N): operation O of the state at t is printed N, e.g.
@@ -33,57 +37,53 @@
 %   grasps(t) the grasps of transition t-1 -> t (plan/grasps.lp, plan/criteria.lp)
 % ---------------------------------------------------------------------------------
 
+#program state(t).
+
+% ---- Define: passages and layers ------------------------------------------------
+
+% at(t,P,C,L): position P of the walk is a passage through crossing C with layer L,
+% a (above) or b (below).  sign(t,C,G): crossing C has type G.
+at(t,O,C,a) :- crossing(t,C,O,_,_).
+at(t,U,C,b) :- crossing(t,C,_,U,_).
+sign(t,C,G) :- crossing(t,C,_,_,G).
+
 #program step(t).
 
-% ---- Define: positions, segments, layers -----------------------------------------
-
-% seg(t,K): segment K joins positions K and K+1; the paper names it L_{x,y}
-seg(t,0..M) :- len(t,M).
-
-% joins(t,K,P,Q): segment K joins the passages at P = K and Q = K+1, both crossings
-joins(t,K,K,K+1) :- at(t,K,_,_), at(t,K+1,_,_).
+% Segment K joins positions K and K+1 (0 is E_l, M+1 is E_r); the paper names it
+% L_{x,y}.  Segments 1..M-1 join two passages; 0 and M are the tails at the ends.
 
 % loop(t,K): segment K joins the two passages of one crossing (a loop)
 loop(t,K) :- at(t,K,C,_), at(t,K+1,C,_).
 
-% over(t,P) / under(t,P): the passage at P is above / below the other one
-over(t,P)  :- at(t,P,_,a).
-under(t,P) :- at(t,P,_,b).
-
 % above_both(t,K) / below_both(t,K): segment K is above (below) at both its crossings
-above_both(t,K) :- joins(t,K,P,Q), over(t,P), over(t,Q).
-below_both(t,K) :- joins(t,K,P,Q), under(t,P), under(t,Q).
+above_both(t,K) :- at(t,K,_,a), at(t,K+1,_,a).
+below_both(t,K) :- at(t,K,_,b), at(t,K+1,_,b).
 
-% ---- Define: darts and the rotation system ----------------------------------------
+% ---- Define: faces, from the rotation at each crossing -----------------------------
 % A dart walks a segment: d(K,f) forward (from position K to K+1), d(K,b) backward.
-% Around a crossing we order the four darts that leave it: from position P the rope
-% leaves forward by d(P,f) and backward by d(P-1,b).
-% ccw(t,D,E): around its crossing, the leaving dart E follows D counter-clockwise.
-% For the over passage O and the under passage U of a crossing, in that order:
-%   knot sign +1 (paper's "-"):  O forward, U forward, O backward, U backward
-%   knot sign -1 (paper's "+"):  O forward, U backward, O backward, U forward
+% From position P the rope leaves its crossing forward by d(P,f) and backward by
+% d(P-1,b).  Counter-clockwise around a crossing, with O the over passage and U the
+% under passage, the four leaving darts are (the rotation system of the diagram):
+%   knot sign +1 (paper's "-"):  d(O,f), d(U,f), d(O-1,b), d(U-1,b)
+%   knot sign -1 (paper's "+"):  d(O,f), d(U-1,b), d(O-1,b), d(U,f)
 % (README, "Sign convention": the paper's "+" is the left-hand helix, sign -1.)
-
-% cross(t,O,U,G): the over passage at O and the under passage at U make a crossing of
-% type G (one atom per pair of positions, whichever crossing it is)
-cross(t,O,U,G) :- at(t,O,C,a), at(t,U,C,b), sign(t,C,G).
-
-ccw(t,d(O,f),d(U,f))     :- cross(t,O,U,"-").
-ccw(t,d(U,f),d(O-1,b))   :- cross(t,O,U,"-").
-ccw(t,d(O-1,b),d(U-1,b)) :- cross(t,O,U,"-").
-ccw(t,d(U-1,b),d(O,f))   :- cross(t,O,U,"-").
-ccw(t,d(O,f),d(U-1,b))   :- cross(t,O,U,"+").
-ccw(t,d(U-1,b),d(O-1,b)) :- cross(t,O,U,"+").
-ccw(t,d(O-1,b),d(U,f))   :- cross(t,O,U,"+").
-ccw(t,d(U,f),d(O,f))     :- cross(t,O,U,"+").
-
-% ---- Define: faces ----------------------------------------------------------------
+%
 % next(t,D,E): E follows D on the boundary of the face on D's left.  D arrives at a
-% crossing where its reverse leaves; the face goes on by the leaving dart just
-% clockwise of that reverse.  At an end the face turns back along the same segment.
+% crossing where its reverse R leaves; the face goes on by the leaving dart E just
+% before R in the counter-clockwise order (that is, just clockwise of R).  So each
+% consecutive pair "E, R" of a rotation above gives next(reverse of R, E): four per
+% crossing.  At an end the face turns back along the same segment.
+% (Faces are orbits of next/3; faces.lp builds them whole where they are needed.
+% The operations here need only bigons and triangles, which next/3 tells locally.)
 
-next(t,d(K,f),E) :- ccw(t,E,d(K,b)).
-next(t,d(K,b),E) :- ccw(t,E,d(K,f)).
+next(t,d(U,b),d(O,f))     :- crossing(t,_,O,U,"-").   % d(O,f) before d(U,f)
+next(t,d(O-1,f),d(U,f))   :- crossing(t,_,O,U,"-").   % d(U,f) before d(O-1,b)
+next(t,d(U-1,f),d(O-1,b)) :- crossing(t,_,O,U,"-").   % d(O-1,b) before d(U-1,b)
+next(t,d(O,b),d(U-1,b))   :- crossing(t,_,O,U,"-").   % d(U-1,b) before d(O,f)
+next(t,d(U-1,f),d(O,f))   :- crossing(t,_,O,U,"+").   % d(O,f) before d(U-1,b)
+next(t,d(O-1,f),d(U-1,b)) :- crossing(t,_,O,U,"+").   % d(U-1,b) before d(O-1,b)
+next(t,d(U,b),d(O-1,b))   :- crossing(t,_,O,U,"+").   % d(O-1,b) before d(U,f)
+next(t,d(O,b),d(U,f))     :- crossing(t,_,O,U,"+").   % d(U,f) before d(O,f)
 next(t,d(M,f),d(M,b)) :- len(t,M).
 next(t,d(0,b),d(0,f)) :- len(t,_).
 

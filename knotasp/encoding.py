@@ -104,14 +104,17 @@ def _builtin_ops() -> tuple[str, ...]:
 
 
 def state_facts(t: int, state: State, out: list[str]) -> None:
-    """Append the facts of ``state`` as the state at step ``t`` (see state.lp)."""
+    """Append the facts of ``state`` as the state at step ``t`` (see state.lp): its
+    length and one ``crossing(t,C,O,U,G)`` per crossing (over at O, under at U)."""
     out.append(f"len({t},{len(state.passages)}).")
-    signs = {}
+    over: dict[int, int] = {}
+    under: dict[int, int] = {}
     for i, p in enumerate(state.passages, start=1):
-        out.append(f"at({t},{i},{p.crossing},{p.layer}).")
-        signs[p.crossing] = p.sign
-    for c, g in signs.items():
-        out.append(f'sign({t},{c},"{g}").')
+        (over if p.layer == "a" else under)[p.crossing] = i
+    if len(over) != len(under) or len(over) * 2 != len(state.passages):
+        raise ValueError(f"state_facts needs a state with layers: {state.notation()}")
+    signs = {p.crossing: p.sign for p in state.passages}
+    out.extend(f'crossing({t},{c},{o},{under[c]},"{signs[c]}").' for c, o in over.items())
 
 
 def fixed_facts(fixed) -> list[str]:

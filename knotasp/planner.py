@@ -214,10 +214,11 @@ def _solve(ctl: clingo.Control, on_model, deadline: float | None = None):
 
 def _horizon_parts(t: int) -> list:
     """The program parts horizon ``t`` adds (plan/horizon.lp): the operations of the
-    state at t-1, the transition to t, the targets met at t, and the goal test."""
+    state at t-1, the transition to t, the passages of the state at t, the targets met
+    at t, and the goal test."""
     n = clingo.Number
     parts = [("step", [n(t - 1)]), ("trans", [n(t)])] if t > 0 else []
-    return parts + [("target", [n(t)]), ("check", [n(t)])]
+    return parts + [("state", [n(t)]), ("target", [n(t)]), ("check", [n(t)])]
 
 
 def _grasp_parts(t: int) -> list:

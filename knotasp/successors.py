@@ -72,7 +72,7 @@ STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
 
 
 def _control(encoding: Encoding, facts: list[str], steps: list[int],
-             parts=("step", "name")) -> clingo.Control:
+             parts=("state", "step", "name")) -> clingo.Control:
     ctl = clingo.Control(["--warn=none"])
     encoding.add_to(ctl, grasps="options" in parts)
     ctl.add("base", [], "\n".join(facts))
@@ -150,7 +150,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     for t, s in enumerate(states):
         state_facts(t, s, facts)
     t1 = time.perf_counter()
-    parts = ("step", "name", "region") if regions else ("step", "name")
+    parts = ("state", "step", "name", "region") if regions else ("state", "step", "name")
     ctl = _control(encoding, facts, list(range(len(states))), parts)
     t2 = time.perf_counter()
     edits: list[dict] = [dict() for _ in states]
@@ -224,7 +224,7 @@ def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
     for t, (s, term) in enumerate(items):
         state_facts(t, s, facts)
         facts.append(f"chosen({t},{term}).")
-    ctl = _control(encoding, facts, list(range(len(items))), ("step", "region", "options"))
+    ctl = _control(encoding, facts, list(range(len(items))), ("state", "step", "region", "options"))
     out: list = [[] for _ in items]
     graded = set()
     with ctl.solve(yield_=True) as handle:

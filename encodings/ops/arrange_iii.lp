@@ -9,10 +9,11 @@
 
 #program step(t).
 
-% triangle(t,K1,K2,K3): segments K1 < K2, K3 are the sides of a face of three sides
+% triangle(t,K1,K2,K3): segments K1 < K2, K3 are the sides of a face of three sides,
+% none of them a tail (0 < K1; K2, K3 < M)
 triangle(t,K1,K2,K3) :- next(t,d(K1,X1),d(K2,X2)), next(t,d(K2,X2),d(K3,X3)),
     next(t,d(K3,X3),d(K1,X1)), K1 < K2, K1 < K3, K2 != K3,
-    joins(t,K1,_,_), joins(t,K2,_,_), joins(t,K3,_,_).
+    K1 > 0, K2 < M, K3 < M, len(t,M).
 
 % tri_ok(t,K1,K2,K3): three corners at three crossings, and the layer pattern of RO_III.
 % Each pair of corners are the two ends of one side, so the corners are three
@@ -37,11 +38,11 @@ region(t,ao_iii(K1,K2,K3),middle,K) :- tri_ok(t,K1,K2,K3), K = (K1;K2;K3),
 
 #program name(t).
 
-% tri_cross(t,K1,K2,K3,C): C is a crossing at a corner of the triangle
-tri_cross(t,K1,K2,K3,C) :- tri_ok(t,K1,K2,K3), at(t,X,C,_), X = (K1;K2;K3).
-tri_cross(t,K1,K2,K3,C) :- tri_ok(t,K1,K2,K3), at(t,X+1,C,_), X = (K1;K2;K3).
+% corners(t,O,A,B,C): the corners of O's triangle; side K1 joins A and B, and the
+% third corner C is the end of side K2 that is neither
+corners(t,ao_iii(K1,K2,K3),A,B,C) :- tri_ok(t,K1,K2,K3), at(t,K1,A,_), at(t,K1+1,B,_),
+    at(t,(K2;K2+1),C,_), C != A, C != B.
 
 % label(t,O,N): O is written N in output, here AO_III(Ci,Cj,Ck) with i < j < k
-label(t,ao_iii(K1,K2,K3),ao_iii(I,J,K)) :- tri_ok(t,K1,K2,K3),
-    I = #min{ C : tri_cross(t,K1,K2,K3,C) }, K = #max{ C : tri_cross(t,K1,K2,K3,C) },
-    tri_cross(t,K1,K2,K3,J), J != I, J != K.
+label(t,O,ao_iii(I,J,K)) :- corners(t,O,A,B,C),
+    I = #min{ A; B; C }, K = #max{ A; B; C }, J = A + B + C - I - K.

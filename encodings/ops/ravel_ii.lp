@@ -7,9 +7,10 @@
 
 #program step(t).
 
-% bigon(t,K1,K2): segments K1 < K2 are the two sides of a face with two sides
+% bigon(t,K1,K2): segments K1 < K2 are the two sides of a face with two sides, and
+% neither is a tail (0 < K1, K2 < M): each joins two passages
 bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y)), next(t,d(K2,Y),d(K1,X)), K1 < K2,
-                  joins(t,K1,_,_), joins(t,K2,_,_).
+                  K1 > 0, K2 < M, len(t,M).
 
 % the operation is known by its two segments; it is named by its crossings (below)
 op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1),
@@ -36,4 +37,6 @@ after_name(upper,upper_after).    after_name(lower,lower_after).
 
 % RO_II(Ci,Cj), i < j
 label(t,ro_ii(K1,K2),ro_ii(I,J)) :- op(t,ro_ii(K1,K2),"II",raveling),
-    at(t,K1,C1,_), at(t,K1+1,C2,_), I = #min{C1;C2}, J = #max{C1;C2}.
+    at(t,K1,I,_), at(t,K1+1,J,_), I < J.
+label(t,ro_ii(K1,K2),ro_ii(I,J)) :- op(t,ro_ii(K1,K2),"II",raveling),
+    at(t,K1,J,_), at(t,K1+1,I,_), I < J.

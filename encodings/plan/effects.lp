@@ -31,7 +31,7 @@ kept(t,P)    :- w(t,P,C,_), not gone(t,C).
 dropped(t,P) :- w(t,P,C,_), gone(t,C).
 
 % n_put(t,K,N): N new passages go into segment K of step t-1
-n_put(t,K,N) :- seg(t-1,K), N = #count{ R : put(t,K,R,_,_) }.
+n_put(t,K,N) :- len(t-1,M), K = 0..M, N = #count{ R : put(t,K,R,_,_) }.
 
 % size(t,N): the new walk has N passages.  A walk longer than max_len(L) (given by
 % knotasp: 2 x the crossing bound) is not a state the plan may visit; bounding the
@@ -65,6 +65,5 @@ firsts(t,N,K)   :- firsts(t,N-1,K), raw(t,N,_,_), not first(t,N).
 % renum(t,C,K): crossing C of the new walk is numbered K
 renum(t,C,K) :- raw(t,N,C,_), first(t,N), firsts(t,N,K).
 
-% ---- Define: the state at t (the input of step(t), see state.lp) -------------------
-at(t,N,K,L) :- raw(t,N,C,L), renum(t,C,K).
-sign(t,K,G) :- raw_sign(t,C,G), renum(t,C,K).
+% ---- Define: the state at t (the input of state(t) and step(t), see state.lp) -----
+crossing(t,K,O,U,G) :- renum(t,C,K), raw(t,O,C,a), raw(t,U,C,b), raw_sign(t,C,G).
