@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import NamedTuple
 
 SIGNS = ("+", "-")
 LAYERS = ("a", "b")
@@ -24,14 +25,36 @@ FLIP = {"a": "b", "b": "a", None: None, "": ""}
 
 def code_key(code: tuple) -> tuple:
     """The identity key of a renumbered walk given as ``(crossing, sign, layer)``
-    triples (layer ``""`` when unknown): the smaller of its code and its flip's."""
-    flip = tuple((c, g, FLIP[layer]) for c, g, layer in code)
-    return min(code, flip)
+    triples (layer ``""`` when unknown): the smaller of its code and its flip's.
+
+    The two differ only in layers, so the first known layer decides: the code whose
+    first known layer is ``a`` is the smaller one."""
+    for _, _, layer in code:
+        if layer:
+            if layer == "a":
+                return code
+            return tuple((c, g, FLIP[layer]) for c, g, layer in code)
+    return code
 
 
-@dataclass(frozen=True, order=True)
-class Passage:
-    """One passage of the rope through crossing ``crossing``."""
+def walk_key(walk) -> tuple:
+    """The identity key (MODEL.md section 2) of a walk of ``(crossing, sign, layer)``
+    triples with any crossing numbers: :func:`code_key` of the walk renumbered by
+    first appearance, in one pass when the first layer is known (a network's case)."""
+    num: dict[int, int] = {}
+    first = walk[0][2] if walk else "a"
+    if first == "a":
+        return tuple([(num.setdefault(c, len(num) + 1), g, layer) for c, g, layer in walk])
+    if first == "b":
+        return tuple([(num.setdefault(c, len(num) + 1), g, FLIP[layer])
+                      for c, g, layer in walk])
+    return code_key(tuple((num.setdefault(c, len(num) + 1), g, layer or "")
+                          for c, g, layer in walk))
+
+
+class Passage(NamedTuple):
+    """One passage of the rope through crossing ``crossing`` (a named triple, so a
+    walk is cheap to build and compares as its ``(crossing, sign, layer)`` code)."""
 
     crossing: int
     sign: str
@@ -52,7 +75,7 @@ class State:
     @classmethod
     def from_tuples(cls, items) -> "State":
         """Build from ``(crossing, sign, layer)`` triples."""
-        return cls(tuple(Passage(int(c), s, l) for c, s, l in items))
+        return cls(tuple([Passage(int(c), s, l) for c, s, l in items]))
 
     # -- basic facts ---------------------------------------------------------------
     @property
@@ -103,9 +126,7 @@ class State:
 
     @cached_property
     def _key(self) -> tuple:
-        num: dict[int, int] = {}
-        return code_key(tuple((num.setdefault(p.crossing, len(num) + 1), p.sign, p.layer or "")
-                              for p in self.passages))
+        return walk_key(self.passages)
 
     def key(self) -> tuple:
         """A hashable key; equal keys mean the same state (MODEL.md section 2).

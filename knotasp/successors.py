@@ -18,24 +18,31 @@ import clingo
 
 from .encoding import Encoding, fixed_facts, state_facts
 from .errors import KnotaspError
-from .state import Passage, State, code_key
+from .state import State, walk_key
 
 
 @dataclass(frozen=True)
 class Move:
     """One applicable operation: its printed name, type, kind and result.
 
-    The result is kept as its renumbered code, ``(crossing, sign, layer)`` triples;
-    :attr:`target` builds the :class:`State` only when asked (a network asks only
-    for new states), :attr:`key` identifies it."""
+    The result is kept as the edited walk, ``(crossing, sign, layer)`` triples in
+    the source's numbering (new crossings numbered after the source's);
+    :attr:`key` identifies it, :attr:`code` renumbers it and :attr:`target` builds
+    the :class:`State`, each only when asked (a network asks for the target of new
+    states only)."""
 
     name: str
     type: str
     kind: str
-    code: tuple[tuple[int, str, str], ...]
+    walk: tuple[tuple[int, str, str], ...]
     term: str  # the operation as the encoding knows it (unique within a state)
     #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
     region: tuple[tuple[str, str], ...] = ()
+
+    @cached_property
+    def code(self) -> tuple[tuple[int, str, str], ...]:
+        """The result renumbered by first appearance, in the orientation reached."""
+        return _renumbered(self.walk)[0]
 
     @cached_property
     def target(self) -> State:
@@ -43,13 +50,13 @@ class Move:
 
     @cached_property
     def key(self) -> tuple:
-        """The target's :meth:`State.key`, from the code."""
-        return code_key(self.code)
+        """The target's :meth:`State.key`."""
+        return walk_key(self.walk)
 
     @property
     def n(self) -> int:
         """Crossings of the target."""
-        return len(self.code) // 2
+        return len(self.walk) // 2
 
 
 @dataclass
@@ -81,27 +88,36 @@ def _control(encoding: Encoding, facts: list[str], steps: list[int],
     return ctl
 
 
-def _apply(state: State, e: _Edit) -> tuple[State, dict]:
-    """The walk after edit ``e``; returns it with the numbers given to new crossings."""
-    ps = list(state.passages)
+def _apply(passages: tuple, e: _Edit, top: int) -> tuple[list, dict]:
+    """The walk after edit ``e``, as ``(crossing, sign, layer)`` triples, with the
+    numbers given to new crossings (from ``top`` + 1 on)."""
+    ps = list(passages)
     for k in sorted(e.swaps):  # swap positions k and k+1 (1-based)
         ps[k - 1], ps[k] = ps[k], ps[k - 1]
-    ps = [p for p in ps if p.crossing not in e.dels]
+    if e.dels:
+        dels = e.dels
+        ps = [p for p in ps if p[0] not in dels]
     ids: dict[str, int] = {}
     if e.ins:
-        top = max((p.crossing for p in state.passages), default=0)
         for x in sorted({str(x) for _, _, x, _ in e.ins}):
             ids[x] = top + len(ids) + 1
         # by_seg[k]: the passages inserted into segment k (after position k), by rank
         by_seg: dict[int, list] = {}
         for k, r, x, layer in e.ins:
-            by_seg.setdefault(k, []).append((r, Passage(ids[str(x)], e.signs[str(x)], layer)))
+            by_seg.setdefault(k, []).append((r, (ids[str(x)], e.signs[str(x)], layer)))
         walk = [p for _, p in sorted(by_seg.get(0, []), key=lambda a: a[0])]
         for i, p in enumerate(ps, start=1):
             walk.append(p)
             walk.extend(q for _, q in sorted(by_seg.get(i, []), key=lambda a: a[0]))
         ps = walk
-    return State(tuple(ps)), ids
+    return ps, ids
+
+
+def _renumbered(walk: list) -> tuple[tuple, dict[int, int]]:
+    """``walk`` with crossings numbered by first appearance, and that numbering."""
+    num: dict[int, int] = {}
+    code = tuple([(num.setdefault(c, len(num) + 1), g, layer) for c, g, layer in walk])
+    return code, num
 
 
 def named_region(state: State, region) -> tuple[tuple[str, str], ...]:
@@ -185,16 +201,18 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     result = []
     for s, per in zip(states, edits):
         moves = []
+        top = max((p.crossing for p in s.passages), default=0)
         for key, e in per.items():
             if not e.type:
                 continue  # effect atoms of an operation that is not applicable
-            raw, new_ids = _apply(s, e)
-            renum = raw.numbering()
-            code = tuple((renum[p.crossing], p.sign, p.layer) for p in raw.passages)
-            new_number = {x: renum[i] for x, i in new_ids.items()}
-            region = named_region(s, e.region)
+            walk, new_ids = _apply(s.passages, e, top)
+            new_number = {}
+            if new_ids:
+                renum = _renumbered(walk)[1]
+                new_number = {x: renum[i] for x, i in new_ids.items()}
+            region = named_region(s, e.region) if e.region else ()
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              code, str(key), region))
+                              tuple(walk), str(key), region))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()
