@@ -9,7 +9,9 @@ edge lists the operations that make it.
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Callable
+from contextlib import contextmanager
 
 import networkx as nx
 
@@ -34,35 +36,56 @@ def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | 
     if "crossing" in encoding.kinds and max_crossings is None:
         raise KnotaspInputError("crossing operations make the network infinite: give "
                                 "--max-crossings N", kind="usage")
-    g = nx.MultiDiGraph()
+    with _no_cyclic_gc():
+        return _breadth_first(start, encoding, fixed, max_crossings, progress)
+
+
+@contextmanager
+def _no_cyclic_gc():
+    """Pause Python's cyclic garbage collector.  A network allocates hundreds of
+    thousands of small tuples (walks and keys) and no reference cycles, so
+    reference counting frees everything, and the collector's passes over the young
+    tuples only cost time: about a sixth of the whole on a 7500-state network."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiDiGraph:
     ids: dict[tuple, int] = {start.key(): 0}
-    g.add_node(0, state=start, crossings=start.n)
+    states = [start]
+    # edges[(u, v, type)]: [kind, operation names]; put into the graph at the end
+    edges: dict[tuple, list] = {}
     frontier = [0]
     while frontier:
         nxt = []
         for i in range(0, len(frontier), BATCH):
             chunk = frontier[i:i + BATCH]
-            for u, moves in zip(chunk, successors([g.nodes[u]["state"] for u in chunk],
-                                                  encoding, fixed)):
+            for u, moves in zip(chunk, successors([states[u] for u in chunk], encoding, fixed)):
                 for m in moves:
                     if max_crossings is not None and m.n > max_crossings:
                         continue
-                    k = m.key
-                    v = ids.get(k)
+                    v = ids.get(m.key)
                     if v is None:
-                        v = ids[k] = len(ids)
-                        g.add_node(v, state=m.target, crossings=m.n)
+                        v = ids[m.key] = len(states)
+                        states.append(m.target)
                         nxt.append(v)
-                    if g.has_edge(u, v, m.type):
-                        ops = g.edges[u, v, m.type]["operations"]
-                        if m.name not in ops:
-                            ops.append(m.name)
-                    else:
-                        g.add_edge(u, v, key=m.type, type=m.type, kind=m.kind,
-                                   operations=[m.name])
+                    e = edges.get((u, v, m.type))
+                    if e is None:
+                        edges[u, v, m.type] = [m.kind, [m.name]]
+                    elif m.name not in e[1]:
+                        e[1].append(m.name)
         if progress:
-            progress(g.number_of_nodes(), g.number_of_edges())
+            progress(len(states), len(edges))
         frontier = nxt
+    g = nx.MultiDiGraph()
+    g.add_nodes_from((v, {"state": s, "crossings": s.n}) for v, s in enumerate(states))
+    g.add_edges_from((u, v, ty, {"type": ty, "kind": kind, "operations": names})
+                     for (u, v, ty), (kind, names) in edges.items())
     return g
 
 

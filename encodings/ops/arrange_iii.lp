@@ -18,9 +18,11 @@ triangle(t,K1,K2,K3) :- next(t,d(K1,X1),d(K2,X2)), next(t,d(K2,X2),d(K3,X3)),
 % tri_ok(t,K1,K2,K3): three corners at three crossings, and the layer pattern of RO_III.
 % Each pair of corners are the two ends of one side, so the corners are three
 % different crossings exactly when no side is a loop.
+% has_top / has_bottom(t,K1,K2,K3): a side of the triangle is above / below at both ends
 tri_ok(t,K1,K2,K3) :- triangle(t,K1,K2,K3), not loop(t,K1), not loop(t,K2), not loop(t,K3),
-    1 { above_both(t,K1); above_both(t,K2); above_both(t,K3) },
-    1 { below_both(t,K1); below_both(t,K2); below_both(t,K3) }.
+    has_top(t,K1,K2,K3), has_bottom(t,K1,K2,K3).
+has_top(t,K1,K2,K3)    :- triangle(t,K1,K2,K3), above_both(t,(K1;K2;K3)).
+has_bottom(t,K1,K2,K3) :- triangle(t,K1,K2,K3), below_both(t,(K1;K2;K3)).
 
 % the operation is known by its segments; it is named by its crossings (below)
 op(t,ao_iii(K1,K2,K3),"III",arranging) :- tri_ok(t,K1,K2,K3).
@@ -38,11 +40,11 @@ region(t,ao_iii(K1,K2,K3),middle,K) :- tri_ok(t,K1,K2,K3), K = (K1;K2;K3),
 
 #program name(t).
 
-% corners(t,O,A,B,C): the corners of O's triangle; side K1 joins A and B, and the
-% third corner C is the end of side K2 that is neither
-corners(t,ao_iii(K1,K2,K3),A,B,C) :- tri_ok(t,K1,K2,K3), at(t,K1,A,_), at(t,K1+1,B,_),
-    at(t,(K2;K2+1),C,_), C != A, C != B.
-
-% label(t,O,N): O is written N in output, here AO_III(Ci,Cj,Ck) with i < j < k
-label(t,O,ao_iii(I,J,K)) :- corners(t,O,A,B,C),
-    I = #min{ A; B; C }, K = #max{ A; B; C }, J = A + B + C - I - K.
+% label(t,O,N): O is written N in output, here AO_III(Ci,Cj,Ck) with i < j < k.
+% Side K1 joins corners A and B; the third corner C is the end of side K2 that is
+% neither.  The three are sorted by arithmetic (min(X,Y) = (X+Y-|X-Y|)/2, max with
+% +|X-Y|), which grounds faster than #min and #max aggregates.
+label(t,ao_iii(K1,K2,K3),ao_iii(I,J,K)) :- tri_ok(t,K1,K2,K3),
+    at(t,K1,A,_), at(t,K1+1,B,_), at(t,(K2;K2+1),C,_), C != A, C != B,
+    Lo = (A+B-|A-B|)/2, Hi = (A+B+|A-B|)/2,
+    I = (Lo+C-|Lo-C|)/2, K = (Hi+C+|Hi-C|)/2, J = A+B+C-I-K.

@@ -13,8 +13,8 @@ bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y)), next(t,d(K2,Y),d(K1,X)), K1 < K2,
                   K1 > 0, K2 < M, len(t,M).
 
 % the operation is known by its two segments; it is named by its crossings (below)
-op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1),
-    1 { above_both(t,K1); above_both(t,K2) }.
+op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1), above_both(t,K1).
+op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1), above_both(t,K2).
 % it deletes the two crossings at the ends of its sides
 del(t,ro_ii(K1,K2),C) :- op(t,ro_ii(K1,K2),"II",raveling), at(t,(K1;K1+1),C,_).
 
