@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
+import re
 import time
 
 import clingo
@@ -63,10 +64,11 @@ class Move:
 class _Edit:
     """What the model says of one operation of one state."""
 
-    term: clingo.Symbol | None = None
+    #: the operation term and its label, as Symbols or (flat terms) as text
+    term: clingo.Symbol | str | None = None
     type: str = ""
     kind: str = ""
-    label: clingo.Symbol | None = None
+    label: clingo.Symbol | str | None = None
     dels: set = field(default_factory=set)
     swaps: list = field(default_factory=list)
     ins: list = field(default_factory=list)
@@ -127,11 +129,15 @@ def named_region(state: State, region) -> tuple[tuple[str, str], ...]:
                  for role, k in sorted(region, key=lambda r: (r[1], r[0])))
 
 
-def operation_name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
+def operation_name(sym: clingo.Symbol | str, new_number: dict[str, int]) -> str:
     """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``.
 
     Number arguments are crossings of the source state; ``new(I)`` arguments are new
-    crossings, named by their numbers in the target (``new_number``), in that order."""
+    crossings, named by their numbers in the target (``new_number``), in that order.
+    A term may also be given as its text when its arguments are flat (no ``new(I)``,
+    no strings), as the model reader keeps it."""
+    if isinstance(sym, str):
+        return _text_name(sym)
     if not new_number:
         return _plain_name(sym)
     return _name(sym, new_number)
@@ -141,6 +147,16 @@ def operation_name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
 def _plain_name(sym: clingo.Symbol) -> str:
     """The name of an operation that adds no crossing (the same in every state)."""
     return _name(sym, {})
+
+
+@lru_cache(maxsize=1 << 16)
+def _text_name(text: str) -> str:
+    """:func:`_name` of a term given as text with flat arguments (``ro_ii(4,5)``)."""
+    i = text.find("(")
+    if i < 0:
+        return text.upper()
+    args = [f"C{a}" if a.lstrip("-").isdigit() else a for a in text[i + 1:-1].split(",")]
+    return f"{text[:i].upper()}({','.join(args)})"
 
 
 def _name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
@@ -155,6 +171,85 @@ def _name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
             args.append(str(a))
     args += [f"C{n}" for n in sorted(new)]
     return sym.name.upper() + (f"({','.join(args)})" if args else "")
+
+
+# -- reading the model ------------------------------------------------------------
+# A large network's model has hundreds of thousands of shown atoms.  Walking each
+# through clingo's Symbol API costs several calls into the C library per atom, so an
+# atom is read from its text, ``name(t,O,...)``, when its operation term O has flat
+# arguments and no strings (every built-in raveling and arranging operation); any
+# other atom is read through the Symbol API.  Both give the same record.
+
+def _edit(edits: list[dict], t: int, key: str) -> "_Edit":
+    e = edits[t].get(key)
+    if e is None:
+        e = edits[t][key] = _Edit()
+    return e
+
+
+#: ``name(t,O,rest)`` where O is a constant or has flat arguments without strings
+_ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\([^()"]*\))?),(.*)\)$')
+#: a term with flat arguments and no strings (a label that can be named from its text)
+_FLAT = re.compile(r'\w+(?:\([^()"]*\))?$')
+
+
+def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
+    """Record the atom written ``text``; False if it needs the Symbol API."""
+    m = _ATOM.match(text)
+    if m is None:
+        return False
+    name, t, key, rest = m.groups()
+    try:
+        if name == "op":
+            ty, kind = rest.split(",")
+            if ty[0] != '"':
+                return False
+            e = _edit(edits, int(t), key)
+            e.type, e.kind, e.term = ty[1:-1], kind, key
+        elif name == "label":
+            e = _edit(edits, int(t), key)
+            e.label = rest if _FLAT.match(rest) and "new(" not in rest else sym.arguments[2]
+        elif name == "del":
+            _edit(edits, int(t), key).dels.add(int(rest))
+        elif name == "swap":
+            _edit(edits, int(t), key).swaps.append(int(rest))
+        elif name == "ins":
+            kk, r, x, layer = rest.split(",")
+            _edit(edits, int(t), key).ins.append((int(kk), int(r), x, layer))
+        elif name == "new_sign":
+            x, g = rest.rsplit(",", 1)
+            _edit(edits, int(t), key).signs[x] = g[1:-1]
+        elif name == "region":
+            role, kk = rest.split(",")
+            _edit(edits, int(t), key).region.append((role, int(kk)))
+        else:
+            return False
+    except ValueError:
+        return False
+    return True
+
+
+def _read_symbol(sym: clingo.Symbol, edits: list[dict]) -> None:
+    """Record one shown atom through the Symbol API (any term)."""
+    args = sym.arguments
+    if len(args) < 2 or args[0].type != clingo.SymbolType.Number:
+        return
+    e = _edit(edits, args[0].number, str(args[1]))
+    name = sym.name
+    if name == "op":
+        e.type, e.kind, e.term = args[2].string, args[3].name, args[1]
+    elif name == "label":
+        e.label = args[2]
+    elif name == "del":
+        e.dels.add(args[2].number)
+    elif name == "swap":
+        e.swaps.append(args[2].number)
+    elif name == "ins":
+        e.ins.append((args[2].number, args[3].number, str(args[4]), args[5].name))
+    elif name == "new_sign":
+        e.signs[str(args[2])] = args[3].string
+    elif name == "region":
+        e.region.append((args[2].name, args[3].number))
 
 
 def successors(states: list[State], encoding: Encoding, fixed=(),
@@ -177,27 +272,9 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             raise KnotaspError("the encodings have no model for these states "
                                "(an extension file may contain a constraint that fails)")
         for sym in model.symbols(shown=True):
-            args = sym.arguments
-            t = args[0].number
-            key = args[1]  # a Symbol: hashable, no string conversion
-            e = edits[t].get(key)
-            if e is None:
-                e = edits[t][key] = _Edit()
-            name = sym.name
-            if name == "op":
-                e.type, e.kind, e.term = args[2].string, args[3].name, args[1]
-            elif name == "label":
-                e.label = args[2]
-            elif name == "del":
-                e.dels.add(args[2].number)
-            elif name == "swap":
-                e.swaps.append(args[2].number)
-            elif name == "ins":
-                e.ins.append((args[2].number, args[3].number, args[4], args[5].name))
-            elif name == "new_sign":
-                e.signs[str(args[2])] = args[3].string
-            elif name == "region":
-                e.region.append((args[2].name, args[3].number))
+            text = str(sym)
+            if not _read_text(text, edits, sym):
+                _read_symbol(sym, edits)
     result = []
     for s, per in zip(states, edits):
         moves = []
