@@ -125,3 +125,22 @@ def test_every_operation_has_a_crossing_region(s, fixed):
         assert m.region, m
         assert {g for _, g in m.region} <= names, (s, m)
         assert {r for r, _ in m.region} <= roles[m.type], (s, m)
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(states(), min_size=1, max_size=4), FIXED)
+def test_model_read_from_text_is_the_model_read_through_symbols(batch, fixed):
+    """successors() reads most shown atoms from their text (a regex) and the rest
+    through clingo's Symbol API; both readers give the same moves, in one batch."""
+    from unittest import mock
+
+    import knotasp.successors as successors_module
+
+    def fields(result):
+        return [[(m.name, m.type, m.kind, m.walk, m.term, m.region) for m in per]
+                for per in result]
+
+    by_text = successors(batch, ALL, fixed, regions=True)
+    with mock.patch.object(successors_module, "_read_text", lambda *a: False):
+        by_symbol = successors(batch, ALL, fixed, regions=True)
+    assert fields(by_text) == fields(by_symbol)
