@@ -8,7 +8,8 @@
 % Input (facts given by knotasp, or derived by plan/effects.lp for a later step)
 %   crossing(t,C,O,U,G)  crossing C has the paper's type G ("+", the left-hand helix,
 %                   or "-"); the rope passes it above at position O and below at
-%                   position U of the walk from E_l (positions 1..M)
+%                   position U of the walk from E_l (positions 1..M).  Given for
+%                   the states of a network and the first state of a plan.
 %   len(t,M)        the walk has M = 2n passages; E_l is position 0, E_r is M+1
 %   fixed(E)        end E (left or right) is held by a fixture (the same at every t)
 % One fact per crossing rather than one per passage: a state of n crossings is n+1
@@ -16,8 +17,8 @@
 % ---------------------------------------------------------------------------------
 
 % Program parts (every encoding file uses these names):
-%   state(t)  at/4 and sign/3 below, the passages of the state at t (grounded as soon
-%             as the state at t exists; for a plan, before the operations on it)
+%   state(t)  at/4, sign/3 and cross/4 below, the passages of the state at t (grounded
+%             as soon as the state at t exists; for a plan, before the operations on it)
 %   step(t)   the state at t and the operations that apply to it: op(t,O,Type,Kind)
 %             and its effect (ops/*.lp, introduced in ops/ravel_i.lp)
 %   name(t)   label(t,O,N): operation O of the state at t is printed N, e.g.
@@ -42,10 +43,15 @@
 % ---- Define: passages and layers ------------------------------------------------
 
 % at(t,P,C,L): position P of the walk is a passage through crossing C with layer L,
-% a (above) or b (below).  sign(t,C,G): crossing C has type G.
-at(t,O,C,a) :- crossing(t,C,O,_,_).
-at(t,U,C,b) :- crossing(t,C,_,U,_).
-sign(t,C,G) :- crossing(t,C,_,_,G).
+% a (above) or b (below).  sign(t,C,G): crossing C has type G.  cross(t,O,U,G): the
+% over passage at O and the under passage at U make a crossing of type G (its
+% positions, whichever crossing it is).  For a step of a plan after the first,
+% plan/effects.lp derives these three from the edit instead (crossing/5 itself would
+% have to be derived for every crossing number and pair of positions).
+at(t,O,C,a)      :- crossing(t,C,O,_,_).
+at(t,U,C,b)      :- crossing(t,C,_,U,_).
+sign(t,C,G)      :- crossing(t,C,_,_,G).
+cross(t,O,U,G)   :- crossing(t,_,O,U,G).
 
 #program step(t).
 
@@ -76,14 +82,14 @@ below_both(t,K) :- at(t,K,_,b), at(t,K+1,_,b).
 % (Faces are orbits of next/3; faces.lp builds them whole where they are needed.
 % The operations here need only bigons and triangles, which next/3 tells locally.)
 
-next(t,d(U,b),d(O,f))     :- crossing(t,_,O,U,"-").   % d(O,f) before d(U,f)
-next(t,d(O-1,f),d(U,f))   :- crossing(t,_,O,U,"-").   % d(U,f) before d(O-1,b)
-next(t,d(U-1,f),d(O-1,b)) :- crossing(t,_,O,U,"-").   % d(O-1,b) before d(U-1,b)
-next(t,d(O,b),d(U-1,b))   :- crossing(t,_,O,U,"-").   % d(U-1,b) before d(O,f)
-next(t,d(U-1,f),d(O,f))   :- crossing(t,_,O,U,"+").   % d(O,f) before d(U-1,b)
-next(t,d(O-1,f),d(U-1,b)) :- crossing(t,_,O,U,"+").   % d(U-1,b) before d(O-1,b)
-next(t,d(U,b),d(O-1,b))   :- crossing(t,_,O,U,"+").   % d(O-1,b) before d(U,f)
-next(t,d(O,b),d(U,f))     :- crossing(t,_,O,U,"+").   % d(U,f) before d(O,f)
+next(t,d(U,b),d(O,f))     :- cross(t,O,U,"-").   % d(O,f) before d(U,f)
+next(t,d(O-1,f),d(U,f))   :- cross(t,O,U,"-").   % d(U,f) before d(O-1,b)
+next(t,d(U-1,f),d(O-1,b)) :- cross(t,O,U,"-").   % d(O-1,b) before d(U-1,b)
+next(t,d(O,b),d(U-1,b))   :- cross(t,O,U,"-").   % d(U-1,b) before d(O,f)
+next(t,d(U-1,f),d(O,f))   :- cross(t,O,U,"+").   % d(O,f) before d(U-1,b)
+next(t,d(O-1,f),d(U-1,b)) :- cross(t,O,U,"+").   % d(U-1,b) before d(O-1,b)
+next(t,d(U,b),d(O-1,b))   :- cross(t,O,U,"+").   % d(O-1,b) before d(U,f)
+next(t,d(O,b),d(U,f))     :- cross(t,O,U,"+").   % d(U,f) before d(O,f)
 next(t,d(M,f),d(M,b)) :- len(t,M).
 next(t,d(0,b),d(0,f)) :- len(t,_).
 

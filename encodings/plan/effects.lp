@@ -65,5 +65,8 @@ firsts(t,N,K)   :- firsts(t,N-1,K), raw(t,N,_,_), not first(t,N).
 % renum(t,C,K): crossing C of the new walk is numbered K
 renum(t,C,K) :- raw(t,N,C,_), first(t,N), firsts(t,N,K).
 
-% ---- Define: the state at t (the input of state(t) and step(t), see state.lp) -----
-crossing(t,K,O,U,G) :- renum(t,C,K), raw(t,O,C,a), raw(t,U,C,b), raw_sign(t,C,G).
+% ---- Define: the state at t (what state(t) derives from crossing/5, see state.lp) ---
+at(t,N,K,L) :- raw(t,N,C,L), renum(t,C,K).
+sign(t,K,G) :- raw_sign(t,C,G), renum(t,C,K).
+% the positions of a crossing do not depend on its number
+cross(t,O,U,G) :- raw(t,O,C,a), raw(t,U,C,b), raw_sign(t,C,G).
