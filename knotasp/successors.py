@@ -1,19 +1,19 @@
 """Successor states by clingo: every applicable operation and its effect.
 
-A batch of states is given as facts, one ``step(t)`` program part per state, and
-solved once; the single model lists, per state, each operation (``op/4``) and its
-effect as an edit of the walk (``del/3``, ``swap/3``, ``ins/6``, ``new_sign/4``).
-Python applies the edit as written, renumbers the result and names the
-operation; it decides nothing about which operations apply.
+A batch of states is given as facts (``crossing/5``, ``len/2``), with the program
+parts ``state(t)``, ``step(t)`` and ``name(t)`` grounded once per state, and solved
+once; the single model lists, per state, each operation (``op/4``) and its effect as
+an edit of the walk (``del/3``, ``swap/3``, ``ins/6``, ``new_sign/4``).  Python
+applies the edit as written, renumbers the result and names the operation; it
+decides nothing about which operations apply.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
-
 import re
 import time
+from dataclasses import dataclass, field
+from functools import cached_property, lru_cache
 
 import clingo
 
@@ -289,7 +289,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                 new_number = {x: renum[i] for x, i in new_ids.items()}
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              tuple(walk), str(key), region))
+                              tuple(walk), key, region))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()

@@ -7,7 +7,6 @@ import re
 from itertools import product
 
 import clingo
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 

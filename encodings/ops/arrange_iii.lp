@@ -9,11 +9,10 @@
 
 #program step(t).
 
-% triangle(t,K1,K2,K3): segments K1 < K2, K3 are the sides of a face of three sides,
-% none of them a tail (0 < K1; K2, K3 < M)
+% triangle(t,K1,K2,K3): segments K1 < K2, K3 are the sides of a face of three sides.
+% None is a tail: a face along a tail has it twice (see bigon/3 in ravel_ii.lp).
 triangle(t,K1,K2,K3) :- next(t,d(K1,X1),d(K2,X2)), next(t,d(K2,X2),d(K3,X3)),
-    next(t,d(K3,X3),d(K1,X1)), K1 < K2, K1 < K3, K2 != K3,
-    K1 > 0, K2 < M, K3 < M, len(t,M).
+    next(t,d(K3,X3),d(K1,X1)), K1 < K2, K1 < K3, K2 != K3.
 
 % tri_ok(t,K1,K2,K3): three corners at three crossings, and the layer pattern of RO_III.
 % Each pair of corners are the two ends of one side, so the corners are three

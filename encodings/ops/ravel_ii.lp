@@ -7,10 +7,10 @@
 
 #program step(t).
 
-% bigon(t,K1,K2): segments K1 < K2 are the two sides of a face with two sides, and
-% neither is a tail (0 < K1, K2 < M): each joins two passages
-bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y)), next(t,d(K2,Y),d(K1,X)), K1 < K2,
-                  K1 > 0, K2 < M, len(t,M).
+% bigon(t,K1,K2): segments K1 < K2 are the two sides of a face with two sides.
+% Neither is a tail (segment 0 or M): a tail's two darts follow each other around
+% its end (state.lp), so a face along a tail has the tail twice.
+bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y)), next(t,d(K2,Y),d(K1,X)), K1 < K2.
 
 % the operation is known by its two segments; it is named by its crossings (below)
 op(t,ro_ii(K1,K2),"II",raveling) :- bigon(t,K1,K2), not loop(t,K1), above_both(t,K1).

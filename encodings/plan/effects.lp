@@ -68,5 +68,4 @@ renum(t,C,K) :- raw(t,N,C,_), first(t,N), firsts(t,N,K).
 % ---- Define: the state at t (what state(t) derives from crossing/5, see state.lp) ---
 at(t,N,K,L) :- raw(t,N,C,L), renum(t,C,K).
 sign(t,K,G) :- raw_sign(t,C,G), renum(t,C,K).
-% the positions of a crossing do not depend on its number
-cross(t,O,U,G) :- raw(t,O,C,a), raw(t,U,C,b), raw_sign(t,C,G).
+cross(t,O,U,G) :- at(t,O,C,a), at(t,U,C,b), sign(t,C,G).
