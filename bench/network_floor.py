@@ -6,7 +6,7 @@ The states are the first 2000 of the raveling + arranging network of the 12-cros
 random state with seed 3 (bench/network_bench.py's largest case), in breadth-first
 order.  Each row gives clingo more of the successor program and times one whole
 call (facts written, parsed, grounded and solved, the shown atoms turned into
-text), best of 5, in microseconds per state.  The issue's target, about 10^4 states
+text), best of 9, in microseconds per state.  The issue's target, about 10^4 states
 in 2 s, is a budget of 200 microseconds per state for everything.
 """
 
@@ -38,8 +38,10 @@ ROWS = [
 ]
 
 
-def per_state(states, files, parts, runs=5) -> float:
+def per_state(states, files, parts, runs=9) -> float:
     texts = [encoding_text(f) for f in files]
+    if "show.lp" not in files:
+        texts.append("#show.")  # nothing shown (without #show, every atom would be)
     best = float("inf")
     for _ in range(runs):
         t0 = time.perf_counter()
