@@ -30,8 +30,12 @@ w(t,K+1,C,L) :- swapped(t,K), at(t-1,K,C,L).
 kept(t,P)    :- w(t,P,C,_), not gone(t,C).
 dropped(t,P) :- w(t,P,C,_), gone(t,C).
 
+% old_seg(t,K): segment K (0..M) of the state at t-1.  (Its length is not known to
+% the grounder, so this is one atom per segment any length allows, and the count
+% below is ground once per segment, not once per segment and length.)
+old_seg(t,K) :- len(t-1,M), K = 0..M.
 % n_put(t,K,N): N new passages go into segment K of step t-1
-n_put(t,K,N) :- len(t-1,M), K = 0..M, N = #count{ R : put(t,K,R,_,_) }.
+n_put(t,K,N) :- old_seg(t,K), N = #count{ R : put(t,K,R,_,_) }.
 
 % size(t,N): the new walk has N passages.  A walk longer than max_len(L) (given by
 % knotasp: 2 x the crossing bound) is not a state the plan may visit; bounding the
