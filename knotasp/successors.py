@@ -41,13 +41,14 @@ class Move:
     region: tuple[tuple[str, str], ...] = ()
 
     @cached_property
-    def code(self) -> tuple[tuple[int, str, str], ...]:
-        """The result renumbered by first appearance, in the orientation reached."""
-        return _renumbered(self.walk)[0]
-
-    @cached_property
     def target(self) -> State:
-        return State.from_tuples(self.code)
+        """The result renumbered by first appearance, in the orientation reached."""
+        return State.from_tuples(self.walk).renumbered()
+
+    @property
+    def code(self) -> tuple[tuple[int, str, str], ...]:
+        """:attr:`target`'s walk as ``(crossing, sign, layer)`` triples."""
+        return self.target.passages
 
     @cached_property
     def key(self) -> tuple:
@@ -101,25 +102,18 @@ def _apply(passages: tuple, e: _Edit, top: int) -> tuple[list, dict]:
         ps = [p for p in ps if p[0] not in dels]
     ids: dict[str, int] = {}
     if e.ins:
-        for x in sorted({str(x) for _, _, x, _ in e.ins}):
+        for x in sorted({x for _, _, x, _ in e.ins}):  # new crossings, as text: new(1)
             ids[x] = top + len(ids) + 1
         # by_seg[k]: the passages inserted into segment k (after position k), by rank
         by_seg: dict[int, list] = {}
         for k, r, x, layer in e.ins:
-            by_seg.setdefault(k, []).append((r, (ids[str(x)], e.signs[str(x)], layer)))
+            by_seg.setdefault(k, []).append((r, (ids[x], e.signs[x], layer)))
         walk = [p for _, p in sorted(by_seg.get(0, []), key=lambda a: a[0])]
         for i, p in enumerate(ps, start=1):
             walk.append(p)
             walk.extend(q for _, q in sorted(by_seg.get(i, []), key=lambda a: a[0]))
         ps = walk
     return ps, ids
-
-
-def _renumbered(walk: list) -> tuple[tuple, dict[int, int]]:
-    """``walk`` with crossings numbered by first appearance, and that numbering."""
-    num: dict[int, int] = {}
-    code = tuple([(num.setdefault(c, len(num) + 1), g, layer) for c, g, layer in walk])
-    return code, num
 
 
 def named_region(state: State, region) -> tuple[tuple[str, str], ...]:
@@ -285,7 +279,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             walk, new_ids = _apply(s.passages, e, top)
             new_number = {}
             if new_ids:
-                renum = _renumbered(walk)[1]
+                renum = State.from_tuples(walk).numbering()
                 new_number = {x: renum[i] for x, i in new_ids.items()}
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
