@@ -17,7 +17,7 @@ from .encoding import Encoding, parse_kinds
 from .knotfile import load
 from .network import network, to_dot, to_graphml, to_json, to_text
 from .planner import MAX_STEPS, RANK_TIME, default_max_crossings, plan
-from .validate import check_plan, load_plan
+from .validate import check_plan, load_plans
 from .notation import parse_state
 from .planarity import infer_layers
 from .resources import bundled_knots
@@ -154,6 +154,11 @@ def _check_bounds(args, task) -> None:
                                 "crossings of a state of the task", kind="usage")
 
 
+def _count(n: int, noun: str) -> str:
+    """``1 plan``, ``3 plans``: a count with its noun, singular or plural."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def _fmt_value(v) -> str:
     return "-" if v is None else f"{v:g}"
 
@@ -288,16 +293,37 @@ def cmd_check_plan(args) -> int:
     except (OSError, UnicodeDecodeError) as e:
         raise KnotaspInputError(f"cannot read plan file: {e}", kind="missing-file",
                                 source=args.plan) from None
-    doc = load_plan(text, args.plan)
+    docs = load_plans(text, args.plan)
+    if args.plan_number is not None and not 1 <= args.plan_number <= len(docs):
+        raise KnotaspInputError(f"--plan {args.plan_number}: the file holds "
+                                f"{_count(len(docs), 'plan')}", kind="usage",
+                                token=str(args.plan_number))
+    chosen = ([args.plan_number] if args.plan_number is not None
+              else list(range(1, len(docs) + 1)))
     enc = Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
-    verdict = check_plan(task, doc.operations, doc.states, enc, source=args.plan,
-                         grasps=doc.grasps, criteria=doc.criteria,
-                         manipulators=args.manipulators)
+    verdicts = []
+    for i in chosen:
+        doc = docs[i - 1]
+        verdicts.append(check_plan(task, doc.operations, doc.states, enc, source=args.plan,
+                                   grasps=doc.grasps, criteria=doc.criteria,
+                                   manipulators=args.manipulators))
+    valid = all(v.valid for v in verdicts)
     if args.format == "json":
-        _emit_json(verdict.to_json())
+        _emit_json({"valid": valid, "checked": chosen, "of": len(docs),
+                    "plans": [{"plan": i, **v.to_json()} for i, v in zip(chosen, verdicts)]})
+    elif len(docs) == 1:
+        v = verdicts[0]
+        print(("plan is " if v.valid else "plan is invalid: ") + v.message)
     else:
-        print(("plan is " if verdict.valid else "plan is invalid: ") + verdict.message)
-    return 0 if verdict.valid else 1
+        for i, v in zip(chosen, verdicts):
+            print(f"plan {i}: " + ("" if v.valid else "invalid: ") + v.message)
+        bad = [str(i) for i, v in zip(chosen, verdicts) if not v.valid]
+        which = (f"plan {chosen[0]}" if len(chosen) == 1
+                 else f"all {len(chosen)} plans")
+        print(f"checked {which} of {len(docs)}: "
+              + ("valid" if valid else f"invalid: plan{'s' if len(bad) > 1 else ''} "
+                                       f"{', '.join(bad)}"))
+    return 0 if valid else 1
 
 
 def _add_ops_options(sp, default: str) -> None:
@@ -378,6 +404,8 @@ def build_parser() -> argparse.ArgumentParser:
                                     "status 0 valid, 1 invalid, 2 bad input.")
     sp.add_argument("file", help="knot file, or the name of a bundled knot")
     sp.add_argument("plan", help="plan file (JSON)")
+    sp.add_argument("--plan", dest="plan_number", type=int, metavar="N",
+                    help="check only the N-th plan of the file (default: every plan)")
     _add_ops_options(sp, "all")
     sp.add_argument("--manipulators", type=int, metavar="N",
                     help="available manipulators, for checking the plan's grasps "

@@ -57,8 +57,8 @@ def _bad(msg: str, source: str) -> KnotaspInputError:
     return KnotaspInputError(msg, kind="bad-plan", source=source)
 
 
-def load_plan(text: str, source: str) -> PlanDoc:
-    """The first plan in a JSON text.
+def load_plans(text: str, source: str) -> list[PlanDoc]:
+    """Every plan in a JSON text, in order.
 
     Accepts the output of ``knotasp solve --format json`` (``{"plans": [...]}``) or
     one plan object ``{"operations": [...], "states": [...], "steps": [...]}``."""
@@ -70,22 +70,27 @@ def load_plan(text: str, source: str) -> PlanDoc:
     if isinstance(doc, dict) and "plans" in doc:
         if not isinstance(doc["plans"], list) or not doc["plans"]:
             raise _bad('"plans" holds no plan', source)
-        doc = doc["plans"][0]
+        return [_plan_doc(d, source, f"plan {i}: ") for i, d in enumerate(doc["plans"], 1)]
+    return [_plan_doc(doc, source, "")]
+
+
+def _plan_doc(doc, source: str, where: str) -> PlanDoc:
+    """One plan object, checked for shape (``where`` prefixes the messages)."""
     if not isinstance(doc, dict) or not isinstance(doc.get("operations"), list) \
             or not all(isinstance(o, str) for o in doc["operations"]):
-        raise _bad('expected a plan object with "operations": a list of names such as '
-                   '"RO_IV(C3)"', source)
+        raise _bad(f'{where}expected a plan object with "operations": a list of names such '
+                   f'as "RO_IV(C3)"', source)
     n = len(doc["operations"])
     states = doc.get("states")
     if states is not None and (not isinstance(states, list) or len(states) != n + 1
                                or not all(isinstance(s, str) for s in states)):
-        raise _bad('"states" must list one state more than "operations" (the initial '
-                   'state first)', source)
+        raise _bad(f'{where}"states" must list one state more than "operations" (the '
+                   f'initial state first)', source)
     grasps = None
     steps = doc.get("steps")
     if steps is not None:
         if not isinstance(steps, list) or len(steps) != n:
-            raise _bad('"steps" must list one step per operation', source)
+            raise _bad(f'{where}"steps" must list one step per operation', source)
         if any(isinstance(st, dict) and "grasps" in st for st in steps):
             grasps = []
             for i, st in enumerate(steps, 1):
@@ -94,7 +99,7 @@ def load_plan(text: str, source: str) -> PlanDoc:
                         isinstance(g, dict) and isinstance(g.get("segment"), str)
                         and (g.get("motion") is None or isinstance(g.get("motion"), str))
                         for g in gs):
-                    raise _bad(f'step {i}: "grasps" must be a list of {{"segment": '
+                    raise _bad(f'{where}step {i}: "grasps" must be a list of {{"segment": '
                                f'"L_{{3b,r}}", "motion": "T_c-"}} (motion null for a grasp '
                                f'held still)', source)
                 grasps.append(gs)

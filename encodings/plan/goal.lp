@@ -50,9 +50,12 @@ change_bound(D) :- D = #max{ X : max_change(X) }.
 
 #program check(t).
 
-% ---- Test: at the horizon the goal is reached, every via before it ---------------
+% ---- Test: at the horizon the state is the goal, every via met before it --------
 % query(t): t is the current horizon (set by knotasp, released when t is too short)
+% The goal must be the state at t itself: a plan that meets the goal and leaves it
+% again (X -> goal -> X) has not reached it.  reached/2 only remembers the vias.
 #external query(t).
+:- query(t), goal(G), not meets(t,G).
 :- query(t), goal(G), not reached(t,G).
 
 % ---- Test (redundant): the goal's crossings are within reach ----------------------
