@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
+from .control import add_files
 from .errors import KnotaspInputError
 from .resources import encoding_text, encodings_dir
 from .state import State
@@ -50,7 +51,12 @@ class Encoding:
     extra: tuple[str, ...] = field(default_factory=tuple)
 
     def texts(self, plan: bool = False, grasps: bool | None = None) -> list[tuple[str, str]]:
-        """``(name, text)`` of every file to load, in order.
+        """``(name, text)`` of every file to load, in order (see :meth:`files`)."""
+        return [(name, text) for name, text, _ in self.files(plan, grasps)]
+
+    def files(self, plan: bool = False, grasps: bool | None = None) -> list[tuple]:
+        """``(name, text, path)`` of every file to load, in order; ``path`` is set for
+        extension files, which clingo then reads itself so that its messages name them.
 
         With ``plan``, the planning files of ``encodings/plan/`` (horizon, effects,
         goal, grasps, criteria, what to show) replace ``show.lp``.  The grasp files
@@ -58,38 +64,40 @@ class Encoding:
         network never needs them).  Built-in files are read once per process;
         extension files are read at every call, so that an edited file is seen (e.g.
         in a notebook)."""
-        out = [("state.lp", _builtin("state.lp"))]
+        out = [("state.lp", _builtin("state.lp"), None)]
         if "crossing" in self.kinds or self.extra:
-            out.append(("faces.lp", _builtin("faces.lp")))
+            out.append(("faces.lp", _builtin("faces.lp"), None))
         for name in _builtin_ops():
             if any(name.startswith(_PREFIX[k]) for k in self.kinds):
-                out.append((f"ops/{name}", _builtin(f"ops/{name}")))
+                out.append((f"ops/{name}", _builtin(f"ops/{name}"), None))
         if plan if grasps is None else grasps:
-            out.extend((f"grasp/{n}", _builtin(f"grasp/{n}")) for n in GRASP_FILES)
+            out.extend((f"grasp/{n}", _builtin(f"grasp/{n}"), None) for n in GRASP_FILES)
         for name in self.extra:
             path = Path(name)
             if path.is_file():
-                out.append((str(path), path.read_text(encoding="utf-8")))
+                try:
+                    text = path.read_text(encoding="utf-8")
+                except (OSError, UnicodeDecodeError) as e:
+                    raise KnotaspInputError(f"cannot read encoding file: {e}",
+                                            kind="missing-file", source=name) from None
+                out.append((str(path), text, path))
             elif (encodings_dir() / "extensions" / path.name).is_file():
-                out.append((f"extensions/{path.name}", _builtin(f"extensions/{path.name}")))
+                rel = f"extensions/{path.name}"
+                out.append((rel, _builtin(rel), None))
             else:
                 raise KnotaspInputError(f"no such encoding file: {name}", kind="missing-file",
                                         source=name)
         if plan:
-            out.extend((f"plan/{n}", _builtin(f"plan/{n}")) for n in PLAN_FILES)
+            out.extend((f"plan/{n}", _builtin(f"plan/{n}"), None) for n in PLAN_FILES)
         else:
-            out.append(("show.lp", _builtin("show.lp")))
+            out.append(("show.lp", _builtin("show.lp"), None))
         return out
 
     def add_to(self, ctl, plan: bool = False, grasps: bool | None = None) -> None:
-        """Add every file to the ``base`` part of a clingo Control (each file opens its
-        own ``#program`` parts).  A syntax error names the file."""
-        for name, text in self.texts(plan, grasps):
-            try:
-                ctl.add("base", [], text)
-            except RuntimeError as e:
-                raise KnotaspInputError(f"cannot parse encoding {name}: {e}",
-                                        kind="bad-encoding", source=name) from None
+        """Add every file to a clingo Control made by :func:`knotasp.control.control`
+        (each file opens its own ``#program`` parts).  An error names the file and
+        line."""
+        add_files(ctl, self.files(plan, grasps))
 
 
 #: text of a built-in encoding file, read once per process

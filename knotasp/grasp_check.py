@@ -15,6 +15,7 @@ import re
 
 import clingo
 
+from .control import control, ground
 from .encoding import Encoding
 from .manipulation import MOTION_NAMES, GraspModel, Plan, Step, motion_name, with_grasps
 from .planner import (_criteria_part, _grasp_parts, _horizon_parts, grasped_segments,
@@ -69,13 +70,13 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
         sets.append([x for g in graded for x in g] if graded else None)
     facts = problem_facts(seq[0], seq[1:] or seq, fixed, max(s.n for s in seq),
                           grasped_segments(seq[0], grasped), manipulators)
-    ctl = clingo.Control(["--warn=none"])
+    ctl = control()
     encoding.add_to(ctl, plan=True)
     ctl.add("base", [], "\n".join(facts))
     parts = [("base", [])]
     for t in range(n + 1):
         parts += _horizon_parts(t) + _grasp_parts(t)
-    ctl.ground(parts + _criteria_part(n))
+    ground(ctl, parts + _criteria_part(n))
     atoms = ctl.symbolic_atoms
 
     def at_step(name, arity, t):

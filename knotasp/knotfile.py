@@ -58,10 +58,15 @@ def _err(msg, kind, source, node=None, token=None):
 
 
 def _scalar_str(node, key, source) -> str:
-    if not isinstance(node, yaml.ScalarNode) or node.tag not in (
-            "tag:yaml.org,2002:str", "tag:yaml.org,2002:int"):
-        raise _err(f"'{key}' must be a string", "wrong-type", source, node)
-    return str(node.value)
+    """A text value, exactly as written: ``knot: 5_2`` is the text "5_2" (YAML alone
+    would read it as the number 52)."""
+    if isinstance(node, yaml.ScalarNode) and node.tag in ("tag:yaml.org,2002:str",
+                                                          "tag:yaml.org,2002:int"):
+        return str(node.value)
+    if isinstance(node, yaml.ScalarNode):
+        raise _err(f"'{key}' must be text, and YAML reads {node.value!r} as another type: "
+                   f"quote it, as in {key}: \"{node.value}\"", "wrong-type", source, node)
+    raise _err(f"'{key}' must be text", "wrong-type", source, node)
 
 
 def _state(node, key, source) -> State:
@@ -94,6 +99,12 @@ def loads(text: str, source: str = "<string>") -> KnotTask:
         mark = getattr(e, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
         problem = getattr(e, "problem", None) or str(e)
+        text_line = text.splitlines()[mark.line] if mark is not None and \
+            mark.line < len(text.splitlines()) else ""
+        if "L_{" in text_line:
+            # inside [...] YAML reads "{" as the start of a mapping
+            problem += ("; a segment name such as L_{1a,1b} must be quoted in YAML: "
+                        "grasped: ['L_{1a,1b}']")
         raise KnotaspInputError(f"malformed YAML: {problem}", kind="malformed-yaml",
                                 source=source, line=line) from None
     if root is None:

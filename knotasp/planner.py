@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import clingo
 
+from .control import control, ground
 from .encoding import KINDS, Encoding, fixed_facts, parse_kinds, state_facts
 from .errors import KnotaspError, NoPlanError
 from .knotfile import KnotTask, load
@@ -378,7 +379,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             progress(f"trying {h} transitions ({time.perf_counter() - start:.1f} s)")
         t0 = time.perf_counter()
         if mode == "oneshot" or ctl is None:
-            ctl = clingo.Control(["--warn=none", *SOLVER_OPTIONS])
+            ctl = control(SOLVER_OPTIONS)
             encoding.add_to(ctl, plan=True)
             ctl.add("base", [], "\n".join(facts))
             parts = [("base", [])]
@@ -388,10 +389,10 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                 for t in range(1, h + 1):
                     parts += _grasp_parts(t)
                 parts += _criteria_part(h)
-            ctl.ground(parts)
+            ground(ctl, parts)
             shortest = max(shortest, _crossing_bound(ctl, initial, goal))
         else:
-            ctl.ground(_horizon_parts(h) + (_grasp_parts(h) + _criteria_part(h)
+            ground(ctl, _horizon_parts(h) + (_grasp_parts(h) + _criteria_part(h)
                                             if graded_from is not None else []))
         t1 = time.perf_counter()
         if h < shortest:  # refuted by goal.lp's redundant bound: ground only
@@ -410,9 +411,9 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             if res.satisfiable:
                 graded_from = h
                 t1 = time.perf_counter()
-                ground = ([p for t in range(1, h + 1) for p in _grasp_parts(t)]
+                ground_parts = ([p for t in range(1, h + 1) for p in _grasp_parts(t)]
                           + _criteria_part(h))
-                ctl.ground(ground)
+                ground(ctl, ground_parts)
                 t2 = time.perf_counter()
                 log[-1]["ground"] += t2 - t1
         if graded_from is not None:

@@ -17,8 +17,9 @@ from functools import cached_property, lru_cache
 
 import clingo
 
+from .control import control, ground
 from .encoding import Encoding, fixed_facts, state_facts
-from .errors import KnotaspError
+from .errors import KnotaspInputError
 from .state import State, walk_key
 
 
@@ -83,11 +84,11 @@ STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
 
 def _control(encoding: Encoding, facts: list[str], steps: list[int],
              parts=("state", "step", "name")) -> clingo.Control:
-    ctl = clingo.Control(["--warn=none"])
+    ctl = control()
     encoding.add_to(ctl, grasps="options" in parts)
     ctl.add("base", [], "\n".join(facts))
-    ctl.ground([("base", [])] + [(part, [clingo.Number(t)]) for t in steps
-                                 for part in parts])
+    ground(ctl, [("base", [])] + [(part, [clingo.Number(t)]) for t in steps
+                                  for part in parts])
     return ctl
 
 
@@ -263,8 +264,10 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
         model = next(iter(handle), None)
         t3 = time.perf_counter()
         if model is None:
-            raise KnotaspError("the encodings have no model for these states "
-                               "(an extension file may contain a constraint that fails)")
+            raise KnotaspInputError("the rules have no model for these states: an "
+                                    "extension file may hold a constraint that fails",
+                                    kind="bad-encoding", source=", ".join(encoding.extra)
+                                    or None)
         for sym in model.symbols(shown=True):
             text = str(sym)
             if not _read_text(text, edits, sym):

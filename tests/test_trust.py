@@ -65,3 +65,42 @@ def test_check_plan_checks_every_plan_and_says_which(cli, tmp_path):
     assert r.code == 1 and j["checked"] == [2] and j["of"] == 3 and not j["valid"]
     r = cli("check-plan", "overhand", bad, "--plan", "4")
     assert r.code == 2 and "--plan 4: the file holds 3 plans" in r.err
+
+
+# -- a bad extension file is bad input, named with its line ---------------------------
+@pytest.mark.parametrize("command", ["solve", "network"])
+@pytest.mark.parametrize("rules, expected", [
+    ("foo(X) :- bar.\n", "unsafe.lp:1: cannot ground the rules: unsafe variables in"),
+    ('#program step(t).\nop(t,x,"I" raveling).\n', "unsafe.lp:2: cannot parse the rules: "
+                                                   "syntax error"),
+])
+def test_a_bad_extension_file_is_reported_with_file_and_line(cli, tmp_path, monkeypatch,
+                                                             command, rules, expected):
+    monkeypatch.chdir(tmp_path)
+    _write(tmp_path, "unsafe.lp", rules)
+    r = cli(command, "overhand", "--encoding", "unsafe.lp")
+    assert r.code == 2, (r.code, r.err)
+    assert expected in r.err and "Traceback" not in r.err
+
+
+def test_an_extension_whose_constraint_fails_is_bad_input(cli, tmp_path):
+    f = _write(tmp_path, "fails.lp", "#program step(t).\n:- len(t,M).\n")
+    r = cli("network", "overhand", "--encoding", f)
+    assert r.code == 2 and "the rules have no model" in r.err
+
+
+# -- knot files ---------------------------------------------------------------------------
+def test_knot_names_are_read_as_written(cli, tmp_path):
+    """YAML reads 5_2 as the integer 52; the knot file keeps the text."""
+    assert loads("initial: E_l-E_r\ngoal: E_l-E_r\nknot: 5_2\n").knot == "5_2"
+    f = _write(tmp_path, "k.yaml", "initial: E_l-E_r\ngoal: E_l-E_r\nknot: 5.2\n")
+    r = cli("show", f)
+    assert r.code == 2 and 'k.yaml:3' in r.err and 'quote it, as in knot: "5.2"' in r.err
+
+
+def test_an_unquoted_segment_name_gets_a_hint(cli, tmp_path):
+    f = _write(tmp_path, "g.yaml", "initial: E_l-C1+a-C1+b-E_r\ngoal: E_l-E_r\n"
+                                   "grasped: [L_{1a,1b}]\n")
+    r = cli("show", f)
+    assert r.code == 2 and "g.yaml:3: malformed YAML" in r.err
+    assert "must be quoted in YAML: grasped: ['L_{1a,1b}']" in r.err
