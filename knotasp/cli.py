@@ -21,6 +21,7 @@ from .validate import check_plan, load_plans
 from .notation import parse_state
 from .planarity import infer_layers
 from .resources import bundled_knots
+from .words import count
 
 
 def _emit_json(obj) -> None:
@@ -117,11 +118,11 @@ def cmd_network(args) -> int:
     start = task.initial if args.start == "initial" else task.goal
     if args.max_crossings is not None and args.max_crossings < start.n:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
-                                f"{start.n} crossings of the {args.start} state", kind="usage")
+                                f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
     enc = Encoding(kinds, tuple(args.encoding or ()))
     g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
                 progress=_progress(not args.quiet,
-                                   lambda n, m: f"{n} states, {m} transitions"))
+                                   lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
     _clear_progress(args)
     if args.format == "json":
         _emit_json(to_json(g))
@@ -152,11 +153,6 @@ def _check_bounds(args, task) -> None:
     if args.max_crossings is not None and args.max_crossings < most:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the {most} "
                                 "crossings of a state of the task", kind="usage")
-
-
-def _count(n: int, noun: str) -> str:
-    """``1 plan``, ``3 plans``: a count with its noun, singular or plural."""
-    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
 def _fmt_value(v) -> str:
@@ -201,15 +197,17 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
              f"--ops {ops}" + (f", fixed: {', '.join(task.fixed)}" if task.fixed else "")
              + (f", grasped: {', '.join(task.grasped)}" if task.grasped else "")
              + (f", manipulators: {manipulators}" if manipulators else "")]
-    bound = f" among states of at most {max_crossings} crossings" if max_crossings else ""
+    bound = (f" among states of at most {count(max_crossings, 'crossing')}"
+             if max_crossings else "")
     if asked > 1:
-        lines.append(f"{len(result.plans)} plans, best first: fewest N_t, then N_c, then "
+        lines.append(f"{count(len(result.plans), 'plan')}, best first: fewest N_t, then N_c, then "
                      f"best realizability, then fewest max N_m (* = a new grasp)")
         lines += render_ranking(result.plans)
         if len(result.plans) < asked and all(q.proven for q in result.plans):
-            lines.append(f"(only {len(result.plans)} plans of up to {max_steps} transitions"
-                         + (f" through states of at most {max_crossings} crossing"
-                            + ("s" if max_crossings != 1 else "") if max_crossings else "")
+            lines.append(f"(only {count(len(result.plans), 'plan')} of up to "
+                         f"{count(max_steps, 'transition')}"
+                         + (f" through states of at most {count(max_crossings, 'crossing')}"
+                            if max_crossings else "")
                          + ")")
         late = [str(i) for i, q in enumerate(result.plans, 1) if not q.proven]
         if late:
@@ -229,11 +227,18 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
                      f"{_fmt_value(p.realizability)}"
                      + ("" if p.proven else "   (best found within --rank-time, not "
                                             "proven optimal)"))
+    b = result.bound
+    if b is not None and b.source == "derived":
+        lines.append(f"crossing-count bound: no operation changes the walk by more than "
+                     f"{count(b.passages, 'passage')}, derived from the rules")
+    elif b is not None and b.source == "none":
+        lines.append("crossing-count bound: none (the extension files' largest change was "
+                     "not derived in time), so every shorter horizon was searched in full")
     if result.direction == "backward":
         lines.append("found backwards, as the paper plans knotting: the goal raveled down "
                      "to the initial state, then reversed")
     for i, st in enumerate(p.states):
-        lines.append(f"  S{i}  {st.notation()}")
+        lines.append(f"  S{i + 1}  {st.notation()}")
         if i < len(p.steps):
             step = p.steps[i]
             alt = step.alternatives
@@ -296,7 +301,7 @@ def cmd_check_plan(args) -> int:
     docs = load_plans(text, args.plan)
     if args.plan_number is not None and not 1 <= args.plan_number <= len(docs):
         raise KnotaspInputError(f"--plan {args.plan_number}: the file holds "
-                                f"{_count(len(docs), 'plan')}", kind="usage",
+                                f"{count(len(docs), 'plan')}", kind="usage",
                                 token=str(args.plan_number))
     chosen = ([args.plan_number] if args.plan_number is not None
               else list(range(1, len(docs) + 1)))

@@ -11,6 +11,7 @@ naming the file and line, with clingo's own words (exit status 2 in the CLI).
 from __future__ import annotations
 
 import re
+import time
 from pathlib import Path
 
 import clingo
@@ -76,3 +77,20 @@ def encoding_error(ctl: clingo.Control, name: str | None, what: str) -> KnotaspI
 def file_path(path) -> Path | None:
     """``path`` if it is a real file on disk (package data may not be), else None."""
     return path if isinstance(path, Path) and path.is_file() else None
+
+
+def solve_interruptible(ctl: clingo.Control, on_model, deadline: float | None = None):
+    """Solve in clingo's own thread and wait here, so that Ctrl-C stops the search at
+    once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130).
+    At ``deadline`` (``time.perf_counter()``) the search is stopped; the second value
+    returned says whether it was."""
+    with ctl.solve(on_model=on_model, async_=True) as handle:
+        try:
+            while not handle.wait(0.2):
+                if deadline is not None and time.perf_counter() > deadline:
+                    handle.cancel()
+                    return handle.get(), True
+        except KeyboardInterrupt:
+            handle.cancel()
+            raise
+        return handle.get(), False

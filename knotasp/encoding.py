@@ -22,7 +22,8 @@ from .state import State
 
 KINDS = ("raveling", "arranging", "crossing")
 #: the planning files, in load order (encodings/plan/)
-PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "grasps.lp", "criteria.lp", "show.lp")
+PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "bound.lp", "grasps.lp", "criteria.lp",
+              "show.lp")
 #: the grasp files (encodings/grasp/): unit motions, the realizability table, and the
 #: grasp sets of the operation chosen at a step (program part options(t))
 GRASP_FILES = ("motions.lp", "realizability.lp", "options.lp")
@@ -64,7 +65,7 @@ class Encoding:
         network never needs them).  Built-in files are read once per process;
         extension files are read at every call, so that an edited file is seen (e.g.
         in a notebook)."""
-        out = [("state.lp", _builtin("state.lp"), None)]
+        out = [("state.lp", _builtin("state.lp"), None), ("types.lp", _builtin("types.lp"), None)]
         if "crossing" in self.kinds or self.extra:
             out.append(("faces.lp", _builtin("faces.lp"), None))
         for name in _builtin_ops():

@@ -133,6 +133,11 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
     ctl.configuration.solve.opt_mode = "opt"
     res = ctl.solve(assumptions=assume, on_model=lambda m: found.append(m.symbols(shown=True)))
     if not res.satisfiable:
+        ops_only = [(a, v) for a, v in assume if a.name == "do"]
+        if not ctl.solve(assumptions=ops_only).satisfiable:
+            raise GraspError(None, "the planning rules (encodings/plan/) admit no plan with "
+                                   "these operations and states, although each step "
+                                   "replays; the rule files disagree with each other")
         raise GraspError(None, "the grasps do not carry over from step to step: a grasp "
                                "held still must be on a piece of rope held before, outside "
                                "the operation's crossing region, within the manipulator limit")

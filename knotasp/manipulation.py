@@ -9,7 +9,6 @@ This module only reads what clingo decided; it decides nothing.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from math import prod
 
 from .state import State
 from .successors import named_region
@@ -94,6 +93,8 @@ class Plan:
     cost: tuple[int, ...] = ()
     #: its criteria are proven the best left (False: best found within --rank-time)
     proven: bool = True
+    #: its realizability as the rules compute it (plan/criteria.lp), when graded
+    value: float | None = None
 
     @property
     def N_t(self) -> int:
@@ -112,10 +113,9 @@ class Plan:
 
     @property
     def realizability(self) -> float | None:
-        """The product of the steps' realizabilities (steps with no grasp data count 1)."""
-        if not self.graded:
-            return None
-        return prod(s.realizability for s in self.steps if s.realizability is not None)
+        """The product of the steps' realizabilities (steps with no grasp data count
+        1), as the rules compute it (``plan_value/2`` of plan/criteria.lp)."""
+        return self.value if self.graded else None
 
     @property
     def operations(self) -> list[str]:
@@ -139,6 +139,10 @@ class GraspModel:
     value: dict[int, int] = field(default_factory=dict)
     used: set[int] = field(default_factory=set)
     region: dict[int, list[tuple[str, int]]] = field(default_factory=dict)
+    #: plan_value/2 (plan/criteria.lp): the realizability after each step, fixed point
+    plan_value: dict[int, int] = field(default_factory=dict)
+    #: realizability_unit/1: plan_value/2 counts in units of 1/unit
+    unit: int = 1
     #: the model was proven optimal (False: the best found before a time limit)
     proven: bool = True
 
@@ -158,6 +162,10 @@ class GraspModel:
             self.used.add(a[0].number)
         elif sym.name == "region":
             self.region.setdefault(a[0].number, []).append((a[2].name, a[3].number))
+        elif sym.name == "plan_value":
+            self.plan_value[a[0].number] = a[1].number
+        elif sym.name == "realizability_unit":
+            self.unit = a[0].number
         else:
             return False
         return True
@@ -177,4 +185,8 @@ def with_grasps(plan: Plan, gm: GraspModel, cost=()) -> Plan:
         region = named_region(plan.states[t], gm.region.get(t, []))
         steps.append(replace(step, grasps=tuple(grasps), no_grasp_data=t not in gm.used,
                              region=region or step.region))
-    return Plan(plan.states, steps, graded=True, cost=tuple(cost), proven=gm.proven)
+    value = None
+    if gm.plan_value:
+        value = gm.plan_value[max(gm.plan_value)] / gm.unit
+    return Plan(plan.states, steps, graded=True, cost=tuple(cost), proven=gm.proven,
+                value=value)

@@ -19,6 +19,7 @@ from .encoding import Encoding
 from .errors import KnotaspInputError
 from .state import State
 from .successors import successors
+from .words import count
 
 #: states per clingo call; large levels are split so memory stays flat
 BATCH = 2000
@@ -29,8 +30,11 @@ def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | 
     """The network of states reachable from ``start``.
 
     Node ``i`` (0 = ``start``) has attributes ``state`` (in the orientation it was
-    first reached in) and ``crossings``; edge ``(u, v, type)`` has ``kind`` and
-    ``operations`` (names in the source's numbering).  With crossing operations,
+    first reached in) and ``crossings``; edge ``(u, v, type)`` has ``kind``,
+    ``operations`` (names in the source's numbering) and ``flipped``: for each
+    operation, whether its result is the stored state ``v`` turned over (the same
+    state, every layer the other way), as happens when ``v`` was first reached in the
+    other orientation.  With crossing operations,
     ``max_crossings`` bounds the states kept.
     """
     if "crossing" in encoding.kinds and max_crossings is None:
@@ -58,7 +62,10 @@ def _no_cyclic_gc():
 def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiDiGraph:
     ids: dict[tuple, int] = {start.key(): 0}
     states = [start]
-    # edges[(u, v, type)]: [kind, operation names]; put into the graph at the end
+    # first[v]: the first layer of state v as stored (its orientation)
+    first = [start.passages[0].layer if start.passages else None]
+    # edges[(u, v, type)]: [kind, operation names, whether each one's result is the
+    # stored state v flipped]; put into the graph at the end
     edges: dict[tuple, list] = {}
     frontier = [0]
     while frontier:
@@ -73,19 +80,25 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
                     if v is None:
                         v = ids[m.key] = len(states)
                         states.append(m.target)
+                        first.append(m.walk[0][2] if m.walk else None)
                         nxt.append(v)
+                    # the result is the stored state turned over when its first layer
+                    # differs (both are numbered by first appearance)
+                    flipped = bool(m.walk) and m.walk[0][2] != first[v]
                     e = edges.get((u, v, m.type))
                     if e is None:
-                        edges[u, v, m.type] = [m.kind, [m.name]]
+                        edges[u, v, m.type] = [m.kind, [m.name], [flipped]]
                     elif m.name not in e[1]:
                         e[1].append(m.name)
+                        e[2].append(flipped)
         if progress:
             progress(len(states), len(edges))
         frontier = nxt
     g = nx.MultiDiGraph()
     g.add_nodes_from((v, {"state": s, "crossings": s.n}) for v, s in enumerate(states))
-    g.add_edges_from((u, v, ty, {"type": ty, "kind": kind, "operations": names})
-                     for (u, v, ty), (kind, names) in edges.items())
+    g.add_edges_from((u, v, ty, {"type": ty, "kind": kind, "operations": names,
+                                 "flipped": flips})
+                     for (u, v, ty), (kind, names, flips) in edges.items())
     return g
 
 
@@ -99,25 +112,30 @@ def find_state(g: nx.MultiDiGraph, state: State) -> int | None:
 
 
 def to_json(g: nx.MultiDiGraph) -> dict:
-    """``{"states": [...], "transitions": [...]}`` as the issue specifies."""
+    """``{"states": [...], "transitions": [...]}``.  States are numbered from 1, as
+    in the paper's Fig. 6 and in every other output (``"id": 1`` is the start, S1);
+    ``source`` and ``target`` are these numbers (graph node ``v`` is ``v + 1``)."""
     return {
-        "states": [{"id": v, "notation": d["state"].notation(), "crossings": d["crossings"]}
-                   for v, d in g.nodes(data=True)],
-        "transitions": [{"source": u, "target": v, "type": d["type"], "kind": d["kind"],
-                         "operations": d["operations"]} for u, v, d in g.edges(data=True)],
+        "states": [{"id": v + 1, "notation": d["state"].notation(),
+                    "crossings": d["crossings"]} for v, d in g.nodes(data=True)],
+        "transitions": [{"source": u + 1, "target": v + 1, "type": d["type"],
+                         "kind": d["kind"],
+                         "operations": d["operations"], "flipped": d["flipped"]}
+                        for u, v, d in g.edges(data=True)],
     }
 
 
 def to_text(g: nx.MultiDiGraph) -> str:
     """The text report: a count line, states by crossings (as Fig. 6), transitions."""
-    lines = [f"{g.number_of_nodes()} states, {g.number_of_edges()} transitions"]
+    lines = [f"{count(g.number_of_nodes(), 'state')}, "
+             f"{count(g.number_of_edges(), 'transition')}"]
     by_n: dict[int, list[int]] = {}
     for v, n in g.nodes(data="crossings"):
         by_n.setdefault(n, []).append(v)
     lines.append("")
     lines.append("states by number of crossings:")
     for n in sorted(by_n, reverse=True):
-        lines.append(f"  {n} crossings:")
+        lines.append(f"  {count(n, 'crossing')}:")
         for v in by_n[n]:
             lines.append(f"    S{v + 1:<4} {g.nodes[v]['state'].notation()}")
     lines.append("")

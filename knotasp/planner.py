@@ -21,13 +21,15 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from .control import control, ground
+from .bound import ChangeBound, change_bound
+from .control import control, ground, solve_interruptible
 from .encoding import KINDS, Encoding, fixed_facts, parse_kinds, state_facts
 from .errors import KnotaspError, NoPlanError
 from .knotfile import KnotTask, load
 from .manipulation import GraspModel, Plan, Step, with_grasps
 from .state import Passage, State
 from .successors import successors
+from .words import count
 
 #: clingo options of the planner: the domain heuristic of plan/horizon.lp
 SOLVER_OPTIONS = ("--heuristic=Domain",)
@@ -55,10 +57,13 @@ class PlanResult:
     max_crossings: int | None = None
     #: grasps were asked for (a plan without them ran out of --rank-time)
     grasps_requested: bool = True
+    #: the crossing-count bound the search used (plan/bound.lp)
+    bound: ChangeBound | None = None
 
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
                 "N_t": self.horizon, "direction": self.direction,
+                "bound": self.bound.to_json() if self.bound else None,
                 "time": {"ground": round(sum(r["ground"] for r in self.log), 4),
                          "solve": round(sum(r["solve"] for r in self.log), 4)}}
 
@@ -132,14 +137,6 @@ def _read_states(symbols, horizon: int, grasps: GraspModel | None = None
     return states, done
 
 
-#: the order in which operation types are preferred when several make one step
-TYPE_ORDER = ("I", "II", "III", "IV")
-
-
-def _type_rank(t: str) -> tuple:
-    return (TYPE_ORDER.index(t), "") if t in TYPE_ORDER else (len(TYPE_ORDER), t)
-
-
 def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encoding,
                fixed=(), regions: bool = True, moves: list | None = None) -> Plan:
     """Name each step of a state sequence, with the same rules (one clingo call).
@@ -160,7 +157,7 @@ def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encod
     for t, here in enumerate(moves):
         key = states[t + 1].key()
         same = sorted((m for m in here if m.key == key),
-                      key=lambda m: (_type_rank(m.type), m.name))
+                      key=lambda m: (m.rank, m.name))
         if done is not None:
             same.sort(key=lambda m: m.term != done[t])
         if not same or (done is not None and same[0].term != done[t]):
@@ -186,33 +183,16 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
     for i, s in enumerate(targets, start=1):
         name = "the goal" if i == len(targets) else f"via state {i}"
         if s.n > prev.n and "crossing" not in encoding.kinds:
-            return (f"{name} has {s.n} crossings and {prev_name} {prev.n}; only crossing "
+            return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only crossing "
                     f"operations add crossings, and --ops {ops} has none")
         if s.n < prev.n and "raveling" not in encoding.kinds:
-            return (f"{name} has {s.n} crossings and {prev_name} {prev.n}; only raveling "
+            return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only raveling "
                     f"operations remove crossings, and --ops {ops} has none")
         prev, prev_name = s, name
     return None
 
 
 # -- the search ---------------------------------------------------------------------------
-def _solve(ctl: clingo.Control, on_model, deadline: float | None = None):
-    """Solve in clingo's own thread and wait here, so that Ctrl-C stops the search at
-    once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130).
-    At ``deadline`` (``time.perf_counter()``) the search is stopped; the second value
-    returned says whether it was."""
-    with ctl.solve(on_model=on_model, async_=True) as handle:
-        try:
-            while not handle.wait(0.2):
-                if deadline is not None and time.perf_counter() > deadline:
-                    handle.cancel()
-                    return handle.get(), True
-        except KeyboardInterrupt:
-            handle.cancel()
-            raise
-        return handle.get(), False
-
-
 def _horizon_parts(t: int) -> list:
     """The program parts horizon ``t`` adds (plan/horizon.lp): the operations of the
     state at t-1, the transition to t, the passages of the state at t, the targets met
@@ -236,12 +216,12 @@ def _criteria_part(h: int) -> list:
 
 def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
     """The fewest transitions the crossing counts allow: with change_bound(D) of
-    plan/goal.lp (no operation changes the count by more than D), |n0 - n_goal| / D
-    rounded up.  Shorter horizons fail goal.lp's redundant test, so they need no
-    solving."""
+    plan/bound.lp (no operation changes the walk by more than D passages), |M0 - M_goal|
+    / D rounded up.  Shorter horizons fail goal.lp's redundant test, so they need no
+    solving.  Without a bound, 0: every horizon is searched."""
     d = max((a.symbol.arguments[0].number
              for a in ctl.symbolic_atoms.by_signature("change_bound", 1)), default=0)
-    return -(-abs(initial.n - goal.n) // d) if d > 0 else 0
+    return -(-abs(2 * initial.n - 2 * goal.n) // d) if d > 0 else 0
 
 
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
@@ -271,19 +251,17 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     why = impossible_reason(initial, targets, encoding)
     if why:
         raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
-    if manipulators == 0 and initial.key() != goal.key() and grasps:
-        raise NoPlanError("impossible goal: with no manipulator (--manipulators 0) no "
-                          "operation can be performed", kind="manipulator-limit")
     if max_crossings is None:
         max_crossings = default_max_crossings(initial, targets)
+    bound = change_bound(encoding, fixed, 2 * max_crossings)
     grasp_facts = dict(grasped=grasped_segments(initial.renumbered(), grasped),
-                       manipulators=manipulators, rank_time=rank_time)
+                       manipulators=manipulators, rank_time=rank_time, bound=bound)
     if direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
                                         key=KINDS.index)))
         found, log = _search(goal, [*reversed(via), initial], inverse, fixed, max_steps,
-                             max_crossings, mode, progress, grasp=False)
+                             max_crossings, mode, progress, grasp=False, bound=bound)
         states = found[0][0][::-1]
         if states[0] != initial.renumbered() and states[0].flipped() == initial.renumbered():
             states = [s.flipped() for s in states]  # keep the user's orientation
@@ -291,24 +269,24 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
             p = name_steps(states, None, encoding, fixed)
             return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
                               direction="backward", max_crossings=max_crossings,
-                              grasps_requested=False)
+                              grasps_requested=False, bound=bound)
         # grade it forwards: the same states, as via states, at their own horizon
         found, log2 = _search(initial, states[1:] or states, encoding, fixed, len(states) - 1,
                               max_crossings, mode, progress, grasp=True, plans=plans,
                               min_horizon=len(states) - 1, **grasp_facts)
         ranked = _name_all(found, encoding, fixed)
         return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log + log2,
-                          direction="backward", max_crossings=max_crossings)
+                          direction="backward", max_crossings=max_crossings, bound=bound)
     found, log = _search(initial, targets, encoding, fixed, max_steps, max_crossings, mode,
                          progress, grasp=grasps, plans=plans, **grasp_facts)
     if not grasps:
         states, done, _, _ = found[0]
         p = name_steps(states, done, encoding, fixed)
         return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
-                          max_crossings=max_crossings, grasps_requested=False)
+                          max_crossings=max_crossings, grasps_requested=False, bound=bound)
     ranked = _name_all(found, encoding, fixed)
     return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log,
-                      max_crossings=max_crossings)
+                      max_crossings=max_crossings, bound=bound)
 
 
 def _naming_encoding(encoding: Encoding, sequences) -> Encoding:
@@ -357,7 +335,7 @@ def backwards(encoding: Encoding) -> bool:
 def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
             max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
             grasped=(), manipulators: int | None = None, min_horizon: int = 0,
-            rank_time: float | None = None):
+            rank_time: float | None = None, bound: ChangeBound | None = None):
     """Iterative deepening, then ranking.
 
     Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
@@ -367,6 +345,9 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     ``(states, done, grasps, cost)`` and the log of horizons."""
     goal = targets[-1]
     facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
+    if bound is None:
+        bound = change_bound(encoding, fixed, 2 * max_crossings)
+    facts += bound.facts()
     log: list[dict] = []
     start = time.perf_counter()
     ctl = None
@@ -376,13 +357,13 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     found: list = []
     for h in range(max_steps + 1):
         if progress and h >= shortest:
-            progress(f"trying {h} transitions ({time.perf_counter() - start:.1f} s)")
+            progress(f"trying {count(h, 'transition')} ({time.perf_counter() - start:.1f} s)")
         t0 = time.perf_counter()
         if mode == "oneshot" or ctl is None:
             ctl = control(SOLVER_OPTIONS)
             encoding.add_to(ctl, plan=True)
             ctl.add("base", [], "\n".join(facts))
-            parts = [("base", [])]
+            parts = [("base", []), *bound.parts]
             for t in range(h + 1):
                 parts += _horizon_parts(t)
             if graded_from is not None:
@@ -401,7 +382,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)
         if graded_from is None:
-            res, _ = _solve(ctl, lambda m: states_only.append(m.symbols(shown=True)))
+            res, _ = solve_interruptible(ctl, lambda m: states_only.append(m.symbols(shown=True)))
             t2 = time.perf_counter()
             log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
                         "result": "plan" if res.satisfiable else "none"})
@@ -418,7 +399,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                 log[-1]["ground"] += t2 - t1
         if graded_from is not None:
             if progress:
-                progress(f"ranking plans of {h} transitions "
+                progress(f"ranking plans of {count(h, 'transition')} "
                          f"({time.perf_counter() - start:.1f} s)")
             t2 = time.perf_counter()
             before = len(found)
@@ -439,13 +420,13 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     if found:
         return found, log
     if graded_from is not None and manipulators is not None:
-        raise NoPlanError(f"no plan within {max_steps} steps with at most {manipulators} "
-                          f"manipulator{'s' if manipulators != 1 else ''} (--manipulators "
+        raise NoPlanError(f"no plan within {count(max_steps, 'step')} with at most "
+                          f"{count(manipulators, 'manipulator')} (--manipulators "
                           f"{manipulators}): plans of crossing states exist from "
-                          f"{graded_from} transitions on, but every one needs more "
+                          f"{count(graded_from, 'transition')} on, but every one needs more "
                           f"manipulators at once", kind="manipulator-limit",
                           horizon=max_steps)
-    raise NoPlanError(f"no plan within {max_steps} steps (--max-steps {max_steps}); every "
+    raise NoPlanError(f"no plan within {count(max_steps, 'step')} (--max-steps {max_steps}); every "
                       f"horizon up to {max_steps} was searched", kind="horizon-exhausted",
                       horizon=max_steps)
 
@@ -462,7 +443,7 @@ def _ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None):
     ctl.configuration.solve.opt_mode = "opt"
     while len(out) < k:
         best: list = []
-        res, stopped = _solve(ctl, lambda m: best.append((m.symbols(shown=True),
+        res, stopped = solve_interruptible(ctl, lambda m: best.append((m.symbols(shown=True),
                                                          tuple(m.cost))), deadline)
         if not best:
             return out, stopped

@@ -40,6 +40,8 @@ class Move:
     term: str  # the operation as the encoding knows it (unique within a state)
     #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
     region: tuple[tuple[str, str], ...] = ()
+    #: the rank of its type where several operations make one step (types.lp)
+    rank: int = 0
 
     @cached_property
     def target(self) -> State:
@@ -247,6 +249,16 @@ def _read_symbol(sym: clingo.Symbol, edits: list[dict]) -> None:
         e.region.append((args[2].name, args[3].number))
 
 
+def type_ranks(ctl: clingo.Control) -> dict:
+    """The rank of each operation type (types.lp: ``type_rank/2``), and under ``None``
+    the rank of every other type (``unranked/1``)."""
+    ranks: dict = {a.symbol.arguments[0].string: a.symbol.arguments[1].number
+                   for a in ctl.symbolic_atoms.by_signature("type_rank", 2)}
+    ranks[None] = max((a.symbol.arguments[0].number
+                       for a in ctl.symbolic_atoms.by_signature("unranked", 1)), default=0)
+    return ranks
+
+
 def successors(states: list[State], encoding: Encoding, fixed=(),
                regions: bool = False) -> list[list[Move]]:
     """For each state, every applicable operation with its renumbered target; with
@@ -260,6 +272,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     ctl = _control(encoding, facts, list(range(len(states))), parts)
     t2 = time.perf_counter()
     edits: list[dict] = [dict() for _ in states]
+    ranks = type_ranks(ctl)
     with ctl.solve(yield_=True) as handle:
         model = next(iter(handle), None)
         t3 = time.perf_counter()
@@ -286,7 +299,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                 new_number = {x: renum[i] for x, i in new_ids.items()}
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              tuple(walk), key, region))
+                              tuple(walk), key, region, ranks.get(e.type, ranks[None])))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()

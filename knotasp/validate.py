@@ -23,6 +23,7 @@ from .notation import parse_state
 from .planarity import infer_layers
 from .state import State
 from .successors import successors
+from .words import count
 
 
 @dataclass
@@ -51,6 +52,11 @@ class PlanDoc:
     states: list[str] | None = None
     grasps: list[list[dict]] | None = None
     criteria: dict | None = None
+
+
+def _reach(n: int) -> str:
+    """``1 step reaches``, ``3 steps reach``."""
+    return count(n, "step") + (" reaches" if n == 1 else " reach")
 
 
 def _bad(msg: str, source: str) -> KnotaspInputError:
@@ -174,13 +180,13 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
         return Verdict(False, f"the plan ends at {cur}, not at the goal {task.goal}",
                        None, seq)
     if grasps is None:
-        return Verdict(True, f"valid: {len(operations)} steps reach the goal", None, seq)
+        return Verdict(True, f"valid: {_reach(len(operations))} the goal", None, seq)
     limit = manipulators if manipulators is not None else task.manipulators
     try:
         got = check_grasps(seq, terms, grasps, encoding, task.fixed, task.grasped, limit,
                            criteria, operations)
     except GraspError as e:
         return Verdict(False, e.message, e.step, seq)
-    return Verdict(True, f"valid: {len(operations)} steps reach the goal, with their grasps "
+    return Verdict(True, f"valid: {_reach(len(operations))} the goal, with their grasps "
                          f"(N_c = {got['N_c']}, max N_m = {got['N_m']}, realizability = "
                          f"{got['realizability']:g})", None, seq, got)

@@ -220,7 +220,7 @@ def test_manipulator_limit_changes_the_fig2_plan(cli):
 
 def test_no_manipulator_is_infeasible(cli):
     r = cli("solve", "fig2", "--ops", "raveling", "--manipulators", "0")
-    assert r.code == 1 and "no manipulator" in r.err and "Traceback" not in r.err
+    assert r.code == 1 and "with at most 0 manipulators" in r.err and "Traceback" not in r.err
     j = cli("solve", "fig2", "--ops", "raveling", "--manipulators", "0", "--format", "json")
     assert j.code == 1 and j.json()["reason"] == "manipulator-limit"
 
@@ -311,7 +311,9 @@ def test_check_plan_applies_the_manipulator_limit(cli, tmp_path):
 def test_extension_without_grasp_data_is_planned_without_grasps(cli, tmp_path):
     text = encoding_text("extensions/pull_end_two.lp")
     f = tmp_path / "bare.lp"
-    f.write_text(text[:text.index("#program region(t).")])
+    # the operation and its name, without its region and realizability entries
+    f.write_text(text[:text.index("#program region(t).")]
+                 + text[text.index("#program name(t)."):text.index("#program base.")])
     r = cli("solve", "overhand", "--encoding", f, "--ops", "raveling")
     assert r.code == 0, r.err
     assert "RO_IV2(C2,C3)" in r.out and "(no grasp data)" in r.out

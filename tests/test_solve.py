@@ -58,7 +58,7 @@ def test_case_study_text_output(cli):
     assert r.code == 0
     assert "plan: RO_IV(C3) \u2192 RO_IV(C2) \u2192 RO_I(C1)" in r.out
     assert "N_t = 3 (optimal" in r.out
-    assert "S0  E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r" in r.out
+    assert "S1  E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r" in r.out
 
 
 def test_case_study_right_end_fixed(cli, tmp_path):

@@ -104,3 +104,136 @@ def test_an_unquoted_segment_name_gets_a_hint(cli, tmp_path):
     r = cli("show", f)
     assert r.code == 2 and "g.yaml:3: malformed YAML" in r.err
     assert "must be quoted in YAML: grasped: ['L_{1a,1b}']" in r.err
+
+
+# -- "optimal" never rests on an unchecked bound ---------------------------------------
+# pulls the right end back across its last three crossings: 3 crossings in one step,
+# more than any built-in operation, and no declaration of it anywhere
+PULL_THREE = """#program step(t).
+tail3(t,A,B,C) :- len(t,M), at(t,M,A,_), at(t,M-1,B,_), at(t,M-2,C,_),
+                  A != B, B != C, A != C, not fixed(right).
+op(t,ro_iv3(A,B,C),"IV3",raveling) :- tail3(t,A,B,C).
+del(t,ro_iv3(A,B,C),(A;B;C)) :- tail3(t,A,B,C).
+"""
+
+
+@pytest.mark.parametrize("where", ["nowhere", "step"])
+def test_an_extension_gets_no_false_optimal(cli, tmp_path, where):
+    """The extension deletes three crossings at once and declares no bound (or
+    declares one where it has no effect): the overhand is raveled in one step, as the
+    network shows, and check-plan accepts that plan."""
+    text = PULL_THREE + ("max_change(2).\n" if where == "step" else "")
+    ext = _write(tmp_path, "three.lp", text)
+    net = cli("network", "overhand", "--encoding", ext)
+    assert "RO_IV3(C3,C2,C1)" in net.out
+    r = cli("solve", "overhand", "--ops", "raveling", "--encoding", ext, "--format", "json")
+    doc = r.json()
+    assert doc["optimal"] and doc["N_t"] == 1
+    assert doc["plans"][0]["operations"] == ["RO_IV3(C3,C2,C1)"]
+    assert doc["bound"]["source"] == "derived" and doc["bound"]["passages"] == 6
+    f = _write(tmp_path, "plan.json", r.out)
+    r = cli("check-plan", "overhand", f, "--ops", "raveling", "--encoding", ext)
+    assert r.code == 0, r.out
+
+
+def test_without_a_derived_bound_every_horizon_is_searched(cli, tmp_path, monkeypatch):
+    """When the bound cannot be derived in time, the planner uses none, says so, and
+    the plan is still the shortest."""
+    import knotasp.bound
+    monkeypatch.setattr(knotasp.bound, "DERIVE_TIME", 0.3)
+    ext = _write(tmp_path, "three.lp", PULL_THREE)
+    # walks of up to 20 passages: the derivation takes far longer than 0.3 s
+    r = cli("solve", "overhand", "--ops", "raveling", "--encoding", ext,
+            "--max-crossings", "10")
+    assert r.code == 0
+    assert "N_t = 1 (optimal" in r.out
+    assert "crossing-count bound: none" in r.out
+
+
+def test_the_built_in_bound_is_the_derived_one():
+    """plan/bound.lp's built-in value is what clingo derives from the built-in rules
+    over every walk of up to 4 crossings."""
+    from knotasp.bound import derive_bound
+    from knotasp.control import control, ground
+    from knotasp.encoding import KINDS
+    enc = Encoding(KINDS)
+    ctl = control()
+    enc.add_to(ctl, plan=True)
+    ground(ctl, [("builtin", [])])
+    (builtin,) = [a.symbol.arguments[0].number
+                  for a in ctl.symbolic_atoms.by_signature("change_bound", 1)]
+    for kinds in (("raveling",), ("arranging",), KINDS):
+        derived = derive_bound(Encoding(kinds), (), 8, time_limit=None)
+        assert derived.source == "derived" and derived.passages <= builtin
+    assert derive_bound(enc, (), 8, time_limit=None).passages == builtin
+
+
+# -- semantics decided by the rules, not by Python ----------------------------------------
+def test_no_manipulator_still_allows_an_operation_that_needs_no_grasp(cli, tmp_path):
+    """--manipulators 0 is a limit for the rules: an operation with no grasp data
+    needs no manipulator, so the plan exists; the built-in ones need one."""
+    ext = _write(tmp_path, "three.lp", PULL_THREE)
+    r = cli("solve", "overhand", "--ops", "raveling", "--encoding", ext,
+            "--manipulators", "0", "--format", "json")
+    assert r.code == 0, r.err
+    p = r.json()["plans"][0]
+    assert p["operations"] == ["RO_IV3(C3,C2,C1)"] and p["N_m"] == 0
+    r = cli("solve", "overhand", "--ops", "raveling", "--manipulators", "0")
+    assert r.code == 1 and "at most 0 manipulators" in r.err
+
+
+# -- the bundled extension example --------------------------------------------------------
+def test_pull_end_two_tells_the_two_ends_apart(cli, tmp_path):
+    """Both ends of E_l-C1+a-C2+a-C2+b-C1+b-E_r meet C1 and C2: two operations, one at
+    each end, each with the region and grasps of its own end."""
+    from knotasp import parse
+    from knotasp.successors import grasp_sets, successors
+    s = parse("E_l-C1+a-C2+a-C2+b-C1+b-E_r")
+    enc = Encoding(("raveling",), ("pull_end_two.lp",))
+    moves = [m for m in successors([s], enc, (), regions=True)[0] if m.type == "IV2"]
+    assert sorted(m.term for m in moves) == ["ro_iv2(left,1,2)", "ro_iv2(right,1,2)"]
+    assert {m.name for m in moves} == {"RO_IV2(C1,C2)"}
+    regions = {m.term: dict((r, g) for r, g in m.region) for m in moves}
+    assert regions["ro_iv2(left,1,2)"] == {"tail": "L_{l,1a}", "between": "L_{1a,2a}",
+                                           "behind": "L_{2a,2b}"}
+    assert regions["ro_iv2(right,1,2)"] == {"tail": "L_{1b,r}", "between": "L_{2b,1b}",
+                                            "behind": "L_{2a,2b}"}
+    sets = dict(zip((m.term for m in moves),
+                    grasp_sets([(s, m.term) for m in moves], enc)))
+    # pulling the tail back: along the rope's axis towards the end, so T_c+ at E_l
+    assert (100, frozenset({(0, "t_c", "+")})) in sets["ro_iv2(left,1,2)"]
+    assert (100, frozenset({(4, "t_c", "-")})) in sets["ro_iv2(right,1,2)"]
+    f = _write(tmp_path, "two.yaml", "initial: E_l-C1+a-C2+a-C2+b-C1+b-E_r\ngoal: E_l-E_r\n"
+                                     "fixed: [right]\n")
+    r = cli("solve", f, "--ops", "raveling", "--encoding", "pull_end_two.lp",
+            "--format", "json")
+    p = r.json()["plans"][0]
+    assert p["operations"] == ["RO_IV2(C1,C2)"]
+    assert p["steps"][0]["grasps"][0]["segment"] == "L_{l,1a}"
+    plans = _write(tmp_path, "plan.json", r.out)
+    r = cli("check-plan", f, plans, "--ops", "raveling", "--encoding", "pull_end_two.lp")
+    assert r.code == 0, r.out
+
+
+# -- network transitions say when their stored target is turned over ---------------------
+def test_network_transitions_say_when_the_target_is_flipped(cli, tmp_path):
+    """Replaying every transition of a crossing network: each operation's result is the
+    stored target, or, where the transition says "flipped", the stored target with
+    every layer the other way.  Both happen."""
+    from knotasp import parse
+    from knotasp.successors import successors
+    f = _write(tmp_path, "n.yaml", "initial: E_l-C1+b-C2+a-C1+a-C2+b-E_r\ngoal: E_l-E_r\n")
+    r = cli("network", f, "--ops", "all", "--max-crossings", "3", "--format", "json")
+    doc = r.json()
+    states = {s["id"]: parse(s["notation"]) for s in doc["states"]}
+    sources = sorted({t["source"] for t in doc["transitions"]})
+    moves = dict(zip(sources, successors([states[u] for u in sources],
+                                         Encoding(("raveling", "arranging", "crossing")))))
+    seen = set()
+    for t in doc["transitions"]:
+        stored = states[t["target"]]
+        for name, flipped in zip(t["operations"], t["flipped"], strict=True):
+            results = {m.target for m in moves[t["source"]] if m.name == name}
+            assert (stored.flipped() if flipped else stored) in results, (t, name)
+            seen.add(flipped)
+    assert seen == {False, True}

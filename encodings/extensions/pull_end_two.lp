@@ -6,30 +6,38 @@
 % Precondition: the first two passages from a free end belong to two different
 % crossings Ci, Cj (the end's tail crosses two strands).
 % Effect: delete Ci and Cj.  The type is "IV2", the kind raveling; the operation is
-% printed RO_IV2(Ci,Cj).
+% printed RO_IV2(Ci,Cj), i < j.
 
 #program step(t).
 
-% tail2(t,C,D): from a free end, the tail meets crossing C and then crossing D != C
-tail2(t,C,D) :- at(t,1,C,_), at(t,2,D,_), C != D, not fixed(left).
-tail2(t,C,D) :- len(t,M), at(t,M,C,_), at(t,M-1,D,_), C != D, not fixed(right).
+% tail2(t,E,C,D): from the free end E, the tail meets crossing C and then crossing D != C
+tail2(t,left,C,D)  :- at(t,1,C,_), at(t,2,D,_), C != D, not fixed(left).
+tail2(t,right,C,D) :- len(t,M), at(t,M,C,_), at(t,M-1,D,_), C != D, not fixed(right).
 
-op(t,ro_iv2(I,J),"IV2",raveling) :- tail2(t,C,D), I = #min{C;D}, J = #max{C;D}.
-del(t,ro_iv2(I,J),(I;J))         :- op(t,ro_iv2(I,J),"IV2",raveling).
+% the operation is known by its end and its two crossings: at E_l and at E_r it is a
+% different operation, even when both ends meet the same two crossings
+op(t,ro_iv2(E,C,D),"IV2",raveling) :- tail2(t,E,C,D).
+del(t,ro_iv2(E,C,D),(C;D))         :- tail2(t,E,C,D).
 
 #program region(t).
 
-% the tail (from the end to its first crossing), the segment between the two
-% crossings it passes, and the segment behind the second one
-region(t,ro_iv2(I,J),tail,0; t,ro_iv2(I,J),between,1; t,ro_iv2(I,J),behind,2) :-
-    op(t,ro_iv2(I,J),"IV2",raveling), at(t,1,C,_), at(t,2,D,_), C != D, not fixed(left),
-    I = #min{C;D}, J = #max{C;D}.
-region(t,ro_iv2(I,J),tail,M; t,ro_iv2(I,J),between,M-1; t,ro_iv2(I,J),behind,M-2) :-
-    op(t,ro_iv2(I,J),"IV2",raveling), len(t,M), at(t,M,C,_), at(t,M-1,D,_), C != D,
-    not fixed(right), I = #min{C;D}, J = #max{C;D}.
-% the table (grasp/realizability.lp) is written for E_r
-reversed(t,ro_iv2(I,J)) :- op(t,ro_iv2(I,J),"IV2",raveling), at(t,1,C,_), at(t,2,D,_),
-    C != D, not fixed(left), I = #min{C;D}, J = #max{C;D}.
+% end_seg(t,E,I,K): the I-th segment from end E is segment K (the 0-th is the tail)
+end_seg(t,left,I,I)    :- len(t,_), I = 0..2.
+end_seg(t,right,I,M-I) :- len(t,M), I = 0..2.
+% the tail, the segment between the two crossings it passes, the segment behind the
+% second one
+iv2_role(0,tail).  iv2_role(1,between).  iv2_role(2,behind).
+region(t,ro_iv2(E,C,D),R,K) :- op(t,ro_iv2(E,C,D),"IV2",raveling), iv2_role(I,R),
+                               end_seg(t,E,I,K).
+% the table (realizability entries below) is written for E_r
+reversed(t,ro_iv2(left,C,D)) :- op(t,ro_iv2(left,C,D),"IV2",raveling).
+
+#program name(t).
+
+% RO_IV2(Ci,Cj), i < j: the two crossings sorted by arithmetic (min(C,D) is
+% (C+D-|C-D|)/2), which grounds faster than #min and #max aggregates (arrange_iii.lp)
+label(t,O,ro_iv2((C+D-|C-D|)/2,(C+D+|C-D|)/2)) :- op(t,O,"IV2",raveling),
+                                                  O = ro_iv2(_,C,D).
 
 #program base.
 

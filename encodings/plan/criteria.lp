@@ -7,24 +7,27 @@
 %       the ranking of --plans goes to a longer horizon only when a shorter one has
 %       no plan left.
 %   @3  N_c, the changes of grasping point: new grasps (take/2).
-%   @2  realizability: the number of steps performed by a grasp set of
-%       realizability 0.5 (doubtful/1).  With the table's values 1 and 0.5, fewest
-%       doubtful steps is the highest product of the steps' realizabilities, which is
-%       the measure knotasp reports.
+%   @2  realizability: the plan's realizability, the product of its steps' (below),
+%       highest first.  knotasp prints this value, plan_value/2, as it is.
 %   @1  max N_m, the most manipulators needed at once (the paper's max{N_m}).
 % The hard limit N_m <= manipulators is in grasps.lp.
 
 #program base.
 
-% type_rank(Type,R): the order of operation types for the tie-break below; other
-% types rank last
-type_rank("I",1).  type_rank("II",2).  type_rank("III",3).  type_rank("IV",4).
+% realizability_unit(U): a plan's realizability is computed in fixed point, in units
+% of 1/U (clingo's arithmetic is on integers); values below 1/U count as 0
+realizability_unit(10000000).
+% plan_value(0,U): before any step the realizability is 1
+plan_value(0,U) :- realizability_unit(U).
 
 #program grasps(t).
 
 % ---- Define: what the levels count ----------------------------------------------
-% doubtful(t-1): the grasp set used at t-1 has realizability 0.5
-doubtful(t-1) :- use(t-1,S), option(t-1,S,50).
+% plan_value(t,R): the realizability of steps 0..t-1, in units of 1/U: the product
+% of the values of the grasp sets used (step_value/2, in percent, grasps.lp), rounded
+% down at each step.  A step whose operation has no grasp data counts 1.
+plan_value(t,R) :- plan_value(t-1,R0), step_value(t-1,V), R = R0*V/100.
+plan_value(t,R) :- plan_value(t-1,R), do(t-1,_), not graded(t-1).
 
 % ---- Test: a tie-break, the operation of lower type for the same edit -------------
 % RO_I(C1) and RO_IV(C1) delete the same loop at a free end: the same edit, so the
@@ -32,9 +35,10 @@ doubtful(t-1) :- use(t-1,S), option(t-1,S,50).
 % it (for operations that delete one crossing and do nothing else).  A rule, not a
 % #minimize level: proving a lowest level optimal means going through every plan
 % tied on all the others.
-% rank_of(T,O,R): operation O of the state at T has type rank R (others rank 5)
+% rank_of(T,O,R): operation O of the state at T has type rank R (type_rank/2,
+% types.lp; types without one rank last)
 rank_of(t-1,O,R) :- op(t-1,O,Ty,_), type_rank(Ty,R).
-rank_of(t-1,O,5) :- op(t-1,O,Ty,_), not type_rank(Ty,_).
+rank_of(t-1,O,R) :- op(t-1,O,Ty,_), not type_rank(Ty,_), unranked(R).
 % deletes_one(T,O,C): O's whole edit is deleting crossing C
 deletes_more(t-1,O) :- del(t-1,O,C), del(t-1,O,C2), C < C2.
 deletes_one(t-1,O,C) :- del(t-1,O,C), not deletes_more(t-1,O), not swap(t-1,O,_),
@@ -47,7 +51,6 @@ outranked(t-1,O) :- deletes_one(t-1,O,C), deletes_one(t-1,O2,C), rank_of(t-1,O,R
 % ---- Optimize ----------------------------------------------------------------------
 #minimize { 1@4,t-1 : do(t-1,_) }.
 #minimize { 1@3,t-1,K : take(t-1,K) }.
-#minimize { 1@2,t-1 : doubtful(t-1) }.
 
 % n_m_ge(t-1,N): N >= 2 manipulators are needed at once during transition t-1 (one is
 % needed by every graded step, so that level is left out)
@@ -59,3 +62,5 @@ n_m_ge(t-1,N) :- do(t-1,_), max_len(L), N = 2..L+1, #count{ K : grasping(t-1,K) 
 % n_m_reaches(h,N): some transition of the plan needs N >= 2 manipulators at once
 n_m_reaches(h,N) :- n_m_ge(T,N), T < h.
 #minimize { 1@1,h,N : n_m_reaches(h,N), query(h) }.
+% the realizability of the plan, highest first (as U - R, fewest)
+#minimize { U-R@2,h : plan_value(h,R), realizability_unit(U), query(h) }.

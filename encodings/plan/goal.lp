@@ -43,11 +43,6 @@ differ(T,t,flipped) :- at(T,P,C,L), flip(L,L2), not at(t,P,C,L2), T < t.
 :- progress(T,I), progress(t,I), T < t, not differ(T,t,same).
 :- progress(T,I), progress(t,I), T < t, not differ(T,t,flipped).
 
-#program base.
-
-% change_bound(D): the largest max_change/1 declared (horizon.lp, extensions)
-change_bound(D) :- D = #max{ X : max_change(X) }.
-
 #program check(t).
 
 % ---- Test: at the horizon the state is the goal, every via met before it --------
@@ -59,8 +54,8 @@ change_bound(D) :- D = #max{ X : max_change(X) }.
 :- query(t), goal(G), not reached(t,G).
 
 % ---- Test (redundant): the goal's crossings are within reach ----------------------
-% No operation changes the number of crossings by more than max_change(D) (horizon.lp),
-% so at step T the state is at most D*(t-T) crossings away from the goal; with M = 2n
-% passages that is 2*D*(t-T).  Implied by the goal test, but known to the solver early.
+% change_bound(D): no operation changes the walk by more than D passages (bound.lp;
+% no fact, no such test).  At step T the state is then at most D*(t-T) passages away
+% from the goal.  Implied by the goal test, but known to the solver early.
 :- query(t), goal(G), target(G,MG), len(T,M), T = 0..t, change_bound(D),
-   |M - MG| > 2*D*(t-T).
+   |M - MG| > D*(t-T).

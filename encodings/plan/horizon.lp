@@ -24,15 +24,6 @@
 % Exactly one per transition: a plan of horizon t has N_t = t.
 1 { do(t-1,O) : op(t-1,O,_,_) } 1.
 
-#program base.
-
-% max_change(D): no operation changes the number of crossings by more than D.  The
-% built-in ones change it by at most 2 (RO_II, CO_II).  goal.lp uses it to bound how
-% far from the goal a plan of horizon t can be at each step, which makes proofs that
-% no shorter plan exists much faster.  An extension whose operations add or delete
-% more than two crossings at once must raise it, e.g. with a fact max_change(3).
-max_change(2).
-
 #program trans(t).
 
 % ---- Heuristic (clingo --heuristic=Domain): search toward the goal's crossings ---

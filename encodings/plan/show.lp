@@ -11,3 +11,5 @@
 #show hold/2.
 #show take/2.
 #show step_value/2.
+#show plan_value/2.
+#show realizability_unit/1.

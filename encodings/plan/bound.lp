@@ -1,0 +1,60 @@
+% bound.lp -- how much one operation can change the length of the walk.
+%
+% The planner proves "no shorter plan" faster when it knows that no operation changes
+% the walk by more than D passages, change_bound(D): a plan of horizon t is then at
+% most D*(t-T) passages away from the goal at step T (goal.lp), and knotasp does not
+% even solve the horizons that this rules out.  A wrong D would cut real plans and
+% make a false "optimal", so D is never taken from a declaration in an extension
+% file.  It comes from one of two places:
+%
+%   builtin   the built-in operation files (ops/*.lp), and nothing else, are loaded:
+%             no built-in operation changes the walk by more than 4 passages (RO_II
+%             and CO_II delete / add two crossings; RO_I, RO_IV, CO_I, CO_IV one;
+%             AO_III none).  knotasp grounds this part only when no extension file is
+%             loaded; a test derives the same value with the part below.
+%   bound     any files: clingo derives the largest change itself, over generic walks
+%             (below), in a Control of its own and within a time limit.  If the
+%             optimum is not proven in time, knotasp uses no bound, searches every
+%             shorter horizon in full, and says so.
+
+#program builtin.
+
+% change_bound(D): no operation changes the walk by more than D passages
+change_bound(4).
+
+#program bound.
+% The walks here are generic: every crossing met twice, once above and once below,
+% with either type, numbered by first appearance, realizable or not.  They include
+% every state of at most max_len(L) passages that a plan can visit, so the largest
+% change found bounds every step of every plan, whatever the loaded files define.
+% knotasp grounds base, bound, step(0) and trans(1) (effects.lp carries out the
+% operation chosen by horizon.lp's do/2) and reads the optimum of the #maximize.
+
+% ---- Generate: a walk of M passages, M even ---------------------------------------
+% len(0,M): the generic walk has M passages (state.lp)
+1 { len(0,M) : M = 0..L, M \ 2 = 0 } 1 :- max_len(L).
+% g_pos(0,P): position P is on the walk;  g_x(C): crossing C may exist
+g_pos(0,1..M) :- len(0,M).
+g_x(1..L/2)   :- max_len(L).
+% at(0,P,C,L), sign(0,C,G): one passage per position, one type per crossing (state.lp)
+1 { at(0,P,C,L) : g_x(C), flip(L,_) } 1 :- g_pos(0,P).
+1 { sign(0,C,G) : G = ("+";"-") } 1 :- at(0,_,C,_).
+
+% ---- Test: a state's walk -----------------------------------------------------------
+% every crossing met twice, once above and once below
+:- at(0,P,C,L), at(0,Q,C,L), P < Q.
+:- at(0,P,C,L), flip(L,L2), not at(0,_,C,L2).
+% crossings numbered 1..n by first appearance (as every state of a plan is): C+1
+% first appears after C, and no later passage starts a new crossing out of turn
+g_first(C,P) :- at(0,P,C,_), not g_earlier(C,P).
+g_earlier(C,P) :- at(0,P,C,_), at(0,Q,C,_), Q < P.
+:- g_first(C,P), g_first(C+1,Q), Q < P.
+:- at(0,_,C,_), C > 1, not at(0,_,C-1,_).
+
+% cross(0,O,U,G): as state.lp derives it from crossing/5
+cross(0,O,U,G) :- at(0,O,C,a), at(0,U,C,b), sign(0,C,G).
+
+% ---- Optimize: the largest change of length, |N - M|, over walks and operations ---
+% size/2 is the length after the operation chosen at step 0 (effects.lp)
+change(|N-M|) :- size(1,N), len(0,M).
+#maximize { D : change(D) }.

@@ -1,0 +1,81 @@
+"""The crossing-count bound of a planning problem: how much one operation can change
+the walk (``encodings/plan/bound.lp``).
+
+With the built-in operation files alone, the bound is the built-in one (program part
+``builtin``).  With extension files, clingo derives it from the rules, over generic
+walks, within :data:`DERIVE_TIME` seconds; if it cannot prove the largest change in
+that time, the planner uses no bound and says so.  A declaration in an extension
+file is never trusted: a bound too small would cut real plans.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import clingo
+
+from .control import control, ground, solve_interruptible
+from .encoding import Encoding, fixed_facts
+
+#: seconds allowed for deriving the bound of extension files
+DERIVE_TIME = 2.0
+
+
+@dataclass(frozen=True)
+class ChangeBound:
+    """No operation changes the walk by more than ``passages`` (``None``: unknown).
+    ``source`` is ``"built-in"``, ``"derived"`` or ``"none"``."""
+
+    passages: int | None
+    source: str
+    #: seconds spent deriving it
+    time: float = 0.0
+
+    def to_json(self) -> dict:
+        return {"passages": self.passages, "source": self.source,
+                "time": round(self.time, 4)}
+
+    def facts(self) -> list[str]:
+        """The fact for goal.lp, when the bound comes from a derivation."""
+        return [f"change_bound({self.passages})."] if self.source == "derived" else []
+
+    @property
+    def parts(self) -> list:
+        """The program part to ground in the planner's Control, for the built-in bound."""
+        return [("builtin", [])] if self.source == "built-in" else []
+
+
+def change_bound(encoding: Encoding, fixed, max_len: int) -> ChangeBound:
+    """The bound for planning with ``encoding`` over walks of at most ``max_len``
+    passages (derived within :data:`DERIVE_TIME` seconds for extension files)."""
+    if not encoding.extra:
+        return ChangeBound(None, "built-in")  # the value is read from the plan's Control
+    return derive_bound(encoding, fixed, max_len, DERIVE_TIME)
+
+
+def derive_bound(encoding: Encoding, fixed, max_len: int,
+                 time_limit: float | None = DERIVE_TIME) -> ChangeBound:
+    """Derive the bound from the rules (program part ``bound``): the largest change of
+    length any operation makes to any walk of at most ``max_len`` passages, proven
+    within ``time_limit`` seconds (``None``: no limit), else ``source="none"``."""
+    t0 = time.perf_counter()
+    ctl = control()
+    encoding.add_to(ctl, plan=True)
+    ctl.add("base", [], "\n".join([f"max_len({max_len}).", *fixed_facts(fixed)]))
+    n = clingo.Number
+    ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)])])
+    ctl.configuration.solve.opt_mode = "opt"
+    best: list[int] = []
+
+    def on_model(m):
+        best[:] = [s.arguments[0].number for s in m.symbols(atoms=True)
+                   if s.name == "change" and len(s.arguments) == 1]
+
+    res, stopped = solve_interruptible(ctl, on_model,
+                                       None if time_limit is None else t0 + time_limit)
+    spent = time.perf_counter() - t0
+    if stopped or not res.satisfiable and not res.unsatisfiable:
+        return ChangeBound(None, "none", spent)
+    # unsatisfiable: no operation applies to any walk, so no step changes anything
+    return ChangeBound(max(best, default=0), "derived", spent)
