@@ -50,7 +50,7 @@ def test_json_format(cli):
     d = cli("network", "fig2", "--format", "json").json()
     assert len(d["states"]) == 14 and len(d["transitions"]) == 32
     t = d["transitions"][0]
-    assert set(t) == {"source", "target", "type", "kind", "operations"}
+    assert set(t) == {"source", "target", "type", "kind", "operations", "flipped"}
     assert {x["type"] for x in d["transitions"]} <= {"I", "II", "III", "IV"}
     # one entry per distinct (source, type, target)
     assert len({(x["source"], x["type"], x["target"]) for x in d["transitions"]}) == 32
@@ -103,7 +103,7 @@ def test_extension_from_a_file_path(cli, tmp_path):
     p.write_text('#program step(t).\nop(t,untwist(C),"U",raveling) :- at(t,P,C,_), '
                  'at(t,P+1,C,_).\ndel(t,untwist(C),C) :- op(t,untwist(C),"U",raveling).\n')
     r = cli("network", "kink", "--ops", "arranging", "--encoding", p)
-    assert r.code == 0 and "UNTWIST(C1)" in r.out and r.out.startswith("2 states, 1 transitions")
+    assert r.code == 0 and "UNTWIST(C1)" in r.out and r.out.startswith("2 states, 1 transition\n")
 
 
 def test_missing_extension_file(cli):
