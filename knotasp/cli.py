@@ -99,15 +99,37 @@ def _progress(enabled: bool, line):
         return None
 
     def report(*args) -> None:
-        sys.stderr.write("\r  " + line(*args) + " ...")
+        sys.stderr.write("\r  " + line(*args) + " ...\x1b[K")
         sys.stderr.flush()
 
     return report
 
 
+def _search_progress(enabled: bool):
+    """The progress line of a search: what is being proved and the time gone by,
+    rewritten at least every second while clingo searches."""
+    state = {"what": "", "shown": -1}
+
+    def line(what, seconds) -> str:
+        if what is not None:
+            state["what"] = what
+        return f"{state['what']} ({seconds:.0f} s)"
+
+    report = _progress(enabled, line)
+    if report is None:
+        return None
+
+    def tick(what, seconds) -> None:
+        if what is not None or int(seconds) != state["shown"]:
+            state["shown"] = int(seconds)
+            report(what, seconds)
+
+    return tick
+
+
 def _clear_progress(args) -> None:
     if sys.stderr.isatty() and not args.quiet:
-        sys.stderr.write("\r" + " " * 60 + "\r")
+        sys.stderr.write("\r\x1b[K")
 
 
 # -- network ------------------------------------------------------------------------------
@@ -266,7 +288,7 @@ def cmd_solve(args) -> int:
                       grasped=task.grasped, manipulators=manipulators, plans=args.plans,
                       rank_time=args.rank_time or None,
                       max_steps=args.max_steps, max_crossings=args.max_crossings,
-                      progress=_progress(not args.quiet, lambda text: text))
+                      progress=_search_progress(not args.quiet))
     except NoPlanError as e:
         _clear_progress(args)
         if args.format == "json":
@@ -342,7 +364,7 @@ def _add_ops_options(sp, default: str) -> None:
 
 # -- parser -------------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="knotasp",
         description="Plan rope manipulation, knotting and unknotting, over qualitative "
                     "crossing states (Wakamatsu et al.), with ASP rules solved by clingo.")
@@ -425,16 +447,43 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _error_json(kind: str, message: str, source=None, line=None) -> None:
+    """An error under ``--format json``: ``{"error": {...}}`` on stdout as well."""
+    _emit_json({"error": {"kind": kind, "message": message, "file": source, "line": line}})
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with usage errors as JSON too when the command line asks for JSON."""
+
+    def error(self, message):
+        argv = sys.argv[1:] if _ARGV is None else _ARGV
+        if "json" in argv and any(a == "--format" or a.startswith("--format=")
+                                  for a in argv):
+            _error_json("usage", message)
+        super().error(message)
+
+
+#: the arguments being parsed (for _Parser.error)
+_ARGV: list[str] | None = None
+
+
 def main(argv: list[str] | None = None) -> int:
+    global _ARGV
     parser = build_parser()
+    _ARGV = argv
     args = parser.parse_args(argv)
+    as_json = getattr(args, "format", "text") == "json"
     try:
         return args.func(args)
     except KnotaspInputError as e:
         print(f"knotasp: error: {e}", file=sys.stderr)
+        if as_json:
+            _error_json(e.kind, e.message, e.source, e.line)
         return 2
     except KnotaspError as e:
         print(f"knotasp: {e}", file=sys.stderr)
+        if as_json:
+            _error_json(getattr(e, "kind", "error"), str(e))
         return 1
     except BrokenPipeError:  # e.g. piped into head
         sys.stderr.close()

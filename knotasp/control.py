@@ -79,18 +79,22 @@ def file_path(path) -> Path | None:
     return path if isinstance(path, Path) and path.is_file() else None
 
 
-def solve_interruptible(ctl: clingo.Control, on_model, deadline: float | None = None):
+def solve_interruptible(ctl: clingo.Control, on_model, deadline: float | None = None,
+                        tick=None):
     """Solve in clingo's own thread and wait here, so that Ctrl-C stops the search at
     once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130).
     At ``deadline`` (``time.perf_counter()``) the search is stopped; the second value
-    returned says whether it was."""
+    returned says whether it was.  ``tick()``, if given, is called about every 0.2 s
+    while the search runs (a progress line)."""
     with ctl.solve(on_model=on_model, async_=True) as handle:
         try:
             while not handle.wait(0.2):
+                if tick is not None:
+                    tick()
                 if deadline is not None and time.perf_counter() > deadline:
                     handle.cancel()
                     return handle.get(), True
-        except KeyboardInterrupt:
+        except BaseException:  # Ctrl-C, or an error in a callback: stop clingo first
             handle.cancel()
             raise
         return handle.get(), False

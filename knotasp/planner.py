@@ -245,7 +245,9 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     then graded forwards along its own states.
 
     Raises :class:`NoPlanError` when none exists within ``max_steps`` (or none can
-    exist at all).  ``progress(message)`` is called before each horizon."""
+    exist at all).  ``progress(message, seconds)`` is called before each horizon with
+    what is being proved, and about every 0.2 s while clingo searches with
+    ``message=None`` (the same task, more time gone by)."""
     encoding = encoding or Encoding(KINDS)
     targets = [*via, goal]
     why = impossible_reason(initial, targets, encoding)
@@ -350,6 +352,10 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     facts += bound.facts()
     log: list[dict] = []
     start = time.perf_counter()
+    tick = None
+    if progress:
+        def tick():  # the same line again, with the time gone by
+            progress(None, time.perf_counter() - start)
     ctl = None
     graded_from = None  # the first horizon whose grasps are grounded
     states_only: list = []  # the model of crossing states found at graded_from
@@ -357,7 +363,8 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     found: list = []
     for h in range(max_steps + 1):
         if progress and h >= shortest:
-            progress(f"trying {count(h, 'transition')} ({time.perf_counter() - start:.1f} s)")
+            progress(f"proving whether a plan of {count(h, 'transition')} exists",
+                     time.perf_counter() - start)
         t0 = time.perf_counter()
         if mode == "oneshot" or ctl is None:
             ctl = control(SOLVER_OPTIONS)
@@ -382,7 +389,8 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)
         if graded_from is None:
-            res, _ = solve_interruptible(ctl, lambda m: states_only.append(m.symbols(shown=True)))
+            res, _ = solve_interruptible(ctl, lambda m: states_only.append(m.symbols(shown=True)),
+                                         tick=tick)
             t2 = time.perf_counter()
             log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
                         "result": "plan" if res.satisfiable else "none"})
@@ -399,12 +407,12 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                 log[-1]["ground"] += t2 - t1
         if graded_from is not None:
             if progress:
-                progress(f"ranking plans of {count(h, 'transition')} "
-                         f"({time.perf_counter() - start:.1f} s)")
+                progress(f"ranking the plans of {count(h, 'transition')} by their grasps",
+                         time.perf_counter() - start)
             t2 = time.perf_counter()
             before = len(found)
             more, stopped = _ranked(ctl, h, query, plans - len(found),
-                                    None if rank_time is None else t2 + rank_time)
+                                    None if rank_time is None else t2 + rank_time, tick)
             found += more
             log.append({"horizon": h, "ground": 0.0, "solve": time.perf_counter() - t2,
                         "result": f"{len(found) - before} ranked"
@@ -431,7 +439,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                       horizon=max_steps)
 
 
-def _ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None):
+def _ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, tick=None):
     """Up to ``k`` plans of horizon ``h``, best first: each is an optimal model of
     what is left once the plans before it are excluded (by their operations and
     grasp sets, under ``query``, so longer horizons are not affected).
@@ -444,7 +452,7 @@ def _ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None):
     while len(out) < k:
         best: list = []
         res, stopped = solve_interruptible(ctl, lambda m: best.append((m.symbols(shown=True),
-                                                         tuple(m.cost))), deadline)
+                                                         tuple(m.cost))), deadline, tick)
         if not best:
             return out, stopped
         symbols, cost = best[-1]

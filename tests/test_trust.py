@@ -237,3 +237,64 @@ def test_network_transitions_say_when_the_target_is_flipped(cli, tmp_path):
             assert (stored.flipped() if flipped else stored) in results, (t, name)
             seen.add(flipped)
     assert seen == {False, True}
+
+
+# -- messages a user reads ------------------------------------------------------------------
+def test_counts_are_singular_or_plural(cli, tmp_path):
+    r = cli("network", "kink", "--ops", "arranging")
+    assert r.out.startswith("1 state, 0 transitions\n") and "  1 crossing:" in r.out
+    one = _write(tmp_path, "one.yaml", "initial: E_l-C1+a-C1+b-E_r\ngoal: E_l-E_r\n")
+    r = cli("solve", one, "--ops", "raveling", "--format", "json")
+    plan = _write(tmp_path, "plan.json", r.out)
+    r = cli("check-plan", one, plan, "--ops", "raveling")
+    assert "valid: 1 step reaches the goal" in r.out
+    r = cli("solve", one, "--ops", "raveling", "--plans", "5")
+    assert "(only 2 plans of up to 20 transitions" in r.out or "plans, best first" in r.out
+    assert "1 steps" not in r.out and "1 plans" not in r.out and "1 crossings" not in r.out
+
+
+def test_states_are_numbered_from_S1_everywhere(cli):
+    solve = cli("solve", "overhand").out
+    assert "  S1  E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r" in solve and "S0 " not in solve
+    net = cli("network", "fig2", "--format", "json").json()
+    assert net["states"][0]["id"] == 1
+    assert min(t["source"] for t in net["transitions"]) == 1
+    text = cli("network", "fig2").out
+    assert "    S1    " + net["states"][0]["notation"] in text
+
+
+@pytest.mark.parametrize("args, kind", [
+    (["show", "--state", "E_l-C1+a-E_r"], "crossing-count"),
+    (["solve", "overhand", "--plans", "0"], "usage"),
+    (["solve", "overhand", "--no-such-flag"], "usage"),
+    (["network", "no-such-knot"], "missing-file"),
+])
+def test_errors_are_json_under_format_json(cli, args, kind):
+    r = cli(*args, "--format", "json")
+    assert r.code == 2
+    err = r.json()["error"]
+    assert set(err) == {"kind", "message", "file", "line"} and err["message"]
+    if kind != "crossing-count":
+        assert err["kind"] == kind
+
+
+def test_the_progress_line_ticks_while_clingo_searches():
+    """A search of several seconds reports its progress at least every second, saying
+    what it is proving."""
+    import time
+    from knotasp import load, plan
+    calls = []
+    task_text = ("initial: " + load("stevedore").initial.notation() + "\n"
+                 "goal: " + load("overhand").initial.notation() + "\nfixed: [left]\n")
+    task = loads(task_text)
+    with pytest.raises(KeyboardInterrupt):  # stopped from the progress line after 3 s
+        def progress(what, seconds):
+            calls.append((time.perf_counter(), what, seconds))
+            if seconds > 3:
+                raise KeyboardInterrupt
+        plan(task.initial, task.goal, fixed=task.fixed, progress=progress,
+             encoding=Encoding(("raveling", "arranging", "crossing")))
+    times = [t for t, _, _ in calls]
+    assert max(b - a for a, b in zip(times, times[1:])) < 1.0
+    assert any(w and w.startswith("proving whether a plan of") for _, w, _ in calls)
+    assert any(w is None for _, w, _ in calls)
