@@ -79,7 +79,7 @@ def main() -> None:
     cases = [("Fig. 2", load("fig2").initial)]
     cases += [(f"random {n}", random_state(n, seed=n)) for n in (6, 8, 10, 12)]
     # the largest network of the 12-crossing seeds 1..15: 7495 states, 47837
-    # transitions, the nearest to the "about 10^4 states"
+    # transitions, the nearest to the target of about 10^4 states
     cases += [("random 12, seed 3", random_state(12, seed=3))]
     print("| state | crossings | states | transitions | knotasp s | states/s | ground | solve |"
           " python | network | baseline s | knotasp / baseline |")

@@ -6,8 +6,8 @@ The states are the first 2000 of the raveling + arranging network of the 12-cros
 random state with seed 3 (bench/network_bench.py's largest case), in breadth-first
 order.  Each row gives clingo more of the successor program and times one whole
 call (facts written, parsed, grounded and solved, the shown atoms turned into
-text), best of 9, in microseconds per state.  The issue's target, about 10^4 states
-in 2 s, is a budget of 200 microseconds per state for everything.
+text), best of 9, in microseconds per state.  A target of about 10^4 states
+in 2 s is a budget of 200 microseconds per state for everything.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 %
 % Every operation file is written for "the state at step t" (#program step(t)).
 % knotasp grounds step(t) once per state: for a network, t is a state's number;
-% for planning, t is a time step.  MODEL.md sections 1 and 2.
+% for planning, t is a time step.  docs/model.md sections 1 and 2.
 %
 % ---------------------------------------------------------------------------------
 % Input (facts given by knotasp, or derived by plan/effects.lp for a later step)

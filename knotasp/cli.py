@@ -1,6 +1,7 @@
 """The ``knotasp`` command line.
 
-Exit status: 0 success, 1 no plan / nothing found, 2 bad input or usage.
+Exit status: 0 success, 1 no plan / nothing found (or an invalid plan, for
+check-plan), 2 bad input or usage, 130 interrupted (Ctrl-C).
 Bad input never shows a traceback: the message names the file, line or token.
 """
 

@@ -1,4 +1,4 @@
-"""State transition networks (MODEL.md section 4, paper Fig. 5 and 6).
+"""State transition networks (docs/model.md section 4, paper Fig. 5 and 6).
 
 Breadth-first from a state: each level is one batch for clingo
 (:func:`knotasp.successors.successors`).  Nodes are states up to identity

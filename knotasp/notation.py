@@ -1,4 +1,4 @@
-"""Parsing the paper's state notation (MODEL.md section 1).
+"""Parsing the paper's state notation (docs/model.md section 1).
 
     E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r
     E_l C1+ C2+ C3+ C1+ C2+ C3+ E_r          (layers omitted, spaces allowed)

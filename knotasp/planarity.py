@@ -1,4 +1,4 @@
-"""Realizability of a crossing state in the plane (MODEL.md section 2).
+"""Realizability of a crossing state in the plane (docs/model.md section 2).
 
 At each crossing the four arms (in/out of each passage) have a cyclic order,
 fixed by the crossing type and by which passage is above.  The state is a real

@@ -321,7 +321,7 @@ def _name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:
     return out
 
 
-#: the kind that undoes each kind (MODEL.md section 3: CO_x is the inverse of RO_x)
+#: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
 INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
 
 

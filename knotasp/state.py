@@ -1,4 +1,4 @@
-"""Crossing states (MODEL.md section 1) and their identity (section 2).
+"""Crossing states (docs/model.md section 1) and their identity (section 2).
 
 A state is the walk along the rope from ``E_l`` to ``E_r``: a tuple of
 :class:`Passage` objects, each crossing met twice.  A passage carries the
@@ -38,7 +38,7 @@ def code_key(code: tuple) -> tuple:
 
 
 def walk_key(walk) -> tuple:
-    """The identity key (MODEL.md section 2) of a walk of ``(crossing, sign, layer)``
+    """The identity key (docs/model.md section 2) of a walk of ``(crossing, sign, layer)``
     triples with any crossing numbers: :func:`code_key` of the walk renumbered by
     first appearance, in one pass when the first layer is known (a network's case)."""
     num: dict[int, int] = {}
@@ -129,7 +129,7 @@ class State:
         return walk_key(self.passages)
 
     def key(self) -> tuple:
-        """A hashable key; equal keys mean the same state (MODEL.md section 2).
+        """A hashable key; equal keys mean the same state (docs/model.md section 2).
         It is the code of :meth:`canonical`, computed once per state."""
         return self._key
 

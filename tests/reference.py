@@ -1,6 +1,6 @@
 """A deliberately simple reference implementation of the operations, for tests only.
 
-Raveling and arranging follow MODEL.md section 3 word for word, using the faces that
+Raveling and arranging follow docs/model.md section 3 word for word, using the faces that
 the Python validator (networkx) computes.  Crossing operations are found by brute
 force from their definition: every state S' obtained by inserting new passages into
 S that is realizable and that a raveling operation of the same type takes back to S.

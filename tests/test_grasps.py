@@ -184,7 +184,7 @@ def test_case_study_plans_2_and_3_have_one_grasp_change():
 
 
 def test_grasp_moves_with_its_piece_of_rope():
-    """L_{2a,3b} held through RO_IV(C3) is L_{2a,r} (MODEL.md section 5): plan 2 of
+    """L_{2a,3b} held through RO_IV(C3) is L_{2a,r} (docs/model.md section 5): plan 2 of
     Table 2 changes its grasp once, at the start, and never again."""
     result = solve("overhand", manipulators=3, plans=20)
     p2 = next(p for p in result.plans if tuple(

@@ -1,4 +1,4 @@
-"""State transition networks from the ASP rules (paper Fig. 5, 6; MODEL.md section 4)."""
+"""State transition networks from the ASP rules (paper Fig. 5, 6; docs/model.md section 4)."""
 
 import networkx as nx
 

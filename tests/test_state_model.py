@@ -1,4 +1,4 @@
-"""The crossing-state model: notation, renumbering, identity (MODEL.md sections 1-2)."""
+"""The crossing-state model: notation, renumbering, identity (docs/model.md sections 1-2)."""
 
 import pytest
 

@@ -1,5 +1,5 @@
 % realizability.lp -- how surely a grasped segment's unit motion performs an operation
-% (paper section 4; MODEL.md section 5).  Edit this table to change what a manipulator
+% (paper section 4; docs/model.md section 5).  Edit this table to change what a manipulator
 % is trusted to do; docs/criteria.md explains how.
 %
 % realizability(Type,Kind,Role,M,D,V): grasping the segment of role Role in the

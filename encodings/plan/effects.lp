@@ -9,7 +9,7 @@
 %   new_sign(T,O,X,G)   the new crossing X has type G
 % This file carries out that edit for the operation chosen by do/2: swaps first, then
 % deletions and insertions; then it renumbers the crossings 1..n by first appearance
-% from E_l (MODEL.md section 1), so that step t is a state like any other and an
+% from E_l (docs/model.md section 1), so that step t is a state like any other and an
 % operation is named by the same numbers as in `knotasp network`.
 
 #program trans(t).

@@ -7,7 +7,7 @@
 %   t_sign(I,P,G)        ... position P is a passage of a crossing of type G
 %   goal(G)              target G is the goal, the last one
 % A state is a target when they agree after renumbering, or after renumbering and
-% flipping every layer (MODEL.md section 2): the same pairs of positions, the same
+% flipping every layer (docs/model.md section 2): the same pairs of positions, the same
 % types at each position, and the same layers or all the opposite ones.
 
 #program target(t).

@@ -1,5 +1,5 @@
 % grasps.lp -- who holds which piece of rope, and how it moves, at every transition
-% (paper sections 4 and 5; MODEL.md sections 5 and 6).
+% (paper sections 4 and 5; docs/model.md sections 5 and 6).
 %
 % knotasp grounds grasps(t) with region(t-1) (the operation files' crossing regions)
 % and options(t-1) (grasp/options.lp) once the horizon has a plan of crossing states,

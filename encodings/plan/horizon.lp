@@ -1,4 +1,4 @@
-% horizon.lp -- the plan: one operation per time step (MODEL.md sections 3 and 4).
+% horizon.lp -- the plan: one operation per time step (docs/model.md sections 3 and 4).
 %
 % Planning grounds, for horizon t = 0, 1, 2, ... (clingo multi-shot, incremental):
 %   step(t-1) for t >= 1: the operations that apply to the state at t-1 (state.lp,
@@ -8,7 +8,7 @@
 %             its effect, the state at t (effects.lp)
 %   target(t) which via states and goal the state at t is (goal.lp)
 %   check(t)  the goal at horizon t, under the external query(t) (goal.lp)
-% The state at 0 is given as facts at(0,P,C,L), sign(0,C,G), len(0,M) (see state.lp),
+% The state at 0 is given as facts crossing(0,C,O,U,G) and len(0,M) (see state.lp),
 % with
 %   max_len(L)   no state of the plan has more than L passages (L = 2 x the crossing
 %                bound: the most crossings of the initial, via and goal states, or
