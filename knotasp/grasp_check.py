@@ -18,8 +18,8 @@ import clingo
 from .control import control, ground
 from .encoding import Encoding
 from .manipulation import MOTION_NAMES, GraspModel, Plan, Step, motion_name, with_grasps
-from .planner import (_criteria_part, _grasp_parts, _horizon_parts, grasped_segments,
-                      problem_facts)
+from .parts import criteria_part, grasp_parts, horizon_parts
+from .planner import grasped_segments, problem_facts
 from .state import State
 from .successors import grasp_sets
 
@@ -75,8 +75,8 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
     ctl.add("base", [], "\n".join(facts))
     parts = [("base", [])]
     for t in range(n + 1):
-        parts += _horizon_parts(t) + _grasp_parts(t)
-    ground(ctl, parts + _criteria_part(n))
+        parts += horizon_parts(t) + grasp_parts(t)
+    ground(ctl, parts + criteria_part(n))
     atoms = ctl.symbolic_atoms
 
     def at_step(name, arity, t):

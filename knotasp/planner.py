@@ -28,6 +28,7 @@ from .errors import KnotaspError, NoPlanError
 from .knotfile import KnotTask, load
 from .manipulation import GraspModel, Plan, Step, with_grasps
 from .state import Passage, State
+from .parts import criteria_part, grasp_parts, horizon_parts
 from .successors import successors
 from .words import count
 
@@ -193,27 +194,6 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
 
 
 # -- the search ---------------------------------------------------------------------------
-def _horizon_parts(t: int) -> list:
-    """The program parts horizon ``t`` adds (plan/horizon.lp): the operations of the
-    state at t-1, the transition to t, the passages of the state at t, the targets met
-    at t, and the goal test."""
-    n = clingo.Number
-    parts = [("step", [n(t - 1)]), ("trans", [n(t)])] if t > 0 else []
-    return parts + [("state", [n(t)]), ("target", [n(t)]), ("check", [n(t)])]
-
-
-def _grasp_parts(t: int) -> list:
-    """The program parts that plan the grasps of transition t-1 -> t (plan/grasps.lp):
-    the crossing regions and grasp sets of the state at t-1, and the grasps."""
-    n = clingo.Number
-    return ([("region", [n(t - 1)]), ("options", [n(t - 1)]), ("grasps", [n(t)])]
-            if t > 0 else [])
-
-
-def _criteria_part(h: int) -> list:
-    return [("criteria", [clingo.Number(h)])]
-
-
 def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
     """The fewest transitions the crossing counts allow: with change_bound(D) of
     plan/bound.lp (no operation changes the walk by more than D passages), |M0 - M_goal|
@@ -372,15 +352,15 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             ctl.add("base", [], "\n".join(facts))
             parts = [("base", []), *bound.parts]
             for t in range(h + 1):
-                parts += _horizon_parts(t)
+                parts += horizon_parts(t)
             if graded_from is not None:
                 for t in range(1, h + 1):
-                    parts += _grasp_parts(t)
-                parts += _criteria_part(h)
+                    parts += grasp_parts(t)
+                parts += criteria_part(h)
             ground(ctl, parts)
             shortest = max(shortest, _crossing_bound(ctl, initial, goal))
         else:
-            ground(ctl, _horizon_parts(h) + (_grasp_parts(h) + _criteria_part(h)
+            ground(ctl, horizon_parts(h) + (grasp_parts(h) + criteria_part(h)
                                             if graded_from is not None else []))
         t1 = time.perf_counter()
         if h < shortest:  # refuted by goal.lp's redundant bound: ground only
@@ -400,8 +380,8 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             if res.satisfiable:
                 graded_from = h
                 t1 = time.perf_counter()
-                ground_parts = ([p for t in range(1, h + 1) for p in _grasp_parts(t)]
-                          + _criteria_part(h))
+                ground_parts = ([p for t in range(1, h + 1) for p in grasp_parts(t)]
+                          + criteria_part(h))
                 ground(ctl, ground_parts)
                 t2 = time.perf_counter()
                 log[-1]["ground"] += t2 - t1

@@ -298,3 +298,48 @@ def test_the_progress_line_ticks_while_clingo_searches():
     assert max(b - a for a, b in zip(times, times[1:])) < 1.0
     assert any(w and w.startswith("proving whether a plan of") for _, w, _ in calls)
     assert any(w is None for _, w, _ in calls)
+
+
+# -- every plan printed passes check-plan, with the criteria it states ---------------------
+from hypothesis import HealthCheck, event, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from test_operations_properties import states  # noqa: E402
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(max_ops=3).filter(lambda s: s.n > 0),
+       st.sampled_from([(), ("left",), ("right",)]),
+       st.sampled_from([[], ["right"], ["left", "right"]]), st.sampled_from([None, 1, 2]),
+       st.sampled_from([1, 5, 30]),
+       st.sampled_from([("raveling",), ("raveling", "arranging"),
+                        ("raveling", "arranging", "crossing")]))
+def test_every_printed_plan_passes_check_plan(s, fixed, grasped, manipulators, k, kinds):
+    """Random tasks: random states raveled to the straight rope, random fixed ends,
+    initial grasps and manipulator limits, up to 30 plans, each kind of operation.
+    Every plan that solve prints ends at the goal and passes check-plan with its
+    grasps, and its N_t, N_c, N_m and realizability are what check-plan recomputes."""
+    from knotasp import plan
+    from knotasp.errors import NoPlanError
+    grasped = [g for g in grasped if g not in fixed]
+    task = loads(f"initial: {s.notation()}\ngoal: E_l-E_r\nfixed: {json.dumps(list(fixed))}\n"
+                 f"grasped: {json.dumps(grasped)}\n")
+    enc = Encoding(kinds)
+    try:
+        r = plan(task.initial, task.goal, encoding=enc, fixed=task.fixed,
+                 grasped=task.grasped, manipulators=manipulators, plans=k, max_steps=6)
+    except NoPlanError:
+        return
+    assert 1 <= len(r.plans) <= k
+    event(f"{len(r.plans)} plans, N_t {r.plans[0].N_t}")
+    for p in r.plans:
+        j = p.to_json()
+        assert manipulators is None or not p.graded or j["N_m"] <= manipulators
+        v = check_plan(task, j["operations"], j["states"], enc,
+                       grasps=[st_["grasps"] for st_ in j["steps"]] if p.graded else None,
+                       manipulators=manipulators)
+        assert v.valid, (v.message, j)
+        assert len(v.states) - 1 == j["N_t"]
+        if p.graded:
+            assert v.criteria == {"N_c": j["N_c"], "N_m": j["N_m"],
+                                  "realizability": j["realizability"]}, j

@@ -1,0 +1,29 @@
+"""The program parts a plan of a given horizon grounds (docs/planning.md, "Program
+parts"): shared by the planner and by check-plan, which replays a plan with the
+same planning files."""
+
+from __future__ import annotations
+
+import clingo
+
+
+def horizon_parts(t: int) -> list:
+    """The program parts horizon ``t`` adds (plan/horizon.lp): the operations of the
+    state at t-1, the transition to t, the passages of the state at t, the targets met
+    at t, and the goal test."""
+    n = clingo.Number
+    parts = [("step", [n(t - 1)]), ("trans", [n(t)])] if t > 0 else []
+    return parts + [("state", [n(t)]), ("target", [n(t)]), ("check", [n(t)])]
+
+
+def grasp_parts(t: int) -> list:
+    """The program parts that plan the grasps of transition t-1 -> t (plan/grasps.lp):
+    the crossing regions and grasp sets of the state at t-1, and the grasps."""
+    n = clingo.Number
+    return ([("region", [n(t - 1)]), ("options", [n(t - 1)]), ("grasps", [n(t)])]
+            if t > 0 else [])
+
+
+def criteria_part(h: int) -> list:
+    """The program part that ranks the plans of horizon ``h`` (plan/criteria.lp)."""
+    return [("criteria", [clingo.Number(h)])]
