@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import re
 import time
-from pathlib import Path
 
 import clingo
 
@@ -36,7 +35,8 @@ def add_files(ctl: clingo.Control, files) -> None:
     """Add rule files to the ``base`` part (each opens its own ``#program`` parts).
 
     ``files`` holds ``(name, text, path)``: a file with a ``path`` on disk is loaded
-    from it, so clingo's messages name it; the others are added as text."""
+    by clingo from there, so that its messages name it; the others are added as
+    text."""
     for name, text, path in files:
         try:
             if path is not None:
@@ -72,11 +72,6 @@ def encoding_error(ctl: clingo.Control, name: str | None, what: str) -> KnotaspI
                                      source=source, line=line)
     detail = f": {messages[0].strip()}" if messages else ""
     return KnotaspInputError(f"{what} the rules{detail}", kind="bad-encoding", source=name)
-
-
-def file_path(path) -> Path | None:
-    """``path`` if it is a real file on disk (package data may not be), else None."""
-    return path if isinstance(path, Path) and path.is_file() else None
 
 
 def solve_interruptible(ctl: clingo.Control, on_model, deadline: float | None = None,

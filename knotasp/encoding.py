@@ -51,20 +51,17 @@ class Encoding:
     kinds: tuple[str, ...] = ("raveling",)
     extra: tuple[str, ...] = field(default_factory=tuple)
 
-    def texts(self, plan: bool = False, grasps: bool | None = None) -> list[tuple[str, str]]:
-        """``(name, text)`` of every file to load, in order (see :meth:`files`)."""
-        return [(name, text) for name, text, _ in self.files(plan, grasps)]
-
     def files(self, plan: bool = False, grasps: bool | None = None) -> list[tuple]:
-        """``(name, text, path)`` of every file to load, in order; ``path`` is set for
-        extension files, which clingo then reads itself so that its messages name them.
+        """``(name, text, path)`` of every file to load, in order: built-in files with
+        their text, extension files on disk with their ``path`` (and no text): clingo
+        loads them itself, so that its messages name them.
 
         With ``plan``, the planning files of ``encodings/plan/`` (horizon, effects,
         goal, grasps, criteria, what to show) replace ``show.lp``.  The grasp files
         of ``encodings/grasp/`` come with ``plan``, or when ``grasps`` says so (a
         network never needs them).  Built-in files are read once per process;
-        extension files are read at every call, so that an edited file is seen (e.g.
-        in a notebook)."""
+        extension files are read by clingo at every load, so that an edited file is
+        seen (e.g. in a notebook)."""
         out = [("state.lp", _builtin("state.lp"), None), ("types.lp", _builtin("types.lp"), None)]
         if "crossing" in self.kinds or self.extra:
             out.append(("faces.lp", _builtin("faces.lp"), None))
@@ -76,12 +73,14 @@ class Encoding:
         for name in self.extra:
             path = Path(name)
             if path.is_file():
+                # read here only to report a file that is not UTF-8 text: clingo,
+                # which loads it, cannot even print its message about such a file
                 try:
-                    text = path.read_text(encoding="utf-8")
+                    path.read_text(encoding="utf-8")
                 except (OSError, UnicodeDecodeError) as e:
                     raise KnotaspInputError(f"cannot read encoding file: {e}",
                                             kind="missing-file", source=name) from None
-                out.append((str(path), text, path))
+                out.append((str(path), None, path))
             elif (encodings_dir() / "extensions" / path.name).is_file():
                 rel = f"extensions/{path.name}"
                 out.append((rel, _builtin(rel), None))
