@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from functools import lru_cache
 
 import clingo
 
 from .control import control, ground, solve_interruptible
 from .encoding import Encoding, fixed_facts
+from .resources import encoding_text
 
 #: seconds allowed for deriving the bound of extension files
 DERIVE_TIME = 2.0
@@ -37,21 +39,34 @@ class ChangeBound:
                 "time": round(self.time, 4)}
 
     def facts(self) -> list[str]:
-        """The fact for goal.lp, when the bound comes from a derivation."""
-        return [f"change_bound({self.passages})."] if self.source == "derived" else []
+        """The fact ``change_bound(D)`` for goal.lp; none without a bound."""
+        return [] if self.passages is None else [f"change_bound({self.passages})."]
 
-    @property
-    def parts(self) -> list:
-        """The program part to ground in the planner's Control, for the built-in bound."""
-        return [("builtin", [])] if self.source == "built-in" else []
+    def fewest_steps(self, n0: int, n_goal: int) -> int:
+        """The fewest transitions from ``n0`` to ``n_goal`` crossings that the bound
+        allows: ``|2 n0 - 2 n_goal| / D`` rounded up (0 without a bound).  Shorter
+        horizons fail goal.lp's redundant test, so they need no solving."""
+        d = self.passages
+        return -(-abs(2 * n0 - 2 * n_goal) // d) if d else 0
 
 
 def change_bound(encoding: Encoding, fixed, max_len: int) -> ChangeBound:
     """The bound for planning with ``encoding`` over walks of at most ``max_len``
     passages (derived within :data:`DERIVE_TIME` seconds for extension files)."""
     if not encoding.extra:
-        return ChangeBound(None, "built-in")  # the value is read from the plan's Control
+        return ChangeBound(builtin_bound(), "built-in")
     return derive_bound(encoding, fixed, max_len, DERIVE_TIME)
+
+
+@lru_cache(maxsize=None)
+def builtin_bound() -> int:
+    """``change_bound/1`` of plan/bound.lp's part ``builtin`` (read once per process)."""
+    ctl = control()
+    ctl.add("base", [], encoding_text("plan/bound.lp"))
+    ground(ctl, [("builtin", [])])
+    (d,) = [a.symbol.arguments[0].number
+            for a in ctl.symbolic_atoms.by_signature("change_bound", 1)]
+    return d
 
 
 def derive_bound(encoding: Encoding, fixed, max_len: int,
@@ -75,7 +90,7 @@ def derive_bound(encoding: Encoding, fixed, max_len: int,
     res, stopped = solve_interruptible(ctl, on_model,
                                        None if time_limit is None else t0 + time_limit)
     spent = time.perf_counter() - t0
-    if stopped or not res.satisfiable and not res.unsatisfiable:
+    if stopped:
         return ChangeBound(None, "none", spent)
     # unsatisfiable: no operation applies to any walk, so no step changes anything
     return ChangeBound(max(best, default=0), "derived", spent)

@@ -194,16 +194,6 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
 
 
 # -- the search ---------------------------------------------------------------------------
-def _crossing_bound(ctl: clingo.Control, initial: State, goal: State) -> int:
-    """The fewest transitions the crossing counts allow: with change_bound(D) of
-    plan/bound.lp (no operation changes the walk by more than D passages), |M0 - M_goal|
-    / D rounded up.  Shorter horizons fail goal.lp's redundant test, so they need no
-    solving.  Without a bound, 0: every horizon is searched."""
-    d = max((a.symbol.arguments[0].number
-             for a in ctl.symbolic_atoms.by_signature("change_bound", 1)), default=0)
-    return -(-abs(2 * initial.n - 2 * goal.n) // d) if d > 0 else 0
-
-
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
          fixed=(), grasped=(), manipulators: int | None = None, plans: int = 1,
          grasps: bool = True, rank_time: float | None = RANK_TIME,
@@ -317,7 +307,7 @@ def backwards(encoding: Encoding) -> bool:
 def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
             max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
             grasped=(), manipulators: int | None = None, min_horizon: int = 0,
-            rank_time: float | None = None, bound: ChangeBound | None = None):
+            rank_time: float | None = None, bound: ChangeBound):
     """Iterative deepening, then ranking.
 
     Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
@@ -327,8 +317,6 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     ``(states, done, grasps, cost)`` and the log of horizons."""
     goal = targets[-1]
     facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
-    if bound is None:
-        bound = change_bound(encoding, fixed, 2 * max_crossings)
     facts += bound.facts()
     log: list[dict] = []
     start = time.perf_counter()
@@ -339,7 +327,8 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
     ctl = None
     graded_from = None  # the first horizon whose grasps are grounded
     states_only: list = []  # the model of crossing states found at graded_from
-    shortest = min_horizon  # no plan is shorter (crossing count bound, known after base)
+    # no plan is shorter: the given minimum, or what the crossing-count bound allows
+    shortest = max(min_horizon, bound.fewest_steps(initial.n, goal.n))
     found: list = []
     for h in range(max_steps + 1):
         if progress and h >= shortest:
@@ -350,7 +339,7 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
             ctl = control(SOLVER_OPTIONS)
             encoding.add_to(ctl, plan=True)
             ctl.add("base", [], "\n".join(facts))
-            parts = [("base", []), *bound.parts]
+            parts = [("base", [])]
             for t in range(h + 1):
                 parts += horizon_parts(t)
             if graded_from is not None:
@@ -358,7 +347,6 @@ def _search(initial: State, targets: list[State], encoding: Encoding, fixed, max
                     parts += grasp_parts(t)
                 parts += criteria_part(h)
             ground(ctl, parts)
-            shortest = max(shortest, _crossing_bound(ctl, initial, goal))
         else:
             ground(ctl, horizon_parts(h) + (grasp_parts(h) + criteria_part(h)
                                             if graded_from is not None else []))

@@ -10,8 +10,9 @@
 %   builtin   the built-in operation files (ops/*.lp), and nothing else, are loaded:
 %             no built-in operation changes the walk by more than 4 passages (RO_II
 %             and CO_II delete / add two crossings; RO_I, RO_IV, CO_I, CO_IV one;
-%             AO_III none).  knotasp grounds this part only when no extension file is
-%             loaded; a test derives the same value with the part below.
+%             AO_III none).  knotasp reads this value, when no extension file is
+%             loaded, and gives it to goal.lp as a fact; a test derives the same
+%             value with the part below.
 %   bound     any files: clingo derives the largest change itself, over generic walks
 %             (below), in a Control of its own and within a time limit.  If the
 %             optimum is not proven in time, knotasp uses no bound, searches every
