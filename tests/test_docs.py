@@ -11,10 +11,8 @@ that README.md and docs/ cannot drift from the program.
 from __future__ import annotations
 
 import ast
-import os
 import re
 import shlex
-from pathlib import Path
 
 import pytest
 

@@ -5,10 +5,13 @@ files are reported as bad input."""
 import json
 
 import pytest
+from hypothesis import HealthCheck, event, given, settings
+from hypothesis import strategies as st
 
 from knotasp import loads
 from knotasp.encoding import Encoding
 from knotasp.validate import check_plan
+from test_operations_properties import states
 
 # the goal is one AO_III away from the initial state, and the initial state one AO_III
 # away from the goal: a 2-step plan could pass the goal and come back to the start
@@ -153,15 +156,11 @@ def test_without_a_derived_bound_every_horizon_is_searched(cli, tmp_path, monkey
 def test_the_built_in_bound_is_the_derived_one():
     """plan/bound.lp's built-in value is what clingo derives from the built-in rules
     over every walk of up to 4 crossings."""
-    from knotasp.bound import derive_bound
-    from knotasp.control import control, ground
+    from knotasp.bound import builtin_bound, change_bound, derive_bound
     from knotasp.encoding import KINDS
     enc = Encoding(KINDS)
-    ctl = control()
-    enc.add_to(ctl, plan=True)
-    ground(ctl, [("builtin", [])])
-    (builtin,) = [a.symbol.arguments[0].number
-                  for a in ctl.symbolic_atoms.by_signature("change_bound", 1)]
+    builtin = builtin_bound()
+    assert change_bound(enc, (), 8).passages == builtin
     for kinds in (("raveling",), ("arranging",), KINDS):
         derived = derive_bound(Encoding(kinds), (), 8, time_limit=None)
         assert derived.source == "derived" and derived.passages <= builtin
@@ -248,9 +247,13 @@ def test_counts_are_singular_or_plural(cli, tmp_path):
     plan = _write(tmp_path, "plan.json", r.out)
     r = cli("check-plan", one, plan, "--ops", "raveling")
     assert "valid: 1 step reaches the goal" in r.out
-    r = cli("solve", one, "--ops", "raveling", "--plans", "5")
-    assert "(only 2 plans of up to 20 transitions" in r.out or "plans, best first" in r.out
-    assert "1 steps" not in r.out and "1 plans" not in r.out and "1 crossings" not in r.out
+    r = cli("solve", one, "--ops", "raveling", "--plans", "30")
+    assert "(only 5 plans of up to 20 transitions)" in r.out
+    assert "1 -> 0 crossings" in r.out and "1 crossings" not in r.out.replace("1 -> 0", "")
+    r = cli("solve", one, "--ops", "raveling", "--max-steps", "0")
+    assert r.code == 1 and "no plan within 0 steps" in r.err
+    r = cli("solve", one, "--ops", "raveling", "--max-steps", "1", "--manipulators", "0")
+    assert "no plan within 1 step with at most 0 manipulators" in r.err
 
 
 def test_states_are_numbered_from_S1_everywhere(cli):
@@ -301,11 +304,6 @@ def test_the_progress_line_ticks_while_clingo_searches():
 
 
 # -- every plan printed passes check-plan, with the criteria it states ---------------------
-from hypothesis import HealthCheck, event, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
-from test_operations_properties import states  # noqa: E402
-
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(states(max_ops=3).filter(lambda s: s.n > 0),
@@ -343,3 +341,11 @@ def test_every_printed_plan_passes_check_plan(s, fixed, grasped, manipulators, k
         if p.graded:
             assert v.criteria == {"N_c": j["N_c"], "N_m": j["N_m"],
                                   "realizability": j["realizability"]}, j
+
+
+def test_an_extension_file_that_is_not_text_is_bad_input(cli, tmp_path):
+    """clingo cannot print a message about a file that is not UTF-8; knotasp says so."""
+    f = tmp_path / "binary.lp"
+    f.write_bytes(b"\xff\xfe not text\n")
+    r = cli("network", "overhand", "--encoding", f)
+    assert r.code == 2 and "cannot read encoding file" in r.err and "binary.lp" in r.err

@@ -47,8 +47,9 @@ differ(T,t,flipped) :- at(T,P,C,L), flip(L,L2), not at(t,P,C,L2), T < t.
 
 % ---- Test: at the horizon the state is the goal, every via met before it --------
 % query(t): t is the current horizon (set by knotasp, released when t is too short)
-% The goal must be the state at t itself: a plan that meets the goal and leaves it
-% again (X -> goal -> X) has not reached it.  reached/2 only remembers the vias.
+% The goal must be the state at t itself: reached/2 remembers a target met at any
+% earlier step, and a plan that meets the goal and leaves it again (X -> goal -> X)
+% has not reached it.
 #external query(t).
 :- query(t), goal(G), not meets(t,G).
 :- query(t), goal(G), not reached(t,G).
