@@ -17,7 +17,8 @@ from .errors import KnotaspError, KnotaspInputError, NoPlanError
 from .encoding import Encoding, parse_kinds
 from .knotfile import load
 from .network import network, to_dot, to_graphml, to_json, to_text
-from .planner import MAX_STEPS, RANK_TIME, default_max_crossings, plan
+from .planner import MAX_STEPS, RANK_TIME, plan
+from .search.problem import default_max_crossings
 from .validate import check_plan, load_plans
 from .notation import parse_state
 from .planarity import infer_layers

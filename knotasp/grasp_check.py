@@ -18,8 +18,8 @@ import clingo
 from .control import control, ground
 from .encoding import Encoding
 from .manipulation import MOTION_NAMES, GraspModel, Plan, Step, motion_name, with_grasps
-from .parts import criteria_part, grasp_parts, horizon_parts
-from .planner import grasped_segments, problem_facts
+from .search.parts import criteria_part, grasp_parts, horizon_parts
+from .search.problem import grasped_segments, problem_facts
 from .state import State
 from .successors import grasp_sets
 

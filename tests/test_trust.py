@@ -349,3 +349,51 @@ def test_an_extension_file_that_is_not_text_is_bad_input(cli, tmp_path):
     f.write_bytes(b"\xff\xfe not text\n")
     r = cli("network", "overhand", "--encoding", f)
     assert r.code == 2 and "cannot read encoding file" in r.err and "binary.lp" in r.err
+
+
+# -- no back and forth after solving -----------------------------------------------------
+def test_after_the_search_only_the_replay_check_runs(monkeypatch):
+    """A solve makes one Control for the search and one for the replay check that
+    names the steps (search/naming.py), however many plans it prints."""
+    import knotasp.control
+    from knotasp import solve
+    solve("overhand")  # the built-in bound, read once, is cached from here on
+    made = []
+    real = knotasp.control.control
+    monkeypatch.setattr(knotasp.control, "control",
+                        lambda *a, **k: made.append(1) or real(*a, **k))
+    import knotasp.search.horizon
+    import knotasp.successors
+    monkeypatch.setattr(knotasp.search.horizon, "control", knotasp.control.control)
+    monkeypatch.setattr(knotasp.successors, "control", knotasp.control.control)
+    result = solve("overhand", plans=3)
+    assert len(result.plans) == 3
+    assert len(made) == 2
+
+
+def test_the_replay_check_rejects_a_step_that_does_not_replay():
+    from knotasp import parse
+    from knotasp.errors import KnotaspError
+    from knotasp.search.naming import name_steps
+    s = parse("E_l-C1+a-C1+b-E_r")
+    straight = parse("E_l-E_r")
+    enc = Encoding(("raveling",))
+    assert name_steps([s, straight], {0: "ro_i(1)"}, enc).operations == ["RO_I(C1)"]
+    with pytest.raises(KnotaspError, match="step 1 of the plan does not replay"):
+        name_steps([s, straight], {0: "ro_ii(1,2)"}, enc)
+    with pytest.raises(KnotaspError, match="does not replay"):
+        name_steps([s, s], {0: "ro_i(1)"}, enc)
+
+
+def test_check_plan_and_the_cli_import_nothing_private():
+    """Every stage is used through its public functions: no module imports a name
+    beginning with an underscore from another."""
+    import ast
+    from pathlib import Path
+    import knotasp
+    for path in Path(knotasp.__file__).parent.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.module != "__future__":
+                private = [a.name for a in node.names
+                           if a.name.startswith("_") and not a.name.startswith("__")]
+                assert not private, f"{path.name} imports {private} from {node.module}"

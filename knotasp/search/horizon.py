@@ -1,0 +1,164 @@
+"""The horizon search: iterative deepening over the horizon with one clingo Control,
+then ranking the plans of the shortest horizon by their grasps.
+
+Horizon t grounds ``step(t-1)`` (the operations of the state at t-1), ``trans(t)``
+(one of them applied, giving the state at t), ``target(t)`` (which targets the state
+at t is) and ``check(t)`` (the goal at horizon t, under the external ``query(t)``);
+see docs/planning.md.  Multi-shot (the default) keeps one Control and grounds one more
+step per horizon, as in clingo's incmode; one-shot (``mode="oneshot"``, for the
+bench) grounds every horizon from scratch.  Either way the horizons are tried 0, 1,
+2, ..., so the first plan found has the fewest transitions, and every shorter
+horizon was proved to have none.
+"""
+
+from __future__ import annotations
+
+import time
+
+import clingo
+
+from ..bound import ChangeBound
+from ..encoding import Encoding
+from ..control import control, ground, solve_interruptible
+from ..errors import NoPlanError
+from ..manipulation import GraspModel
+from ..state import State
+from ..words import count
+from .parts import criteria_part, grasp_parts, horizon_parts
+from .problem import problem_facts
+from .readback import read_states
+
+#: clingo options of the planner: the domain heuristic of plan/horizon.lp
+SOLVER_OPTIONS = ("--heuristic=Domain",)
+
+
+def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
+            max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
+            grasped=(), manipulators: int | None = None, min_horizon: int = 0,
+            rank_time: float | None = None, bound: ChangeBound):
+    """Iterative deepening, then ranking.
+
+    Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
+    plan; from then on every horizon also grounds the grasps and criteria, and its
+    plans are taken best first (clingo optimization, each found plan then excluded)
+    until ``plans`` are found or the horizon has no more.  Returns the found plans as
+    ``(states, done, grasps, cost)`` and the log of horizons."""
+    goal = targets[-1]
+    facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
+    facts += bound.facts()
+    log: list[dict] = []
+    start = time.perf_counter()
+    tick = None
+    if progress:
+        def tick():  # the same line again, with the time gone by
+            progress(None, time.perf_counter() - start)
+    ctl = None
+    graded_from = None  # the first horizon whose grasps are grounded
+    states_only: list = []  # the model of crossing states found at graded_from
+    # no plan is shorter: the given minimum, or what the crossing-count bound allows
+    shortest = max(min_horizon, bound.fewest_steps(initial.n, goal.n))
+    found: list = []
+    for h in range(max_steps + 1):
+        if progress and h >= shortest:
+            progress(f"proving whether a plan of {count(h, 'transition')} exists",
+                     time.perf_counter() - start)
+        t0 = time.perf_counter()
+        if mode == "oneshot" or ctl is None:
+            ctl = control(SOLVER_OPTIONS)
+            encoding.add_to(ctl, plan=True)
+            ctl.add("base", [], "\n".join(facts))
+            parts = [("base", [])]
+            for t in range(h + 1):
+                parts += horizon_parts(t)
+            if graded_from is not None:
+                for t in range(1, h + 1):
+                    parts += grasp_parts(t)
+                parts += criteria_part(h)
+            ground(ctl, parts)
+        else:
+            ground(ctl, horizon_parts(h) + (grasp_parts(h) + criteria_part(h)
+                                            if graded_from is not None else []))
+        t1 = time.perf_counter()
+        if h < shortest:  # refuted by goal.lp's redundant bound: ground only
+            log.append({"horizon": h, "ground": t1 - t0, "solve": 0.0, "result": "bound"})
+            continue
+        query = clingo.Function("query", [clingo.Number(h)])
+        ctl.assign_external(query, True)
+        if graded_from is None:
+            res, _ = solve_interruptible(ctl, lambda m: states_only.append(m.symbols(shown=True)),
+                                         tick=tick)
+            t2 = time.perf_counter()
+            log.append({"horizon": h, "ground": t1 - t0, "solve": t2 - t1,
+                        "result": "plan" if res.satisfiable else "none"})
+            if res.satisfiable and not grasp:
+                states, done = read_states(states_only[-1], h)
+                return [(states, done, None, ())], log
+            if res.satisfiable:
+                graded_from = h
+                t1 = time.perf_counter()
+                ground_parts = ([p for t in range(1, h + 1) for p in grasp_parts(t)]
+                          + criteria_part(h))
+                ground(ctl, ground_parts)
+                t2 = time.perf_counter()
+                log[-1]["ground"] += t2 - t1
+        if graded_from is not None:
+            if progress:
+                progress(f"ranking the plans of {count(h, 'transition')} by their grasps",
+                         time.perf_counter() - start)
+            t2 = time.perf_counter()
+            before = len(found)
+            more, stopped = ranked(ctl, h, query, plans - len(found),
+                                    None if rank_time is None else t2 + rank_time, tick)
+            found += more
+            log.append({"horizon": h, "ground": 0.0, "solve": time.perf_counter() - t2,
+                        "result": f"{len(found) - before} ranked"
+                                  + (" (time limit)" if stopped else "")})
+            if stopped and not found and states_only:
+                # no grasp plan within the time: give the plan of crossing states alone
+                states, done = read_states(states_only[-1], h)
+                return [(states, done, None, ())], log
+            if len(found) >= plans or stopped:
+                return found, log
+        if mode == "multishot":
+            ctl.release_external(query)
+    if found:
+        return found, log
+    if graded_from is not None and manipulators is not None:
+        raise NoPlanError(f"no plan within {count(max_steps, 'step')} with at most "
+                          f"{count(manipulators, 'manipulator')} (--manipulators "
+                          f"{manipulators}): plans of crossing states exist from "
+                          f"{count(graded_from, 'transition')} on, but every one needs more "
+                          f"manipulators at once", kind="manipulator-limit",
+                          horizon=max_steps)
+    raise NoPlanError(f"no plan within {count(max_steps, 'step')} (--max-steps {max_steps}); every "
+                      f"horizon up to {max_steps} was searched", kind="horizon-exhausted",
+                      horizon=max_steps)
+
+
+def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, tick=None):
+    """Up to ``k`` plans of horizon ``h``, best first: each is an optimal model of
+    what is left once the plans before it are excluded (by their operations and
+    grasp sets, under ``query``, so longer horizons are not affected).
+
+    At ``deadline`` the search stops: the best model found so far is kept, marked
+    as not proven optimal, and no more are ranked.  Returns the plans and whether
+    the deadline stopped it."""
+    out = []
+    ctl.configuration.solve.opt_mode = "opt"
+    while len(out) < k:
+        best: list = []
+        res, stopped = solve_interruptible(ctl, lambda m: best.append((m.symbols(shown=True),
+                                                         tuple(m.cost))), deadline, tick)
+        if not best:
+            return out, stopped
+        symbols, cost = best[-1]
+        gm = GraspModel(proven=not stopped)
+        states, done = read_states(symbols, h, gm)
+        out.append((states, done, gm, cost))
+        if stopped:
+            return out, True
+        chosen = [s for s in symbols if s.name in ("do", "use")]
+        with ctl.backend() as backend:
+            lits = [ctl.symbolic_atoms[s].literal for s in [query, *chosen]]
+            backend.add_rule([], lits)
+    return out, False

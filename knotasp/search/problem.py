@@ -1,0 +1,75 @@
+"""A planning task as facts for the planning encodings (plan/goal.lp, plan/grasps.lp),
+and what the crossing counts alone rule out."""
+
+from __future__ import annotations
+
+from ..encoding import Encoding, fixed_facts, state_facts
+from ..state import State
+from ..words import count
+
+
+def target_facts(i: int, state: State, out: list[str]) -> None:
+    """Append the facts of ``state`` as target ``i`` (see plan/goal.lp)."""
+    out.append(f"target({i},{len(state.passages)}).")
+    pos = state.positions()
+    for k, p in enumerate(state.passages, start=1):
+        a, b = pos[p.crossing]
+        out.append(f"t_pair({i},{k},{b if k == a else a}).")
+        out.append(f"t_layer({i},{k},{p.layer}).")
+        out.append(f't_sign({i},{k},"{p.sign}").')
+
+
+def default_max_crossings(initial: State, targets) -> int:
+    """The default crossing bound: the most crossings among the task's states."""
+    return max(s.n for s in [initial, *targets])
+
+
+def problem_facts(initial: State, targets: list[State], fixed, max_crossings: int,
+                  grasped=(), manipulators: int | None = None) -> list[str]:
+    """Facts of a planning problem: the state at 0, the targets in order, fixed ends,
+    the crossing bound, the initial grasps (segment numbers of ``initial``) and the
+    manipulator limit."""
+    facts = fixed_facts(fixed)
+    facts.append(f"max_len({2 * max_crossings}).")
+    state_facts(0, initial.renumbered(), facts)
+    for i, s in enumerate(targets, start=1):
+        target_facts(i, s, facts)
+    facts.append(f"goal({len(targets)}).")
+    facts.extend(f"grasped({k})." for k in grasped)
+    if manipulators is not None:
+        facts.append(f"manipulators({manipulators}).")
+    return facts
+
+
+def grasped_segments(state: State, grasped) -> list[int]:
+    """The knot file's ``grasped`` entries (ends or segment names) as segment numbers
+    of ``state``: an end is the segment at that end."""
+    names = state.segments()
+    out = []
+    for g in grasped:
+        k = 0 if g == "left" else len(names) - 1 if g == "right" else names.index(g)
+        if k not in out:
+            out.append(k)
+    return out
+
+
+def impossible_reason(initial: State, targets: list[State], encoding: Encoding) -> str | None:
+    """Why no plan can exist, from the crossing counts alone; ``None`` if it may exist.
+
+    Without crossing operations no operation adds a crossing, without raveling
+    operations none removes one (extension files may do either, so with extensions
+    nothing is concluded)."""
+    if encoding.extra:
+        return None
+    ops = ",".join(encoding.kinds)
+    prev, prev_name = initial, "the initial state"
+    for i, s in enumerate(targets, start=1):
+        name = "the goal" if i == len(targets) else f"via state {i}"
+        if s.n > prev.n and "crossing" not in encoding.kinds:
+            return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only crossing "
+                    f"operations add crossings, and --ops {ops} has none")
+        if s.n < prev.n and "raveling" not in encoding.kinds:
+            return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only raveling "
+                    f"operations remove crossings, and --ops {ops} has none")
+        prev, prev_name = s, name
+    return None
