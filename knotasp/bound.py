@@ -79,7 +79,7 @@ def derive_bound(encoding: Encoding, fixed, max_len: int,
     encoding.add_to(ctl, plan=True)
     ctl.add("base", [], "\n".join([f"max_len({max_len}).", *fixed_facts(fixed)]))
     n = clingo.Number
-    ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)])])
+    ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)]), ("edit", [n(1)])])
     ctl.configuration.solve.opt_mode = "opt"
     best: list[int] = []
 

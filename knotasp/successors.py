@@ -33,7 +33,6 @@ class Move:
     the :class:`State`, each only when asked (a network asks for the target of new
     states only)."""
 
-    name: str
     type: str
     kind: str
     walk: tuple[tuple[int, str, str], ...]
@@ -42,6 +41,21 @@ class Move:
     region: tuple[tuple[str, str], ...] = ()
     #: the rank of its type where several operations make one step (types.lp)
     rank: int = 0
+    #: the label to print (label/3 of the name(t) part, or the term) and the numbers
+    #: given to new crossings in the walk; :attr:`name` is made from them when asked
+    label: object = None
+    new_ids: tuple = ()
+
+    @cached_property
+    def name(self) -> str:
+        """The printed name, e.g. ``RO_II(C4,C5)``; new crossings by their numbers in
+        the target."""
+        new_number = {}
+        if self.new_ids:
+            renum = State.from_tuples(self.walk).numbering()
+            new_number = {x: renum[i] for x, i in self.new_ids}
+        return operation_name(self.label if self.label is not None else self.term,
+                              new_number)
 
     @cached_property
     def target(self) -> State:
@@ -260,9 +274,13 @@ def type_ranks(ctl: clingo.Control) -> dict:
 
 
 def successors(states: list[State], encoding: Encoding, fixed=(),
-               regions: bool = False) -> list[list[Move]]:
+               regions: bool = False, window=None) -> list[list[Move]]:
     """For each state, every applicable operation with its renumbered target; with
-    ``regions``, also each operation's crossing region (program part region(t))."""
+    ``regions``, also each operation's crossing region (program part region(t)).
+
+    ``window``, if given, holds one ``(fewest, most)`` crossing count per state: the
+    operations whose result has a count outside it are left out before their edit is
+    applied (a bounded search asks for no more; the rules still match them)."""
     t0 = time.perf_counter()
     facts = fixed_facts(fixed)
     for t, s in enumerate(states):
@@ -286,20 +304,23 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             if not _read_text(text, edits, sym):
                 _read_symbol(sym, edits)
     result = []
-    for s, per in zip(states, edits):
+    for t, (s, per) in enumerate(zip(states, edits)):
         moves = []
         top = max((p.crossing for p in s.passages), default=0)
+        size = len(s.passages)
+        lo, hi = window[t] if window is not None else (0, None)
         for key, e in per.items():
             if not e.type:
                 continue  # effect atoms of an operation that is not applicable
+            if window is not None:
+                n = (size - 2 * len(e.dels) + len(e.ins)) // 2
+                if n < lo or (hi is not None and n > hi):
+                    continue
             walk, new_ids = _apply(s.passages, e, top)
-            new_number = {}
-            if new_ids:
-                renum = State.from_tuples(walk).numbering()
-                new_number = {x: renum[i] for x, i in new_ids.items()}
             region = named_region(s, e.region) if e.region else ()
-            moves.append(Move(operation_name(e.label or e.term, new_number), e.type, e.kind,
-                              tuple(walk), key, region, ranks.get(e.type, ranks[None])))
+            moves.append(Move(e.type, e.kind, tuple(walk), key, region,
+                              ranks.get(e.type, ranks[None]), e.label or e.term,
+                              tuple(new_ids.items())))
         moves.sort(key=lambda m: m.term)
         result.append(moves)
     t4 = time.perf_counter()

@@ -28,7 +28,7 @@ change_bound(4).
 % with either type, numbered by first appearance, realizable or not.  They include
 % every state of at most max_len(L) passages that a plan can visit, so the largest
 % change found bounds every step of every plan, whatever the loaded files define.
-% knotasp grounds base, bound, step(0) and trans(1) (effects.lp carries out the
+% knotasp grounds base, bound, step(0), trans(1) and edit(1) (effects.lp carries out the
 % operation chosen by horizon.lp's do/2) and reads the optimum of the #maximize.
 
 % ---- Generate: a walk of M passages, M even ---------------------------------------

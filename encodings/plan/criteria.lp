@@ -20,14 +20,18 @@ realizability_unit(10000000).
 % plan_value(0,U): before any step the realizability is 1
 plan_value(0,U) :- realizability_unit(U).
 
-#program grasps(t).
+#program grasps(e).
 
 % ---- Define: what the levels count ----------------------------------------------
-% plan_value(t,R): the realizability of steps 0..t-1, in units of 1/U: the product
-% of the values of the grasp sets used (step_value/2, in percent, grasps.lp), rounded
-% down at each step.  A step whose operation has no grasp data counts 1.
-plan_value(t,R) :- plan_value(t-1,R0), step_value(t-1,V), R = R0*V/100.
-plan_value(t,R) :- plan_value(t-1,R), do(t-1,_), not graded(t-1).
+% plan_value(S,R): the realizability of the steps before the state S, in units of
+% 1/U: the product of the values of the grasp sets used (step_value/2, in percent,
+% grasps.lp), rounded down at each step.  A step whose operation has no grasp data
+% counts 1.
+plan_value(T,R) :- taken(e), transition(e,S,T), plan_value(S,R0), step_value(S,V),
+                   R = R0*V/100.
+plan_value(T,R) :- taken(e), transition(e,S,T), plan_value(S,R), do(S,_), not graded(S).
+
+#program hands(s).
 
 % ---- Test: a tie-break, the operation of lower type for the same edit -------------
 % RO_I(C1) and RO_IV(C1) delete the same loop at a free end: the same edit, so the
@@ -35,32 +39,34 @@ plan_value(t,R) :- plan_value(t-1,R), do(t-1,_), not graded(t-1).
 % it (for operations that delete one crossing and do nothing else).  A rule, not a
 % #minimize level: proving a lowest level optimal means going through every plan
 % tied on all the others.
-% rank_of(T,O,R): operation O of the state at T has type rank R (type_rank/2,
+% rank_of(S,O,R): operation O of the state S has type rank R (type_rank/2,
 % types.lp; types without one rank last)
-rank_of(t-1,O,R) :- op(t-1,O,Ty,_), type_rank(Ty,R).
-rank_of(t-1,O,R) :- op(t-1,O,Ty,_), not type_rank(Ty,_), unranked(R).
-% deletes_one(T,O,C): O's whole edit is deleting crossing C
-deletes_more(t-1,O) :- del(t-1,O,C), del(t-1,O,C2), C < C2.
-deletes_one(t-1,O,C) :- del(t-1,O,C), not deletes_more(t-1,O), not swap(t-1,O,_),
-                        not ins(t-1,O,_,_,_,_).
-% outranked(T,O): an operation of lower type rank makes the same edit
-outranked(t-1,O) :- deletes_one(t-1,O,C), deletes_one(t-1,O2,C), rank_of(t-1,O,R),
-                    rank_of(t-1,O2,R2), R2 < R.
-:- do(t-1,O), outranked(t-1,O).
+rank_of(s,O,R) :- op(s,O,Ty,_), type_rank(Ty,R).
+rank_of(s,O,R) :- op(s,O,Ty,_), not type_rank(Ty,_), unranked(R).
+% deletes_one(S,O,C): O's whole edit is deleting crossing C
+deletes_more(s,O) :- del(s,O,C), del(s,O,C2), C < C2.
+deletes_one(s,O,C) :- del(s,O,C), not deletes_more(s,O), not swap(s,O,_),
+                      not ins(s,O,_,_,_,_).
+% outranked(S,O): an operation of lower type rank makes the same edit
+outranked(s,O) :- deletes_one(s,O,C), deletes_one(s,O2,C), rank_of(s,O,R),
+                  rank_of(s,O2,R2), R2 < R.
+:- do(s,O), outranked(s,O).
 
 % ---- Optimize ----------------------------------------------------------------------
-#minimize { 1@4,t-1 : do(t-1,_) }.
-#minimize { 1@3,t-1,K : take(t-1,K) }.
+#minimize { 1@4,s : do(s,_) }.
+#minimize { 1@3,s,K : take(s,K) }.
 
-% n_m_ge(t-1,N): N >= 2 manipulators are needed at once during transition t-1 (one is
-% needed by every graded step, so that level is left out)
-n_m_ge(t-1,N) :- do(t-1,_), max_len(L), N = 2..L+1, #count{ K : grasping(t-1,K) } >= N.
+% n_m_ge(S,N): N >= 2 manipulators are needed at once during the transition from the
+% state S (one is needed by every graded step, so that level is left out)
+n_m_ge(s,N) :- do(s,_), max_len(L), N = 2..L+1, #count{ K : grasping(s,K) } >= N.
 
 #program criteria(h).
 
-% max N_m of a plan of horizon h (every horizon has its own, under query(h)):
+% max N_m of a plan of horizon h (every horizon has its own, under query(h)); the
+% states of such a plan, plan_state/2 and last_state/2, come from the search
+% (horizon.lp, network.lp).
 % n_m_reaches(h,N): some transition of the plan needs N >= 2 manipulators at once
-n_m_reaches(h,N) :- n_m_ge(T,N), T < h.
+n_m_reaches(h,N) :- n_m_ge(S,N), plan_state(h,S).
 #minimize { 1@1,h,N : n_m_reaches(h,N), query(h) }.
 % the realizability of the plan, highest first (as U - R, fewest)
-#minimize { U-R@2,h : plan_value(h,R), realizability_unit(U), query(h) }.
+#minimize { U-R@2,h : plan_value(F,R), last_state(h,F), realizability_unit(U), query(h) }.

@@ -1,4 +1,5 @@
-% effects.lp -- the state at t, from the state at t-1 and the operation done to it.
+% effects.lp -- the state after an operation, from the state before it and the
+% operation's edit.
 %
 % Every operation file states its effect as an edit of the walk (see show.lp):
 %   del(T,O,C)          O deletes both passages of crossing C
@@ -7,36 +8,55 @@
 %   ins(T,O,K,R,X,L)    O puts a passage of the new crossing X (a term new(I)) with
 %                       layer L into segment K, R-th of the new passages from its start
 %   new_sign(T,O,X,G)   the new crossing X has type G
-% This file carries out that edit for the operation chosen by do/2: swaps first, then
-% deletions and insertions; then it renumbers the crossings 1..n by first appearance
-% from E_l (docs/model.md section 1), so that step t is a state like any other and an
+%
+% A transition E takes one state to another (given by the search that loads this file:
+% horizon.lp for a time step, network.lp for a known edge):
+%   transition(E,S,T)   transition E goes from the state with index S to the state
+%                       with index T
+%   applied(E,O)        transition E applies operation O of the state S
+% Program part edit(e) carries out the edit of transition e: swaps first, then
+% deletions and insertions, giving each position of the new walk (acc/3), which is
+% also where every old segment's rope goes (plan/grasps.lp).  Program part trans(t),
+% for the horizon search, then renumbers the crossings 1..n by first appearance from
+% E_l (docs/model.md section 1), so that step t is a state like any other and an
 % operation is named by the same numbers as in `knotasp network`.
+
+#program edit(e).
+
+% ---- Define: the chosen edit, without the operation --------------------------------
+% gone(e,C), swapped(e,K), put(e,K,R,X,L), put_sign(e,X,G): the edit of transition e
+gone(e,C)         :- applied(e,O), transition(e,S,_), del(S,O,C).
+swapped(e,K)      :- applied(e,O), transition(e,S,_), swap(S,O,K).
+put(e,K,R,X,L)    :- applied(e,O), transition(e,S,_), ins(S,O,K,R,X,L).
+put_sign(e,X,G)   :- applied(e,O), transition(e,S,_), new_sign(S,O,X,G).
+
+% w(e,P,C,L): the walk of the state before e, after the swaps
+w(e,P,C,L)   :- transition(e,S,_), at(S,P,C,L), not swapped(e,P), not swapped(e,P-1).
+w(e,K,C,L)   :- swapped(e,K), transition(e,S,_), at(S,K+1,C,L).
+w(e,K+1,C,L) :- swapped(e,K), transition(e,S,_), at(S,K,C,L).
+
+% kept(e,P) / dropped(e,P): the passage at P survives / belongs to a deleted crossing
+kept(e,P)    :- w(e,P,C,_), not gone(e,C).
+dropped(e,P) :- w(e,P,C,_), gone(e,C).
+
+% old_seg(e,K): segment K (0..M) of the state before e.  (In the horizon search its
+% length is not known to the grounder, so this is one atom per segment any length
+% allows, and the count below is ground once per segment, not once per segment and
+% length.)
+old_seg(e,K) :- transition(e,S,_), len(S,M), K = 0..M.
+% n_put(e,K,N): N new passages go into segment K
+n_put(e,K,N) :- old_seg(e,K), N = #count{ R : put(e,K,R,_,_) }.
+
+% acc(e,P,N): N passages of the new walk come from positions 1..P of the old one
+% and from the insertions into its segments 0..P-1 (at most max_len(L): knotasp gives
+% 2 x the crossing bound)
+acc(e,0,0) :- transition(e,S,_), len(S,_).
+acc(e,P,N+I+1) :- acc(e,P-1,N), n_put(e,P-1,I), kept(e,P), max_len(L), N+I+1 <= L.
+acc(e,P,N+I)   :- acc(e,P-1,N), n_put(e,P-1,I), dropped(e,P), max_len(L), N+I <= L.
 
 #program trans(t).
 
-% ---- Define: the chosen edit, without the operation --------------------------------
-% gone(t,C), swapped(t,K), put(t,K,R,X,L), put_sign(t,X,G): the edit of do(t-1,_)
-gone(t,C)         :- do(t-1,O), del(t-1,O,C).
-swapped(t,K)      :- do(t-1,O), swap(t-1,O,K).
-put(t,K,R,X,L)    :- do(t-1,O), ins(t-1,O,K,R,X,L).
-put_sign(t,X,G)   :- do(t-1,O), new_sign(t-1,O,X,G).
-
-% w(t,P,C,L): the walk of step t-1 after the swaps
-w(t,P,C,L)   :- at(t-1,P,C,L), not swapped(t,P), not swapped(t,P-1).
-w(t,K,C,L)   :- swapped(t,K), at(t-1,K+1,C,L).
-w(t,K+1,C,L) :- swapped(t,K), at(t-1,K,C,L).
-
-% kept(t,P) / dropped(t,P): the passage at P survives / belongs to a deleted crossing
-kept(t,P)    :- w(t,P,C,_), not gone(t,C).
-dropped(t,P) :- w(t,P,C,_), gone(t,C).
-
-% old_seg(t,K): segment K (0..M) of the state at t-1.  (Its length is not known to
-% the grounder, so this is one atom per segment any length allows, and the count
-% below is ground once per segment, not once per segment and length.)
-old_seg(t,K) :- len(t-1,M), K = 0..M.
-% n_put(t,K,N): N new passages go into segment K of step t-1
-n_put(t,K,N) :- old_seg(t,K), N = #count{ R : put(t,K,R,_,_) }.
-
+% ---- Define: the state at t, from the edit of transition t (horizon.lp) ------------
 % size(t,N): the new walk has N passages.  A walk longer than max_len(L) (given by
 % knotasp: 2 x the crossing bound) is not a state the plan may visit; bounding the
 % positions here also keeps the grounding of every later step finite and small.
@@ -44,12 +64,6 @@ size(t,M-2*D+I) :- len(t-1,M), D = #count{ C : gone(t,C) },
                    I = #count{ K,R : put(t,K,R,_,_) }.
 :- size(t,N), max_len(L), N > L.
 len(t,N) :- size(t,N), max_len(L), N <= L.
-
-% acc(t,P,N): N passages of the new walk come from positions 1..P of the old one
-% and from the insertions into its segments 0..P-1
-acc(t,0,0) :- len(t-1,_).
-acc(t,P,N+I+1) :- acc(t,P-1,N), n_put(t,P-1,I), kept(t,P), max_len(L), N+I+1 <= L.
-acc(t,P,N+I)   :- acc(t,P-1,N), n_put(t,P-1,I), dropped(t,P), max_len(L), N+I <= L.
 
 % raw(t,N,C,L): position N of the new walk, before renumbering; a new crossing X made
 % by this transition is known as x(X) until it is renumbered

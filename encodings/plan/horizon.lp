@@ -5,7 +5,7 @@
 %             ops/*.lp); grounded only once the horizon passes t-1, so the state at
 %             the horizon never pays for operations it cannot use
 %   trans(t)  for t >= 1: one operation applied to the state at t-1 (this file), and
-%             its effect, the state at t (effects.lp)
+%   edit(t)   its effect, the state at t (effects.lp)
 %   target(t) which via states and goal the state at t is (goal.lp)
 %   check(t)  the goal at horizon t, under the external query(t) (goal.lp)
 % The state at 0 is given as facts crossing(0,C,O,U,G) and len(0,M) (see state.lp),
@@ -20,9 +20,31 @@
 #program trans(t).
 
 % ---- Generate --------------------------------------------------------------------
-% do(T,O): operation O is applied to the state at step T (the transition T -> T+1).
-% Exactly one per transition: a plan of horizon t has N_t = t.
+% do(S,O): operation O is applied to the state with index S (here the state at step
+% S, and the transition S -> S+1).  Exactly one per transition: a plan of horizon t
+% has N_t = t.
 1 { do(t-1,O) : op(t-1,O,_,_) } 1.
+
+% ---- Define: transition t, as effects.lp and grasps.lp take it ---------------------
+% transition(t,t-1,t): transition t goes from the state at t-1 to the state at t;
+% taken(t): it is part of the plan (every one is, here; network.lp chooses);
+% applied(t,O): it applies the operation done
+transition(t,t-1,t).
+taken(t).
+applied(t,O) :- do(t-1,O).
+
+#program criteria(h).
+
+% plan_state(h,S) / last_state(h,S): the states of a plan of horizon h before its
+% last one, and its last one (plan/criteria.lp ranks over them)
+plan_state(h,T) :- T = 0..h-1.
+last_state(h,h).
+
+#program base.
+
+% ---- Display: the state at every step (the search reads the plan from it) -------
+#show at/4.
+#show sign/3.
 
 #program trans(t).
 

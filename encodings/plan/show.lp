@@ -1,11 +1,9 @@
 % show.lp (plan) -- what knotasp reads back from a plan: the operation applied at each
-% step and the state at every step; once grasps are grounded (grasps.lp), who holds
-% what and how it moves.  Operations are named afterwards, from the states (program
+% step (the states: horizon.lp, network.lp); once grasps are grounded (grasps.lp), who
+% holds what and how it moves.  Operations are named afterwards, from the states (program
 % part name(t), see state.lp), so the search never grounds names.
 
 #show do/2.
-#show at/4.
-#show sign/3.
 #show use/2.
 #show moved_by/4.
 #show hold/2.

@@ -12,7 +12,7 @@ def horizon_parts(t: int) -> list:
     state at t-1, the transition to t, the passages of the state at t, the targets met
     at t, and the goal test."""
     n = clingo.Number
-    parts = [("step", [n(t - 1)]), ("trans", [n(t)])] if t > 0 else []
+    parts = [("step", [n(t - 1)]), ("trans", [n(t)]), ("edit", [n(t)])] if t > 0 else []
     return parts + [("state", [n(t)]), ("target", [n(t)]), ("check", [n(t)])]
 
 
@@ -20,8 +20,8 @@ def grasp_parts(t: int) -> list:
     """The program parts that plan the grasps of transition t-1 -> t (plan/grasps.lp):
     the crossing regions and grasp sets of the state at t-1, and the grasps."""
     n = clingo.Number
-    return ([("region", [n(t - 1)]), ("options", [n(t - 1)]), ("grasps", [n(t)])]
-            if t > 0 else [])
+    return ([("region", [n(t - 1)]), ("options", [n(t - 1)]), ("hands", [n(t - 1)]),
+             ("grasps", [n(t)])] if t > 0 else [])
 
 
 def criteria_part(h: int) -> list:
