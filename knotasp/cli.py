@@ -258,6 +258,9 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
     elif b is not None and b.source == "none":
         lines.append("crossing-count bound: none (the extension files' largest change was "
                      "not derived in time), so every shorter horizon was searched in full")
+    if result.method == "explicit":
+        lines.append("proven by the explicit search: every shorter plan refuted by "
+                     "breadth-first search from both ends")
     if result.direction == "backward":
         lines.append("found backwards, as the paper plans knotting: the goal raveled down "
                      "to the initial state, then reversed")
@@ -290,7 +293,7 @@ def cmd_solve(args) -> int:
                       grasped=task.grasped, manipulators=manipulators, plans=args.plans,
                       rank_time=args.rank_time or None,
                       max_steps=args.max_steps, max_crossings=args.max_crossings,
-                      progress=_search_progress(not args.quiet))
+                      method=args.method, progress=_search_progress(not args.quiet))
     except NoPlanError as e:
         _clear_progress(args)
         if args.format == "json":
@@ -421,6 +424,12 @@ def build_parser() -> argparse.ArgumentParser:
                     help="seconds for ranking plans by their grasps; past it the best "
                          "plan found is printed, marked as not proven (default: "
                          f"{RANK_TIME:g}; 0: no limit)")
+    sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
+                    help="how N_t is proven: explicit (breadth-first over the states from "
+                         "both ends, then grasps ranked over the shortest-path network), "
+                         "horizon (iterative deepening in clingo), or auto: explicit "
+                         "unless the task has via states or the explicit search grows "
+                         "too large (default: auto; docs/planning.md)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp)
     sp.set_defaults(func=cmd_solve)

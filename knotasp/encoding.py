@@ -24,6 +24,9 @@ KINDS = ("raveling", "arranging", "crossing")
 #: the planning files, in load order (encodings/plan/)
 PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "bound.lp", "grasps.lp", "criteria.lp",
               "show.lp")
+#: the planning files for ranking over a known network (the explicit search):
+#: network.lp in place of the horizon, the goal and the bound
+NETWORK_PLAN_FILES = ("network.lp", "effects.lp", "grasps.lp", "criteria.lp", "show.lp")
 #: the grasp files (encodings/grasp/): unit motions, the realizability table, and the
 #: grasp sets of the operation chosen at a step (program part options(t))
 GRASP_FILES = ("motions.lp", "realizability.lp", "options.lp")
@@ -57,7 +60,9 @@ class Encoding:
         loads them itself, so that its messages name them.
 
         With ``plan``, the planning files of ``encodings/plan/`` (horizon, effects,
-        goal, grasps, criteria, what to show) replace ``show.lp``.  The grasp files
+        goal, grasps, criteria, what to show) replace ``show.lp``; with
+        ``plan="network"``, those for ranking over a known network (network.lp in
+        place of horizon, goal and bound).  The grasp files
         of ``encodings/grasp/`` come with ``plan``, or when ``grasps`` says so (a
         network never needs them).  Built-in files are read once per process;
         extension files are read by clingo at every load, so that an edited file is
@@ -88,7 +93,8 @@ class Encoding:
                 raise KnotaspInputError(f"no such encoding file: {name}", kind="missing-file",
                                         source=name)
         if plan:
-            out.extend((f"plan/{n}", _builtin(f"plan/{n}"), None) for n in PLAN_FILES)
+            names = NETWORK_PLAN_FILES if plan == "network" else PLAN_FILES
+            out.extend((f"plan/{n}", _builtin(f"plan/{n}"), None) for n in names)
         else:
             out.append(("show.lp", _builtin("show.lp"), None))
         return out

@@ -16,11 +16,15 @@ from .bound import ChangeBound, change_bound
 from .encoding import KINDS, Encoding, parse_kinds
 from .errors import NoPlanError
 from .knotfile import KnotTask, load
-from .manipulation import Plan
+from .errors import KnotaspInputError
+from .manipulation import Plan, with_grasps
+from .search.explicit import STATE_LIMIT, TooLarge, fewest_transitions
 from .search.horizon import search
+from .search.over_network import oriented, rank, simplest_plan
 from .search.naming import name_all, name_steps
 from .search.problem import default_max_crossings, grasped_segments, impossible_reason
 from .state import State
+from .words import count
 
 #: default largest horizon (``--max-steps``)
 MAX_STEPS = 20
@@ -47,10 +51,14 @@ class PlanResult:
     grasps_requested: bool = True
     #: the crossing-count bound the search used (plan/bound.lp)
     bound: ChangeBound | None = None
+    #: how N_t was proven: "explicit" (breadth-first over the states, from both ends,
+    #: then the grasps ranked over the shortest-path network) or "horizon"
+    #: (iterative deepening in clingo); see docs/planning.md
+    method: str = "horizon"
 
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
-                "N_t": self.horizon, "direction": self.direction,
+                "N_t": self.horizon, "method": self.method, "direction": self.direction,
                 "bound": self.bound.to_json() if self.bound else None,
                 "time": {"ground": round(sum(r["ground"] for r in self.log), 4),
                          "solve": round(sum(r["solve"] for r in self.log), 4)}}
@@ -60,7 +68,8 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
          fixed=(), grasped=(), manipulators: int | None = None, plans: int = 1,
          grasps: bool = True, rank_time: float | None = RANK_TIME,
          max_steps: int = MAX_STEPS, max_crossings: int | None = None,
-         mode: str = "multishot", direction: str = "auto",
+         mode: str = "multishot", direction: str = "auto", method: str = "auto",
+         state_limit: int = STATE_LIMIT,
          progress: Callable[[str], None] | None = None) -> PlanResult:
     """The ``plans`` best plans from ``initial`` through ``via`` to ``goal``.
 
@@ -71,6 +80,12 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     ``grasps=False`` only the crossing states are planned (one plan, fewest N_t).
     Ranking stops after ``rank_time`` seconds (``None``: no limit); the plan found by
     then is given with ``proven=False``.
+
+    ``method="auto"`` tries the explicit search first (breadth-first over the states
+    from both ends, :mod:`knotasp.search.explicit`) and takes the horizon search when
+    the task has via states or the explicit search would hold more than
+    ``state_limit`` states; ``"explicit"`` and ``"horizon"`` force one (for
+    comparison).
 
     ``direction="auto"`` plans backwards when :func:`backwards` says so, else forwards;
     ``"forward"`` always plans forwards (for comparison).  A plan found backwards is
@@ -90,6 +105,18 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     bound = change_bound(encoding, fixed, 2 * max_crossings)
     grasp_facts = dict(grasped=grasped_segments(initial.renumbered(), grasped),
                        manipulators=manipulators, rank_time=rank_time, bound=bound)
+    if method not in ("auto", "explicit", "horizon"):
+        raise KnotaspInputError(f"unknown method {method!r}: expected auto, explicit or "
+                                "horizon", kind="usage")
+    if method == "explicit" and via:
+        raise KnotaspInputError("the explicit search plans without via states: use "
+                                "method horizon", kind="usage")
+    if method != "horizon" and not via:
+        found = _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound,
+                          grasps, plans, grasp_facts, mode, progress,
+                          state_limit if method == "auto" else None)
+        if found is not None:
+            return found
     if direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
@@ -121,6 +148,71 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     ranked = name_all(found, encoding, fixed)
     return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log,
                       max_crossings=max_crossings, bound=bound)
+
+
+def _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound, grasps,
+              plans, grasp_facts, mode, progress, state_limit):
+    """Plan by the explicit search; ``None`` when it would hold more than
+    ``state_limit`` states (``None``: no limit) or when the plans of N_t transitions
+    all break the manipulator limit (the horizon search then goes on from N_t)."""
+    import time
+    step = None if bound.passages is None else -(-bound.passages // 2)
+    shortest = bound.fewest_steps(initial.n, goal.n)
+    start = time.perf_counter()
+    tell = None
+    if progress:
+        def tell(length, _seconds):
+            progress(f"proving whether a plan of {count(length, 'transition')} exists "
+                     "(explicit search)", time.perf_counter() - start)
+    try:
+        layers = fewest_transitions(initial, goal, encoding, fixed,
+                                    max_crossings=max_crossings, step=step,
+                                    shortest=shortest, max_steps=max_steps,
+                                    limit=state_limit if state_limit is not None else 1 << 62,
+                                    progress=tell)
+    except TooLarge:
+        return None
+    if layers is None:
+        raise NoPlanError(f"no plan within {count(max_steps, 'step')} (--max-steps "
+                          f"{max_steps}); every horizon up to {max_steps} was searched",
+                          kind="horizon-exhausted", horizon=max_steps)
+    net = oriented(layers, initial, encoding, fixed, regions=not grasps)
+    log = [{"horizon": layers.N_t, "ground": 0.0, "solve": time.perf_counter() - start,
+            "result": f"explicit ({layers.stats['expanded']} states expanded)"}]
+    common = dict(optimal=True, horizon=layers.N_t, max_crossings=max_crossings,
+                  bound=bound, method="explicit")
+    if not grasps:
+        return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
+    rank_time = grasp_facts["rank_time"]
+    tick = None
+    if progress:
+        progress(f"ranking the plans of {count(layers.N_t, 'transition')} by their grasps",
+                 time.perf_counter() - start)
+
+        def tick():
+            progress(None, time.perf_counter() - start)
+    found, stopped, times = rank(
+        net, encoding, fixed, max_crossings, plans=plans, grasped=grasp_facts["grasped"],
+        manipulators=grasp_facts["manipulators"],
+        deadline=None if rank_time is None else time.perf_counter() + rank_time, tick=tick)
+    log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],
+                "result": f"{len(found)} ranked" + (" (time limit)" if stopped else "")})
+    if not found and stopped:
+        return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
+    if not found:
+        return None  # every plan of N_t breaks the manipulator limit
+    out = [with_grasps(p, gm, cost) for p, gm, cost in found]
+    if len(out) < plans and not stopped:
+        # more plans than N_t has: the horizon search goes on from N_t + 1
+        try:
+            more, log2 = search(initial, [goal], encoding, fixed, max_steps, max_crossings,
+                                mode, progress, grasp=True, plans=plans - len(out),
+                                min_horizon=layers.N_t + 1, **grasp_facts)
+            out += name_all(more, encoding, fixed)
+            log += log2
+        except NoPlanError:
+            pass
+    return PlanResult(out, log=log, **common)
 
 
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)

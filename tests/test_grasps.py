@@ -237,7 +237,7 @@ def test_knotting_plan_grasps_replay():
     and the plan (found backwards, then graded forwards) passes check-plan."""
     task = load("tie-overhand")
     result = plan(task.initial, task.goal, encoding=Encoding(("crossing",)), fixed=task.fixed,
-                  grasped=task.grasped, manipulators=2)
+                  grasped=task.grasped, manipulators=2, method="horizon")
     p = result.plans[0].to_json()
     assert result.direction == "backward" and p["N_t"] == 3
     assert all(s["grasps"] for s in p["steps"])
@@ -316,7 +316,7 @@ def test_extension_without_grasp_data_is_planned_without_grasps(cli, tmp_path):
                  + text[text.index("#program name(t)."):text.index("#program base.")])
     r = cli("solve", "overhand", "--encoding", f, "--ops", "raveling")
     assert r.code == 0, r.err
-    assert "RO_IV2(C2,C3)" in r.out and "(no grasp data)" in r.out
+    assert "RO_IV2(" in r.out and "(no grasp data)" in r.out
     r = cli("solve", "overhand", "--encoding", "pull_end_two.lp", "--ops", "raveling")
     assert r.code == 0 and "grasp: T_c- of L_{3b,r}" in r.out
 
@@ -331,7 +331,7 @@ def test_rank_time_gives_the_best_found_and_says_so():
     from network_bench import random_state
 
     r = plan(random_state(10, 1), parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")),
-             rank_time=0.0)
+             rank_time=0.0, method="horizon")
     p = r.plans[0]
     assert r.optimal and p.N_t == 6
     assert (p.graded and not p.proven) or (not p.graded and r.grasps_requested)

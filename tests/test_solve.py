@@ -217,7 +217,7 @@ def test_solve_matches_network_shortest_path(s, fixed):
 
 
 def test_knotting_by_crossing_operations_is_planned_backwards(cli):
-    doc = solve_json(cli, "tie-overhand", "--ops", "crossing")
+    doc = solve_json(cli, "tie-overhand", "--ops", "crossing", "--method", "horizon")
     assert doc["direction"] == "backward" and doc["N_t"] == 3
     p = doc["plans"][0]
     assert p["states"][0] == "E_l-E_r"
@@ -232,12 +232,13 @@ def test_backward_knotting_matches_forward(s, fixed):
     crossing operations forwards (CO_x is the inverse of RO_x)."""
     enc = Encoding(("crossing", "arranging"))
     try:
-        fwd = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4, direction="forward")
+        fwd = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4, direction="forward",
+                   method="horizon")
     except NoPlanError:
         with pytest.raises(NoPlanError):
-            plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4)
+            plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4, method="horizon")
         return
-    back = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4)
+    back = plan(STRAIGHT, s, encoding=enc, fixed=fixed, max_steps=4, method="horizon")
     assert back.direction == "backward" and back.horizon == fwd.horizon
     assert back.plans[0].states[-1].same_as(s)
 
@@ -247,8 +248,10 @@ def test_an_extension_operation_is_planned_with(cli):
     crossings at once: the case study then takes two transitions, not three."""
     doc = solve_json(cli, "overhand", "--encoding", "pull_end_two.lp")
     p = doc["plans"][0]
-    assert p["N_t"] == 2 and p["steps"][0]["type"] == "IV2"
-    assert p["operations"][0] == "RO_IV2(C2,C3)"
+    # RO_IV2 first and RO_I last, or RO_IV first and RO_IV2 last: equal on every
+    # criterion, so either may be the best
+    assert p["N_t"] == 2 and "IV2" in [s["type"] for s in p["steps"]]
+    assert p["operations"] in (["RO_IV2(C2,C3)", "RO_I(C1)"], ["RO_IV(C3)", "RO_IV2(C1,C2)"])
     assert_checks(load("overhand"), p, Encoding(("raveling", "arranging", "crossing"),
                                                 ("pull_end_two.lp",)))
 

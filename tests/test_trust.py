@@ -353,8 +353,10 @@ def test_an_extension_file_that_is_not_text_is_bad_input(cli, tmp_path):
 
 # -- no back and forth after solving -----------------------------------------------------
 def test_after_the_search_only_the_replay_check_runs(monkeypatch):
-    """A solve makes one Control for the search and one for the replay check that
-    names the steps (search/naming.py), however many plans it prints."""
+    """A horizon search makes one Control for the search and one for the replay check
+    that names the steps (search/naming.py), however many plans it prints.  (The
+    explicit search names its steps from the moves it followed, with no replay.)"""
+    import knotasp
     import knotasp.control
     from knotasp import solve
     solve("overhand")  # the built-in bound, read once, is cached from here on
@@ -366,7 +368,10 @@ def test_after_the_search_only_the_replay_check_runs(monkeypatch):
     import knotasp.successors
     monkeypatch.setattr(knotasp.search.horizon, "control", knotasp.control.control)
     monkeypatch.setattr(knotasp.successors, "control", knotasp.control.control)
-    result = solve("overhand", plans=3)
+    from knotasp.planner import plan
+    task = knotasp.load("overhand")
+    result = plan(task.initial, task.goal, fixed=task.fixed, grasped=task.grasped, plans=3,
+                  method="horizon")
     assert len(result.plans) == 3
     assert len(made) == 2
 

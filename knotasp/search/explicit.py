@@ -71,7 +71,7 @@ def _window(n_other: int, remaining: int, step: int | None, max_crossings: int):
     return max(0, n_other - step * remaining), min(max_crossings, n_other + step * remaining)
 
 
-def _kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
+def kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
     """The kinds of ``encoding`` that can lead from ``n`` crossings into the window
     ``lo..hi``: raveling lowers the count, crossing raises it, arranging keeps it
     (a property test checks it of the built-in rules; extension files are kept)."""
@@ -83,10 +83,15 @@ def _kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
     return Encoding(keep) if keep != encoding.kinds else encoding
 
 
+#: states per clingo call of the explicit search (between two progress reports)
+CHUNK = 200
+
+
 def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed,
-          limit: int, total: list, stats: dict) -> None:
+          limit: int, total: list, stats: dict, tick=None) -> None:
     """Add one depth to ``ball``; ``length_left(d)``: transitions left after depth d
-    for the plan length being proved."""
+    for the plan length being proved; ``tick()`` is called after every clingo
+    call."""
     d = len(ball.levels)
     frontier = ball.levels[-1]
     remaining = length_left(d)
@@ -98,14 +103,18 @@ def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed
     groups: dict = {}  # the states by the kinds that can reach the window from them
     for k in frontier:
         s = ball.states[k]
-        groups.setdefault(_kinds_for(ball.encoding, s.n, *window), []).append(k)
+        groups.setdefault(kinds_for(ball.encoding, s.n, *window), []).append(k)
     t0 = time.perf_counter()
     order, moves = [], []
     for enc, keys in groups.items():
         order += keys
-        if enc.kinds:
-            moves += successors([ball.states[k] for k in keys], enc, fixed,
-                                window=[window] * len(keys))
+        if enc.kinds or enc.extra:
+            for i in range(0, len(keys), CHUNK):
+                part = keys[i:i + CHUNK]
+                moves += successors([ball.states[k] for k in part], enc, fixed,
+                                    window=[window] * len(part))
+                if tick:
+                    tick()
         else:
             moves += [[] for _ in keys]
     frontier = order
@@ -154,6 +163,10 @@ def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds})))
     stats = {"expanded": 0, "held": 0, "successors": 0.0}
     start = time.perf_counter()
+    tick = None
+    if progress:
+        def tick():
+            progress(length, time.perf_counter() - start)
     goal_key = goal.key()
     for length in range(shortest, max_steps + 1):
         if progress:
@@ -165,10 +178,10 @@ def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *
         while len(fwd.levels) - 1 + (len(bwd.levels) - 1 if bwd else 0) < length:
             if bwd is None or len(fwd.levels[-1]) <= len(bwd.levels[-1]):
                 _grow(fwd, goal.n, lambda d: length - d, step, max_crossings, fixed,
-                      limit, total, stats)
+                      limit, total, stats, tick)
             else:
                 _grow(bwd, initial.n, lambda d: length - d, step, max_crossings, fixed,
-                      limit, total, stats)
+                      limit, total, stats, tick)
         a = len(fwd.levels) - 1
         b = length - a
         stats["held"] = max(stats["held"], total[0])

@@ -135,10 +135,12 @@ def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_
                       horizon=max_steps)
 
 
-def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, tick=None):
+def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, tick=None,
+           read=None):
     """Up to ``k`` plans of horizon ``h``, best first: each is an optimal model of
     what is left once the plans before it are excluded (by their operations and
-    grasp sets, under ``query``, so longer horizons are not affected).
+    grasp sets, under ``query``, so longer horizons are not affected).  ``read(symbols,
+    grasps)`` reads a model's plan (default: the states of plan/horizon.lp).
 
     At ``deadline`` the search stops: the best model found so far is kept, marked
     as not proven optimal, and no more are ranked.  Returns the plans and whether
@@ -153,7 +155,7 @@ def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, t
             return out, stopped
         symbols, cost = best[-1]
         gm = GraspModel(proven=not stopped)
-        states, done = read_states(symbols, h, gm)
+        states, done = (read or (lambda sy, g: read_states(sy, h, g)))(symbols, gm)
         out.append((states, done, gm, cost))
         if stopped:
             return out, True
