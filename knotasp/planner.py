@@ -161,9 +161,15 @@ def _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound, g
     start = time.perf_counter()
     tell = None
     if progress:
-        def tell(length, _seconds):
-            progress(f"proving whether a plan of {count(length, 'transition')} exists "
-                     "(explicit search)", time.perf_counter() - start)
+        told = [None]
+
+        def tell(length, _seconds):  # a new message per length, else the same again
+            what = None
+            if length != told[0]:
+                told[0] = length
+                what = (f"proving whether a plan of {count(length, 'transition')} exists "
+                        "(explicit search)")
+            progress(what, time.perf_counter() - start)
     try:
         layers = fewest_transitions(initial, goal, encoding, fixed,
                                     max_crossings=max_crossings, step=step,

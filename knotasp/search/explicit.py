@@ -83,8 +83,10 @@ def kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
     return Encoding(keep) if keep != encoding.kinds else encoding
 
 
-#: states per clingo call of the explicit search (between two progress reports)
-CHUNK = 200
+#: states in the first clingo call of a level; later calls are sized to take about
+#: CALL_TIME seconds each (between two progress reports)
+CHUNK = 50
+CALL_TIME = 0.3
 
 
 def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed,
@@ -109,10 +111,16 @@ def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed
     for enc, keys in groups.items():
         order += keys
         if enc.kinds or enc.extra:
-            for i in range(0, len(keys), CHUNK):
-                part = keys[i:i + CHUNK]
+            i, chunk = 0, CHUNK
+            while i < len(keys):
+                part = keys[i:i + chunk]
+                t1 = time.perf_counter()
                 moves += successors([ball.states[k] for k in part], enc, fixed,
                                     window=[window] * len(part))
+                i += len(part)
+                # about CALL_TIME seconds per call, so that progress is reported often
+                per_state = (time.perf_counter() - t1) / len(part)
+                chunk = max(1, min(2000, int(CALL_TIME / max(per_state, 1e-6))))
                 if tick:
                     tick()
         else:

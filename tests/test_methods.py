@@ -1,0 +1,115 @@
+"""Both ways of proving N_t -- the explicit search (breadth-first from both ends,
+search/explicit.py) and the horizon search (iterative deepening in clingo) -- against
+the breadth-first search of the simple reference implementation (tests/reference.py),
+on random tasks of every operation kind; and the two methods rank grasps alike."""
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import reference as ref
+from knotasp import load
+from knotasp.encoding import KINDS, Encoding
+from knotasp.errors import NoPlanError
+from knotasp.planner import plan
+from knotasp.state import State
+from knotasp.validate import check_plan
+from test_operations_properties import states
+
+KIND_SETS = [("raveling",), ("raveling", "arranging"), ("crossing",),
+             ("crossing", "arranging"), KINDS]
+MAX_STEPS = 4
+
+
+def reference_moves(s: State, kinds, fixed) -> set:
+    out = set()
+    if "raveling" in kinds:
+        out |= ref.raveling(s, fixed)
+    if "arranging" in kinds:
+        out |= ref.arranging(s)
+    if "crossing" in kinds:
+        out |= ref.crossing(s, fixed)
+    return {key for _, key in out}
+
+
+def reference_distance(s: State, goal: State, kinds, fixed, bound: int):
+    """The fewest transitions from ``s`` to ``goal`` by breadth-first search over the
+    reference's states of at most ``bound`` crossings; None beyond MAX_STEPS."""
+    seen, frontier = {s.key()}, [s.key()]
+    for d in range(MAX_STEPS + 1):
+        if goal.key() in frontier:
+            return d
+        nxt = []
+        for k in frontier:
+            for t in reference_moves(State.from_tuples(k), kinds, fixed):
+                if t not in seen and len(t) // 2 <= bound:
+                    seen.add(t)
+                    nxt.append(t)
+        frontier = nxt
+    return None
+
+
+@st.composite
+def tasks(draw):
+    """An initial state, a goal a few reference moves away (or any state), fixed ends
+    and the kinds."""
+    s = draw(states(max_ops=2))
+    fixed = draw(st.sampled_from([(), ("left",), ("right",)]))
+    kinds = draw(st.sampled_from(KIND_SETS))
+    goal = s
+    for _ in range(draw(st.integers(0, 3))):
+        moves = sorted(k for k in reference_moves(goal, KINDS, fixed) if len(k) // 2 <= 3)
+        if not moves:
+            break
+        goal = State.from_tuples(moves[draw(st.integers(0, len(moves) - 1))])
+    return s, goal, fixed, kinds
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tasks())
+def test_every_method_finds_the_reference_N_t(task):
+    s, goal, fixed, kinds = task
+    bound = max(s.n, goal.n)
+    expected = reference_distance(s, goal, kinds, fixed, bound)
+    enc = Encoding(kinds)
+    for method in ("explicit", "horizon"):
+        try:
+            r = plan(s, goal, encoding=enc, fixed=fixed, max_steps=MAX_STEPS, grasps=False,
+                     method=method)
+        except NoPlanError:
+            assert expected is None, (method, s, goal, fixed, kinds)
+            continue
+        assert r.method == method and r.horizon == expected, (method, s, goal, fixed, kinds)
+        p = r.plans[0]
+        assert p.states[0].same_as(s) and p.states[-1].same_as(goal)
+        task_text = f"initial: {s.notation()}\ngoal: {goal.notation()}\nfixed: {list(fixed)}\n"
+        from knotasp import loads
+        v = check_plan(loads(task_text), p.operations, [x.notation() for x in p.states], enc)
+        assert v.valid, (method, v.message)
+
+
+@pytest.mark.parametrize("name", ["overhand", "fig2", "figure-eight", "double-overhand",
+                                  "stevedore", "tie-overhand", "overhand-mirror"])
+def test_both_methods_rank_the_bundled_tasks_alike(name):
+    """The same criteria vector, plan by plan, for the four best plans."""
+    t = load(name)
+    got = {}
+    for method in ("explicit", "horizon"):
+        r = plan(t.initial, t.goal, fixed=t.fixed, grasped=t.grasped,
+                 manipulators=t.manipulators, plans=4, method=method)
+        assert r.method == method
+        got[method] = [(p.N_t, p.N_c, p.N_m, p.realizability) for p in r.plans]
+    assert got["explicit"] == got["horizon"]
+
+
+def test_auto_takes_the_explicit_search_and_the_horizon_one_for_via_states():
+    assert plan(load("overhand").initial, load("overhand").goal).method == "explicit"
+    t = load("fig2-via")
+    assert plan(t.initial, t.goal, via=t.via, encoding=Encoding(("raveling",))).method \
+        == "horizon"
+
+
+def test_past_the_state_limit_auto_takes_the_horizon_search():
+    t = load("figure-eight-to-overhand")
+    r = plan(t.initial, t.goal, fixed=t.fixed, state_limit=5, grasps=False)
+    assert r.method == "horizon" and r.horizon == 5
