@@ -18,7 +18,7 @@ from .errors import NoPlanError
 from .knotfile import KnotTask, load
 from .errors import KnotaspInputError
 from .manipulation import Plan, with_grasps
-from .search.explicit import STATE_LIMIT, TooLarge, fewest_transitions
+from .search.explicit import STATE_LIMIT, TooLarge, fewest_transitions, join
 from .search.horizon import search
 from .search.over_network import oriented, rank, simplest_plan
 from .search.naming import name_all, name_steps
@@ -83,8 +83,7 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
 
     ``method="auto"`` tries the explicit search first (breadth-first over the states
     from both ends, :mod:`knotasp.search.explicit`) and takes the horizon search when
-    the task has via states or the explicit search would hold more than
-    ``state_limit`` states; ``"explicit"`` and ``"horizon"`` force one (for
+    the explicit search would hold more than ``state_limit`` states; ``"explicit"`` and ``"horizon"`` force one (for
     comparison).
 
     ``direction="auto"`` plans backwards when :func:`backwards` says so, else forwards;
@@ -108,11 +107,8 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     if method not in ("auto", "explicit", "horizon"):
         raise KnotaspInputError(f"unknown method {method!r}: expected auto, explicit or "
                                 "horizon", kind="usage")
-    if method == "explicit" and via:
-        raise KnotaspInputError("the explicit search plans without via states: use "
-                                "method horizon", kind="usage")
-    if method != "horizon" and not via:
-        found = _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound,
+    if method != "horizon":
+        found = _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound,
                           grasps, plans, grasp_facts, mode, progress,
                           state_limit if method == "auto" else None)
         if found is not None:
@@ -150,14 +146,18 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
                       max_crossings=max_crossings, bound=bound)
 
 
-def _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound, grasps,
+def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound, grasps,
               plans, grasp_facts, mode, progress, state_limit):
     """Plan by the explicit search; ``None`` when it would hold more than
     ``state_limit`` states (``None``: no limit) or when the plans of N_t transitions
-    all break the manipulator limit (the horizon search then goes on from N_t)."""
+    all break the manipulator limit (the horizon search then goes on from N_t).
+
+    With via states, each leg (initial -> via 1 -> ... -> goal) is searched on its
+    own: a plan meets each target first at the end of its leg, so the fewest
+    transitions are the sum of the legs' and the shortest plans are the shortest
+    legs one after the other; their networks are joined at the via states."""
     import time
     step = None if bound.passages is None else -(-bound.passages // 2)
-    shortest = bound.fewest_steps(initial.n, goal.n)
     start = time.perf_counter()
     tell = None
     if progress:
@@ -170,12 +170,22 @@ def _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound, g
                 what = (f"proving whether a plan of {count(length, 'transition')} exists "
                         "(explicit search)")
             progress(what, time.perf_counter() - start)
+    layers = None
     try:
-        layers = fewest_transitions(initial, goal, encoding, fixed,
-                                    max_crossings=max_crossings, step=step,
-                                    shortest=shortest, max_steps=max_steps,
-                                    limit=state_limit if state_limit is not None else 1 << 62,
-                                    progress=tell)
+        prev = initial
+        for target in targets:
+            left = max_steps - (layers.N_t if layers else 0)
+            leg = fewest_transitions(prev, target, encoding, fixed,
+                                     max_crossings=max_crossings, step=step,
+                                     shortest=bound.fewest_steps(prev.n, target.n),
+                                     max_steps=left,
+                                     limit=state_limit if state_limit is not None else 1 << 62,
+                                     progress=tell)
+            if leg is None:
+                layers = None
+                break
+            layers = leg if layers is None else join(layers, leg)
+            prev = target
     except TooLarge:
         return None
     if layers is None:
@@ -211,7 +221,7 @@ def _explicit(initial, goal, encoding, fixed, max_steps, max_crossings, bound, g
     if len(out) < plans and not stopped:
         # more plans than N_t has: the horizon search goes on from N_t + 1
         try:
-            more, log2 = search(initial, [goal], encoding, fixed, max_steps, max_crossings,
+            more, log2 = search(initial, targets, encoding, fixed, max_steps, max_crossings,
                                 mode, progress, grasp=True, plans=plans - len(out),
                                 min_horizon=layers.N_t + 1, **grasp_facts)
             out += name_all(more, encoding, fixed)

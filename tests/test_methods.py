@@ -102,11 +102,16 @@ def test_both_methods_rank_the_bundled_tasks_alike(name):
     assert got["explicit"] == got["horizon"]
 
 
-def test_auto_takes_the_explicit_search_and_the_horizon_one_for_via_states():
-    assert plan(load("overhand").initial, load("overhand").goal).method == "explicit"
+def test_via_states_are_planned_leg_by_leg_alike():
     t = load("fig2-via")
-    assert plan(t.initial, t.goal, via=t.via, encoding=Encoding(("raveling",))).method \
-        == "horizon"
+    got = {}
+    for method in ("explicit", "horizon"):
+        r = plan(t.initial, t.goal, via=t.via, encoding=Encoding(("raveling",)),
+                 grasped=t.grasped, manipulators=1, plans=3, method=method)
+        assert r.method == method and r.horizon == 4
+        got[method] = [(p.N_t, p.N_c, p.N_m, p.realizability) for p in r.plans]
+        assert all(any(s.same_as(v) for s in p.states) for p in r.plans for v in t.via)
+    assert got["explicit"] == got["horizon"]
 
 
 def test_past_the_state_limit_auto_takes_the_horizon_search():

@@ -267,11 +267,13 @@ def test_backward_plan_meets_via_states_in_order(tmp_path, cli):
     via = "E_l-C1+a-C2+b-C1+b-C2+a-E_r"
     f = tmp_path / "via.yaml"
     f.write_text(task_with("tie-overhand", via=[via]))
-    doc = solve_json(cli, f, "--ops", "crossing")
-    p = doc["plans"][0]
-    assert doc["direction"] == "backward"
-    assert any(parse(s).same_as(parse(via)) for s in p["states"])
-    assert_checks(loads(f.read_text(), str(f)), p, Encoding(("crossing",)))
+    for method in ("horizon", "explicit"):
+        doc = solve_json(cli, f, "--ops", "crossing", "--method", method)
+        p = doc["plans"][0]
+        assert doc["method"] == method
+        assert method == "explicit" or doc["direction"] == "backward"
+        assert any(parse(s).same_as(parse(via)) for s in p["states"])
+        assert_checks(loads(f.read_text(), str(f)), p, Encoding(("crossing",)))
 
 
 def test_impossible_goal_in_json(cli):

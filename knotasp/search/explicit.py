@@ -210,3 +210,10 @@ def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *
         stats["time"] = time.perf_counter() - start
         return Layers(length, [sorted(layer) for layer in layers], states, stats)
     return None
+
+
+def join(first: Layers, second: Layers) -> Layers:
+    """The network of ``first`` then ``second`` (which starts where ``first`` ends)."""
+    stats = {k: first.stats.get(k, 0) + second.stats.get(k, 0) for k in first.stats}
+    return Layers(first.N_t + second.N_t, first.layers + second.layers[1:],
+                  {**second.states, **first.states}, stats)

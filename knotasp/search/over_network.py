@@ -50,7 +50,7 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
     """Follow the layers from ``initial`` in the orientation of each move."""
     start = initial.renumbered()
     nodes = [(start, 0)]
-    index = {start.passages: 0}
+    index = {(0, start.passages): 0}  # by step: with via states a state may recur
     edges = []
     current = [0]
     for i in range(layers.N_t):
@@ -72,9 +72,9 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
                     if m.key not in allowed:
                         continue
                     target = m.target
-                    v = index.get(target.passages)
+                    v = index.get((i + 1, target.passages))
                     if v is None:
-                        v = index[target.passages] = len(nodes)
+                        v = index[i + 1, target.passages] = len(nodes)
                         nodes.append((target, i + 1))
                         nxt.append(v)
                     edges.append((u, m, v))
