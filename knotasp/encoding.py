@@ -133,3 +133,15 @@ def state_facts(t: int, state: State, out: list[str]) -> None:
 
 def fixed_facts(fixed) -> list[str]:
     return [f"fixed({e})." for e in fixed]
+
+
+def kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
+    """The kinds of ``encoding`` that can lead from ``n`` crossings into the window
+    ``lo..hi``: raveling lowers the count, crossing raises it, arranging keeps it
+    (a property test checks it of the built-in rules; extension files are kept)."""
+    if encoding.extra:
+        return encoding
+    keep = tuple(k for k in encoding.kinds
+                 if (k == "raveling" and lo < n) or (k == "crossing" and hi > n)
+                 or (k == "arranging" and lo <= n <= hi))
+    return Encoding(keep) if keep != encoding.kinds else encoding

@@ -15,7 +15,7 @@ from contextlib import contextmanager
 
 import networkx as nx
 
-from .encoding import Encoding
+from .encoding import Encoding, kinds_for
 from .errors import KnotaspInputError
 from .state import State
 from .successors import successors
@@ -70,12 +70,26 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
     frontier = [0]
     while frontier:
         nxt = []
-        for i in range(0, len(frontier), BATCH):
-            chunk = frontier[i:i + BATCH]
-            for u, moves in zip(chunk, successors([states[u] for u in chunk], encoding, fixed)):
-                for m in moves:
-                    if max_crossings is not None and m.n > max_crossings:
-                        continue
+        # with a crossing bound, a state at the bound needs no crossing operation, and
+        # no operation whose result is past the bound is applied (the rules still
+        # match it): both only save work, the network is the same.  One chunk of the
+        # level at a time, in breadth-first order, so that states keep their numbers
+        # and memory stays flat.
+        for c in range(0, len(frontier), BATCH):
+            chunk = frontier[c:c + BATCH]
+            groups: dict = {}
+            for u in chunk:
+                enc = encoding
+                if max_crossings is not None:
+                    enc = kinds_for(encoding, states[u].n, 0, max_crossings)
+                groups.setdefault(enc, []).append(u)
+            found: dict = {}
+            for enc, us in groups.items():
+                window = None if max_crossings is None else [(0, max_crossings)] * len(us)
+                found.update(zip(us, successors([states[u] for u in us], enc, fixed,
+                                                window=window)))
+            for u in chunk:
+                for m in found.pop(u):
                     v = ids.get(m.key)
                     if v is None:
                         v = ids[m.key] = len(states)

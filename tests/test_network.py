@@ -1,9 +1,12 @@
 """State transition networks from the ASP rules (paper Fig. 5, 6; docs/model.md section 4)."""
 
 import networkx as nx
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from knotasp import parse
-from knotasp.encoding import Encoding
+from knotasp.encoding import KINDS, Encoding
+from test_operations_properties import states
 from knotasp.knotfile import load
 from knotasp.network import find_state, network
 
@@ -109,3 +112,32 @@ def test_extension_from_a_file_path(cli, tmp_path):
 def test_missing_extension_file(cli):
     r = cli("network", "fig2", "--encoding", "nope.lp")
     assert r.code == 2 and "no such encoding file" in r.err
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(max_ops=2), st.sampled_from([(), ("left",)]), st.integers(2, 3))
+def test_a_bounded_crossing_network_is_the_naive_one(s, fixed, bound):
+    """The bounded network leaves out crossing operations at the bound and never
+    applies a move past it; breadth-first search over every successor, filtered
+    afterwards, gives the same states and transitions."""
+    from knotasp.successors import successors
+    if s.n > bound:
+        return
+    enc = Encoding(KINDS)
+    g = network(s, enc, fixed=fixed, max_crossings=bound)
+    seen, frontier, edges = {s.key()}, [s], set()
+    while frontier:
+        nxt = []
+        for u, moves in zip(frontier, successors(frontier, enc, fixed)):
+            for m in moves:
+                if m.n > bound:
+                    continue
+                edges.add((u.key(), m.type, m.key, m.name))
+                if m.key not in seen:
+                    seen.add(m.key)
+                    nxt.append(m.target)
+        frontier = nxt
+    assert {d["state"].key() for _, d in g.nodes(data=True)} == seen
+    got = {(g.nodes[u]["state"].key(), d["type"], g.nodes[v]["state"].key(), name)
+           for u, v, d in g.edges(data=True) for name in d["operations"]}
+    assert got == edges

@@ -27,7 +27,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from ..encoding import Encoding
+from ..encoding import Encoding, kinds_for
 from ..state import State
 from ..successors import successors
 
@@ -69,18 +69,6 @@ def _window(n_other: int, remaining: int, step: int | None, max_crossings: int):
     if step is None:
         return 0, max_crossings
     return max(0, n_other - step * remaining), min(max_crossings, n_other + step * remaining)
-
-
-def kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
-    """The kinds of ``encoding`` that can lead from ``n`` crossings into the window
-    ``lo..hi``: raveling lowers the count, crossing raises it, arranging keeps it
-    (a property test checks it of the built-in rules; extension files are kept)."""
-    if encoding.extra:
-        return encoding
-    keep = tuple(k for k in encoding.kinds
-                 if (k == "raveling" and lo < n) or (k == "crossing" and hi > n)
-                 or (k == "arranging" and lo <= n <= hi))
-    return Encoding(keep) if keep != encoding.kinds else encoding
 
 
 #: states in the first clingo call of a level; later calls are sized to take about

@@ -22,11 +22,11 @@ from dataclasses import dataclass
 import clingo
 
 from ..control import control, ground
-from ..encoding import Encoding, fixed_facts, state_facts
+from ..encoding import Encoding, fixed_facts, kinds_for, state_facts
 from ..manipulation import GraspModel, Plan, Step
 from ..state import State
 from ..successors import Move, successors
-from .explicit import Layers, kinds_for
+from .explicit import Layers
 from .horizon import ranked
 
 #: clingo options for ranking over a known network: core-guided optimization
