@@ -23,6 +23,10 @@ from .errors import KnotaspInputError
 from .state import State, walk_key
 
 
+#: the label of a move found without names (``successors(names=False)``)
+UNNAMED = object()
+
+
 @dataclass(frozen=True)
 class Move:
     """One applicable operation: its printed name, type, kind and result.
@@ -50,6 +54,8 @@ class Move:
     def name(self) -> str:
         """The printed name, e.g. ``RO_II(C4,C5)``; new crossings by their numbers in
         the target."""
+        if self.label is UNNAMED:
+            raise ValueError("this move was found with successors(names=False)")
         new_number = {}
         if self.new_ids:
             renum = State.from_tuples(self.walk).numbering()
@@ -274,19 +280,21 @@ def type_ranks(ctl: clingo.Control) -> dict:
 
 
 def successors(states: list[State], encoding: Encoding, fixed=(),
-               regions: bool = False, window=None) -> list[list[Move]]:
+               regions: bool = False, window=None, names: bool = True) -> list[list[Move]]:
     """For each state, every applicable operation with its renumbered target; with
     ``regions``, also each operation's crossing region (program part region(t)).
 
     ``window``, if given, holds one ``(fewest, most)`` crossing count per state: the
     operations whose result has a count outside it are left out before their edit is
-    applied (a bounded search asks for no more; the rules still match them)."""
+    applied (a bounded search asks for no more; the rules still match them).  With
+    ``names=False`` the ``name(t)`` parts are not grounded, and the moves have no
+    :attr:`Move.name` (a search that only needs the states)."""
     t0 = time.perf_counter()
     facts = fixed_facts(fixed)
     for t, s in enumerate(states):
         state_facts(t, s, facts)
     t1 = time.perf_counter()
-    parts = ("state", "step", "name", "region") if regions else ("state", "step", "name")
+    parts = ("state", "step") + (("name",) if names else ()) + (("region",) if regions else ())
     ctl = _control(encoding, facts, list(range(len(states))), parts)
     t2 = time.perf_counter()
     edits: list[dict] = [dict() for _ in states]
@@ -319,7 +327,8 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
             walk, new_ids = _apply(s.passages, e, top)
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(e.type, e.kind, tuple(walk), key, region,
-                              ranks.get(e.type, ranks[None]), e.label or e.term,
+                              ranks.get(e.type, ranks[None]),
+                              (e.label or e.term) if names else UNNAMED,
                               tuple(new_ids.items())))
         moves.sort(key=lambda m: m.term)
         result.append(moves)

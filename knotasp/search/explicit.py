@@ -104,7 +104,7 @@ def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed
                 part = keys[i:i + chunk]
                 t1 = time.perf_counter()
                 moves += successors([ball.states[k] for k in part], enc, fixed,
-                                    window=[window] * len(part))
+                                    window=[window] * len(part), names=False)
                 i += len(part)
                 # about CALL_TIME seconds per call, so that progress is reported often
                 per_state = (time.perf_counter() - t1) / len(part)
