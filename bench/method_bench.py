@@ -3,6 +3,7 @@
     python bench/method_bench.py              # the tables of docs/bench.md, "Methods"
     python bench/method_bench.py --quick      # without the horizon search's slow rows
     python bench/method_bench.py --pairs      # the knot -> knot conversion table
+    python bench/method_bench.py --listing    # planning against listing the network
 
 Every row is the whole of `knotasp solve` in process: N_t proven, the grasps ranked
 and the best plan proven (rank time unlimited unless marked), with
@@ -32,7 +33,7 @@ from network_bench import random_state  # noqa: E402
 from knotasp import load, parse  # noqa: E402
 from knotasp.encoding import KINDS, Encoding  # noqa: E402
 from knotasp.errors import NoPlanError  # noqa: E402
-from knotasp.network import network  # noqa: E402
+from knotasp.networks import network  # noqa: E402
 from knotasp.planner import plan  # noqa: E402
 
 ALL = Encoding(KINDS)
@@ -118,6 +119,32 @@ def main_table(quick: bool):
               flush=True)
 
 
+def listing_table():
+    """A proven, grasp-ranked plan against the reference implementation
+    (tests/reference.py) listing the state's whole raveling + arranging network."""
+    sys.path.insert(0, str(ROOT.parent / "tests"))
+    import reference as ref
+    from knotasp.state import State
+    print("| state | network states | reference lists s | explicit plan, grasps ranked s |")
+    print("|---|---|---|---|")
+    for n, seed in ((11, 1), (11, 2), (11, 3), (12, 1), (12, 3)):
+        s = random_state(n, seed)
+        t0 = time.perf_counter()
+        seen, frontier = {s.key()}, [s.key()]
+        while frontier:
+            nxt = []
+            for k in frontier:
+                st = State.from_tuples(k)
+                for _, t in ref.raveling(st) | ref.arranging(st):
+                    if t not in seen:
+                        seen.add(t)
+                        nxt.append(t)
+            frontier = nxt
+        listed = time.perf_counter() - t0
+        e = timed(s, STRAIGHT, RA, method="explicit")
+        print(f"| random{n}, seed {seed} | {len(seen)} | {listed:.2f} | {e[0]:.2f} |", flush=True)
+
+
 def pairs_table(limit: float):
     print("| from \\ to | " + " | ".join(KNOTS) + " |")
     print("|---" * (len(KNOTS) + 1) + "|")
@@ -137,9 +164,12 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--pairs", action="store_true")
+    ap.add_argument("--listing", action="store_true")
     ap.add_argument("--limit", type=float, default=60.0)
     a = ap.parse_args()
     if a.pairs:
         pairs_table(a.limit)
+    elif a.listing:
+        listing_table()
     else:
         main_table(a.quick)

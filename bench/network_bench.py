@@ -27,7 +27,7 @@ import reference as ref  # noqa: E402
 from knotasp import parse  # noqa: E402
 from knotasp.encoding import Encoding  # noqa: E402
 from knotasp.knotfile import load  # noqa: E402
-from knotasp.network import network  # noqa: E402
+from knotasp.networks import network  # noqa: E402
 from knotasp.state import State  # noqa: E402
 from knotasp.successors import STATS, successors  # noqa: E402
 

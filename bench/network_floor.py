@@ -24,7 +24,7 @@ import clingo  # noqa: E402
 from network_bench import ENC, random_state  # noqa: E402
 
 from knotasp.encoding import state_facts  # noqa: E402
-from knotasp.network import network  # noqa: E402
+from knotasp.networks import network  # noqa: E402
 from knotasp.resources import encoding_text  # noqa: E402
 
 OPS = [f"ops/{o}.lp" for o in ("ravel_i", "ravel_ii", "ravel_iv", "arrange_iii")]

@@ -38,7 +38,7 @@ from network_bench import random_state  # noqa: E402
 
 from knotasp import load, parse  # noqa: E402
 from knotasp.encoding import KINDS, Encoding  # noqa: E402
-from knotasp.network import network  # noqa: E402
+from knotasp.networks import network  # noqa: E402
 from knotasp.planner import plan  # noqa: E402
 
 RA = Encoding(("raveling", "arranging"))

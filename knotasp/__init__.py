@@ -11,17 +11,20 @@ The Python API, usable from a notebook::
     best.operations                 # ['RO_IV(C3)', 'RO_IV(C2)', 'RO_I(C1)']
     [str(g) for s in best.steps for g in s.grasps]   # ['T_c- of L_{3b,r}', ...]
     best.N_t, best.N_c, best.N_m, best.realizability # (3, 0, 1, 1.0)
+    g = knotasp.network("fig2")                            # the networkx graph
+
+Reference: docs/api.md.
 """
 
 __version__ = "0.1.0"
 
 from .describe import describe
-from .errors import KnotaspError, KnotaspInputError
+from .errors import KnotaspError, KnotaspInputError, NoPlanError
 from .knotfile import KnotTask, load, loads
 from .notation import parse_state
 from .planarity import faces, infer_layers, is_realizable
 from .manipulation import Grasp, Plan, Step
-from .planner import PlanResult, plan, solve
+from .planner import PlanResult, network, plan, solve
 from .state import Passage, State
 
 
@@ -30,6 +33,8 @@ def parse(text: str) -> State:
     return infer_layers(parse_state(text))
 
 
-__all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "Passage", "Plan",
-           "PlanResult", "State", "Step", "describe", "faces", "infer_layers",
-           "is_realizable", "load", "loads", "parse", "parse_state", "plan", "solve"]
+#: the public API, documented in docs/api.md
+__all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "NoPlanError", "Passage",
+           "Plan", "PlanResult", "State", "Step", "describe", "faces", "infer_layers",
+           "is_realizable", "load", "loads", "network", "parse", "parse_state", "plan",
+           "solve"]

@@ -13,10 +13,10 @@ import sys
 
 from . import __version__
 from .describe import describe, render_text
-from .errors import KnotaspError, KnotaspInputError, NoPlanError
+from .errors import KnotaspError, KnotaspInputError, NoPlanError, cli_spelling
 from .encoding import Encoding, parse_kinds
 from .knotfile import load
-from .network import network, to_dot, to_graphml, to_json, to_text
+from .networks import network, to_dot, to_graphml, to_json, to_text
 from .planner import MAX_STEPS, RANK_TIME, plan
 from .search.problem import default_max_crossings
 from .validate import check_plan, load_plans
@@ -298,8 +298,9 @@ def cmd_solve(args) -> int:
         _clear_progress(args)
         if args.format == "json":
             _emit_json({"file": task.path, "plans": [], "optimal": False,
-                        "reason": e.kind, "message": e.message, "max_steps": args.max_steps})
-        print(f"knotasp: no plan: {e.message}", file=sys.stderr)
+                        "reason": e.kind, "message": cli_spelling(e.message),
+                        "max_steps": args.max_steps})
+        print(f"knotasp: no plan: {cli_spelling(e.message)}", file=sys.stderr)
         return 1
     _clear_progress(args)
     if args.format == "json":

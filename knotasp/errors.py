@@ -7,6 +7,8 @@ with a traceback.  "No plan" is not an input error: it is a result (exit status 
 
 from __future__ import annotations
 
+import re
+
 
 class KnotaspError(Exception):
     """Base class of all errors knotasp raises on purpose."""
@@ -52,7 +54,10 @@ class NoPlanError(KnotaspError):
 
     ``kind`` is ``"impossible-goal"`` when no plan can exist at any horizon (with a
     proof in the message), ``"horizon-exhausted"`` when none exists within the
-    ``--max-steps`` given.  ``horizon`` is the largest horizon searched.
+    ``max_steps`` given, ``"manipulator-limit"`` when the plans of crossing states
+    all need more manipulators at once.  ``horizon`` is the largest horizon searched.
+    The message names the Python parameters (``max_steps=20``); the CLI names its
+    options instead (:func:`cli_spelling`).
     """
 
     def __init__(self, message: str, *, kind: str, horizon: int | None = None):
@@ -60,3 +65,16 @@ class NoPlanError(KnotaspError):
         self.message = message
         self.kind = kind
         self.horizon = horizon
+
+
+#: the planner's parameters that a message may name, and the CLI option of each
+CLI_OPTIONS = {"max_steps": "--max-steps", "manipulators": "--manipulators", "ops": "--ops",
+               "max_crossings": "--max-crossings", "rank_time": "--rank-time",
+               "method": "--method"}
+_PARAMETER = re.compile(r"\b(" + "|".join(CLI_OPTIONS) + r")=")
+
+
+def cli_spelling(message: str) -> str:
+    """A message with the Python parameters it names (``max_steps=20``) written as
+    the CLI's options (``--max-steps 20``)."""
+    return _PARAMETER.sub(lambda m: CLI_OPTIONS[m.group(1)] + " ", message)

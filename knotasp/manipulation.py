@@ -38,6 +38,9 @@ class Grasp:
         return (f"{self.motion} of {self.segment}" if self.motion
                 else f"hold {self.segment}")
 
+    def __repr__(self) -> str:
+        return f"<Grasp {self}{' (new)' if self.new else ''}>"
+
     def to_json(self) -> dict:
         return {"segment": self.segment, "motion": self.motion,
                 "realizability": self.realizability, "new": self.new}
@@ -72,6 +75,11 @@ class Step:
     def realizability(self) -> float | None:
         vals = [g.realizability for g in self.moving]
         return min(vals) if vals else None
+
+    def __repr__(self) -> str:
+        how = ", ".join(map(str, self.grasps)) or ("no grasp data" if self.no_grasp_data
+                                                   else "no grasps planned")
+        return f"<Step {self.operation}: {how}>"
 
     def to_json(self) -> dict:
         return {"operation": self.operation, "type": self.type, "kind": self.kind,
@@ -120,6 +128,14 @@ class Plan:
     @property
     def operations(self) -> list[str]:
         return [s.operation for s in self.steps]
+
+    def __repr__(self) -> str:
+        crit = f"N_t={self.N_t}"
+        if self.graded:
+            r = "-" if self.realizability is None else f"{self.realizability:g}"
+            crit += (f" N_c={self.N_c} N_m={self.N_m} realizability={r}"
+                     + ("" if self.proven else " (not proven)"))
+        return f"<Plan {crit}: {' → '.join(self.operations) or 'no steps'}>"
 
     def to_json(self) -> dict:
         return {"operations": self.operations,

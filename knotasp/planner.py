@@ -56,6 +56,25 @@ class PlanResult:
     #: (iterative deepening in clingo); see docs/planning.md
     method: str = "horizon"
 
+    def __repr__(self) -> str:
+        best = repr(self.plans[0])[len("<Plan "):-1] if self.plans else "none"
+        return (f"<PlanResult {len(self.plans)} plan{'s' if len(self.plans) != 1 else ''}, "
+                f"N_t={self.horizon}{' proven' if self.optimal else ''} by the {self.method} "
+                f"search; best: {best}>")
+
+    def _repr_html_(self) -> str:
+        """The plans as a table (Jupyter)."""
+        from html import escape
+        rows = "".join(
+            f"<tr><td>{i}</td><td>{escape(' → '.join(p.operations))}</td><td>{p.N_t}</td>"
+            f"<td>{p.N_c if p.graded else ''}</td><td>{p.N_m if p.graded else ''}</td>"
+            f"<td>{'' if p.realizability is None else f'{p.realizability:g}'}</td></tr>"
+            for i, p in enumerate(self.plans, start=1))
+        return ("<table><tr><th>plan</th><th>operations</th><th>N_t</th><th>N_c</th>"
+                f"<th>max N_m</th><th>realizability</th></tr>{rows}</table>"
+                f"<p>N_t {'proven minimal' if self.optimal else 'not proven'} by the "
+                f"{self.method} search</p>")
+
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
                 "N_t": self.horizon, "method": self.method, "direction": self.direction,
@@ -189,7 +208,7 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
     except TooLarge:
         return None
     if layers is None:
-        raise NoPlanError(f"no plan within {count(max_steps, 'step')} (--max-steps "
+        raise NoPlanError(f"no plan within {count(max_steps, 'step')} (max_steps="
                           f"{max_steps}); every horizon up to {max_steps} was searched",
                           kind="horizon-exhausted", horizon=max_steps)
     net = oriented(layers, initial, encoding, fixed, regions=not grasps)
@@ -244,18 +263,50 @@ def backwards(encoding: Encoding) -> bool:
             and not encoding.extra)
 
 
+def _task(task) -> KnotTask:
+    """A :class:`KnotTask`, a knot file's path or a bundled knot's name, as a task."""
+    return task if isinstance(task, KnotTask) else load(task)
+
+
+def network(task, ops="raveling", *, start: str = "initial", encodings=(),
+            max_crossings: int | None = None, fixed=None):
+    """The state transition network (a :class:`networkx.MultiDiGraph`, see
+    :func:`knotasp.networks.network`) reachable from a task's initial state (or its
+    goal, ``start="goal"``) under ``ops``.  ``task`` is a :class:`KnotTask`, a knot
+    file or bundled knot, a :class:`State` or a state's notation; ``fixed`` (the
+    fixed ends) defaults to the task's.  Crossing operations need
+    ``max_crossings``."""
+    from .networks import network as _network
+    if isinstance(task, State):
+        state, task_fixed = task, ()
+    elif isinstance(task, str) and task.lstrip().startswith("E_l"):
+        from . import parse
+        state, task_fixed = parse(task), ()
+    else:
+        t = _task(task)
+        if start not in ("initial", "goal"):
+            raise KnotaspInputError(f"start must be 'initial' or 'goal', not {start!r}",
+                                    kind="usage")
+        state, task_fixed = (t.initial if start == "initial" else t.goal), t.fixed
+    kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
+    return _network(state, Encoding(kinds, tuple(encodings)),
+                    fixed=task_fixed if fixed is None else tuple(fixed),
+                    max_crossings=max_crossings)
+
+
 def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
           plans: int = 1, max_steps: int = MAX_STEPS, max_crossings: int | None = None,
-          rank_time: float | None = RANK_TIME) -> PlanResult:
+          rank_time: float | None = RANK_TIME, method: str = "auto") -> PlanResult:
     """Plan a knot file's task (a :class:`~knotasp.knotfile.KnotTask` or a file/bundled
     name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds):
-    the ``plans`` best plans, with at most ``manipulators`` (default: the file's)."""
-    if not isinstance(task, KnotTask):
-        task = load(task)
+    the ``plans`` best plans, with at most ``manipulators`` (default: the file's).
+    ``method`` is how N_t is proven (``"auto"``, ``"explicit"``, ``"horizon"``, see
+    :func:`plan`)."""
+    task = _task(task)
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
     if manipulators is None:
         manipulators = task.manipulators
     return plan(task.initial, task.goal, via=task.via, encoding=Encoding(kinds, tuple(encodings)),
                 fixed=task.fixed, grasped=task.grasped, manipulators=manipulators,
                 plans=plans, max_steps=max_steps, max_crossings=max_crossings,
-                rank_time=rank_time)
+                rank_time=rank_time, method=method)

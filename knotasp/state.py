@@ -141,6 +141,9 @@ class State:
         """Paper notation with layers, e.g. ``E_l-C1+a-C2+b-...-E_r``."""
         return "-".join(["E_l", *(p.token() for p in self.passages), "E_r"])
 
+    def __repr__(self) -> str:
+        return f"State({self.notation()!r})"
+
     def __str__(self) -> str:
         return self.notation()
 

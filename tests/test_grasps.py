@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from knotasp import load, loads, parse
 from knotasp.encoding import KINDS, Encoding
-from knotasp.network import network
+from knotasp.networks import network
 from knotasp.planner import plan, solve
 from knotasp.resources import encoding_text
 from knotasp.state import Passage, State

@@ -8,7 +8,7 @@ from knotasp import parse
 from knotasp.encoding import KINDS, Encoding
 from test_operations_properties import states
 from knotasp.knotfile import load
-from knotasp.network import find_state, network
+from knotasp.networks import find_state, network
 
 FIG2 = load("fig2").initial
 

@@ -12,7 +12,7 @@ from conftest import KNOTS
 from knotasp import load, loads, parse
 from knotasp.encoding import Encoding
 from knotasp.errors import NoPlanError
-from knotasp.network import network
+from knotasp.networks import network
 from knotasp.planner import plan
 from knotasp.validate import check_plan
 from test_operations_properties import states

@@ -125,12 +125,12 @@ def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_
         return found, log
     if graded_from is not None and manipulators is not None:
         raise NoPlanError(f"no plan within {count(max_steps, 'step')} with at most "
-                          f"{count(manipulators, 'manipulator')} (--manipulators "
+                          f"{count(manipulators, 'manipulator')} (manipulators="
                           f"{manipulators}): plans of crossing states exist from "
                           f"{count(graded_from, 'transition')} on, but every one needs more "
                           f"manipulators at once", kind="manipulator-limit",
                           horizon=max_steps)
-    raise NoPlanError(f"no plan within {count(max_steps, 'step')} (--max-steps {max_steps}); every "
+    raise NoPlanError(f"no plan within {count(max_steps, 'step')} (max_steps={max_steps}); every "
                       f"horizon up to {max_steps} was searched", kind="horizon-exhausted",
                       horizon=max_steps)
 

@@ -67,9 +67,9 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding) 
         name = "the goal" if i == len(targets) else f"via state {i}"
         if s.n > prev.n and "crossing" not in encoding.kinds:
             return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only crossing "
-                    f"operations add crossings, and --ops {ops} has none")
+                    f"operations add crossings, and ops={ops} has none")
         if s.n < prev.n and "raveling" not in encoding.kinds:
             return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only raveling "
-                    f"operations remove crossings, and --ops {ops} has none")
+                    f"operations remove crossings, and ops={ops} has none")
         prev, prev_name = s, name
     return None
