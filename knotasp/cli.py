@@ -21,7 +21,7 @@ from .planner import MAX_STEPS, RANK_TIME, plan
 from .search.problem import default_max_crossings
 from .validate import check_plan, load_plans
 from .notation import parse_state
-from .planarity import infer_layers
+from .planarity import infer_layers, is_realizable
 from .resources import bundled_knots
 from .words import count
 
@@ -31,6 +31,19 @@ def _emit_json(obj) -> None:
 
 
 # -- show ---------------------------------------------------------------------------------
+def cmd_from_curve(args) -> int:
+    from .curve import read_points, state_from_curve
+    points = read_points(args.points, args.points_format)
+    state = state_from_curve(points, source=args.points)
+    realizable = is_realizable(state)
+    if args.format == "json":
+        _emit_json({"file": args.points, "points": len(points), "state": state.notation(),
+                    "crossings": state.n, "realizable": realizable})
+    else:
+        print(state.notation())
+    return 0
+
+
 def cmd_show(args) -> int:
     if (args.file is None) == (args.state is None):
         raise KnotaspInputError("show takes a knot FILE or --state NOTATION (one of them)",
@@ -389,6 +402,20 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
     fmt(sp)
     sp.set_defaults(func=cmd_show)
+
+    sp = sub.add_parser("from-curve", help="the crossing state of a rope given as 3-D points",
+                        description="Read a rope as a polyline of 3-D points, ordered from "
+                                    "E_l to E_r, and print its crossing state: the "
+                                    "self-intersections of its projection to the xy-plane, "
+                                    "the layer from the heights there, the type from the "
+                                    "handedness (README, 'Sign convention').  Needs numpy "
+                                    "(pip install 'knotasp[draw]').")
+    sp.add_argument("points", help="points file: CSV (x,y,z per line), JSON "
+                                   "([[x,y,z], ...]) or NumPy .npy")
+    sp.add_argument("--points-format", choices=("csv", "json", "npy"),
+                    help="the file's format (default: from its suffix)")
+    fmt(sp)
+    sp.set_defaults(func=cmd_from_curve)
 
     sp = sub.add_parser("network", help="generate a state transition network",
                         description="Generate the state transition network reachable from "

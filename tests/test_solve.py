@@ -256,7 +256,8 @@ def test_an_extension_operation_is_planned_with(cli):
                                                 ("pull_end_two.lp",)))
 
 
-@pytest.mark.parametrize("command", ["show", "knots", "network", "solve", "check-plan"])
+@pytest.mark.parametrize("command", ["show", "knots", "network", "solve", "check-plan",
+                                     "from-curve"])
 def test_every_command_has_help(cli, command):
     r = cli(command, "--help")
     assert r.code == 0 and "usage: knotasp " + command in r.out and "--format" in r.out
