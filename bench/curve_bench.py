@@ -2,6 +2,9 @@
 
     python bench/curve_bench.py
 
+and `knotasp draw` (the layout, its check by reading the curve back, and the
+picture) for random states of 6 and 12 crossings.
+
 In process, best of 3, wall-clock seconds: reading the curve as a crossing state
 (the grid of candidate pairs, the intersection tests, the layers and types), against
 the naive test of every pair of segments in numpy (one row of pairs at a time), up to
@@ -48,6 +51,27 @@ def best(f, *a, runs=3):
     return min(t), out
 
 
+def draw_table():
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from network_bench import random_state
+
+    from knotasp.layout import geometry
+    from knotasp.picture import draw_state, save
+    import io
+    print("\n| state | layout + check s | picture (PNG) s |")
+    print("|---|---|---|")
+    for n in (6, 12):
+        for seed in (1, 2, 3):
+            s = random_state(n, seed)
+            t, g = best(geometry, s)
+            t0 = time.perf_counter()
+            save(draw_state(g), io.BytesIO(), "png")
+            tp = time.perf_counter() - t0
+            print(f"| random {n}, seed {seed} ({g.method}) | {t:.3f} | {tp:.3f} |", flush=True)
+
+
 if __name__ == "__main__":
     print("| points | crossings | from-curve s | naive pairs s | naive / from-curve |")
     print("|---|---|---|---|---|")
@@ -60,3 +84,4 @@ if __name__ == "__main__":
             print(f"| {n} | {s.n} | {t:.3f} | {tn:.2f} | {tn / t:.0f} |", flush=True)
         else:
             print(f"| {n} | {s.n} | {t:.3f} | - | - |", flush=True)
+    draw_table()

@@ -28,6 +28,21 @@ from .planner import PlanResult, network, plan, solve
 from .state import Passage, State
 
 
+def draw(state, **kw):
+    """A matplotlib figure of ``state`` (a :class:`State` or notation); keywords as
+    :func:`knotasp.picture.draw_state` (``segments``, ``grasp``, ``fixed``).  Needs
+    the ``draw`` extra."""
+    from .picture import draw_state
+    return draw_state(parse(state) if isinstance(state, str) else state, **kw)
+
+
+def geometry(state):
+    """The rope of ``state`` as 3-D points (:class:`knotasp.layout.Geometry`): what
+    :func:`draw` draws, and what ``knotasp from-curve`` reads back as ``state``."""
+    from .layout import geometry as _geometry
+    return _geometry(parse(state) if isinstance(state, str) else state)
+
+
 def parse(text: str) -> State:
     """Parse notation and complete the layers by planarity (checked)."""
     return infer_layers(parse_state(text))
@@ -35,6 +50,7 @@ def parse(text: str) -> State:
 
 #: the public API, documented in docs/api.md
 __all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "NoPlanError", "Passage",
-           "Plan", "PlanResult", "State", "Step", "describe", "faces", "infer_layers",
+           "Plan", "PlanResult", "State", "Step", "describe", "draw", "faces", "geometry",
+           "infer_layers",
            "is_realizable", "load", "loads", "network", "parse", "parse_state", "plan",
            "solve"]

@@ -44,6 +44,41 @@ def cmd_from_curve(args) -> int:
     return 0
 
 
+def cmd_draw(args) -> int:
+    from .layout import geometry
+    if (args.file is None) == (args.state is None):
+        raise KnotaspInputError("draw takes a knot FILE or --state NOTATION (one of them)",
+                                kind="usage")
+    fixed: tuple = ()
+    if args.state is not None:
+        state = infer_layers(parse_state(args.state, source="--state"), source="--state")
+    else:
+        task = load(args.file)
+        state = task.goal if args.goal else task.initial
+        fixed = task.fixed
+    names = state.renumbered().segments()
+    for g in args.grasp or ():
+        if g not in names:
+            raise KnotaspInputError(f"--grasp {g}: not a segment of {state.notation()}; "
+                                    f"its segments are {', '.join(names)}", kind="usage",
+                                    token=g)
+    geo = geometry(state)
+    if args.format == "json":
+        _emit_json(geo.to_json())
+        return 0
+    from .picture import draw_state, save
+    fig = draw_state(geo, segments=args.segments, grasp=args.grasp or (), fixed=fixed)
+    if args.output:
+        suffix = args.output.rsplit(".", 1)[-1].lower()
+        if suffix not in ("svg", "png", "pdf"):
+            raise KnotaspInputError(f"-o {args.output}: expected a .svg, .png or .pdf file",
+                                    kind="usage", token=args.output)
+        save(fig, args.output)
+    else:
+        save(fig, sys.stdout.buffer, "svg")
+    return 0
+
+
 def cmd_show(args) -> int:
     if (args.file is None) == (args.state is None):
         raise KnotaspInputError("show takes a knot FILE or --state NOTATION (one of them)",
@@ -402,6 +437,25 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
     fmt(sp)
     sp.set_defaults(func=cmd_show)
+
+    sp = sub.add_parser("draw", help="draw a state as a rope in the plane",
+                        description="Draw a knot file's initial state (or its goal, or one "
+                                    "--state) as a smooth rope: the under strand broken at "
+                                    "each crossing, crossings labelled with their types, "
+                                    "the ends and fixtures marked.  Needs matplotlib "
+                                    "(pip install 'knotasp[draw]').  --format json gives "
+                                    "the rope as 3-D points instead (from-curve reads "
+                                    "them back as the same state).")
+    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--state", help="a state in paper notation")
+    sp.add_argument("--goal", action="store_true", help="draw the file's goal state")
+    sp.add_argument("-o", "--output", metavar="OUT", help="write OUT.svg, OUT.png or "
+                                                         "OUT.pdf (default: SVG on stdout)")
+    sp.add_argument("--segments", action="store_true", help="label every segment L_{x,y}")
+    sp.add_argument("--grasp", action="append", metavar="SEG",
+                    help="highlight segment SEG, e.g. 'L_{3b,r}' (repeatable)")
+    fmt(sp)
+    sp.set_defaults(func=cmd_draw)
 
     sp = sub.add_parser("from-curve", help="the crossing state of a rope given as 3-D points",
                         description="Read a rope as a polyline of 3-D points, ordered from "

@@ -33,7 +33,7 @@ from .state import Passage, State
 FORMATS = {".csv": "csv", ".txt": "csv", ".json": "json", ".npy": "npy"}
 
 
-def _np():
+def numpy_module():
     try:
         import numpy
     except ImportError:  # pragma: no cover - the test extra installs it
@@ -50,7 +50,7 @@ def read_points(path, fmt: str | None = None):
     """The points of a curve file as an (N, 3) float array: CSV (``x,y,z`` per line,
     ``#`` comments and one header line allowed), JSON (``[[x,y,z], ...]``) or a
     NumPy ``.npy`` array of shape (N, 3)."""
-    np = _np()
+    np = numpy_module()
     path = Path(path)
     src = str(path)
     fmt = fmt or FORMATS.get(path.suffix.lower())
@@ -115,7 +115,7 @@ def read_points(path, fmt: str | None = None):
     return np.array(rows, dtype=float).reshape(-1, 3)
 
 
-def _candidate_pairs(np, a0, a1):
+def candidate_pairs(np, a0, a1):
     """Pairs (i, j), i < j - 1, of segments whose bounding boxes share a grid cell."""
     n = len(a0)
     lo = np.minimum(a0, a1)
@@ -159,7 +159,7 @@ def state_from_curve(points, source: str | None = None) -> State:
     """The crossing state of a rope given as an (N, 3) array of points from E_l to
     E_r (see the module's description); bad geometry raises
     :class:`KnotaspInputError` naming the point or segment."""
-    np = _np()
+    np = numpy_module()
     src = source or "<curve>"
     p = np.asarray(points, dtype=float)
     if p.ndim != 2 or p.shape[1] != 3:
@@ -195,7 +195,7 @@ def state_from_curve(points, source: str | None = None) -> State:
         i = int(np.argmax(fold))
         raise _bad(f"segments {i} and {i + 1} overlap (the curve turns back on itself at "
                    f"point {i + 1})", src)
-    pairs = _candidate_pairs(np, a0, a1)
+    pairs = candidate_pairs(np, a0, a1)
     crossings = []
     if len(pairs):
         i, j = pairs[:, 0], pairs[:, 1]

@@ -144,6 +144,16 @@ class State:
     def __repr__(self) -> str:
         return f"State({self.notation()!r})"
 
+    def _repr_svg_(self):
+        """Its drawing, in a notebook (None without matplotlib: text only)."""
+        if not self.has_layers():
+            return None
+        try:
+            from .picture import svg
+            return svg(self)
+        except Exception:  # no drawing extra, or a state too large to draw
+            return None
+
     def __str__(self) -> str:
         return self.notation()
 

@@ -1,0 +1,81 @@
+"""knotasp draw: the drawing of a state is its diagram.  The test of it is the round
+trip: the drawn rope, as 3-D points, read back by from-curve is the same state, in
+the same numbering, orientation and layers."""
+
+import json
+import sys
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+pytest.importorskip("numpy")
+pytest.importorskip("matplotlib")
+
+import knotasp  # noqa: E402
+from conftest import ROOT  # noqa: E402
+from knotasp.curve import state_from_curve  # noqa: E402
+from knotasp.layout import geometry  # noqa: E402
+from knotasp.resources import bundled_knots  # noqa: E402
+from test_operations_properties import states  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "bench"))
+from network_bench import random_state  # noqa: E402
+
+
+def round_trip(s):
+    g = geometry(s)
+    # through the JSON of `knotasp draw --format json`
+    points = json.loads(json.dumps(g.to_json()))["points"]
+    assert state_from_curve(points).passages == s.renumbered().passages
+    return g
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(1, 12), st.integers(1, 10 ** 6))
+def test_a_random_state_of_up_to_12_crossings_draws_as_itself(n, seed):
+    round_trip(random_state(n, seed))
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(states(max_ops=3))
+def test_small_states_with_loops_draw_as_themselves(s):
+    round_trip(s)
+
+
+@pytest.mark.parametrize("name", bundled_knots())
+def test_every_bundled_state_draws_as_itself(cli, tmp_path, name):
+    task = knotasp.load(name)
+    for s in [task.initial, *task.via, task.goal]:
+        round_trip(s)
+    r = cli("draw", name, "--format", "json")
+    assert r.code == 0
+    f = tmp_path / "points.json"
+    f.write_text(json.dumps(r.json()["points"]))
+    back = cli("from-curve", f)
+    assert back.out.strip() == task.initial.renumbered().notation()
+
+
+def test_draw_writes_svg_png_and_pdf(cli, tmp_path):
+    for ext, magic in (("svg", b"<?xml"), ("png", b"\x89PNG"), ("pdf", b"%PDF")):
+        out = tmp_path / f"overhand.{ext}"
+        r = cli("draw", "overhand", "-o", out, "--segments", "--grasp", "L_{3b,r}")
+        assert r.code == 0 and out.read_bytes().startswith(magic)
+    a, b = tmp_path / "a.svg", tmp_path / "b.svg"
+    cli("draw", "fig2", "-o", a)
+    cli("draw", "fig2", "-o", b)
+    assert a.read_bytes() == b.read_bytes()  # no date, no random ids
+    r = cli("draw", "overhand", "-o", tmp_path / "x.gif")
+    assert r.code == 2 and ".svg, .png or .pdf" in r.err
+    r = cli("draw", "overhand", "--grasp", "L_{9a,r}")
+    assert r.code == 2 and "not a segment" in r.err
+    r = cli("draw")
+    assert r.code == 2
+
+
+def test_a_state_shows_its_picture_in_a_notebook():
+    s = knotasp.parse("E_l-C1+a-C1+b-E_r")
+    assert s._repr_svg_().lstrip().startswith("<?xml")
+    fig = knotasp.draw("E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r")
+    assert fig.axes
+    assert knotasp.geometry(s).points.shape[1] == 3
