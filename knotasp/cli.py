@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from . import __version__
 from .describe import describe, render_text
@@ -76,6 +77,44 @@ def cmd_draw(args) -> int:
         save(fig, args.output)
     else:
         save(fig, sys.stdout.buffer, "svg")
+    return 0
+
+
+def _picture_path(out: str) -> str:
+    suffix = out.rsplit(".", 1)[-1].lower() if "." in out else ""
+    if suffix not in ("svg", "png", "pdf"):
+        raise KnotaspInputError(f"{out}: expected a .svg, .png or .pdf file", kind="usage",
+                                token=out)
+    return out
+
+
+def cmd_draw_plan(args) -> int:
+    from .picture import draw_plan, save
+    task = load(args.file)
+    _picture_path(args.output)
+    try:
+        doc = json.loads(Path(args.plan_file).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise KnotaspInputError(f"no such file: {args.plan_file}", kind="missing-file",
+                                source=args.plan_file) from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise KnotaspInputError(f"cannot read the plan: {e}", kind="bad-plan",
+                                source=args.plan_file) from None
+    plans = doc.get("plans") if isinstance(doc, dict) and "plans" in doc else [doc]
+    if not isinstance(plans, list) or not (1 <= args.plan <= len(plans)):
+        raise KnotaspInputError(f"--plan {args.plan}: the file holds "
+                                f"{count(len(plans) if isinstance(plans, list) else 0, 'plan')}",
+                                kind="usage", source=args.plan_file)
+    p = plans[args.plan - 1]
+    if not isinstance(p, dict) or not isinstance(p.get("states"), list):
+        raise KnotaspInputError('a plan needs "states" (and "steps"), as knotasp solve '
+                                "--format json writes it", kind="bad-plan",
+                                source=args.plan_file)
+    states = [infer_layers(parse_state(str(x), source=args.plan_file),
+                           source=args.plan_file) for x in p["states"]]
+    steps = p.get("steps") or [{"operation": o} for o in p.get("operations", [])]
+    save(draw_plan(states, steps, fixed=task.fixed, title=f"{task.name}, plan {args.plan}"),
+         args.output)
     return 0
 
 
@@ -192,6 +231,8 @@ def cmd_network(args) -> int:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
                                 f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
     enc = Encoding(kinds, tuple(args.encoding or ()))
+    if args.draw:
+        _picture_path(args.draw)
     g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
                 progress=_progress(not args.quiet,
                                    lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
@@ -204,6 +245,10 @@ def cmd_network(args) -> int:
         print(to_graphml(g))
     else:
         print(to_text(g))
+    if args.draw:
+        from .picture import draw_network, save
+        save(draw_network(g, title=f"{task.name}: {args.ops} network from the "
+                                   f"{args.start} state"), args.draw)
     return 0
 
 
@@ -331,6 +376,8 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
 
 
 def cmd_solve(args) -> int:
+    if args.draw:
+        _picture_path(args.draw)
     task = load(args.file)
     _check_bounds(args, task)
     kinds = parse_kinds(args.ops)
@@ -362,6 +409,11 @@ def cmd_solve(args) -> int:
         print(render_plan(task, result, ",".join(kinds), manipulators,
                           result.max_crossings if bounded else None, args.plans,
                           args.max_steps))
+    if args.draw:
+        from .picture import draw_plan, save
+        best = result.plans[0]
+        save(draw_plan(best.states, best.steps, fixed=task.fixed,
+                       title=f"{task.name}, plan 1"), args.draw)
     return 0
 
 
@@ -457,6 +509,21 @@ def build_parser() -> argparse.ArgumentParser:
     fmt(sp)
     sp.set_defaults(func=cmd_draw)
 
+    sp = sub.add_parser("draw-plan", help="draw a plan as a storyboard",
+                        description="Draw a plan (the JSON of 'knotasp solve --format json', "
+                                    "or any {\"states\": [...], \"steps\": [...]}) as a "
+                                    "storyboard in the style of paper Fig. 7: one panel per "
+                                    "state, the operation over the next panel, the grasped "
+                                    "segments and their unit motions (new grasps and grasps "
+                                    "carried over in two colours).  Needs matplotlib.")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot (for its fixed ends)")
+    sp.add_argument("plan_file", metavar="PLAN.json", help="the plan")
+    sp.add_argument("-o", "--output", required=True, metavar="OUT",
+                    help="write OUT.svg, OUT.png or OUT.pdf")
+    sp.add_argument("--plan", type=int, default=1, metavar="N",
+                    help="which plan of the file (default: 1)")
+    sp.set_defaults(func=cmd_draw_plan, format="text")
+
     sp = sub.add_parser("from-curve", help="the crossing state of a rope given as 3-D points",
                         description="Read a rope as a polyline of 3-D points, ordered from "
                                     "E_l to E_r, and print its crossing state: the "
@@ -481,6 +548,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--max-crossings", type=int, metavar="N",
                     help="keep states of at most N crossings (required with crossing "
                          "operations)")
+    sp.add_argument("--draw", metavar="OUT", help="also draw the network (paper Fig. 6) to "
+                                                "OUT.svg, .png or .pdf: states in rows by "
+                                                "crossings, each drawn up to 40 states")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp, ("text", "json", "dot", "graphml"))
     sp.set_defaults(func=cmd_network)
@@ -506,6 +576,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="seconds for ranking plans by their grasps; past it the best "
                          "plan found is printed, marked as not proven (default: "
                          f"{RANK_TIME:g}; 0: no limit)")
+    sp.add_argument("--draw", metavar="OUT", help="also write plan 1 as a storyboard (one "
+                                                "panel per state, paper Fig. 7) to OUT.svg, "
+                                                ".png or .pdf (the draw extra)")
     sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
                     help="how N_t is proven: explicit (breadth-first over the states from "
                          "both ends, then grasps ranked over the shortest-path network), "

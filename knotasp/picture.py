@@ -23,7 +23,8 @@ def _plt():
 
 
 def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
-               grasp=(), fixed=(), title: str | None = None, labels: bool = True):
+               grasp=(), fixed=(), title: str | None = None, labels: bool = True,
+               lw: float = 2.6):
     """Draw a state (or its :class:`Geometry`) on ``ax`` (a new figure if None);
     returns the figure.  ``segments`` labels every segment ``L_{x,y}``; ``grasp``
     names segments to highlight; ``fixed`` the ends held by a fixture."""
@@ -38,7 +39,6 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
     pts = g.points
     xy = pts[:, :2]
     span = float(max(xy.max(axis=0) - xy.min(axis=0))) or 1.0
-    lw = 2.6
     ax.plot(xy[:, 0], xy[:, 1], color=ROPE, lw=lw, solid_capstyle="round", zorder=2)
     names = s.segments()
     hl = {names.index(x) for x in grasp if x in names}
@@ -114,3 +114,157 @@ def svg(state: State, **kw) -> str:
     buf = io.BytesIO()
     save(draw_state(state, **kw), buf, "svg")
     return buf.getvalue().decode()
+
+
+#: colours of the kinds of operation, in network drawings
+KIND_COLOUR = {"raveling": "#c0392b", "arranging": "#2471a3", "crossing": "#1e8449"}
+#: colours of a grasp in a storyboard: a new grasp, and one carried over
+NEW_GRASP, KEPT_GRASP = "#d95f02", "#7570b3"
+
+
+def _motion_mark(ax, g: Geometry, segment: str, motion: str, colour: str):
+    """The unit motion of a grasped segment: an arrow for a translation (T_c along
+    the rope from E_l towards E_r or against it, T_p towards the rest of the rope or
+    away from it), a turning arrow for a rotation (R_c about the rope's axis, R_p
+    about a perpendicular one; + is the left-hand helix, counter-clockwise here)."""
+    import numpy as np
+    names = g.state.segments()
+    if segment not in names or not motion:
+        return
+    a, b = g.segments[names.index(segment)]
+    xy = g.points[:, :2]
+    if b < a:
+        return
+    i = (a + b) // 2
+    mid = xy[i]
+    t = xy[min(i + 1, len(xy) - 1)] - xy[max(i - 1, 0)]
+    t = t / (np.linalg.norm(t) or 1.0)
+    n = np.array([-t[1], t[0]])
+    centre = xy.mean(axis=0)
+    if n @ (centre - mid) < 0:
+        n = -n
+    span = float(max(xy.max(axis=0) - xy.min(axis=0))) or 1.0
+    kind, sign = motion[:3], motion[3:]
+    if kind in ("T_c", "T_p"):
+        d = (t if kind == "T_c" else n) * (1 if sign == "+" else -1)
+        start = mid - 0.02 * span * d if kind == "T_c" else mid
+        ax.annotate("", xy=start + 0.18 * span * d, xytext=start,
+                    arrowprops={"arrowstyle": "-|>", "color": colour, "lw": 1.8},
+                    zorder=7)
+    else:
+        ax.annotate("↺" if sign == "+" else "↻", mid - 0.09 * span * n, color=colour,
+                    fontsize=15, ha="center", va="center", zorder=7)
+    ax.annotate(motion, mid - 0.17 * span * n, color=colour, fontsize=8, ha="center",
+                va="center", zorder=7)
+
+
+def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = None):
+    """A storyboard of a plan, in the style of the paper's Fig. 7: one panel per
+    state, the operation of each step over the next panel, and in each panel the
+    segments grasped for the step that follows, with their unit motions (a new grasp
+    and a grasp carried over in two colours).  ``steps`` are :class:`Step` objects or
+    the steps of the JSON of ``knotasp solve``."""
+    plt = _plt()
+    n = len(states)
+    cols = min(columns, n)
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.4 * rows), squeeze=False)
+    for ax in axes.flat:
+        ax.axis("off")
+    for i, s in enumerate(states):
+        ax = axes.flat[i]
+        step = steps[i] if i < len(steps) else None
+        grasps = []
+        if step is not None:
+            raw = step.grasps if hasattr(step, "grasps") else step.get("grasps", [])
+            for gr in raw:
+                if hasattr(gr, "segment"):
+                    grasps.append((gr.segment, gr.motion, gr.new))
+                else:
+                    grasps.append((gr["segment"], gr.get("motion"), gr.get("new", False)))
+        g = geometry(s)
+        draw_state(g, ax=ax, fixed=fixed, labels=True)
+        for segment, motion, new in grasps:
+            colour = NEW_GRASP if new else KEPT_GRASP
+            names = g.state.segments()
+            if segment in names:
+                a, b = g.segments[names.index(segment)]
+                xy = g.points[:, :2]
+                ax.plot(xy[a:b + 1, 0], xy[a:b + 1, 1], color=colour, lw=6, alpha=0.75,
+                        zorder=1, solid_capstyle="round", ls="-" if new else (0, (2, 1)))
+            _motion_mark(ax, g, segment, motion, colour)
+        head = f"S{i + 1}"
+        if i > 0:
+            prev = steps[i - 1]
+            op = prev.operation if hasattr(prev, "operation") else prev.get("operation")
+            head = f"{op} →  {head}"
+        if grasps:
+            head += "\n" + ", ".join((f"{m} of {sg}" if m else f"hold {sg}")
+                                     + (" (new)" if new else "") for sg, m, new in grasps)
+        ax.set_title(head, fontsize=8)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def draw_network(g, *, pictures: int = 40, title: str | None = None):
+    """The state transition network (``knotasp.network``) in the style of the
+    paper's Fig. 6: states in rows by their number of crossings, transitions
+    coloured by kind and labelled by type.  A network of at most ``pictures`` states
+    shows each state's drawing; a larger one shows the state numbers."""
+    plt = _plt()
+    import numpy as np
+    rows: dict = {}
+    for v, n in g.nodes(data="crossings"):
+        rows.setdefault(n, []).append(v)
+    levels = sorted(rows, reverse=True)
+    width = max(len(vs) for vs in rows.values())
+    small = g.number_of_nodes() <= pictures
+    cell = 1.6 if small else 0.6
+    fig, ax = plt.subplots(figsize=(max(4.0, cell * width + 1), max(3.0, cell * 1.25 * len(levels) + 0.5)))
+    pos = {}
+    for r, n in enumerate(levels):
+        vs = rows[n]
+        for j, v in enumerate(vs):
+            pos[v] = np.array(((j - (len(vs) - 1) / 2) * 1.0, -r * 1.25))
+    drawn = set()
+    for u, v, d in g.edges(data=True):
+        if u == v or (u, v) in drawn:
+            continue
+        drawn.add((u, v))
+        colour = KIND_COLOUR.get(d["kind"], "#555")
+        both = g.has_edge(v, u)
+        if both:
+            drawn.add((v, u))
+        ax.annotate("", xy=pos[v], xytext=pos[u], zorder=1,
+                    arrowprops={"arrowstyle": "<|-|>" if both else "-|>", "color": colour,
+                                "lw": 1.0, "shrinkA": 18 if small else 6,
+                                "shrinkB": 18 if small else 6})
+        mid = (pos[u] + pos[v]) / 2
+        ax.text(*mid, d["type"], fontsize=6, color=colour, ha="center", va="center",
+                bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none"}, zorder=2)
+    for v in g.nodes:
+        x, y = pos[v]
+        if small:
+            inset = ax.inset_axes([x - 0.38, y - 0.38, 0.76, 0.76], transform=ax.transData)
+            draw_state(g.nodes[v]["state"], ax=inset, labels=False, lw=1.3)
+            inset.set_title(f"S{v + 1}", fontsize=7, pad=1)
+        else:
+            ax.text(x, y, f"S{v + 1}", fontsize=6, ha="center", va="center",
+                    bbox={"boxstyle": "round,pad=0.2", "fc": "#f4f4f4", "ec": "#999"})
+    for r, n in enumerate(levels):
+        ax.text(-width / 2 - 0.6, -r * 1.25, f"{n} crossing{'s' if n != 1 else ''}",
+                fontsize=8, ha="right", va="center")
+    xs = [p[0] for p in pos.values()]
+    ax.set_xlim(min(xs) - 1.6, max(xs) + 0.6)
+    ax.set_ylim(-1.25 * (len(levels) - 1) - 0.6, 0.6)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    handles = [plt.Line2D([], [], color=c, label=k) for k, c in KIND_COLOUR.items()
+               if any(d["kind"] == k for _, _, d in g.edges(data=True))]
+    if handles:
+        ax.legend(handles=handles, fontsize=7, loc="lower right", frameon=False)
+    if title:
+        ax.set_title(title, fontsize=9)
+    return fig

@@ -79,3 +79,26 @@ def test_a_state_shows_its_picture_in_a_notebook():
     fig = knotasp.draw("E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r")
     assert fig.axes
     assert knotasp.geometry(s).points.shape[1] == 3
+
+
+def test_plans_and_networks_draw(cli, tmp_path):
+    sb = tmp_path / "plan.png"
+    r = cli("solve", "overhand", "-q", "--draw", sb)
+    assert r.code == 0 and sb.read_bytes().startswith(b"\x89PNG")
+    doc = tmp_path / "plan.json"
+    doc.write_text(cli("solve", "fig2-via", "--ops", "raveling", "--plans", "2",
+                       "--format", "json").out)
+    out = tmp_path / "plan2.svg"
+    r = cli("draw-plan", "fig2-via", doc, "-o", out, "--plan", "2")
+    assert r.code == 0 and out.read_bytes().startswith(b"<?xml")
+    r = cli("draw-plan", "fig2-via", doc, "-o", out, "--plan", "3")
+    assert r.code == 2 and "holds 2 plans" in r.err
+    net = tmp_path / "net.pdf"
+    r = cli("network", "fig2", "-q", "--draw", net)
+    assert r.code == 0 and net.read_bytes().startswith(b"%PDF")
+    big = tmp_path / "big.png"  # past 40 states: numbers, not pictures
+    r = cli("network", "overhand", "--from", "goal", "--ops", "crossing", "--max-crossings",
+            "3", "-q", "--draw", big)
+    assert r.code == 0 and big.stat().st_size > 1000
+    r = cli("solve", "overhand", "--draw", tmp_path / "x.txt")
+    assert r.code == 2 and ".svg, .png or .pdf" in r.err

@@ -26,13 +26,23 @@ def test_every_figure_is_what_the_program_draws():
     make = _make()
     kept = json.loads((FIGURES / "figures.json").read_text())
     figures = make.figures()
-    assert set(kept) == set(figures)
+    assert set(kept) == set(figures) | {"storyboard", "network"}
     for name, (state, _, _) in figures.items():
         assert (FIGURES / f"{name}.png").stat().st_size > 1000
-        now = make.record(state)
-        was = kept[name]
-        assert now["state"] == was["state"]
-        assert len(now["points"]) == len(was["points"]), name
-        worst = max(abs(a - b) for p, q in zip(now["points"], was["points"])
-                    for a, b in zip(p, q))
-        assert worst < 1e-4, (name, worst)
+        same_drawing(make.record(state), kept[name], name)
+    _, _, _, plan, network = make.case_study()
+    assert plan["operations"] == kept["storyboard"]["operations"]
+    assert plan["grasps"] == kept["storyboard"]["grasps"]
+    for now, was in zip(plan["states"], kept["storyboard"]["states"], strict=True):
+        same_drawing(now, was, "storyboard")
+    assert network["transitions"] == kept["network"]["transitions"]
+    for now, was in zip(network["states"], kept["network"]["states"], strict=True):
+        same_drawing(now, was, "network")
+    for name in ("storyboard", "network"):
+        assert (FIGURES / f"{name}.png").stat().st_size > 1000
+
+
+def same_drawing(now, was, name):
+    assert now["state"] == was["state"] and now["points"] == was["points"], name
+    for a, b in zip(now["moments"], was["moments"], strict=True):
+        assert abs(a - b) <= 1e-6 * max(1.0, abs(b)), (name, now["moments"], was["moments"])

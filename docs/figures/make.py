@@ -35,16 +35,44 @@ def figures():
 
 
 def record(state) -> dict:
-    """What figures.json keeps of a drawing: its state and its curve (6 decimals)."""
-    d = geometry(state).to_json()
-    d["points"] = [[round(c, 6) for c in p] for p in d["points"]]
-    return d
+    """What figures.json keeps of a drawing: its state, its number of points and
+    moments of its curve (sums of the coordinates, and of them weighted by the
+    point's index), which change with any change to the drawing."""
+    import numpy as np
+    p = geometry(state).points
+    i = np.arange(len(p))[:, None]
+    return {"state": state.renumbered().notation(), "points": len(p),
+            "moments": [round(float(x), 9) for x in (*p.sum(axis=0), *(i * p).sum(axis=0))]}
+
+
+def case_study():
+    """The case study's best plan (paper Fig. 7) and the Fig. 2 state's raveling
+    network (paper Fig. 6), as drawn, and what figures.json keeps of them."""
+    task = knotasp.load("overhand")
+    best = knotasp.solve(task, manipulators=3).plans[0]
+    network = knotasp.network("fig2")
+    plan_record = {"operations": best.operations,
+                   "grasps": [[str(g) for g in s.grasps] for s in best.steps],
+                   "states": [record(s) for s in best.states]}
+    network_record = {"states": [record(d["state"]) for _, d in network.nodes(data=True)],
+                      "transitions": sorted([u, v, d["type"]]
+                                            for u, v, d in network.edges(data=True))}
+    return task, best, network, plan_record, network_record
 
 
 if __name__ == "__main__":
+    from knotasp.picture import draw_network, draw_plan
     data = {}
     for name, (state, kw, title) in figures().items():
         g = geometry(state)
         save(draw_state(g, title=title, **kw), HERE / f"{name}.png")
         data[name] = record(state)
+    task, best, network, plan_record, network_record = case_study()
+    save(draw_plan(best.states, best.steps, fixed=task.fixed,
+                   title="the case study, plan 1 (paper Fig. 7): knotasp solve overhand "
+                         "--manipulators 3"), HERE / "storyboard.png")
+    save(draw_network(network, title="the raveling network of the Fig. 2 state (paper "
+                                      "Fig. 6): knotasp network fig2"), HERE / "network.png")
+    data["storyboard"] = plan_record
+    data["network"] = network_record
     (HERE / "figures.json").write_text(json.dumps(data, indent=1) + "\n")
