@@ -37,6 +37,10 @@ SMOOTHING = 3
 EXTRA = 2
 #: where the guide points before and after a crossing lie, in chord half-lengths
 GUIDE = 1.8
+#: the smallest angle, in degrees, at which the two strands of a crossing are drawn
+#: where the layout allows it (the strands are turned apart to it, and the drawing
+#: is kept if it still reads back as the state; Geometry.min_angle says what it got)
+MIN_ANGLE = 35.0
 
 
 @dataclass
@@ -54,8 +58,9 @@ class Geometry:
     #: the corner-cutting rounds the curve kept (fewer when more would have made
     #: the curve touch itself)
     smoothing: int = 0
-    #: the layout that gave it: "tutte", or "grid" where Tutte's was degenerate
-    method: str = "tutte"
+    #: the layout that gave it: "tutte+" (Tutte's, each crossing's neighbours then
+    #: spread a quarter turn apart), "tutte", or "grid" where those do not read back
+    method: str = "tutte+"
 
     def to_json(self) -> dict:
         """The curve as ``knotasp draw --format json`` gives it."""
@@ -180,10 +185,16 @@ def _chaikin(np, pts, keep, rounds):
 def geometry(state: State, smoothing: int = SMOOTHING) -> Geometry:
     """The rope of ``state`` as a curve (see the module's description)."""
     state = state.renumbered()
-    for method in ("tutte", "grid"):
-        pos = _positions(state, method)
-        for straight in ("guided", "straight", "corner"):
-            g = _curve(state, pos, smoothing, straight)
+    for method in ("tutte+", "tutte", "grid"):
+        pos = _positions(state, method.rstrip("+"))
+        if method.endswith("+"):
+            pos = _open_crossings(state, pos)
+        # crossings turned apart to MIN_ANGLE first, then as laid out; corner cuts last
+        tries = ((("guided", True), ("straight", True)) if method.endswith("+") else
+                 (("guided", True), ("guided", False), ("straight", False),
+                  ("corner", False)))
+        for straight, widen in tries:
+            g = _curve(state, pos, smoothing, straight, widen)
             if g is not None:
                 g.method = method
                 return g
@@ -191,13 +202,73 @@ def geometry(state: State, smoothing: int = SMOOTHING) -> Geometry:
                        "as the state")
 
 
-def _curve(state: State, pos: dict, smoothing: int, straight: str) -> Geometry | None:
+def _open_crossings(state: State, pos: dict) -> dict:
+    """Tutte's rule may put a crossing's four neighbours nearly on one line; here
+    they are moved onto a small circle around it, a quarter turn apart, in the order
+    they had (so the rotation is kept), turned as little as possible."""
+    np = numpy_module()
+    pos = dict(pos)
+    for c, (p1, p2) in state.positions().items():
+        centre = np.array(pos[("C", c)])
+        arms = [("h", p1 - 1, 1), ("h", p1, 0), ("h", p2 - 1, 1), ("h", p2, 0)]
+        vec = [np.array(pos[a]) - centre for a in arms]
+        dist = [float(np.linalg.norm(v)) for v in vec]
+        if min(dist) == 0:
+            continue
+        angle = np.array([np.arctan2(v[1], v[0]) for v in vec])
+        order = np.argsort(angle)
+        # the k-th arm counter-clockwise goes to theta0 + k quarter turns
+        offsets = angle[order] - np.arange(4) * np.pi / 2
+        theta0 = float(np.arctan2(np.sin(offsets).sum(), np.cos(offsets).sum()))
+        radius = 0.6 * min(dist)
+        for k, i in enumerate(order):
+            a = theta0 + k * np.pi / 2
+            pos[arms[i]] = tuple(centre + radius * np.array([np.cos(a), np.sin(a)]))
+    return pos
+
+
+def _directions(np, state: State, pos: dict, widen: bool) -> dict:
+    """The direction of the rope through each crossing, by walk position: the mean
+    of the directions from its previous neighbour and to its next one.  With
+    ``widen``, the two strands of a crossing are turned apart (symmetrically) until
+    they cross at MIN_ANGLE at least."""
+    out = {}
+    for c, (p1, p2) in state.positions().items():
+        centre = np.array(pos[("C", c)])
+        ds = []
+        for p in (p1, p2):
+            u_in = np.array(pos[("h", p - 1, 1)]) - centre
+            u_out = np.array(pos[("h", p, 0)]) - centre
+            d = u_out / np.linalg.norm(u_out) - u_in / np.linalg.norm(u_in)
+            ds.append(d / np.linalg.norm(d))
+        if widen:
+            phi = np.degrees(np.arctan2(ds[0][0] * ds[1][1] - ds[0][1] * ds[1][0],
+                                        ds[0] @ ds[1]))
+            acute = min(abs(phi), 180 - abs(phi))
+            if acute < MIN_ANGLE:
+                grow = MIN_ANGLE - acute
+                target = np.sign(phi or 1) * (abs(phi) + grow if abs(phi) <= 90
+                                              else abs(phi) - grow)
+                half = np.radians((target - phi) / 2)
+
+                def turn(v, a):
+                    return np.array([v[0] * np.cos(a) - v[1] * np.sin(a),
+                                     v[0] * np.sin(a) + v[1] * np.cos(a)])
+                ds = [turn(ds[0], -half), turn(ds[1], half)]
+        out[p1], out[p2] = ds
+    return out
+
+
+def _curve(state: State, pos: dict, smoothing: int, straight: str,
+           widen: bool = False) -> Geometry | None:
     """The rope through ``pos``, crossing straight through each crossing point (with
     guide points before and after, ``"guided"``, or without) or cutting its corner
-    (``"corner"``); None if it does not read back as ``state``."""
+    (``"corner"``), the strands turned apart to MIN_ANGLE with ``widen``; None if it
+    does not read back as ``state``."""
     np = numpy_module()
     from .curve import state_from_curve
     m = len(state.passages)
+    directions = _directions(np, state, pos, widen)
 
     def node(p):
         if p == 0:
@@ -226,7 +297,7 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str) -> Geometry |
             if straight != "corner":  # through the crossing point, along the strand's
                 # mean direction, with a guide point on either side so that the rope
                 # enters straight
-                d = (u_out - u_in) / np.linalg.norm(u_out - u_in)
+                d = directions[p]
                 chord = [(c - r * d, z, True, p - 1), (c + r * d, z, True, p)]
                 if straight == "guided":
                     chord = [(c - GUIDE * r * d, z / 2, False, p - 1), *chord,
@@ -245,7 +316,7 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str) -> Geometry |
                 seg_of.append(p)
     base = np.array(pts, dtype=float)
     flags = np.array(keep)
-    for rounds in range(smoothing, -1, -1):
+    for rounds in sorted({smoothing, 0}, reverse=True):  # rounded, else as laid out
         curve, _ = _chaikin(np, base, flags, rounds)
         try:
             back = state_from_curve(curve)
