@@ -28,12 +28,15 @@ from .planner import PlanResult, network, plan, solve
 from .state import Passage, State
 
 
-def draw(state, **kw):
-    """A matplotlib figure of ``state`` (a :class:`State` or notation); keywords as
-    :func:`knotasp.picture.draw_state` (``segments``, ``grasp``, ``fixed``).  Needs
-    the ``draw`` extra."""
-    from .picture import draw_state
-    return draw_state(parse(state) if isinstance(state, str) else state, **kw)
+def draw(what, **kw):
+    """A matplotlib figure of a state (a :class:`State` or notation; keywords as
+    :func:`knotasp.picture.draw_state`: ``segments``, ``grasp``, ``fixed``) or of a
+    :class:`Plan` (a storyboard, :func:`knotasp.picture.draw_plan`: ``fixed``).
+    Needs the ``draw`` extra."""
+    from .picture import draw_plan, draw_state
+    if isinstance(what, Plan):
+        return draw_plan(what.states, what.steps, **kw)
+    return draw_state(parse(what) if isinstance(what, str) else what, **kw)
 
 
 def geometry(state):

@@ -36,7 +36,7 @@ FORMATS = {".csv": "csv", ".txt": "csv", ".json": "json", ".npy": "npy"}
 def numpy_module():
     try:
         import numpy
-    except ImportError:  # pragma: no cover - the test extra installs it
+    except ImportError:
         raise KnotaspInputError("reading a curve needs numpy: pip install 'knotasp[draw]'",
                                 kind="missing-extra") from None
     return numpy

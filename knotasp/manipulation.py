@@ -137,6 +137,18 @@ class Plan:
                      + ("" if self.proven else " (not proven)"))
         return f"<Plan {crit}: {' → '.join(self.operations) or 'no steps'}>"
 
+    def _repr_svg_(self):
+        """Its storyboard, in a notebook (None without the draw extra)."""
+        try:
+            import io
+
+            from .picture import draw_plan, save
+            buf = io.BytesIO()
+            save(draw_plan(self.states, self.steps), buf, "svg")
+            return buf.getvalue().decode()
+        except Exception:  # no drawing extra
+            return None
+
     def to_json(self) -> dict:
         return {"operations": self.operations,
                 "states": [s.notation() for s in self.states],

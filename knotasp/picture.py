@@ -16,7 +16,7 @@ def _plt():
         import matplotlib
         matplotlib.use("Agg", force=False)
         import matplotlib.pyplot as plt
-    except ImportError:  # pragma: no cover - the test extra installs it
+    except ImportError:
         raise KnotaspInputError("drawing needs matplotlib: pip install 'knotasp[draw]'",
                                 kind="missing-extra") from None
     return plt

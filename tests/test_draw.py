@@ -102,3 +102,20 @@ def test_plans_and_networks_draw(cli, tmp_path):
     assert r.code == 0 and big.stat().st_size > 1000
     r = cli("solve", "overhand", "--draw", tmp_path / "x.txt")
     assert r.code == 2 and ".svg, .png or .pdf" in r.err
+
+
+def test_plans_draw_themselves():
+    best = knotasp.solve("overhand").plans[0]
+    fig = knotasp.draw(best, fixed=("left",))
+    assert len([a for a in fig.axes if a.has_data()]) == len(best.states)
+    assert best._repr_svg_().lstrip().startswith("<?xml")
+
+
+def test_without_the_draw_extra_draw_says_which_extra(cli, monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    monkeypatch.setitem(sys.modules, "matplotlib.pyplot", None)
+    r = cli("draw", "overhand", "-o", "never.png")
+    assert r.code == 2 and "pip install 'knotasp[draw]'" in r.err
+    monkeypatch.setitem(sys.modules, "numpy", None)
+    r = cli("from-curve", ROOT / "docs" / "examples" / "trefoil-open.csv")
+    assert r.code == 2 and "pip install 'knotasp[draw]'" in r.err
