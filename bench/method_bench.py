@@ -11,8 +11,9 @@ and the best plan proven (rank time unlimited unless marked), with
 search), and the breadth-first baseline (the network from the initial state, built
 by the same rules, then a shortest path by networkx; crossing states only).  Both
 methods must give the same criteria vector (the script asserts it).  Wall-clock
-seconds of one run each; peak memory is not measured here (see farm-bench runs in
-docs/bench.md).
+seconds of one run each, in a child process, start-up included; the crossing-state
+columns (explicit search without grasps, and the BFS baseline) run in this process,
+best of 3.  Peak memory is not measured here (see docs/bench.md).
 """
 
 from __future__ import annotations
@@ -75,6 +76,14 @@ def timed(initial, goal, enc, fixed=(), grasped=(), manipulators=None, method="a
     return q.get()
 
 
+def crossing_states(s):
+    """(seconds, N_t) of the explicit search for the crossing states alone, in this
+    process (as the BFS baseline runs)."""
+    t0 = time.perf_counter()
+    r = plan(s, STRAIGHT, encoding=RA, grasps=False, method="explicit")
+    return time.perf_counter() - t0, r.horizon
+
+
 def bfs(initial, goal, enc, fixed, max_crossings):
     t0 = time.perf_counter()
     g = network(initial, enc, fixed=fixed, max_crossings=max_crossings)
@@ -105,18 +114,19 @@ def main_table(quick: bool):
               f"| {ratio} |", flush=True)
     print(f"\nbundled tasks, explicit search, total: {total:.2f} s\n")
     print("| random state -> straight | N_t | BFS s (states) | explicit s, crossing states "
-          "| explicit s, grasps ranked | horizon s, grasps ranked |")
-    print("|---|---|---|---|---|---|")
+          "| explicit / BFS | explicit s, grasps ranked | horizon s, grasps ranked |")
+    print("|---|---|---|---|---|---|---|")
     for n in RANDOM:
         s = random_state(n, 1)
-        b = bfs(s, STRAIGHT, RA, (), n)
-        c = timed(s, STRAIGHT, RA, method="explicit", rank_time=0.0)  # 0: no grasps
+        b = min((bfs(s, STRAIGHT, RA, (), n) for _ in range(3)), key=lambda x: x[0])
+        c = min(crossing_states(s) for _ in range(3))
         e = timed(s, STRAIGHT, RA, method="explicit")
         h = None if quick or n > 12 else timed(s, STRAIGHT, RA, method="horizon", limit=300)
         if h is not None:
             assert (h[1], h[2]) == (e[1], e[2]), (n, e, h)
-        print(f"| random{n} | {e[1]} | {b[0]:.2f} ({b[2]}) | {fmt(c)} | {fmt(e)} | {fmt(h)} |",
-              flush=True)
+        assert c[1] == b[1] == e[1], (n, c, b, e)
+        print(f"| random{n} | {e[1]} | {b[0]:.3f} ({b[2]}) | {c[0]:.3f} | {c[0] / b[0]:.2f} "
+              f"| {fmt(e)} | {fmt(h)} |", flush=True)
 
 
 def listing_table():

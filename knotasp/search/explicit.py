@@ -54,6 +54,15 @@ class Ball:
     parents: dict = field(default_factory=dict)
     states: dict = field(default_factory=dict)  # key -> State (as first reached)
     levels: list = field(default_factory=list)  # keys at each depth
+    #: states expanded and seconds spent on them (the cost of growing this ball)
+    expanded: int = 0
+    seconds: float = 0.0
+
+    def cost(self) -> float:
+        """The expected seconds of growing the next depth: the frontier times the
+        seconds per state so far (one state, unmeasured, counts as a unit)."""
+        per_state = self.seconds / self.expanded if self.expanded else 1e-3
+        return len(self.levels[-1]) * per_state
 
     def __post_init__(self):
         k = self.start.key()
@@ -114,8 +123,11 @@ def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed
         else:
             moves += [[] for _ in keys]
     frontier = order
-    stats["successors"] += time.perf_counter() - t0
+    spent = time.perf_counter() - t0
+    stats["successors"] += spent
     stats["expanded"] += len(frontier)
+    ball.seconds += spent
+    ball.expanded += len(frontier)
     for k, here in zip(frontier, moves):
         for m in here:
             key = m.key
@@ -170,9 +182,11 @@ def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *
         total = [2]
         fwd = Ball(initial.renumbered(), encoding)
         bwd = Ball(goal.renumbered(), inverse) if inverse else None
-        # grow the ball whose frontier is smaller until the depths add up to length
+        # grow the ball that is cheaper to grow (its frontier times its measured
+        # seconds per state: a backward step under crossing operations costs more
+        # per state than a forward raveling one) until the depths add up to length
         while len(fwd.levels) - 1 + (len(bwd.levels) - 1 if bwd else 0) < length:
-            if bwd is None or len(fwd.levels[-1]) <= len(bwd.levels[-1]):
+            if bwd is None or fwd.cost() <= bwd.cost():
                 _grow(fwd, goal.n, lambda d: length - d, step, max_crossings, fixed,
                       limit, total, stats, tick)
             else:
