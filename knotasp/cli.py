@@ -118,6 +118,18 @@ def cmd_draw_plan(args) -> int:
     return 0
 
 
+def cmd_convert(args) -> int:
+    from .formats import from_code, to_code
+    state = from_code(args.code, args.source, args.cut)
+    out = to_code(state, args.target)
+    if args.format == "json":
+        _emit_json({"from": args.source, "to": args.target, "code": out,
+                    "state": state.notation(), "crossings": state.n})
+    else:
+        print(out)
+    return 0
+
+
 def cmd_show(args) -> int:
     if (args.file is None) == (args.state is None):
         raise KnotaspInputError("show takes a knot FILE or --state NOTATION (one of them)",
@@ -489,6 +501,25 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
     fmt(sp)
     sp.set_defaults(func=cmd_show)
+
+    from .formats import FORMATS
+    sp = sub.add_parser("convert", help="convert a knot code between formats",
+                        description="Convert a code between the paper's notation and the "
+                                    "codes of other knot tools: ext-gauss (pyknotid, an "
+                                    "open rope, exact), gauss (regina's signed Gauss code "
+                                    "of the closure) and pd (KnotInfo's PD code of the "
+                                    "closure).  A closed code is cut open in one arc "
+                                    "(--cut).  The mappings: docs/formats.md.")
+    sp.add_argument("code", help="the code, e.g. '1+c,2-c,3+c,1-c,2+c,3-c'")
+    sp.add_argument("--from", dest="source", required=True, choices=FORMATS,
+                    help="the code's format")
+    sp.add_argument("--to", dest="target", required=True, choices=FORMATS,
+                    help="the format to write")
+    sp.add_argument("--cut", type=int, metavar="K",
+                    help="where a closed code is cut open: gauss, before its passage K "
+                         "(from 0; default 0); pd, in arc K (default: the last arc)")
+    fmt(sp)
+    sp.set_defaults(func=cmd_convert)
 
     sp = sub.add_parser("draw", help="draw a state as a rope in the plane",
                         description="Draw a knot file's initial state (or its goal, or one "

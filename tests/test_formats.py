@@ -1,0 +1,109 @@
+"""Knot codes of other tools (knotasp/formats.py), checked against regina, which reads
+PD and signed Gauss codes with its own conventions."""
+
+import sys
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import knotasp
+from conftest import ROOT
+from knotasp.formats import from_code, pd_tuples, to_code
+from knotasp.planarity import end_faces
+from test_bundled_knots import closure, reference
+from test_operations_properties import states
+
+regina = pytest.importorskip("regina")
+sys.path.insert(0, str(ROOT / "bench"))
+from network_bench import random_state  # noqa: E402
+
+SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+def closable(s):
+    return s.n == 0 or len(set(end_faces(s).values())) == 1
+
+
+@SETTINGS
+@given(st.integers(1, 12), st.integers(1, 10 ** 6))
+def test_extended_gauss_round_trip_is_exact(n, seed):
+    s = random_state(n, seed).renumbered()
+    assert from_code(to_code(s, "ext-gauss"), "ext-gauss").passages == s.passages
+
+
+@SETTINGS
+@given(states(max_ops=3))
+def test_closed_codes_are_the_closure_regina_reads(s):
+    s = s.renumbered()
+    if not closable(s):
+        with pytest.raises(knotasp.KnotaspInputError, match="different faces"):
+            to_code(s, "pd")
+        return
+    own = str(closure(s).jones())
+    if s.n:
+        pd = regina.Link.fromPD(pd_tuples(s))
+        gauss = regina.Link.fromSignedGauss(to_code(s, "gauss"))
+        assert pd.isClassical() and gauss.isClassical()
+        assert str(pd.jones()) == own == str(gauss.jones())
+    for fmt in ("gauss", "pd"):
+        assert from_code(to_code(s, fmt), fmt).passages == s.passages
+
+
+@pytest.mark.parametrize("name", ["overhand", "overhand-mirror", "figure-eight", "stevedore",
+                                  "granny", "square", "double-overhand"])
+def test_every_cut_of_a_closed_code_is_the_same_knot(name):
+    s = knotasp.load(name).initial
+    code = to_code(s, "pd")
+    want = str(regina.Link.fromPD(pd_tuples(s)).jones())
+    for cut in range(1, 2 * s.n + 1):
+        opened = from_code(code, "pd", cut)
+        assert str(regina.Link.fromPD(pd_tuples(opened)).jones()) == want, cut
+    g = to_code(s, "gauss")
+    for cut in range(2 * s.n):
+        assert str(regina.Link.fromSignedGauss(to_code(from_code(g, "gauss", cut),
+                                                       "gauss")).jones()) == want
+
+
+def test_knotinfo_trefoil_is_read_as_regina_reads_it(cli):
+    knotinfo = "X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]"  # KnotInfo's PD code of 3_1
+    s = from_code(knotinfo, "pd")
+    assert (str(regina.Link.fromPD([(1, 5, 2, 4), (3, 1, 4, 6), (5, 3, 6, 2)]).jones())
+            == str(regina.Link.fromPD(pd_tuples(s)).jones()))
+    r = cli("convert", "--from", "pd", "--to", "paper", knotinfo)
+    assert r.code == 0 and r.out.strip() == s.notation()
+    assert str(closure(s).jones()) in (str(reference("3_1 left").jones()),
+                                      str(reference("3_1 right").jones()))
+
+
+def test_convert_on_the_command_line(cli):
+    r = cli("convert", "--from", "paper", "--to", "ext-gauss",
+            "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r")
+    assert r.code == 0 and r.out == "1+a,2-a,3+a,1-a,2+a,3-a\n"
+    r = cli("convert", "--from", "ext-gauss", "--to", "gauss", "1+a,2-a,3+a,1-a,2+a,3-a",
+            "--format", "json")
+    assert r.json()["code"] == "O1-U2-O3-U1-O2-U3-" and r.json()["crossings"] == 3
+
+
+@pytest.mark.parametrize("args, message", [
+    (("ext-gauss", "1+c,2-c,1-c"), "met 1 time"),
+    (("ext-gauss", "1+c,2+x"), "expected an entry like"),
+    (("ext-gauss", "1+c,1+c"), "once over and once under"),
+    (("ext-gauss", "1+c,1-a"), "two different signs"),
+    (("ext-gauss", "1+c,2+c,1-c,2-c"), "not planar"),
+    (("gauss", "O1+U2"), "expected a signed Gauss code"),
+    (("pd", "X[1,2,3]"), "4 arcs"),
+    (("pd", "X[1,5,2,4] X[3,1,4,6] X[5,3,6,7]"), "each met twice"),
+    (("pd", "hello"), "expected a PD code"),
+])
+def test_bad_codes_are_bad_input(cli, args, message):
+    fmt, code = args
+    r = cli("convert", "--from", fmt, "--to", "paper", code)
+    assert r.code == 2 and message in r.err and "Traceback" not in r.err, r.err
+
+
+def test_a_rope_whose_ends_lie_apart_has_no_closed_code(cli):
+    s = knotasp.parse("E_l-C1+b-C2+a-C1+a-C2+b-E_r")
+    assert not closable(s)
+    r = cli("convert", "--from", "paper", "--to", "pd", s.notation())
+    assert r.code == 2 and "different faces" in r.err
