@@ -507,8 +507,8 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Convert a code between the paper's notation and the "
                                     "codes of other knot tools: ext-gauss (pyknotid, an "
                                     "open rope, exact), gauss (regina's signed Gauss code "
-                                    "of the closure) and pd (KnotInfo's PD code of the "
-                                    "closure).  A closed code is cut open in one arc "
+                                    "of the closure), pd (KnotInfo's PD code of the "
+                                    "closure) and dt (the Dowker-Thistlethwaite code).  A closed code is cut open in one arc "
                                     "(--cut).  The mappings: docs/formats.md.")
     sp.add_argument("code", help="the code, e.g. '1+c,2-c,3+c,1-c,2+c,3-c'")
     sp.add_argument("--from", dest="source", required=True, choices=FORMATS,

@@ -17,6 +17,11 @@ paper's notation (README, "Sign convention": the paper's type ``+`` is knot sign
   regina take): the arcs of the closed knot are numbered 1..2n along it, arc k
   running from the k-th passage to the next, and each crossing lists its four arcs
   counter-clockwise from the incoming under arc.
+* ``dt``: the Dowker-Thistlethwaite code of the closure, ``4 6 2``: along the
+  closed knot the passages are numbered 1..2n, and for the odd numbers in turn the
+  code gives the even partner, negative where the even passage is over.  It does not
+  give the crossings' types, so reading it finds a planar assignment (up to the
+  mirror image).
 
 **Closing a rope.**  ``gauss`` and ``pd`` describe the closed knot.  knotasp closes
 the rope by an arc from E_r back to E_l through the face in which both ends lie, so
@@ -42,7 +47,10 @@ from .errors import KnotaspInputError
 from .planarity import KNOT_SIGN, end_faces, is_realizable
 from .state import Passage, State
 
-FORMATS = ("paper", "ext-gauss", "gauss", "pd")
+FORMATS = ("paper", "ext-gauss", "gauss", "pd", "dt")
+#: the most crossings a DT code may have to be read (its crossing types are found by
+#: trying every assignment for a planar one)
+DT_MAX = 10
 _PAPER_TYPE = {1: "-", -1: "+"}  # knot sign -> the paper's type
 
 
@@ -205,6 +213,60 @@ def from_pd(text: str, cut: int | None = None) -> State:
     return _check([passages[(cut - 1 + k) % m + 1] for k in range(m)], "pd")
 
 
+# -- DT (Dowker-Thistlethwaite) --------------------------------------------------------------
+def to_dt(state: State) -> str:
+    """The DT code of the closure: along the closed knot the passages are numbered
+    1..2n; every crossing has an odd and an even number, and for the odd numbers
+    1, 3, ... in turn the code gives the even partner, negative when the even
+    passage is the over one."""
+    _closable(state)
+    pos = state.positions()
+    out = []
+    for odd in range(1, len(state.passages) + 1, 2):
+        c = state.passages[odd - 1].crossing
+        p1, p2 = pos[c]
+        even = p2 if p1 == odd else p1
+        if even % 2:
+            raise _bad("this diagram's passages do not alternate odd and even at every "
+                       "crossing, so it has no DT code")
+        out.append(-even if state.passages[even - 1].layer == "a" else even)
+    return " ".join(map(str, out))
+
+
+def from_dt(text: str) -> State:
+    """A rope from a DT code, cut open before passage 1.  A DT code does not give
+    the crossings' types: those of a planar diagram are found by trying every
+    assignment (the first crossing's type is fixed: the other choice is the mirror
+    image of the projection, the same diagram seen in a mirror, so the knot may come
+    out as its mirror image)."""
+    from itertools import product
+    try:
+        evens = [int(x) for x in re.split(r"[\s,]+", text.strip()) if x]
+    except ValueError:
+        raise _bad("expected a DT code of even numbers such as 4 6 2", text.strip()[:40]) \
+            from None
+    n = len(evens)
+    if n == 0:
+        return State(())
+    if sorted(abs(e) for e in evens) != list(range(2, 2 * n + 1, 2)):
+        raise _bad(f"a DT code of {n} crossings holds the even numbers 2 to {2 * n}, each "
+                   "once (wrong parity or a repeated number)", text.strip()[:40])
+    if n > DT_MAX:
+        raise _bad(f"this version reads DT codes of at most {DT_MAX} crossings")
+    where = {}  # passage number -> (crossing, over?)
+    for k, e in enumerate(evens, start=1):
+        where[2 * k - 1] = (k, e > 0)
+        where[abs(e)] = (k, e < 0)
+    for types in product("+-", repeat=n - 1):
+        sign = ("+", *types)
+        passages = [Passage(c, sign[c - 1], "a" if over else "b")
+                    for c, over in (where[q] for q in range(1, 2 * n + 1))]
+        state = State(tuple(passages)).renumbered()
+        if is_realizable(state):
+            return state
+    raise _bad("the DT code is not planar: no knot diagram has it")
+
+
 # -- one entry point ----------------------------------------------------------------------------
 def from_code(text: str, fmt: str, cut: int | None = None) -> State:
     """The state of ``text`` in format ``fmt`` (see the module's description)."""
@@ -217,6 +279,8 @@ def from_code(text: str, fmt: str, cut: int | None = None) -> State:
         return from_gauss(text, cut or 0)
     if fmt == "pd":
         return from_pd(text, cut)
+    if fmt == "dt":
+        return from_dt(text)
     raise KnotaspInputError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}",
                             kind="usage", token=fmt)
 
@@ -232,5 +296,7 @@ def to_code(state: State, fmt: str) -> str:
         return to_gauss(state)
     if fmt == "pd":
         return to_pd(state)
+    if fmt == "dt":
+        return to_dt(state)
     raise KnotaspInputError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}",
                             kind="usage", token=fmt)

@@ -70,10 +70,32 @@ def _scalar_str(node, key, source) -> str:
 
 
 def _state(node, key, source) -> State:
-    if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:str":
-        raise _err(f"'{key}' must be a state in notation, such as 'E_l-C1+a-C1+b-E_r'",
-                   "wrong-type", source, node)
     line = node.start_mark.line + 1
+    if isinstance(node, yaml.MappingNode):  # {format: pd, code: "X[...]", cut: K}
+        from .formats import FORMATS, from_code
+        fields = {k.value: v for k, v in node.value}
+        unknown = set(fields) - {"format", "code", "cut"}
+        if unknown or "format" not in fields or "code" not in fields:
+            raise _err(f"'{key}' as a code is {{format: FORMAT, code: CODE}} (and "
+                       f"optionally cut: K), with FORMAT one of {', '.join(FORMATS)}",
+                       "wrong-type", source, node)
+        fmt = _scalar_str(fields["format"], "format", source)
+        cut = None
+        if "cut" in fields:
+            try:
+                cut = int(fields["cut"].value)
+            except (TypeError, ValueError):
+                raise _err("'cut' must be a number", "wrong-type", source,
+                           fields["cut"]) from None
+        try:
+            return from_code(_scalar_str(fields["code"], "code", source), fmt, cut)
+        except KnotaspInputError as e:
+            raise KnotaspInputError(f"'{key}': {e.message}", kind=e.kind, source=source,
+                                    line=fields["code"].start_mark.line + 1,
+                                    token=e.token) from None
+    if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:str":
+        raise _err(f"'{key}' must be a state in notation, such as 'E_l-C1+a-C1+b-E_r', "
+                   "or a code {format: pd, code: ...}", "wrong-type", source, node)
     s = parse_state(node.value, source=source, line=line)
     return infer_layers(s, source=source, line=line)
 

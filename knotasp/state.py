@@ -144,6 +144,18 @@ class State:
     def __repr__(self) -> str:
         return f"State({self.notation()!r})"
 
+    @classmethod
+    def from_code(cls, code: str, format: str, cut: int | None = None) -> "State":
+        """The state of a knot code (``"paper"``, ``"ext-gauss"``, ``"gauss"``,
+        ``"pd"``, ``"dt"``; docs/formats.md)."""
+        from .formats import from_code
+        return from_code(code, format, cut)
+
+    def to_code(self, format: str) -> str:
+        """This state as a knot code (docs/formats.md)."""
+        from .formats import to_code
+        return to_code(self, format)
+
     def _repr_svg_(self):
         """Its drawing, in a notebook (None without matplotlib: text only)."""
         if not self.has_layers():

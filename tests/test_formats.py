@@ -107,3 +107,55 @@ def test_a_rope_whose_ends_lie_apart_has_no_closed_code(cli):
     assert not closable(s)
     r = cli("convert", "--from", "paper", "--to", "pd", s.notation())
     assert r.code == 2 and "different faces" in r.err
+
+
+def mirror_jones(link):
+    m = regina.Link(link)
+    m.reflect()
+    return str(m.jones())
+
+
+@SETTINGS
+@given(st.integers(1, 8), st.integers(1, 10 ** 6))
+def test_dt_state_dt_is_the_same_knot(n, seed):
+    s = random_state(n, seed).renumbered()
+    if not closable(s):
+        return
+    dt = to_code(s, "dt")
+    back = from_code(dt, "dt")
+    ours = regina.Link.fromPD(pd_tuples(s)) if s.n else regina.ExampleLink.unknot()
+    theirs = regina.Link.fromDT(dt)
+    # a DT code fixes the knot up to its mirror image
+    assert str(ours.jones()) in (str(theirs.jones()), mirror_jones(theirs))
+    again = regina.Link.fromPD(pd_tuples(back)) if back.n else regina.ExampleLink.unknot()
+    assert str(again.jones()) in (str(ours.jones()), mirror_jones(ours))
+
+
+@pytest.mark.parametrize("dt, name", [("4 6 2", "3_1 left"), ("4 6 8 2", "4_1"),
+                                      ("4 8 10 2 6", "5_2"), ("4 8 12 10 2 6", "6_1")])
+def test_rolfsen_dt_codes_read_as_their_knots(dt, name):
+    s = from_code(dt, "dt")
+    got = regina.Link.fromPD(pd_tuples(s))
+    assert str(reference(name).jones()) in (str(got.jones()), mirror_jones(got))
+
+
+@pytest.mark.parametrize("code, message", [("4 6 3", "even numbers 2 to 6"),
+                                           ("4 4 2", "each once"), ("4 x", "even numbers")])
+def test_bad_dt_codes(cli, code, message):
+    r = cli("convert", "--from", "dt", "--to", "paper", code)
+    assert r.code == 2 and message in r.err
+
+
+def test_codes_in_knot_files_and_the_state_api(cli, tmp_path):
+    f = tmp_path / "k.yaml"
+    f.write_text("initial: {format: pd, code: 'X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]'}\n"
+                 "goal: E_l-E_r\n")
+    task = knotasp.load(f)
+    assert task.initial.notation() == "E_l-C1-a-C2-b-C3-a-C1-b-C2-a-C3-b-E_r"
+    assert knotasp.solve(task).horizon == 3
+    f.write_text("initial: {format: ext-gauss, code: '1+c,2-c,1-c'}\ngoal: E_l-E_r\n")
+    r = cli("show", f)
+    assert r.code == 2 and "k.yaml:1" in r.err and "met 1 time" in r.err
+    s = knotasp.State.from_code("1+a,2-a,3+a,1-a,2+a,3-a", "ext-gauss")
+    assert s.to_code("paper") == "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r"
+    assert s.to_code("dt") == "4 6 2"
