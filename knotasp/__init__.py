@@ -46,6 +46,13 @@ def geometry(state):
     return _geometry(parse(state) if isinstance(state, str) else state)
 
 
+def identify(state):
+    """The knot of ``state``'s closure (a :class:`knotasp.knot_names.Identification`:
+    ``knot``, ``candidates``, ``invariants``), as ``knotasp identify`` prints it."""
+    from .knot_names import identify as _identify
+    return _identify(parse(state) if isinstance(state, str) else state)
+
+
 def parse(text: str) -> State:
     """Parse notation and complete the layers by planarity (checked)."""
     return infer_layers(parse_state(text))
@@ -54,6 +61,6 @@ def parse(text: str) -> State:
 #: the public API, documented in docs/api.md
 __all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "NoPlanError", "Passage",
            "Plan", "PlanResult", "State", "Step", "describe", "draw", "faces", "geometry",
-           "infer_layers",
+           "identify", "infer_layers",
            "is_realizable", "load", "loads", "network", "parse", "parse_state", "plan",
            "solve"]

@@ -16,7 +16,7 @@ from . import __version__
 from .describe import describe, render_text
 from .errors import KnotaspError, KnotaspInputError, NoPlanError, cli_spelling
 from .encoding import Encoding, parse_kinds
-from .knotfile import load
+from .knotfile import load as _load_task
 from .networks import network, to_dot, to_graphml, to_json, to_text
 from .planner import MAX_STEPS, RANK_TIME, plan
 from .search.problem import default_max_crossings
@@ -127,6 +127,49 @@ def cmd_convert(args) -> int:
                     "state": state.notation(), "crossings": state.n})
     else:
         print(out)
+    return 0
+
+
+def load(path):
+    """A knot file for a command; what it states that does not hold is a warning on
+    stderr (e.g. a ``knot:`` that its closure is not)."""
+    task = _load_task(path)
+    for w in task.warnings:
+        print(f"knotasp: warning: {w}", file=sys.stderr)
+    return task
+
+
+def cmd_identify(args) -> int:
+    from .knot_names import identify, same_knot
+    given = [args.file is not None, args.state is not None, args.code is not None]
+    if sum(given) != 1:
+        raise KnotaspInputError("identify takes a knot FILE, --state NOTATION or --code "
+                                "FORMAT CODE (one of them)", kind="usage")
+    claimed = None
+    if args.state is not None:
+        state = infer_layers(parse_state(args.state, source="--state"), source="--state")
+    elif args.code is not None:
+        from .formats import from_code
+        state = from_code(args.code[1], args.code[0])
+    else:
+        task = load(args.file)
+        state, claimed = task.initial, task.knot
+    from .formats import to_code
+    to_code(state, "pd")  # the closure must exist: same message as convert
+    r = identify(state)
+    if args.format == "json":
+        _emit_json({**r.to_json(), "state": state.renumbered().notation(),
+                    "claimed": claimed,
+                    "agrees": None if claimed is None else same_knot(claimed, r)})
+        return 0
+    if r.knot:
+        print(r.knot)
+    else:
+        from .knot_names import table
+        print("ambiguous: " + ", ".join(r.candidates) if r.candidates else
+              f"not in the table (prime knots of up to {table()['max_crossings']} "
+              "crossings, and their connected sums of two)")
+    print(f"  Jones polynomial: {r.invariants['jones']}")
     return 0
 
 
@@ -520,6 +563,19 @@ def build_parser() -> argparse.ArgumentParser:
                          "(from 0; default 0); pd, in arc K (default: the last arc)")
     fmt(sp)
     sp.set_defaults(func=cmd_convert)
+
+    sp = sub.add_parser("identify", help="name the knot a rope ties",
+                        description="Name the knot type of the rope's closure (closed in "
+                                    "the face of both ends), with its chirality, by its "
+                                    "Jones polynomial, from KnotInfo's table of prime knots "
+                                    "of up to 10 crossings and their connected sums of two. "
+                                    "When several knots fit, all are listed.")
+    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--state", help="a state in paper notation")
+    sp.add_argument("--code", nargs=2, metavar=("FORMAT", "CODE"),
+                    help="a knot code, e.g. --code pd 'X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]'")
+    fmt(sp)
+    sp.set_defaults(func=cmd_identify)
 
     sp = sub.add_parser("draw", help="draw a state as a rope in the plane",
                         description="Draw a knot file's initial state (or its goal, or one "

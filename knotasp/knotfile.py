@@ -50,6 +50,9 @@ class KnotTask:
     grasped: list[str] = field(default_factory=list)
     manipulators: int | None = None
     path: str | None = None
+    #: what the file states that does not hold, e.g. a ``knot:`` that the initial
+    #: state's closure is not (the CLI prints these as warnings)
+    warnings: list[str] = field(default_factory=list)
 
 
 def _err(msg, kind, source, node=None, token=None):
@@ -184,7 +187,29 @@ def loads(text: str, source: str = "<string>") -> KnotTask:
         if not isinstance(n, yaml.ScalarNode) or n.tag != "tag:yaml.org,2002:int" or int(n.value) < 0:
             raise _err("'manipulators' must be a whole number (0 or more)", "wrong-type", source, n)
         task.manipulators = int(n.value)
+    if task.knot:
+        task.warnings.extend(_check_knot(task))
     return task
+
+
+#: the most crossings of a state whose claimed knot is checked when the file is loaded
+CHECK_KNOT = 12
+
+
+def _check_knot(task: KnotTask) -> list[str]:
+    """A warning when the initial state's closure is not the file's ``knot:``."""
+    from .knot_names import identify, same_knot
+    from .planarity import end_faces
+    s = task.initial
+    if s.n > CHECK_KNOT or (s.n and len(set(end_faces(s).values())) != 1):
+        return []  # too large to check at every load, or no closure in one face
+    found = identify(s)
+    if same_knot(task.knot, found):
+        return []
+    named = found.knot or (" or ".join(found.candidates) if found.candidates
+                           else "a knot not in the table")
+    return [f"{task.path or task.name}: the file says knot: {task.knot}, but the initial "
+            f"state's closure is {named} (knotasp identify)"]
 
 
 def _at_fixed_end(task: KnotTask, segment: str) -> bool:

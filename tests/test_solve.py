@@ -257,6 +257,7 @@ def test_an_extension_operation_is_planned_with(cli):
 
 
 @pytest.mark.parametrize("command", ["show", "knots", "network", "solve", "check-plan", "convert",
+                                     "identify",
                                      "from-curve"])
 def test_every_command_has_help(cli, command):
     r = cli(command, "--help")

@@ -1,0 +1,61 @@
+"""Make knotasp/data/knots.json, the table `knotasp identify` names knots by.
+
+    pip install database-knotinfo && python knotasp/data/make_knot_table.py
+
+Source: the KnotInfo database (Livingston and Moore, knotinfo.math.indiana.edu) as
+the database-knotinfo package gives it, the version recorded in the table.  For every
+prime knot of at most MAX_CROSSINGS crossings: its name, its crossing number, whether
+it is amphicheiral (the same as its mirror image), its PD code, and the Jones
+polynomial of KnotInfo's diagram, as {exponent of t: coefficient}.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import database_knotinfo
+
+MAX_CROSSINGS = 10
+
+
+def parse_jones(text: str) -> dict:
+    """KnotInfo's writing of a Laurent polynomial in t, e.g. 't^(-2)-t^(-1)+ 1-t+ t^2'."""
+    out: dict = {}
+    for sign, coef, power in re.findall(r"([+-]?)\s*(\d*)\*?(t(?:\^\(?-?\d+\)?)?)?",
+                                        text.replace(" ", "")):
+        if not coef and not power:
+            continue
+        c = int(coef) if coef else 1
+        if power:
+            m = re.fullmatch(r"t(?:\^\(?(-?\d+)\)?)?", power)
+            e = int(m.group(1)) if m.group(1) else 1
+        else:
+            e = 0
+        out[e] = out.get(e, 0) + (-c if sign == "-" else c)
+    return {e: c for e, c in out.items() if c}
+
+
+def main() -> None:
+    knots = []
+    for k in database_knotinfo.link_list():
+        n = k.get("crossing_number", "")
+        if not n.isdigit() or int(n) > MAX_CROSSINGS or "_" not in k["name"]:
+            continue
+        symmetry = k.get("symmetry_type", "").strip()
+        knots.append({"name": k["name"], "crossings": int(n),
+                      "amphicheiral": "amphicheiral" in symmetry,
+                      "pd": k["pd_notation"],
+                      "jones": {str(e): c for e, c in sorted(parse_jones(
+                          k["jones_polynomial"]).items())}})
+    table = {"source": "KnotInfo (knotinfo.math.indiana.edu), through the "
+                       f"database-knotinfo package {database_knotinfo.version()}",
+             "max_crossings": MAX_CROSSINGS, "knots": knots}
+    out = Path(__file__).resolve().parent / "knots.json"
+    out.write_text(json.dumps(table, indent=0) + "\n")
+    print(f"{len(knots)} knots -> {out}")
+
+
+if __name__ == "__main__":
+    main()
