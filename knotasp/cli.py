@@ -63,6 +63,8 @@ def cmd_draw(args) -> int:
             raise KnotaspInputError(f"--grasp {g}: not a segment of {state.notation()}; "
                                     f"its segments are {', '.join(names)}", kind="usage",
                                     token=g)
+    if args.output:
+        _picture_path(args.output)
     geo = geometry(state)
     if args.format == "json":
         _emit_json(geo.to_json())
@@ -70,11 +72,7 @@ def cmd_draw(args) -> int:
     from .picture import draw_state, save
     fig = draw_state(geo, segments=args.segments, grasp=args.grasp or (), fixed=fixed)
     if args.output:
-        suffix = args.output.rsplit(".", 1)[-1].lower()
-        if suffix not in ("svg", "png", "pdf"):
-            raise KnotaspInputError(f"-o {args.output}: expected a .svg, .png or .pdf file",
-                                    kind="usage", token=args.output)
-        save(fig, args.output)
+        save(fig, _picture_path(args.output))
     else:
         save(fig, sys.stdout.buffer, "svg")
     return 0

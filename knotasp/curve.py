@@ -155,6 +155,38 @@ def candidate_pairs(np, a0, a1):
     return p
 
 
+def _orientations(np, a0, a1, i, j):
+    """For the segment pairs (i, j): on which side of segment i each end of j lies,
+    and of segment j each end of i (twice the signed triangle areas)."""
+    def orient(p0, p1, q):
+        return ((p1[:, 0] - p0[:, 0]) * (q[:, 1] - p0[:, 1])
+                - (p1[:, 1] - p0[:, 1]) * (q[:, 0] - p0[:, 0]))
+    return (orient(a0[i], a1[i], a0[j]), orient(a0[i], a1[i], a1[j]),
+            orient(a0[j], a1[j], a0[i]), orient(a0[j], a1[j], a1[i]))
+
+
+def _proper(i, j, o1, o2, o3, o4):
+    """The pairs that cross properly, with the fraction of each segment where."""
+    proper = (o1 * o2 < 0) & (o3 * o4 < 0)
+    o1, o2, o3, o4 = o1[proper], o2[proper], o3[proper], o4[proper]
+    return i[proper], o3 / (o3 - o4), j[proper], o1 / (o1 - o2)
+
+
+def plane_crossings(points):
+    """The proper crossings of a polyline's projection to the xy-plane, as arrays
+    ``(i, ti, j, tj)``: segment i at fraction ti crosses segment j at fraction tj
+    (no check of the geometry: :func:`state_from_curve` does that)."""
+    np = numpy_module()
+    xy = np.asarray(points, dtype=float)[:, :2]
+    a0, a1 = xy[:-1], xy[1:]
+    pairs = candidate_pairs(np, a0, a1)
+    if not len(pairs):
+        empty = np.empty(0)
+        return empty.astype(int), empty, empty.astype(int), empty
+    i, j = pairs[:, 0], pairs[:, 1]
+    return _proper(i, j, *_orientations(np, a0, a1, i, j))
+
+
 def state_from_curve(points, source: str | None = None) -> State:
     """The crossing state of a rope given as an (N, 3) array of points from E_l to
     E_r (see the module's description); bad geometry raises
@@ -199,13 +231,7 @@ def state_from_curve(points, source: str | None = None) -> State:
     crossings = []
     if len(pairs):
         i, j = pairs[:, 0], pairs[:, 1]
-        def orient(p0, p1, q):
-            return ((p1[:, 0] - p0[:, 0]) * (q[:, 1] - p0[:, 1])
-                    - (p1[:, 1] - p0[:, 1]) * (q[:, 0] - p0[:, 0]))
-        o1 = orient(a0[i], a1[i], a0[j])
-        o2 = orient(a0[i], a1[i], a1[j])
-        o3 = orient(a0[j], a1[j], a0[i])
-        o4 = orient(a0[j], a1[j], a1[i])
+        o1, o2, o3, o4 = _orientations(np, a0, a1, i, j)
         tol = 1e-12 * (length[i] * length[j])
 
         def on(p0, dd, ln, q, o):
@@ -219,10 +245,7 @@ def state_from_curve(points, source: str | None = None) -> State:
             raise _bad(f"segments {int(i[k])} and {int(j[k])} touch or overlap in the "
                        "xy-plane (tangent, collinear or through a point) instead of "
                        "crossing", src)
-        proper = (o1 * o2 < 0) & (o3 * o4 < 0)
-        i, j = i[proper], j[proper]
-        ti = o3[proper] / (o3[proper] - o4[proper])
-        tj = o1[proper] / (o1[proper] - o2[proper])
+        i, ti, j, tj = _proper(i, j, o1, o2, o3, o4)
         zi = p[i, 2] + ti * (p[i + 1, 2] - p[i, 2])
         zj = p[j, 2] + tj * (p[j + 1, 2] - p[j, 2])
         zscale = max(float(np.abs(p[:, 2]).max()), scale)

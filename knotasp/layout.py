@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import networkx as nx
 
+from .curve import numpy_module
 from .errors import KnotaspError
 from .planarity import embedding, faces
 from .state import State
@@ -73,9 +74,6 @@ class Geometry:
                 "smoothing": self.smoothing}
 
 
-def numpy_module():
-    from .curve import numpy_module
-    return numpy_module()
 
 
 def _positions(state: State, method: str = "tutte") -> dict:
@@ -335,46 +333,19 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str,
 
 def _segment_ranges(np, curve, state: State) -> dict:
     """Segment k -> (first, last) point indices, from the curve's own crossings."""
-    params = sorted(_crossing_params(np, curve))
+    from .curve import plane_crossings
+    i, ti, j, tj = plane_crossings(curve)
+    params = sorted([*(i + ti).tolist(), *(j + tj).tolist()])
     bounds = [0.0, *params, float(len(curve) - 1)]
-    out = {}
-    for k in range(len(bounds) - 1):
-        out[k] = (int(np.ceil(bounds[k])), int(np.floor(bounds[k + 1])))
-    return out
+    return {k: (int(np.ceil(bounds[k])), int(np.floor(bounds[k + 1])))
+            for k in range(len(bounds) - 1)}
 
 
-def _crossing_params(np, curve):
-    """The curve parameters (segment index + fraction) of every passage."""
-    from .curve import candidate_pairs
-    a0, a1 = curve[:-1, :2], curve[1:, :2]
-    pairs = candidate_pairs(np, a0, a1)
-    out = []
-    for i, j in pairs:
-        p, r = a0[i], a1[i] - a0[i]
-        q, s = a0[j], a1[j] - a0[j]
-        den = r[0] * s[1] - r[1] * s[0]
-        if den == 0:
-            continue
-        t = ((q - p)[0] * s[1] - (q - p)[1] * s[0]) / den
-        u = ((q - p)[0] * r[1] - (q - p)[1] * r[0]) / den
-        if 0 < t < 1 and 0 < u < 1:
-            out += [i + t, j + u]
-    return out
-
-
-def _crossing_angles(np, curve):
-    from .curve import candidate_pairs
-    a0, a1 = curve[:-1, :2], curve[1:, :2]
-    out = []
-    for i, j in candidate_pairs(np, a0, a1):
-        r, s = a1[i] - a0[i], a1[j] - a0[j]
-        p, q = a0[i], a0[j]
-        den = r[0] * s[1] - r[1] * s[0]
-        if den == 0:
-            continue
-        t = ((q - p)[0] * s[1] - (q - p)[1] * s[0]) / den
-        u = ((q - p)[0] * r[1] - (q - p)[1] * r[0]) / den
-        if 0 < t < 1 and 0 < u < 1:
-            cos = abs(float(r @ s)) / (np.linalg.norm(r) * np.linalg.norm(s))
-            out.append(float(np.degrees(np.arccos(min(1.0, cos)))))
-    return out
+def _crossing_angles(np, curve) -> list:
+    """The angle between the two strands at each crossing of the curve, in degrees."""
+    from .curve import plane_crossings
+    i, _, j, _ = plane_crossings(curve)
+    d = np.diff(curve[:, :2], axis=0)
+    r, s = d[i], d[j]
+    cos = np.abs((r * s).sum(axis=1)) / (np.linalg.norm(r, axis=1) * np.linalg.norm(s, axis=1))
+    return np.degrees(np.arccos(np.minimum(1.0, cos))).tolist()
