@@ -369,6 +369,9 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
              + (f", manipulators: {manipulators}" if manipulators else "")]
     bound = (f" among states of at most {count(max_crossings, 'crossing')}"
              if max_crossings else "")
+    if task.goal_knot:
+        lines.append(f"goal: {task.goal_knot}, any opening of its table diagram; reached "
+                     f"{p.states[-1].notation()}")
     if asked > 1:
         lines.append(f"{count(len(result.plans), 'plan')}, best first: fewest N_t, then N_c, then "
                      f"best realizability, then fewest max N_m (* = a new grasp)")
@@ -437,7 +440,11 @@ def cmd_solve(args) -> int:
     enc = Encoding(kinds, tuple(args.encoding or ()))
     manipulators = args.manipulators if args.manipulators is not None else task.manipulators
     try:
-        result = plan(task.initial, task.goal, via=task.via, encoding=enc, fixed=task.fixed,
+        goal = task.goals or task.goal
+        if args.goal_knot:
+            from .knot_names import openings
+            task.goal_knot, goal = args.goal_knot, openings(args.goal_knot)
+        result = plan(task.initial, goal, via=task.via, encoding=enc, fixed=task.fixed,
                       grasped=task.grasped, manipulators=manipulators, plans=args.plans,
                       rank_time=args.rank_time or None,
                       max_steps=args.max_steps, max_crossings=args.max_crossings,
@@ -453,6 +460,7 @@ def cmd_solve(args) -> int:
     _clear_progress(args)
     if args.format == "json":
         doc = {"file": task.path, **result.to_json(), "ops": list(kinds),
+               "goal_knot": task.goal_knot,
                "max_crossings": result.max_crossings, "manipulators": manipulators,
                "fixed": task.fixed}
         _emit_json(doc)
@@ -661,6 +669,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="seconds for ranking plans by their grasps; past it the best "
                          "plan found is printed, marked as not proven (default: "
                          f"{RANK_TIME:g}; 0: no limit)")
+    sp.add_argument("--goal-knot", metavar="KNOT",
+                    help="plan to any opening of this knot's table diagram instead of the "
+                         "file's goal: e.g. '3_1 left', '4_1', '5_2 mirror', '3_1 any'")
     sp.add_argument("--draw", metavar="OUT", help="also write plan 1 as a storyboard (one "
                                                 "panel per state, paper Fig. 7) to OUT.svg, "
                                                 ".png or .pdf (the draw extra)")

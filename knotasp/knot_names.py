@@ -122,3 +122,40 @@ def same_knot(claimed: str, identified: Identification) -> bool:
         if name == claimed or (not chiral and _base(name) == _base(claimed)):
             return True
     return False
+
+
+def openings(name: str) -> list[State]:
+    """Every opening of a knot's table diagram as a rope: cut in each arc, run either
+    way, as states up to renumbering and flip (a flip is the same state).  ``name``
+    is as :func:`identify` names knots (``3_1 left``, ``5_2 mirror``, ``4_1``), or
+    ``K any`` for both chiralities."""
+    from .formats import from_pd
+    base, _, chirality = name.strip().partition(" ")
+    entry = next((k for k in table()["knots"] if k["name"] == base), None)
+    if entry is None or entry["name"] == "0_1" or chirality not in (
+            "", "any", "mirror", "left", "right"):
+        raise KnotaspInputError(f"unknown knot {name!r}: expected a prime knot of up to "
+                                f"{table()['max_crossings']} crossings as KnotInfo names "
+                                "it, such as 3_1 left, 4_1, 5_2 mirror, or K any for both "
+                                "chiralities", kind="unknown-knot", token=name)
+    if base == "3_1" and chirality in ("left", "right"):
+        want = {chirality == "left"}
+    elif chirality == "mirror":
+        want = {True}
+    elif chirality == "any" or entry["amphicheiral"]:
+        want = {False, True}
+    elif chirality:
+        raise KnotaspInputError(f"{name!r}: left and right name the trefoils only; other "
+                                f"knots are {base} or {base} mirror", kind="unknown-knot",
+                                token=name)
+    else:
+        want = {False}
+    code = entry["pd"].replace("[[", "[(").replace("]]", ")]").replace("],[", "),(")
+    out: dict = {}
+    for cut in range(1, 2 * entry["crossings"] + 1):
+        s = from_pd(code, cut)
+        for mirrored in want:
+            t = s.mirrored() if mirrored else s
+            for u in (t, t.reversed()):
+                out.setdefault(u.key(), u.renumbered())
+    return list(out.values())

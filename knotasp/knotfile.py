@@ -50,6 +50,10 @@ class KnotTask:
     grasped: list[str] = field(default_factory=list)
     manipulators: int | None = None
     path: str | None = None
+    #: a goal by knot type (``goal: {knot: 3_1 left}``): its name, and every opening
+    #: of the knot's table diagram (``goal`` is the first of them)
+    goal_knot: str | None = None
+    goals: list[State] = field(default_factory=list)
     #: what the file states that does not hold, e.g. a ``knot:`` that the initial
     #: state's closure is not (the CLI prints these as warnings)
     warnings: list[str] = field(default_factory=list)
@@ -72,8 +76,24 @@ def _scalar_str(node, key, source) -> str:
     raise _err(f"'{key}' must be text", "wrong-type", source, node)
 
 
+def _goal_knot(node, source) -> str | None:
+    """The knot name of ``goal: {knot: NAME}``, else None."""
+    if isinstance(node, yaml.MappingNode):
+        fields = {k.value: v for k, v in node.value}
+        if set(fields) == {"knot"}:
+            return _scalar_str(fields["knot"], "knot", source)
+    return None
+
+
 def _state(node, key, source) -> State:
     line = node.start_mark.line + 1
+    if key == "goal" and _goal_knot(node, source) is not None:
+        from .knot_names import openings
+        try:
+            return openings(_goal_knot(node, source))[0]
+        except KnotaspInputError as e:
+            raise KnotaspInputError(e.message, kind=e.kind, source=source, line=line,
+                                    token=e.token) from None
     if isinstance(node, yaml.MappingNode):  # {format: pd, code: "X[...]", cut: K}
         from .formats import FORMATS, from_code
         fields = {k.value: v for k, v in node.value}
@@ -187,6 +207,10 @@ def loads(text: str, source: str = "<string>") -> KnotTask:
         if not isinstance(n, yaml.ScalarNode) or n.tag != "tag:yaml.org,2002:int" or int(n.value) < 0:
             raise _err("'manipulators' must be a whole number (0 or more)", "wrong-type", source, n)
         task.manipulators = int(n.value)
+    name = _goal_knot(nodes["goal"], source)
+    if name is not None:
+        from .knot_names import openings
+        task.goal_knot, task.goals = name, openings(name)
     if task.knot:
         task.warnings.extend(_check_knot(task))
     return task

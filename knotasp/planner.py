@@ -114,6 +114,12 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     what is being proved, and about every 0.2 s while clingo searches with
     ``message=None`` (the same task, more time gone by)."""
     encoding = encoding or Encoding(KINDS)
+    goals = list(goal) if isinstance(goal, (list, tuple)) else [goal]
+    goal = goals[0]  # alternative goals (by knot type) have one crossing count
+    if len(goals) > 1 and method == "horizon":
+        raise KnotaspInputError("a goal by knot type (alternative goal states) is planned "
+                                "by the explicit search: use method auto or explicit",
+                                kind="usage")
     targets = [*via, goal]
     why = impossible_reason(initial, targets, encoding)
     if why:
@@ -127,11 +133,16 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         raise KnotaspInputError(f"unknown method {method!r}: expected auto, explicit or "
                                 "horizon", kind="usage")
     if method != "horizon":
-        found = _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound,
+        legs = [*via, goals] if len(goals) > 1 else targets
+        found = _explicit(initial, legs, encoding, fixed, max_steps, max_crossings, bound,
                           grasps, plans, grasp_facts, mode, progress,
-                          state_limit if method == "auto" else None)
+                          state_limit if method == "auto" and len(goals) == 1 else None)
         if found is not None:
             return found
+        if len(goals) > 1:
+            raise NoPlanError("no plan to any of the goal states with at most "
+                              f"manipulators={grasp_facts['manipulators']}",
+                              kind="manipulator-limit")
     if direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
@@ -194,9 +205,10 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
         prev = initial
         for target in targets:
             left = max_steps - (layers.N_t if layers else 0)
+            n_target = target[0].n if isinstance(target, list) else target.n
             leg = fewest_transitions(prev, target, encoding, fixed,
                                      max_crossings=max_crossings, step=step,
-                                     shortest=bound.fewest_steps(prev.n, target.n),
+                                     shortest=bound.fewest_steps(prev.n, n_target),
                                      max_steps=left,
                                      limit=state_limit if state_limit is not None else 1 << 62,
                                      progress=tell)
@@ -204,7 +216,8 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
                 layers = None
                 break
             layers = leg if layers is None else join(layers, leg)
-            prev = target
+            prev = target if not isinstance(target, list) else \
+                layers.states[layers.layers[-1][0]]
     except TooLarge:
         return None
     if layers is None:
@@ -237,8 +250,9 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
     if not found:
         return None  # every plan of N_t breaks the manipulator limit
     out = [with_grasps(p, gm, cost) for p, gm, cost in found]
-    if len(out) < plans and not stopped:
-        # more plans than N_t has: the horizon search goes on from N_t + 1
+    if len(out) < plans and not stopped and not any(isinstance(t, list) for t in targets):
+        # more plans than N_t has: the horizon search goes on from N_t + 1 (not for
+        # alternative goals, which only the explicit search plans)
         try:
             more, log2 = search(initial, targets, encoding, fixed, max_steps, max_crossings,
                                 mode, progress, grasp=True, plans=plans - len(out),

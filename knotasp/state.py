@@ -114,6 +114,20 @@ class State:
         """The rope turned over: every layer swapped, walk and types kept."""
         return State(tuple(Passage(p.crossing, p.sign, FLIP[p.layer]) for p in self.passages))
 
+    def mirrored(self) -> "State":
+        """The mirror image (through the plane of the drawing): every layer swapped
+        and every type changed.  (Up to a flip, every type changed.)"""
+        other = {"+": "-", "-": "+"}
+        return State(tuple(Passage(p.crossing, other.get(p.sign, p.sign),
+                                   FLIP[p.layer] if p.layer else p.layer)
+                           for p in self.passages))
+
+    def reversed(self) -> "State":
+        """The rope read from its other end: the passages in reverse order, renumbered;
+        types and layers kept (a crossing's sign does not depend on which way both
+        strands run)."""
+        return State(tuple(reversed(self.passages))).renumbered()
+
     def _code(self) -> tuple:
         return tuple((p.crossing, p.sign, p.layer or "") for p in self.passages)
 

@@ -95,3 +95,32 @@ def test_a_wrong_knot_field_is_a_warning_with_both_names(cli, tmp_path):
     assert r.code == 0
     assert "warning" in r.err and "knot: 4_1" in r.err and "3_1 left" in r.err
     assert json.loads(cli("identify", f, "--format", "json").out)["agrees"] is False
+
+
+def test_a_goal_by_knot_type(cli, tmp_path):
+    f = tmp_path / "tie.yaml"
+    f.write_text("initial: E_l-E_r\ngoal: {knot: 3_1 left}\n")
+    doc = cli("solve", f, "-q", "--format", "json").json()
+    assert doc["N_t"] == 3 and doc["optimal"] and doc["goal_knot"] == "3_1 left"
+    reached = knotasp.parse(doc["plans"][0]["states"][-1])
+    assert identify(reached).knot == "3_1 left"
+    # the figure-eight: no longer than to the bundled diagram, and a 4_1
+    doc = cli("solve", f, "-q", "--goal-knot", "4_1", "--format", "json").json()
+    to_bundled = knotasp.plan(knotasp.parse("E_l-E_r"), knotasp.load("figure-eight").initial)
+    assert doc["N_t"] <= to_bundled.horizon
+    assert identify(knotasp.parse(doc["plans"][0]["states"][-1])).knot == "4_1"
+    text = cli("solve", f, "-q").out
+    assert "goal: 3_1 left, any opening of its table diagram; reached E_l-" in text
+
+
+def test_bad_knot_goals(cli, tmp_path):
+    f = tmp_path / "g.yaml"
+    f.write_text("initial: E_l-E_r\ngoal: {knot: 99_1}\n")
+    r = cli("solve", f)
+    assert r.code == 2 and "unknown knot '99_1'" in r.err and "g.yaml:2" in r.err
+    f.write_text("initial: E_l-E_r\ngoal: {knot: 5_2 left}\n")
+    r = cli("solve", f)
+    assert r.code == 2 and "trefoils only" in r.err
+    f.write_text("initial: E_l-E_r\ngoal: {knot: 4_1}\n")  # 4 openings: alternative goals
+    r = cli("solve", f, "--method", "horizon")
+    assert r.code == 2 and "explicit search" in r.err

@@ -64,11 +64,17 @@ class Ball:
         per_state = self.seconds / self.expanded if self.expanded else 1e-3
         return len(self.levels[-1]) * per_state
 
+    #: more states to start from, at depth 0 too (alternative goals)
+    more: tuple = ()
+
     def __post_init__(self):
-        k = self.start.key()
-        self.depth[k] = 0
-        self.states[k] = self.start
-        self.levels.append([k])
+        self.levels.append([])
+        for s in (self.start, *self.more):
+            k = s.key()
+            if k not in self.depth:
+                self.depth[k] = 0
+                self.states[k] = s
+                self.levels[0].append(k)
 
 
 def _window(n_other: int, remaining: int, step: int | None, max_crossings: int):
@@ -157,11 +163,12 @@ class Layers:
     stats: dict
 
 
-def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *,
+def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, fixed, *,
                        max_crossings: int, step: int | None, shortest: int,
                        max_steps: int, limit: int = STATE_LIMIT, progress=None
                        ) -> Layers | None:
-    """The fewest transitions from ``initial`` to ``goal`` and the shortest-path
+    """The fewest transitions from ``initial`` to ``goal`` (a state, or a list of
+    alternative goals of one crossing count: any of them is the goal) and the shortest-path
     network; ``None`` if no plan has at most ``max_steps`` transitions.  ``step``:
     the most crossings one transition changes (``None``: unknown, no pruning);
     ``shortest``: no plan is shorter (from the same bound).  Raises
@@ -175,13 +182,15 @@ def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *
     if progress:
         def tick():
             progress(length, time.perf_counter() - start)
-    goal_key = goal.key()
+    goals = [g.renumbered() for g in goal] if isinstance(goal, list) else [goal.renumbered()]
+    goal = goals[0]  # every alternative goal has its crossing count (checked by the caller)
+    goal_keys = {g.key() for g in goals}
     for length in range(shortest, max_steps + 1):
         if progress:
             progress(length, time.perf_counter() - start)
         total = [2]
         fwd = Ball(initial.renumbered(), encoding)
-        bwd = Ball(goal.renumbered(), inverse) if inverse else None
+        bwd = Ball(goals[0], inverse, more=tuple(goals[1:])) if inverse else None
         # grow the ball that is cheaper to grow (its frontier times its measured
         # seconds per state: a backward step under crossing operations costs more
         # per state than a forward raveling one) until the depths add up to length
@@ -196,7 +205,7 @@ def fewest_transitions(initial: State, goal: State, encoding: Encoding, fixed, *
         b = length - a
         stats["held"] = max(stats["held"], total[0])
         if bwd is None:
-            meet = [goal_key] if fwd.depth.get(goal_key) == length else []
+            meet = [k for k in goal_keys if fwd.depth.get(k) == length]
         else:
             meet = [k for k in bwd.levels[b] if fwd.depth.get(k) == a]
         if not meet:
