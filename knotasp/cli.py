@@ -172,9 +172,12 @@ def cmd_identify(args) -> int:
 
 
 def cmd_show(args) -> int:
-    if (args.file is None) == (args.state is None):
-        raise KnotaspInputError("show takes a knot FILE or --state NOTATION (one of them)",
-                                kind="usage")
+    if sum(x is not None for x in (args.file, args.state, args.code)) != 1:
+        raise KnotaspInputError("show takes a knot FILE, --state NOTATION or --code FORMAT "
+                                "CODE (one of them)", kind="usage")
+    if args.code is not None:
+        from .formats import from_code
+        args.state = from_code(args.code[1], args.code[0]).notation()
     if args.state is not None:
         raw = parse_state(args.state, source="--state")
         state = infer_layers(raw, source="--state")
@@ -548,6 +551,8 @@ def build_parser() -> argparse.ArgumentParser:
                                     "realizability and print their segments and faces.")
     sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
     sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
+    sp.add_argument("--code", nargs=2, metavar=("FORMAT", "CODE"),
+                    help="a knot code (docs/formats.md), e.g. --code dt '4 6 2'")
     fmt(sp)
     sp.set_defaults(func=cmd_show)
 

@@ -22,6 +22,9 @@ def describe(state: State) -> dict:
              "sides": [{"segment": names[s.segment], "forward": s.forward} for s in f]}
             for i, f in enumerate(fs)],
         "ends": {e: f"F{i + 1}" for e, i in ends.items()},
+        # how knotasp closes the rope into a knot (docs/formats.md): by an arc in the
+        # face of both ends, or not at all when they lie apart
+        "closure": ("arc" if state.n == 0 or len(set(ends.values())) == 1 else "none"),
     }
 
 
@@ -42,4 +45,9 @@ def render_text(d: dict, title: str | None = None) -> str:
         bound = " ".join(s["segment"] + ("" if s["forward"] else "'") for s in f["sides"])
         lines.append(f"    {f['id']:<4} {bound}" + (f"   <- {', '.join(here)}" if here else ""))
     lines.append("  ends       " + ", ".join(f"{e} in {fid}" for e, fid in d["ends"].items()))
+    if d["ends"]:
+        lines.append("  closure    " + (
+            f"by an arc in {d['ends']['E_l']}, the face of both ends (no crossing added)"
+            if d["closure"] == "arc" else
+            "none: the ends lie in different faces, so no arc in one face closes it"))
     return "\n".join(lines)

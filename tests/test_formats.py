@@ -159,3 +159,12 @@ def test_codes_in_knot_files_and_the_state_api(cli, tmp_path):
     s = knotasp.State.from_code("1+a,2-a,3+a,1-a,2+a,3-a", "ext-gauss")
     assert s.to_code("paper") == "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r"
     assert s.to_code("dt") == "4 6 2"
+
+
+def test_show_takes_a_code_and_says_how_the_rope_closes(cli):
+    r = cli("show", "--code", "dt", "4 6 2")
+    assert r.code == 0 and "closure    by an arc in F1, the face of both ends" in r.out
+    r = cli("show", "--state", "E_l-C1+b-C2+a-C1+a-C2+b-E_r", "--format", "json")
+    assert r.json()["closure"] == "none"
+    r = cli("show", "--code", "pd", "X[1,2,3]")
+    assert r.code == 2 and "4 arcs" in r.err
