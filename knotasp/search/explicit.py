@@ -88,8 +88,8 @@ def _window(n_other: int, remaining: int, step: int | None, max_crossings: int):
 
 #: states in the first clingo call of a level; later calls are sized to take about
 #: CALL_TIME seconds each (between two progress reports)
-CHUNK = 50
-CALL_TIME = 0.3
+CHUNK = 8
+CALL_TIME = 0.2
 
 
 def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed,
