@@ -137,6 +137,41 @@ def load(path):
     return task
 
 
+def cmd_explain(args) -> int:
+    from .explain import compare, compare_text, why_optimal, why_optimal_text
+    if (not args.why_optimal) == (args.compare is None):
+        raise KnotaspInputError("explain takes --why-optimal or --compare I J (one of them)",
+                                kind="usage")
+    task = load(args.file)
+    enc = Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
+    manipulators = args.manipulators if args.manipulators is not None else task.manipulators
+    wanted = 2 if args.why_optimal else max(args.compare)
+    if args.compare and min(args.compare) < 1:
+        raise KnotaspInputError("--compare takes plan numbers from 1", kind="usage")
+    try:
+        result = plan(task.initial, task.goals or task.goal, via=task.via, encoding=enc,
+                      fixed=task.fixed, grasped=task.grasped, manipulators=manipulators,
+                      plans=wanted, method=args.method, rank_time=None)
+    except NoPlanError as e:
+        print(f"knotasp: no plan: {cli_spelling(e.message)}", file=sys.stderr)
+        return 1
+    if args.why_optimal:
+        d = why_optimal(result, task.initial, task.goal)
+        text = why_optimal_text(d)
+    else:
+        if max(args.compare) > len(result.plans):
+            raise KnotaspInputError(f"--compare {' '.join(map(str, args.compare))}: the task "
+                                    f"has only {count(len(result.plans), 'plan')}",
+                                    kind="usage")
+        d = compare(result, *args.compare)
+        text = compare_text(d)
+    if args.format == "json":
+        _emit_json(d)
+    else:
+        print(text)
+    return 0
+
+
 def cmd_identify(args) -> int:
     from .knot_names import identify, same_knot
     given = [args.file is not None, args.state is not None, args.code is not None]
@@ -574,6 +609,26 @@ def build_parser() -> argparse.ArgumentParser:
                          "(from 0; default 0); pd, in arc K (default: the last arc)")
     fmt(sp)
     sp.set_defaults(func=cmd_convert)
+
+    sp = sub.add_parser("explain", help="why a plan is the best",
+                        description="Explain a plan: --why-optimal gives the lower bound "
+                                    "used and where it comes from, each horizon below N_t "
+                                    "and how it was refuted, and the criteria of the best "
+                                    "plan against the next best; --compare I J puts two "
+                                    "ranked plans side by side with the criterion that "
+                                    "separates them and the steps where they differ.")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--why-optimal", action="store_true", help="the proof of N_t, horizon "
+                                                               "by horizon")
+    sp.add_argument("--compare", type=int, nargs=2, metavar=("I", "J"),
+                    help="compare ranked plans I and J")
+    _add_ops_options(sp, "all")
+    sp.add_argument("--manipulators", type=int, metavar="N",
+                    help="available manipulators (default: the file's)")
+    sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
+                    help="how N_t is proven (default: auto)")
+    fmt(sp)
+    sp.set_defaults(func=cmd_explain)
 
     sp = sub.add_parser("identify", help="name the knot a rope ties",
                         description="Name the knot type of the rope's closure (closed in "

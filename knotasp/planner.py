@@ -225,8 +225,9 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
                           f"{max_steps}); every horizon up to {max_steps} was searched",
                           kind="horizon-exhausted", horizon=max_steps)
     net = oriented(layers, initial, encoding, fixed, regions=not grasps)
-    log = [{"horizon": layers.N_t, "ground": 0.0, "solve": time.perf_counter() - start,
-            "result": f"explicit ({layers.stats['expanded']} states expanded)"}]
+    log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
+            "result": "plan" if leg["plan"] else "none", "method": "explicit",
+            "expanded": leg["expanded"]} for leg in layers.stats.get("lengths", [])]
     common = dict(optimal=True, horizon=layers.N_t, max_crossings=max_crossings,
                   bound=bound, method="explicit")
     if not grasps:

@@ -256,7 +256,7 @@ def test_an_extension_operation_is_planned_with(cli):
                                                 ("pull_end_two.lp",)))
 
 
-@pytest.mark.parametrize("command", ["show", "knots", "network", "solve", "check-plan", "convert",
+@pytest.mark.parametrize("command", ["show", "knots", "network", "solve", "check-plan", "convert", "explain",
                                      "identify",
                                      "from-curve"])
 def test_every_command_has_help(cli, command):

@@ -185,9 +185,11 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
     goals = [g.renumbered() for g in goal] if isinstance(goal, list) else [goal.renumbered()]
     goal = goals[0]  # every alternative goal has its crossing count (checked by the caller)
     goal_keys = {g.key() for g in goals}
+    stats["lengths"] = []  # per length tried: states expanded, seconds, found or not
     for length in range(shortest, max_steps + 1):
         if progress:
             progress(length, time.perf_counter() - start)
+        t_length, expanded_before = time.perf_counter(), stats["expanded"]
         total = [2]
         fwd = Ball(initial.renumbered(), encoding)
         bwd = Ball(goals[0], inverse, more=tuple(goals[1:])) if inverse else None
@@ -208,6 +210,10 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
             meet = [k for k in goal_keys if fwd.depth.get(k) == length]
         else:
             meet = [k for k in bwd.levels[b] if fwd.depth.get(k) == a]
+        stats["lengths"].append({"length": length,
+                                 "expanded": stats["expanded"] - expanded_before,
+                                 "seconds": time.perf_counter() - t_length,
+                                 "plan": bool(meet)})
         if not meet:
             continue
         # trace the shortest-path network back from the meeting states
@@ -225,6 +231,8 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
 
 def join(first: Layers, second: Layers) -> Layers:
     """The network of ``first`` then ``second`` (which starts where ``first`` ends)."""
-    stats = {k: first.stats.get(k, 0) + second.stats.get(k, 0) for k in first.stats}
+    stats = {k: first.stats.get(k, 0) + second.stats.get(k, 0) for k in first.stats
+             if k != "lengths"}
+    stats["lengths"] = first.stats.get("lengths", []) + second.stats.get("lengths", [])
     return Layers(first.N_t + second.N_t, first.layers + second.layers[1:],
                   {**second.states, **first.states}, stats)
