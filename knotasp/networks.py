@@ -9,16 +9,14 @@ edge lists the operations that make it.
 
 from __future__ import annotations
 
-import gc
 from collections.abc import Callable
-from contextlib import contextmanager
 
 import networkx as nx
 
 from .encoding import Encoding, kinds_for
 from .errors import KnotaspInputError
 from .state import State
-from .successors import successors
+from .successors import no_cyclic_gc, successors
 from .words import count
 
 #: states per clingo call; large levels are split so memory stays flat
@@ -40,23 +38,10 @@ def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | 
     if "crossing" in encoding.kinds and max_crossings is None:
         raise KnotaspInputError("crossing operations make the network infinite: give "
                                 "--max-crossings N", kind="usage")
-    with _no_cyclic_gc():
+    with no_cyclic_gc():
         return _breadth_first(start, encoding, fixed, max_crossings, progress)
 
 
-@contextmanager
-def _no_cyclic_gc():
-    """Pause Python's cyclic garbage collector.  A network allocates hundreds of
-    thousands of small tuples (walks and keys) and no reference cycles, so
-    reference counting frees everything, and the collector's passes over the young
-    tuples only cost time: about a sixth of the whole on a 7500-state network."""
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
 
 
 def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiDiGraph:

@@ -24,6 +24,7 @@ from .search.over_network import oriented, rank, simplest_plan
 from .search.naming import name_all, name_steps
 from .search.problem import default_max_crossings, grasped_segments, impossible_reason
 from .state import State
+from .successors import no_cyclic_gc
 from .words import count
 
 #: default largest horizon (``--max-steps``)
@@ -134,9 +135,10 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
                                 "horizon", kind="usage")
     if method != "horizon":
         legs = [*via, goals] if len(goals) > 1 else targets
-        found = _explicit(initial, legs, encoding, fixed, max_steps, max_crossings, bound,
-                          grasps, plans, grasp_facts, mode, progress,
-                          state_limit if method == "auto" and len(goals) == 1 else None)
+        with no_cyclic_gc():  # bulk reading of moves: no reference cycles to collect
+            found = _explicit(initial, legs, encoding, fixed, max_steps, max_crossings,
+                              bound, grasps, plans, grasp_facts, mode, progress,
+                              state_limit if method == "auto" and len(goals) == 1 else None)
         if found is not None:
             return found
         if len(goals) > 1:

@@ -10,8 +10,10 @@ decides nothing about which operations apply.
 
 from __future__ import annotations
 
+import gc
 import re
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
@@ -372,3 +374,20 @@ def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
                 graded.add(sym.arguments[0].number)
     return [sorted(o, key=lambda x: (-x[0], sorted(x[1]))) if t in graded else None
             for t, o in enumerate(out)]
+
+
+@contextmanager
+def no_cyclic_gc():
+    """Pause Python's cyclic garbage collector while successors are read in bulk.  A
+    network or an explicit search allocates hundreds of thousands of small tuples
+    (walks and keys) and no reference cycles, so reference counting frees
+    everything, and the collector's passes only cost time: about a sixth of the
+    whole on a 7500-state network, and a full pass over a long-lived process's
+    objects can stall a search for a second."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()

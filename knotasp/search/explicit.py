@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 
 from ..encoding import Encoding, kinds_for
 from ..state import State
-from ..successors import successors
+from ..successors import no_cyclic_gc, successors
 
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
 INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
@@ -173,6 +173,13 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
     the most crossings one transition changes (``None``: unknown, no pruning);
     ``shortest``: no plan is shorter (from the same bound).  Raises
     :class:`TooLarge` past ``limit`` states."""
+    with no_cyclic_gc():
+        return _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest,
+                       max_steps, limit, progress)
+
+
+def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_steps,
+            limit, progress):
     inverse = None
     if not encoding.extra:
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds})))
