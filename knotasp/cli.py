@@ -45,16 +45,38 @@ def cmd_from_curve(args) -> int:
     return 0
 
 
+def _given_state(args, command: str):
+    """The state a command is given: a knot FILE, --state NOTATION or --code FORMAT
+    CODE, exactly one of them.  Returns ``(state, task, layers_inferred)``; ``task``
+    is the knot file's, or None."""
+    given = [x is not None for x in (args.file, args.state, getattr(args, "code", None))]
+    if sum(given) != 1:
+        raise KnotaspInputError(f"{command} takes a knot FILE, --state NOTATION or --code "
+                                "FORMAT CODE (one of them)", kind="usage")
+    if args.file is not None:
+        task = load(args.file)
+        return task.initial, task, False
+    if args.state is not None:
+        raw = parse_state(args.state, source="--state")
+        return infer_layers(raw, source="--state"), None, not raw.has_layers()
+    from .formats import from_code
+    return from_code(args.code[1], args.code[0]), None, False
+
+
+def _add_state_options(sp) -> None:
+    """The arguments of :func:`_given_state`."""
+    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
+    sp.add_argument("--code", nargs=2, metavar=("FORMAT", "CODE"),
+                    help="a knot code (docs/formats.md), e.g. --code pd "
+                         "'X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]'")
+
+
 def cmd_draw(args) -> int:
     from .layout import geometry
-    if (args.file is None) == (args.state is None):
-        raise KnotaspInputError("draw takes a knot FILE or --state NOTATION (one of them)",
-                                kind="usage")
+    state, task, _ = _given_state(args, "draw")
     fixed: tuple = ()
-    if args.state is not None:
-        state = infer_layers(parse_state(args.state, source="--state"), source="--state")
-    else:
-        task = load(args.file)
+    if task is not None:
         state = task.goal if args.goal else task.initial
         fixed = task.fixed
     names = state.renumbered().segments()
@@ -174,19 +196,8 @@ def cmd_explain(args) -> int:
 
 def cmd_identify(args) -> int:
     from .knot_names import identify, same_knot
-    given = [args.file is not None, args.state is not None, args.code is not None]
-    if sum(given) != 1:
-        raise KnotaspInputError("identify takes a knot FILE, --state NOTATION or --code "
-                                "FORMAT CODE (one of them)", kind="usage")
-    claimed = None
-    if args.state is not None:
-        state = infer_layers(parse_state(args.state, source="--state"), source="--state")
-    elif args.code is not None:
-        from .formats import from_code
-        state = from_code(args.code[1], args.code[0])
-    else:
-        task = load(args.file)
-        state, claimed = task.initial, task.knot
+    state, task, _ = _given_state(args, "identify")
+    claimed = task.knot if task is not None else None
     from .formats import to_code
     to_code(state, "pd")  # the closure must exist: same message as convert
     r = identify(state)
@@ -207,24 +218,17 @@ def cmd_identify(args) -> int:
 
 
 def cmd_show(args) -> int:
-    if sum(x is not None for x in (args.file, args.state, args.code)) != 1:
-        raise KnotaspInputError("show takes a knot FILE, --state NOTATION or --code FORMAT "
-                                "CODE (one of them)", kind="usage")
-    if args.code is not None:
-        from .formats import from_code
-        args.state = from_code(args.code[1], args.code[0]).notation()
-    if args.state is not None:
-        raw = parse_state(args.state, source="--state")
-        state = infer_layers(raw, source="--state")
+    state, task, inferred = _given_state(args, "show")
+    if task is None:
         d = describe(state)
-        d["layers_inferred"] = not raw.has_layers()
+        d["layers_inferred"] = inferred
         if args.format == "json":
             _emit_json(d)
         else:
-            print(render_text(d, "state given by --state"
-                              + (" (layers inferred by planarity)" if d["layers_inferred"] else "")))
+            given = "--state" if args.state is not None else "--code"
+            print(render_text(d, f"state given by {given}"
+                              + (" (layers inferred by planarity)" if inferred else "")))
         return 0
-    task = load(args.file)
     d = describe(task.initial)
     d.update({"name": task.name, "file": task.path, "description": task.description,
               "source": task.source, "knot": task.knot, "fixed": task.fixed,
@@ -584,10 +588,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("show", help="check and explain a crossing state",
                         description="Check a knot file's states (or one --state) for "
                                     "realizability and print their segments and faces.")
-    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
-    sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
-    sp.add_argument("--code", nargs=2, metavar=("FORMAT", "CODE"),
-                    help="a knot code (docs/formats.md), e.g. --code dt '4 6 2'")
+    _add_state_options(sp)
     fmt(sp)
     sp.set_defaults(func=cmd_show)
 
@@ -636,23 +637,19 @@ def build_parser() -> argparse.ArgumentParser:
                                     "Jones polynomial, from KnotInfo's table of prime knots "
                                     "of up to 10 crossings and their connected sums of two. "
                                     "When several knots fit, all are listed.")
-    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
-    sp.add_argument("--state", help="a state in paper notation")
-    sp.add_argument("--code", nargs=2, metavar=("FORMAT", "CODE"),
-                    help="a knot code, e.g. --code pd 'X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]'")
+    _add_state_options(sp)
     fmt(sp)
     sp.set_defaults(func=cmd_identify)
 
     sp = sub.add_parser("draw", help="draw a state as a rope in the plane",
                         description="Draw a knot file's initial state (or its goal, or one "
-                                    "--state) as a smooth rope: the under strand broken at "
+                                    "--state or --code) as a smooth rope: the under strand broken at "
                                     "each crossing, crossings labelled with their types, "
                                     "the ends and fixtures marked.  Needs matplotlib "
                                     "(pip install 'knotasp[draw]').  --format json gives "
                                     "the rope as 3-D points instead (from-curve reads "
                                     "them back as the same state).")
-    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
-    sp.add_argument("--state", help="a state in paper notation")
+    _add_state_options(sp)
     sp.add_argument("--goal", action="store_true", help="draw the file's goal state")
     sp.add_argument("-o", "--output", metavar="OUT", help="write OUT.svg, OUT.png or "
                                                          "OUT.pdf (default: SVG on stdout)")

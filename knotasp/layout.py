@@ -275,14 +275,13 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str,
             return ("E", "r")
         return ("C", state.passages[p - 1].crossing)
 
-    pts, keep, seg_of = [], [], []
+    pts, keep = [], []
     crossing_at: dict = {}
     for p in range(m + 2):
         v = node(p)
         if v[0] == "E":
             pts.append((*pos[v], 0.0))
             keep.append(True)
-            seg_of.append(p if p == 0 else m)
         else:
             c = np.array(pos[v])
             prev, nxt = np.array(pos[("h", p - 1, 1)]), np.array(pos[("h", p, 0)])
@@ -296,22 +295,20 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str,
                 # mean direction, with a guide point on either side so that the rope
                 # enters straight
                 d = directions[p]
-                chord = [(c - r * d, z, True, p - 1), (c + r * d, z, True, p)]
+                chord = [(c - r * d, z, True), (c + r * d, z, True)]
                 if straight == "guided":
-                    chord = [(c - GUIDE * r * d, z / 2, False, p - 1), *chord,
-                             (c + GUIDE * r * d, z / 2, False, p)]
+                    chord = [(c - GUIDE * r * d, z / 2, False), *chord,
+                             (c + GUIDE * r * d, z / 2, False)]
             else:  # cutting the corner between the rays to the neighbours
-                chord = [(c + r * u_in, z, True, p - 1), (c + r * u_out, z, True, p)]
-            for e, h, kept, q in chord:
+                chord = [(c + r * u_in, z, True), (c + r * u_out, z, True)]
+            for e, h, kept in chord:
                 pts.append((*e, h))
                 keep.append(kept)
-                seg_of.append(q)
             crossing_at[v[1]] = tuple(c)
         if p <= m:
             for w in (("h", p, 0), *(("m", p, i) for i in range(1, EXTRA + 1)), ("h", p, 1)):
                 pts.append((*pos[w], 0.0))
                 keep.append(False)
-                seg_of.append(p)
     base = np.array(pts, dtype=float)
     flags = np.array(keep)
     for rounds in sorted({smoothing, 0}, reverse=True):  # rounded, else as laid out
