@@ -176,9 +176,10 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
     if met < len(vias):
         return Verdict(False, f"the plan never meets via state {met + 1} "
                               f"({vias[met]}) in order", None, seq)
-    if not cur.same_as(task.goal):
-        return Verdict(False, f"the plan ends at {cur}, not at the goal {task.goal}",
-                       None, seq)
+    goals = task.goals or [task.goal]  # a goal by knot type: any opening of its diagram
+    if not any(cur.same_as(g) for g in goals):
+        goal = f"{task.goal_knot} (any opening of its diagram)" if task.goal_knot else task.goal
+        return Verdict(False, f"the plan ends at {cur}, not at the goal {goal}", None, seq)
     if grasps is None:
         return Verdict(True, f"valid: {_reach(len(operations))} the goal", None, seq)
     limit = manipulators if manipulators is not None else task.manipulators

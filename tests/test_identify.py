@@ -111,6 +111,16 @@ def test_a_goal_by_knot_type(cli, tmp_path):
     assert identify(knotasp.parse(doc["plans"][0]["states"][-1])).knot == "4_1"
     text = cli("solve", f, "-q").out
     assert "goal: 3_1 left, any opening of its table diagram; reached E_l-" in text
+    # every printed plan passes check-plan, whichever opening it reached
+    g = tmp_path / "g4.yaml"
+    g.write_text("initial: E_l-E_r\ngoal: {knot: 4_1}\n")
+    plan_file = tmp_path / "plan.json"
+    plan_file.write_text(cli("solve", g, "-q", "--format", "json").out)
+    r = cli("check-plan", g, plan_file)
+    assert r.code == 0, r.out
+    g.write_text("initial: E_l-E_r\ngoal: {knot: 5_2}\n")
+    r = cli("check-plan", g, plan_file)
+    assert r.code == 1 and "not at the goal 5_2 (any opening of its diagram)" in r.out
 
 
 def test_bad_knot_goals(cli, tmp_path):
