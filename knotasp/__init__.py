@@ -19,6 +19,7 @@ Reference: docs/api.md.
 __version__ = "0.1.0"
 
 from .describe import describe
+from .explain import explain
 from .errors import KnotaspError, KnotaspInputError, NoPlanError
 from .knotfile import KnotTask, load, loads
 from .notation import parse_state
@@ -60,7 +61,7 @@ def parse(text: str) -> State:
 
 #: the public API, documented in docs/api.md
 __all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "NoPlanError", "Passage",
-           "Plan", "PlanResult", "State", "Step", "describe", "draw", "faces", "geometry",
+           "Plan", "PlanResult", "State", "Step", "describe", "draw", "explain", "faces", "geometry",
            "identify", "infer_layers",
            "is_realizable", "load", "loads", "network", "parse", "parse_state", "plan",
            "solve"]

@@ -161,11 +161,16 @@ def load(path):
 
 def cmd_explain(args) -> int:
     from .explain import compare, compare_text, why_optimal, why_optimal_text
-    if (not args.why_optimal) == (args.compare is None):
-        raise KnotaspInputError("explain takes --why-optimal or --compare I J (one of them)",
-                                kind="usage")
-    task = load(args.file)
+    if sum((bool(args.why_optimal), args.compare is not None, args.op is not None)) != 1:
+        raise KnotaspInputError("explain takes --op NAME, --why-optimal or --compare I J "
+                                "(one of them)", kind="usage")
     enc = Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
+    if args.op is not None:
+        return _explain_op(args, enc)
+    if args.file is None or args.state is not None or args.code is not None:
+        raise KnotaspInputError("explain --why-optimal and --compare take a knot FILE "
+                                "(a task with a goal)", kind="usage")
+    task = load(args.file)
     manipulators = args.manipulators if args.manipulators is not None else task.manipulators
     wanted = 2 if args.why_optimal else max(args.compare)
     if args.compare and min(args.compare) < 1:
@@ -191,6 +196,18 @@ def cmd_explain(args) -> int:
         _emit_json(d)
     else:
         print(text)
+    return 0
+
+
+def _explain_op(args, enc) -> int:
+    from .explain_op import explain_op, explain_op_text
+    state, task, _ = _given_state(args, "explain --op")
+    fixed = task.fixed if task is not None else ()
+    d = explain_op(state, args.op, enc, fixed)
+    if args.format == "json":
+        _emit_json(d)
+    else:
+        print(explain_op_text(d))
     return 0
 
 
@@ -611,14 +628,21 @@ def build_parser() -> argparse.ArgumentParser:
     fmt(sp)
     sp.set_defaults(func=cmd_convert)
 
-    sp = sub.add_parser("explain", help="why a plan is the best",
-                        description="Explain a plan: --why-optimal gives the lower bound "
+    sp = sub.add_parser("explain", help="why an operation applies, why a plan is the best",
+                        description="Explain from the rules: --op NAME says whether the "
+                                    "operation applies to the state (a knot file's initial "
+                                    "state, --state or --code), by the ground rules that "
+                                    "derive it, or which single precondition fails, with "
+                                    "file and line; --why-optimal gives the lower bound "
                                     "used and where it comes from, each horizon below N_t "
                                     "and how it was refuted, and the criteria of the best "
                                     "plan against the next best; --compare I J puts two "
                                     "ranked plans side by side with the criterion that "
                                     "separates them and the steps where they differ.")
-    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    _add_state_options(sp)
+    sp.add_argument("--op", metavar="NAME",
+                    help="an operation as plans print it, e.g. 'RO_II(C4,C5)': does it "
+                         "apply, and why (or why not)")
     sp.add_argument("--why-optimal", action="store_true", help="the proof of N_t, horizon "
                                                                "by horizon")
     sp.add_argument("--compare", type=int, nargs=2, metavar=("I", "J"),

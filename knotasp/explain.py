@@ -9,7 +9,9 @@ two ranked plans.  Everything here is read from a :class:`~knotasp.planner.PlanR
   or clingo's proof at that horizon), and the criteria of the best plan against the
   next best;
 * :func:`compare` -- two ranked plans side by side: the first criterion, in the
-  order of plan/criteria.lp, on which they differ, and the steps where they differ.
+  order of plan/criteria.lp, on which they differ, and the steps where they differ;
+* :func:`explain` -- the Python face of ``knotasp explain``: one of the two above,
+  or whether an operation applies and why (:mod:`knotasp.explain_op`).
 """
 
 from __future__ import annotations
@@ -142,3 +144,51 @@ def _vector(c: dict) -> str:
     r = c["realizability"]
     return (f"N_t {c['N_t']}, N_c {c['N_c']}, realizability "
             f"{'-' if r is None else f'{r:g}'}, max N_m {c['N_m']}")
+
+
+def explain(task, *, op: str | None = None, why_optimal: bool = False,
+            compare: tuple[int, int] | None = None, ops="all", encodings=(),
+            manipulators: int | None = None, method: str = "auto") -> dict:
+    """What ``knotasp explain`` prints with ``--format json``, for exactly one of:
+
+    * ``op="RO_II(C4,C5)"``: whether that operation applies to the task's initial
+      state (``task`` may also be a :class:`~knotasp.state.State` or a notation), by
+      the encodings' rules (:func:`knotasp.explain_op.explain_op`);
+    * ``why_optimal=True``: the proof of N_t (:func:`why_optimal`);
+    * ``compare=(1, 2)``: two ranked plans side by side (:func:`compare`).
+
+    ``ops``, ``encodings``, ``manipulators`` and ``method`` are as in
+    :func:`knotasp.solve`."""
+    from .encoding import Encoding, parse_kinds
+    from .errors import KnotaspInputError
+    from .planner import as_task, solve
+    from .state import State
+    if sum((op is not None, bool(why_optimal), compare is not None)) != 1:
+        raise KnotaspInputError("explain takes op=, why_optimal=True or compare=(i, j) "
+                                "(one of them)", kind="usage")
+    kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
+    if op is not None:
+        from .explain_op import explain_op
+        if isinstance(task, State):
+            return explain_op(task, op, Encoding(kinds, tuple(encodings)))
+        if isinstance(task, str) and task.lstrip().startswith("E_l"):
+            from . import parse
+            return explain_op(parse(task), op, Encoding(kinds, tuple(encodings)))
+        t = as_task(task)
+        return explain_op(t.initial, op, Encoding(kinds, tuple(encodings)), t.fixed)
+    t = as_task(task)
+    wanted = 2 if why_optimal else max(compare)
+    if not why_optimal and min(compare) < 1:
+        raise KnotaspInputError("compare takes plan numbers from 1", kind="usage")
+    result = solve(t, kinds, encodings=encodings, manipulators=manipulators, plans=wanted,
+                   rank_time=None, method=method)
+    if why_optimal:
+        return _why_optimal(result, t.initial, t.goal)
+    if wanted > len(result.plans):
+        raise KnotaspInputError(f"compare={tuple(compare)}: the task has only "
+                                f"{count(len(result.plans), 'plan')}", kind="usage")
+    return _compare(result, *compare)
+
+
+#: the module's functions under names that explain()'s keywords do not hide
+_why_optimal, _compare = why_optimal, compare

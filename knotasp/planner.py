@@ -280,7 +280,7 @@ def backwards(encoding: Encoding) -> bool:
             and not encoding.extra)
 
 
-def _task(task) -> KnotTask:
+def as_task(task) -> KnotTask:
     """A :class:`KnotTask`, a knot file's path or a bundled knot's name, as a task."""
     return task if isinstance(task, KnotTask) else load(task)
 
@@ -300,7 +300,7 @@ def network(task, ops="raveling", *, start: str = "initial", encodings=(),
         from . import parse
         state, task_fixed = parse(task), ()
     else:
-        t = _task(task)
+        t = as_task(task)
         if start not in ("initial", "goal"):
             raise KnotaspInputError(f"start must be 'initial' or 'goal', not {start!r}",
                                     kind="usage")
@@ -319,11 +319,12 @@ def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
     the ``plans`` best plans, with at most ``manipulators`` (default: the file's).
     ``method`` is how N_t is proven (``"auto"``, ``"explicit"``, ``"horizon"``, see
     :func:`plan`)."""
-    task = _task(task)
+    task = as_task(task)
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
     if manipulators is None:
         manipulators = task.manipulators
-    return plan(task.initial, task.goal, via=task.via, encoding=Encoding(kinds, tuple(encodings)),
+    return plan(task.initial, task.goals or task.goal, via=task.via,
+                encoding=Encoding(kinds, tuple(encodings)),
                 fixed=task.fixed, grasped=task.grasped, manipulators=manipulators,
                 plans=plans, max_steps=max_steps, max_crossings=max_crossings,
                 rank_time=rank_time, method=method)

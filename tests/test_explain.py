@@ -36,3 +36,141 @@ def test_bad_explain_requests(cli):
     assert cli("explain", "overhand").code == 2
     r = cli("explain", "kink", "--compare", "1", "9")
     assert r.code == 2 and "only" in r.err
+
+
+# -- explain --op: why an operation applies, or which precondition fails ----------------
+
+def _fig2_moves():
+    from knotasp.encoding import KINDS, Encoding
+    from knotasp.knotfile import load
+    from knotasp.successors import successors
+    from conftest import KNOTS
+    return successors([load(KNOTS / "fig2.yaml").initial], Encoding(KINDS))[0]
+
+
+_FILE = {("I", "raveling"): "ops/ravel_i.lp", ("II", "raveling"): "ops/ravel_ii.lp",
+         ("IV", "raveling"): "ops/ravel_iv.lp", ("III", "arranging"): "ops/arrange_iii.lp",
+         ("I", "crossing"): "ops/cross_i.lp", ("II", "crossing"): "ops/cross_ii.lp",
+         ("IV", "crossing"): "ops/cross_iv.lp"}
+
+
+def test_every_operation_that_applies_to_fig2_is_explained_by_its_rule(cli):
+    """Each name the successor rules give on the paper's Fig. 2 state is explained by
+    the op/4 rule of its type's file, instantiated to exactly the operations of that
+    name, with every body literal holding."""
+    moves = _fig2_moves()
+    names = sorted({m.name for m in moves})
+    assert {m.type + m.kind for m in moves} >= {"IIraveling", "IVraveling", "Icrossing",
+                                                "IIcrossing", "IVcrossing"}
+    for name in names:
+        doc = cli("explain", "fig2", "--op", name, "--format", "json").json()
+        assert doc["applies"] is True and doc["operation"] == name
+        terms = {m.term for m in moves if m.name == name}
+        assert {r["operation"] for r in doc["reasons"]} == terms, name
+        for r in doc["reasons"]:
+            assert r["rule"].startswith(_FILE[r["type"], r["kind"]] + ":"), (name, r["rule"])
+            assert r["derives"].startswith(f"op(t,{r['operation']},"), r
+            assert r["body"] and all(b["literal"] for b in r["body"])
+    text = cli("explain", "fig2", "--op", "RO_II(C4,C5)").out
+    assert text.splitlines()[0].startswith("RO_II(C4,C5) applies to E_l-C1+a-C2+b-C3-b-C4-a")
+    # the bigon, from the rule behind bigon/3, with its documentation comment
+    assert "bigon(t,4,8)    bigon(t,K1,K2): segments K1 < K2 are the two sides of a face" in text
+    assert "by ops/ravel_ii.lp:13  bigon(t,K1,K2) :- next(t,d(K1,X),d(K2,Y))" in text
+    assert "above_both(t,4)" in text and "not loop(t,4)" in text
+
+
+def _fails(doc):
+    """Each reason as a tuple of (rule, failing literal)."""
+    return {tuple((f["rule"], f["literal"]) for f in r["fails"]) for r in doc["reasons"]}
+
+
+def test_an_operation_that_does_not_apply_names_the_failing_precondition(cli):
+    # C1 and C2 bound a bigon by segments 1 and 6 (bigon/3 holds), but neither side is
+    # above at both crossings: RO_II's third literal fails, in either rule
+    doc = cli("explain", "fig2", "--op", "RO_II(C1,C2)", "--format", "json").json()
+    assert doc["applies"] is False
+    assert _fails(doc) == {(("ops/ravel_ii.lp:16", "above_both(t,1)"),),
+                           (("ops/ravel_ii.lp:17", "above_both(t,6)"),)}
+    assert all(r["fails"][0]["with"] == {"K1": "1", "K2": "6"} for r in doc["reasons"])
+    # RO_I: the passages of C1 (at 1 and 6) are not next to each other
+    doc = cli("explain", "fig2", "--op", "RO_I(C1)", "--format", "json").json()
+    assert doc["applies"] is False
+    assert {f for (_, f), in _fails(doc)} == {"at(t,2,1,_)", "at(t,7,1,_)", "at(t,5,1,_)"}
+    # RO_IV at a fixed end: the negated literal holds
+    doc = cli("explain", "overhand", "--op", "RO_IV(C1)", "--format", "json").json()
+    assert doc["applies"] is False
+    held = [r for r in doc["reasons"] if "holds" in r["fails"][0]]
+    assert [r["fails"][0]["holds"] for r in held] == ["fixed(left)"]
+    assert held[0]["fails"][0]["rule"] == "ops/ravel_iv.lp:9"
+    assert held[0]["through"][-1]["text"].startswith('op(t,ro_iv(E,C),"IV",raveling)')
+    text = cli("explain", "overhand", "--op", "RO_IV(C1)").out
+    assert "  - fixed(left) holds    fixed(E): end E (left or right) is held by a fixture" in text
+    # AO_III on the alternating overhand: the triangle of segments 1, 5, 3 is there,
+    # but no side is above at both ends and none below at both: two preconditions fail
+    doc = cli("explain", "overhand", "--op", "AO_III(C1,C2,C3)", "--format", "json").json()
+    assert doc["applies"] is False
+    first = doc["reasons"][0]["fails"]
+    assert [(f["rule"], f["literal"]) for f in first] == [
+        ("ops/arrange_iii.lp:21", "has_top(t,1,5,3)"),
+        ("ops/arrange_iii.lp:21", "has_bottom(t,1,5,3)")]
+    assert all(len(r["fails"]) == 2 for r in doc["reasons"])
+    text = cli("explain", "overhand", "--op", "AO_III(C1,C2,C3)").out
+    assert "  - has_top(t,1,5,3) is false" in text and "    and has_bottom(t,1,5,3) is false" in text
+
+
+def test_a_crossing_operation_named_by_a_new_number_that_no_result_has(cli):
+    doc = cli("explain", "fig2", "--op", "CO_I(C9)", "--format", "json").json()
+    assert doc["applies"] is False and doc["reasons"] == []
+    assert "CO_I(C6)" in doc["same_type"] and "new crossing" in doc["note"]
+
+
+EXTENSION = """\
+% kink_two.lp -- a test extension: RO_K, delete a crossing whose two passages are two
+% positions apart.
+#program step(t).
+% apart2(t,C,P): the passages of crossing C are at positions P and P+2
+apart2(t,C,P) :- at(t,P,C,_), at(t,P+2,C,_).
+op(t,ro_k(C),"K",raveling) :- apart2(t,C,_).
+del(t,ro_k(C),C) :- op(t,ro_k(C),"K",raveling).
+"""
+
+
+def test_an_operation_from_an_extension_file_is_explained(cli, tmp_path):
+    ext = tmp_path / "kink_two.lp"
+    ext.write_text(EXTENSION)
+    state = "E_l-C1+a-C2+b-C1+b-C2+a-E_r"
+    doc = cli("explain", "--state", state, "--ops", "raveling", "--encoding", ext,
+              "--op", "RO_K(C1)", "--format", "json").json()
+    assert doc["applies"] is True
+    (r,) = doc["reasons"]
+    assert r["rule"] == f"{ext}:6" and r["type"] == "K"
+    below = r["body"][0]
+    assert below["literal"] == "apart2(t,1,1)"   # the "_" of the rule, with its value
+    assert below["doc"] == "apart2(t,C,P): the passages of crossing C are at positions P and P+2"
+    doc = cli("explain", "--state", "E_l-C1+a-C1+b-E_r", "--ops", "raveling", "--encoding",
+              ext, "--op", "RO_K(C1)", "--format", "json").json()
+    assert doc["applies"] is False
+    assert ((f"{ext}:5", "at(t,3,1,_)"),) in _fails(doc)
+
+
+def test_bad_explain_op_requests(cli):
+    r = cli("explain", "fig2", "--op", "RO_II(C4")
+    assert r.code == 2 and "expected a name such as RO_II(C4,C5)" in r.err
+    r = cli("explain", "fig2", "--ops", "raveling", "--op", "CO_I(C1)")
+    assert r.code == 2 and "no operation named CO_I" in r.err and "RO_II" in r.err
+    r = cli("explain", "--op", "RO_I(C1)")
+    assert r.code == 2 and "FILE, --state NOTATION or --code" in r.err
+    r = cli("explain", "fig2", "--op", "RO_I(C1)", "--why-optimal")
+    assert r.code == 2 and "one of them" in r.err
+
+
+def test_the_python_api_mirrors_explain():
+    import knotasp
+    d = knotasp.explain("fig2", op="RO_II(C4,C5)")
+    assert d["applies"] and d["reasons"][0]["rule"] == "ops/ravel_ii.lp:16"
+    assert knotasp.explain("E_l-C1+a-C1+b-E_r", op="RO_I(C1)", ops="raveling")["applies"]
+    d = knotasp.explain("overhand", why_optimal=True)
+    assert [h["refuted_by"] for h in d["horizons"]] == ["bound", "bound", "search"]
+    assert knotasp.explain("overhand", compare=(1, 2))["separated_by"] == "realizability"
+    with pytest.raises(knotasp.KnotaspInputError, match="one of them"):
+        knotasp.explain("overhand")
