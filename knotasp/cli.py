@@ -211,6 +211,26 @@ def _explain_op(args, enc) -> int:
     return 0
 
 
+def cmd_ground(args) -> int:
+    from .explain_op import ground_instances
+    state, task, _ = _given_state(args, "ground")
+    enc = Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
+    rules = ground_instances(state, enc, task.fixed if task is not None else (),
+                             args.op_file)
+    if args.format == "json":
+        _emit_json({"state": state.notation(), "step": 0, "rules": [
+            {"rule": f"{info.source}:{info.line}", "text": info.text, "ground": ground_rules}
+            for info, ground_rules in rules]})
+        return 0
+    print(f"% the ground rules of the operation files for {state.notation()} as step t = 0:")
+    print("% each rule, then its instances whose body holds")
+    for info, ground_rules in rules:
+        print(f"% {info.source}:{info.line}  {info.text}")
+        for g in ground_rules:
+            print(g)
+    return 0
+
+
 def cmd_identify(args) -> int:
     from .knot_names import identify, same_knot
     state, task, _ = _given_state(args, "identify")
@@ -654,6 +674,18 @@ def build_parser() -> argparse.ArgumentParser:
                     help="how N_t is proven (default: auto)")
     fmt(sp)
     sp.set_defaults(func=cmd_explain)
+
+    sp = sub.add_parser("ground", help="the ground rules of the operations for a state",
+                        description="What clingo sees: every rule of the operation files "
+                                    "(their step, name and region parts) and its ground "
+                                    "instances whose body holds, for the state (a knot "
+                                    "file's initial state, --state or --code) as step 0.")
+    _add_state_options(sp)
+    sp.add_argument("--op-file", action="append", metavar="NAME",
+                    help="only this operation file, e.g. ravel_ii.lp (repeatable)")
+    _add_ops_options(sp, "all")
+    fmt(sp)
+    sp.set_defaults(func=cmd_ground)
 
     sp = sub.add_parser("identify", help="name the knot a rope ties",
                         description="Name the knot type of the rope's closure (closed in "

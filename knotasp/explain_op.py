@@ -26,7 +26,7 @@ from clingo import ast
 from .control import control, ground
 from .encoding import Encoding, fixed_facts, state_facts
 from .errors import KnotaspInputError
-from .relax import ground_literal, rewrite, unnamed, variables
+from .relax import ground_literal, rewrite, unnamed, variables, witnesses
 from .state import State
 from .successors import successors
 
@@ -124,7 +124,37 @@ def _op_files(encoding: Encoding) -> tuple[list, list]:
     return ops, texts
 
 
-def _atoms(state: State, encoding: Encoding, fixed, parts) -> dict:
+def ground_instances(state: State, encoding: Encoding | None = None, fixed=(),
+                     files=None) -> list[tuple]:
+    """The ground program of the operation files for ``state`` (as step 0): for each
+    rule, ``(RuleInfo, [ground rule text, ...])``, every instance whose body holds, in
+    the order of the files.  ``files`` keeps the operation files whose name ends so
+    (e.g. ``["ravel_ii.lp"]``); an unknown one is bad input."""
+    encoding = encoding or Encoding(("raveling", "arranging", "crossing"))
+    ops, _ = _op_files(encoding)
+    if files:
+        keep = [(n, t) for n, t in ops if any(n == f or n.endswith("/" + f) for f in files)]
+        missing = [f for f in files if not any(n == f or n.endswith("/" + f) for n, _ in ops)]
+        if missing:
+            raise KnotaspInputError(f"--op-file {missing[0]}: not an operation file of the rules "
+                                    f"loaded; they are {', '.join(n for n, _ in ops)}",
+                                    kind="usage", token=missing[0])
+        ops = keep
+    parts, infos = witnesses(ops)
+    atoms = _atoms(state, encoding, fixed, parts, ("state", "step", "name", "region"))
+    found: dict[int, list[str]] = {}
+    for s in atoms.get("_why", []):
+        rid = s.arguments[0].number
+        info = infos[rid]
+        vals = _values(info, info.variables, s.arguments[2])
+        head = ground_literal(info.head_literal, vals, step=0)
+        body = "; ".join(ground_literal(b, vals, step=0) for b in info.body)
+        found.setdefault(rid, []).append(f"{head} :- {body}." if body else f"{head}.")
+    return [(info, sorted(found.get(i, []))) for i, info in enumerate(infos)]
+
+
+def _atoms(state: State, encoding: Encoding, fixed, parts,
+           ground_parts=("state", "step", "name")) -> dict:
     """Ground and solve the state with the rewritten rules: every atom, by predicate."""
     ctl = control()
     encoding.add_to(ctl)
@@ -138,7 +168,7 @@ def _atoms(state: State, encoding: Encoding, fixed, parts) -> dict:
     state_facts(0, state, facts)
     facts.extend(fixed_facts(fixed))
     ctl.add("base", [], "\n".join(facts))
-    ground(ctl, [("base", [])] + [(p, [clingo.Number(0)]) for p in ("state", "step", "name")])
+    ground(ctl, [("base", [])] + [(p, [clingo.Number(0)]) for p in ground_parts])
     out: dict = {}
     with ctl.solve(yield_=True) as h:
         for m in h:

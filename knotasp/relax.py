@@ -219,6 +219,11 @@ def unnamed(lit):
     return U()(lit)
 
 
+def _text(rule) -> str:
+    """The rule as its file has it (``_`` unnamed), pools expanded."""
+    return str(rule.update(body=[unnamed(b) for b in rule.body]))
+
+
 def _parse(files) -> list:
     """``(name, text)`` pairs -> ``(name, part, rule)`` for every plain rule, pools
     expanded and anonymous variables of positive literals named."""
@@ -382,7 +387,7 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
         term = head.arguments[arg] if arg is not None and len(head.arguments) > arg else None
         functor = term.name if term is not None and term.ast_type == ast.ASTType.Function \
             else None
-        infos.append(RuleInfo(source=name, line=loc.begin.line, text=str(r), functor=functor,
+        infos.append(RuleInfo(source=name, line=loc.begin.line, text=_text(r), functor=functor,
                               head=f"{head.name}/{len(head.arguments)}", head_literal=r.head,
                               variables=names_r, body=tuple(body)))
     return list(out.items()), infos
@@ -437,3 +442,24 @@ def _constants(node) -> set[str]:
             return term
     C()(node)
     return found
+
+
+def witnesses(files, parts=("step", "name", "region")) -> tuple[list, list[RuleInfo]]:
+    """The witness rule ``_why(R,H,V)`` of every plain rule of ``parts`` in ``files``
+    (``(name, text)`` pairs), as ``(part, [AST rules])``, and the rules' RuleInfo:
+    every ground instance clingo makes of them whose body holds."""
+    out: dict[str, list] = {}
+    infos = []
+    for name, part, r in _parse(files):
+        head = _atom(r.head) if r.head.ast_type == ast.ASTType.Literal else None
+        if part not in parts or head is None:
+            continue
+        loc = r.location
+        names_r = tuple(sorted(variables(r)))
+        out.setdefault(part, []).append(ast.Rule(loc, _lit(loc, _fun(loc, "_why", [
+            ast.SymbolicTerm(loc, _number(len(infos))), head, _tuple(loc, names_r)])),
+            list(r.body)))
+        infos.append(RuleInfo(source=name, line=loc.begin.line, text=_text(r),
+                              head=f"{head.name}/{len(head.arguments)}", head_literal=r.head,
+                              variables=names_r, body=tuple(r.body)))
+    return list(out.items()), infos

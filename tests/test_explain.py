@@ -174,3 +174,41 @@ def test_the_python_api_mirrors_explain():
     assert knotasp.explain("overhand", compare=(1, 2))["separated_by"] == "realizability"
     with pytest.raises(knotasp.KnotaspInputError, match="one of them"):
         knotasp.explain("overhand")
+
+
+def test_ground_prints_each_rule_and_its_true_instances(cli):
+    state = "E_l-C1-a-C2+a-C2+b-C1-b-E_r"
+    doc = cli("ground", "--state", state, "--op-file", "ravel_ii.lp", "--format",
+              "json").json()
+    rules = {r["rule"]: r["ground"] for r in doc["rules"]}
+    assert rules["ops/ravel_ii.lp:16"] == [
+        'op(0,ro_ii(1,3),"II",raveling) :- bigon(0,1,3); not loop(0,1); above_both(0,1).']
+    assert rules["ops/ravel_ii.lp:17"] == []   # segment 3 is not above at both ends
+    assert all(r["rule"].startswith("ops/ravel_ii.lp:") for r in doc["rules"])
+    # every op instance printed is an operation the successor rules give
+    from knotasp import parse
+    from knotasp.encoding import KINDS, Encoding
+    from knotasp.successors import successors
+    doc = cli("ground", "--state", state, "--format", "json").json()
+    ops = {g.split(" :- ")[0] for r in doc["rules"] if r["text"].startswith("op(")
+           for g in r["ground"]}
+    moves = successors([parse(state)], Encoding(KINDS))[0]
+    import clingo
+    terms = {str(clingo.parse_term(o.replace("op(0,", "op(", 1)).arguments[0]) for o in ops}
+    assert terms == {m.term for m in moves}
+    r = cli("ground", "--state", state, "--op-file", "nope.lp")
+    assert r.code == 2 and "not an operation file" in r.err and "ops/ravel_ii.lp" in r.err
+
+
+def test_the_python_solve_plans_to_any_opening_of_a_knot_goal(tmp_path, cli):
+    import knotasp
+    f = tmp_path / "fig8.yaml"
+    f.write_text("name: fig8\ninitial: E_l-E_r\ngoal: {knot: 4_1}\n")
+    task = knotasp.load(f)
+    assert len(task.goals) > 1
+    result = knotasp.solve(task, ops="crossing,arranging", max_crossings=4, rank_time=None)
+    doc = cli("solve", f, "--ops", "crossing,arranging", "--max-crossings", "4",
+              "--format", "json").json()
+    assert result.horizon == doc["N_t"]
+    last = result.plans[0].states[-1]
+    assert last.key() in {g.key() for g in task.goals}
