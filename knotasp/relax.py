@@ -22,7 +22,8 @@ beside the rules themselves:
   variable that the rest needs, it is kept with its other arguments widened to
   ``_``: ``at(t,1,C,_)`` dropped keeps ``at(t,_,C,_)``, "C is some crossing".
   A drop that leaves the rule unsafe is not made, nor a widened drop of a rewritten
-  predicate: that one is explained from its own rules.
+  predicate (that one is explained from its own rules), nor any in a naming rule
+  (``label/3``: how an operation is printed is no precondition of it).
 """
 
 from __future__ import annotations
@@ -350,10 +351,11 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
                 add(ast.Rule(loc, _lit(loc, _fun(loc, "_rx", [head, f])), via))
                 add(ast.Rule(loc, _lit(loc, _fun(loc, "_rxvia", [head, rnum, num(j),
                                                  _tuple(loc, names_r), f])), via))
-            dropped = _drop(rest, lit, want)
+            # a naming rule (label/3) is no precondition: it is only relaxed through op/4
+            dropped = None if head.name == "label" else _drop(rest, lit, want)
             if dropped is not None:
                 derive(fault(j, rest + dropped), rest + dropped)
-            if faults == 1:
+            if faults == 1 or head.name == "label":
                 continue
             for k in range(j + 1, len(body)):
                 rest2 = [b for i, b in enumerate(body) if i not in (j, k)]
