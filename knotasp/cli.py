@@ -251,6 +251,7 @@ def cmd_identify(args) -> int:
               f"not in the table (prime knots of up to {table()['max_crossings']} "
               "crossings, and their connected sums of two)")
     print(f"  Jones polynomial: {r.invariants['jones']}")
+    print(f"  Alexander polynomial: {r.invariants['alexander']}")
     return 0
 
 
@@ -449,7 +450,8 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
     bound = (f" among states of at most {count(max_crossings, 'crossing')}"
              if max_crossings else "")
     if task.goal_knot:
-        lines.append(f"goal: {task.goal_knot}, any opening of its table diagram; reached "
+        from .knot_names import goal_meaning
+        lines.append(f"goal: {task.goal_knot}, {goal_meaning(task.goal_knot)}; reached "
                      f"{p.states[-1].notation()}")
     if asked > 1:
         lines.append(f"{count(len(result.plans), 'plan')}, best first: fewest N_t, then N_c, then "
@@ -690,7 +692,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("identify", help="name the knot a rope ties",
                         description="Name the knot type of the rope's closure (closed in "
                                     "the face of both ends), with its chirality, by its "
-                                    "Jones polynomial, from KnotInfo's table of prime knots "
+                                    "Jones and Alexander polynomials, from KnotInfo's table of prime knots "
                                     "of up to 10 crossings and their connected sums of two. "
                                     "When several knots fit, all are listed.")
     _add_state_options(sp)

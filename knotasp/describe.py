@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from .closure import closing_path
 from .planarity import end_faces, faces
 from .state import State
 
@@ -11,6 +12,7 @@ def describe(state: State) -> dict:
     fs = faces(state)
     names = state.segments()
     ends = end_faces(state, fs)
+    over = closing_path(state)
     return {
         "notation": state.notation(),
         "canonical": state.canonical().notation(),
@@ -22,9 +24,10 @@ def describe(state: State) -> dict:
              "sides": [{"segment": names[s.segment], "forward": s.forward} for s in f]}
             for i, f in enumerate(fs)],
         "ends": {e: f"F{i + 1}" for e, i in ends.items()},
-        # how knotasp closes the rope into a knot (docs/formats.md): by an arc in the
-        # face of both ends, or not at all when they lie apart
-        "closure": ("arc" if state.n == 0 or len(set(ends.values())) == 1 else "none"),
+        # how knotasp closes the rope into a knot (knotasp/closure.py): by an arc in
+        # the face of both ends, or by one above the whole rope, over these segments
+        "closure": "arc" if not over else "over",
+        "closure_over": [names[k] for k, _ in over],
     }
 
 
@@ -46,8 +49,11 @@ def render_text(d: dict, title: str | None = None) -> str:
         lines.append(f"    {f['id']:<4} {bound}" + (f"   <- {', '.join(here)}" if here else ""))
     lines.append("  ends       " + ", ".join(f"{e} in {fid}" for e, fid in d["ends"].items()))
     if d["ends"]:
+        k = len(d["closure_over"])
         lines.append("  closure    " + (
             f"by an arc in {d['ends']['E_l']}, the face of both ends (no crossing added)"
             if d["closure"] == "arc" else
-            "none: the ends lie in different faces, so no arc in one face closes it"))
+            f"by an arc above the whole rope from {d['ends']['E_r']} (E_r) to "
+            f"{d['ends']['E_l']} (E_l), over {', '.join(d['closure_over'])} "
+            f"({k} crossing{'s' if k > 1 else ''} added)"))
     return "\n".join(lines)

@@ -43,8 +43,9 @@ from __future__ import annotations
 import ast
 import re
 
+from .closure import closed_rope
 from .errors import KnotaspInputError
-from .planarity import KNOT_SIGN, end_faces, is_realizable
+from .planarity import KNOT_SIGN, is_realizable
 from .state import Passage, State
 
 FORMATS = ("paper", "ext-gauss", "gauss", "pd", "dt")
@@ -101,14 +102,11 @@ def from_ext_gauss(text: str) -> State:
 
 
 # -- closing and opening --------------------------------------------------------------------
-def _closable(state: State) -> None:
-    if state.n == 0:
-        return
-    ends = end_faces(state)
-    if ends["E_l"] != ends["E_r"]:
-        raise _bad("the ends lie in different faces, so the closed knot is not defined "
-                   "by an arc in one face (knotasp show names the face of each end); "
-                   "this version writes closed codes only for such ropes")
+def closed(state: State) -> State:
+    """The rope whose ends share a face and whose closure is ``state``'s
+    (:func:`knotasp.closure.closed_rope`: an arc in the face of both ends, or one
+    above the whole rope)."""
+    return closed_rope(state) if state.n else state
 
 
 def _cut(passages: list, cut: int, fmt: str) -> list:
@@ -120,7 +118,7 @@ def _cut(passages: list, cut: int, fmt: str) -> list:
 
 # -- signed Gauss (regina) ------------------------------------------------------------------
 def to_gauss(state: State) -> str:
-    _closable(state)
+    state = closed(state)
     return "".join(f"{'O' if p.layer == 'a' else 'U'}{p.crossing}"
                    f"{'+' if KNOT_SIGN[p.sign] > 0 else '-'}" for p in state.passages)
 
@@ -141,7 +139,7 @@ def from_gauss(text: str, cut: int = 0) -> State:
 # -- PD (KnotInfo, KnotTheory, spherogram) -------------------------------------------------------
 def pd_tuples(state: State) -> list[tuple[int, int, int, int]]:
     """The PD code of the closure as 4-tuples, one per crossing (by number)."""
-    _closable(state)
+    state = closed(state)
     m = len(state.passages)
     out = []
     for c, (p1, p2) in sorted(state.positions().items()):
@@ -219,7 +217,7 @@ def to_dt(state: State) -> str:
     1..2n; every crossing has an odd and an even number, and for the odd numbers
     1, 3, ... in turn the code gives the even partner, negative when the even
     passage is the over one."""
-    _closable(state)
+    state = closed(state)
     pos = state.positions()
     out = []
     for odd in range(1, len(state.passages) + 1, 2):

@@ -77,7 +77,9 @@ def _scalar_str(node, key, source) -> str:
 
 
 def _goal_knot(node, source) -> str | None:
-    """The knot name of ``goal: {knot: NAME}``, else None."""
+    """The knot name of ``goal: {knot: NAME}`` (or of ``goal: unknot``), else None."""
+    if isinstance(node, yaml.ScalarNode) and node.value.strip() == "unknot":
+        return "unknot"
     if isinstance(node, yaml.MappingNode):
         fields = {k.value: v for k, v in node.value}
         if set(fields) == {"knot"}:
@@ -222,11 +224,11 @@ CHECK_KNOT = 12
 
 def _check_knot(task: KnotTask) -> list[str]:
     """A warning when the initial state's closure is not the file's ``knot:``."""
+    from .closure import closing_path
     from .knot_names import identify, same_knot
-    from .planarity import end_faces
     s = task.initial
-    if s.n > CHECK_KNOT or (s.n and len(set(end_faces(s).values())) != 1):
-        return []  # too large to check at every load, or no closure in one face
+    if s.n + len(closing_path(s)) > CHECK_KNOT:
+        return []  # too large to check at every load
     found = identify(s)
     if same_knot(task.knot, found):
         return []

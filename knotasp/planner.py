@@ -116,13 +116,18 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     ``message=None`` (the same task, more time gone by)."""
     encoding = encoding or Encoding(KINDS)
     goals = list(goal) if isinstance(goal, (list, tuple)) else [goal]
-    goal = goals[0]  # alternative goals (by knot type) have one crossing count
+    # alternative goals (by knot type): the first stands for them where one state is
+    # needed (the horizon search, the crossing bound: the most crossings of any)
+    goal = goals[0] if len(goals) == 1 else max(goals, key=lambda g: g.n)
     if len(goals) > 1 and method == "horizon":
         raise KnotaspInputError("a goal by knot type (alternative goal states) is planned "
                                 "by the explicit search: use method auto or explicit",
                                 kind="usage")
     targets = [*via, goal]
-    why = impossible_reason(initial, targets, encoding)
+    # impossible when it is so for every goal (one of each crossing count)
+    reasons = [impossible_reason(initial, [*via, g], encoding)
+               for g in {g.n: g for g in goals}.values()]
+    why = reasons[0] if all(reasons) else None
     if why:
         raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
     if max_crossings is None:
@@ -207,10 +212,11 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
         prev = initial
         for target in targets:
             left = max_steps - (layers.N_t if layers else 0)
-            n_target = target[0].n if isinstance(target, list) else target.n
+            n_targets = [t.n for t in target] if isinstance(target, list) else [target.n]
             leg = fewest_transitions(prev, target, encoding, fixed,
                                      max_crossings=max_crossings, step=step,
-                                     shortest=bound.fewest_steps(prev.n, n_target),
+                                     shortest=min(bound.fewest_steps(prev.n, n)
+                                                  for n in set(n_targets)),
                                      max_steps=left,
                                      limit=state_limit if state_limit is not None else 1 << 62,
                                      progress=tell)

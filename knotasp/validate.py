@@ -178,7 +178,9 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
                               f"({vias[met]}) in order", None, seq)
     goals = task.goals or [task.goal]  # a goal by knot type: any opening of its diagram
     if not any(cur.same_as(g) for g in goals):
-        goal = f"{task.goal_knot} (any opening of its diagram)" if task.goal_knot else task.goal
+        from .knot_names import goal_meaning
+        goal = (f"{task.goal_knot} ({goal_meaning(task.goal_knot)})" if task.goal_knot
+                else task.goal)
         return Verdict(False, f"the plan ends at {cur}, not at the goal {goal}", None, seq)
     if grasps is None:
         return Verdict(True, f"valid: {_reach(len(operations))} the goal", None, seq)

@@ -9,8 +9,12 @@ from hypothesis import strategies as st
 
 import knotasp
 from conftest import ROOT
+import networkx as nx
+
+from knotasp.closure import closed_rope, closing_path, dual
 from knotasp.formats import from_code, pd_tuples, to_code
-from knotasp.planarity import end_faces
+from knotasp.knot_names import identify
+from knotasp.planarity import end_faces, is_realizable
 from test_bundled_knots import closure, reference
 from test_operations_properties import states
 
@@ -37,8 +41,11 @@ def test_extended_gauss_round_trip_is_exact(n, seed):
 def test_closed_codes_are_the_closure_regina_reads(s):
     s = s.renumbered()
     if not closable(s):
-        with pytest.raises(knotasp.KnotaspInputError, match="different faces"):
-            to_code(s, "pd")
+        # closed by an arc above the rope: PD and signed Gauss codes of that closure
+        pd = regina.Link.fromPD(pd_tuples(s))
+        gauss = regina.Link.fromSignedGauss(to_code(s, "gauss"))
+        assert pd.isClassical() and gauss.isClassical()
+        assert str(pd.jones()) == str(gauss.jones()) == str(closure(closed_rope(s)).jones())
         return
     own = str(closure(s).jones())
     if s.n:
@@ -102,11 +109,55 @@ def test_bad_codes_are_bad_input(cli, args, message):
     assert r.code == 2 and message in r.err and "Traceback" not in r.err, r.err
 
 
-def test_a_rope_whose_ends_lie_apart_has_no_closed_code(cli):
+def _other_paths(s, limit=6):
+    """Paths of the dual graph from E_r's face to E_l's face other than the closing
+    path, as closed_rope takes them."""
+    g, start, goal = dual(s)
+    out = []
+    for edges in nx.all_simple_edge_paths(g, start, goal, cutoff=6):
+        path, here = [], start
+        for u, v, key in edges:
+            data = g.edges[u, v, key]
+            path.append((data["segment"], data["left"] == here))
+            here = v if u == here else u
+        if path != closing_path(s):
+            out.append(path)
+        if len(out) == limit:
+            break
+    return out
+
+
+@SETTINGS
+@given(st.integers(1, 9), st.integers(1, 10 ** 6))
+def test_an_arc_above_the_rope_closes_it_whatever_its_path(n, seed):
+    """A rope whose ends lie in different faces is closed by an arc above it: the
+    closed rope is realizable with both ends in one face, and another path of the
+    arc (over other strands) gives the same knot, as regina computes it."""
+    s = random_state(n, seed).renumbered()
+    if closable(s):
+        assert closing_path(s) == [] and closed_rope(s) == s
+        return
+    c = closed_rope(s)
+    assert is_realizable(c) and closable(c)
+    base = s.canonical()   # the arc runs above the canonical form
+    assert c.n == s.n + len(closing_path(base))
+    assert closed_rope(s) == closed_rope(s.flipped()) == closed_rope(base, closing_path(base))
+    want = str(closure(c).jones())
+    for path in _other_paths(base):
+        other = closed_rope(base, path)
+        assert is_realizable(other) and closable(other)
+        assert str(closure(other).jones()) == want, path
+    # the same state seen from the other side is the same knot
+    assert identify(s).candidates == identify(s.flipped()).candidates
+
+
+def test_a_rope_whose_ends_lie_apart_is_closed_above_it(cli):
     s = knotasp.parse("E_l-C1+b-C2+a-C1+a-C2+b-E_r")
     assert not closable(s)
     r = cli("convert", "--from", "paper", "--to", "pd", s.notation())
-    assert r.code == 2 and "different faces" in r.err
+    assert r.code == 0 and len(r.out.split()) == 3   # one crossing added
+    assert regina.Link.fromPD(pd_tuples(s)).isClassical()
+    assert cli("identify", "--state", s.notation()).out.splitlines()[0] == "unknot"
 
 
 def mirror_jones(link):
@@ -165,6 +216,9 @@ def test_show_takes_a_code_and_says_how_the_rope_closes(cli):
     r = cli("show", "--code", "dt", "4 6 2")
     assert r.code == 0 and "closure    by an arc in F1, the face of both ends" in r.out
     r = cli("show", "--state", "E_l-C1+b-C2+a-C1+a-C2+b-E_r", "--format", "json")
-    assert r.json()["closure"] == "none"
+    assert r.json()["closure"] == "over" and r.json()["closure_over"] == ["L_{2a,1a}"]
+    r = cli("show", "--state", "E_l-C1+b-C2+a-C1+a-C2+b-E_r")
+    assert ("closure    by an arc above the whole rope from F3 (E_r) to F1 (E_l), over "
+            "L_{2a,1a} (1 crossing added)") in r.out
     r = cli("show", "--code", "pd", "X[1,2,3]")
     assert r.code == 2 and "4 arcs" in r.err

@@ -1,5 +1,6 @@
 """knotasp identify: the knot of a rope's closure, by its Jones polynomial (computed by
-knotasp's own state sum, checked against regina) and KnotInfo's table."""
+knotasp's own state sum, checked against regina) and its Alexander polynomial (checked
+against KnotInfo's), and KnotInfo's table."""
 
 import json
 import sys
@@ -12,7 +13,7 @@ import knotasp
 from conftest import ROOT
 from knotasp.formats import from_code, pd_tuples
 from knotasp.knot_names import identify, same_knot, table
-from knotasp.invariants import jones
+from knotasp.invariants import alexander, alexander_normal, jones
 from knotasp.planarity import end_faces
 from knotasp.resources import bundled_knots
 
@@ -67,8 +68,8 @@ def test_knotinfo_prime_knots_up_to_8_crossings_are_named_back():
         if len(r.candidates) > 1:
             ambiguous.append((k["name"], r.candidates))
     assert matched == len(knots) == 35
-    # the three knots of up to 8 crossings whose Jones polynomial a 10-crossing knot
-    # shares (KnotInfo's table, up to mirror images): said, not guessed
+    # the three knots of up to 8 crossings whose Jones and Alexander polynomials a
+    # 10-crossing knot shares (KnotInfo's table, up to mirror images): said, not guessed
     assert {name for name, _ in ambiguous} == {"5_1", "8_8", "8_16"}
     assert dict(ambiguous)["5_1"] == ["5_1", "10_132 mirror"]
 
@@ -82,8 +83,8 @@ def test_identify_on_the_command_line(cli, tmp_path):
     assert doc["invariants"]["jones"] == "t + t^3 - t^4"
     r = cli("identify", "square", "--format", "json")
     assert r.json()["knot"] == "3_1 left # 3_1 right" and r.json()["agrees"] is True
-    r = cli("identify", "--state", "E_l-C1+b-C2+a-C1+a-C2+b-E_r")
-    assert r.code == 2 and "different faces" in r.err
+    r = cli("identify", "--state", "E_l-C1+b-C2+a-C1+a-C2+b-E_r")   # ends apart
+    assert r.code == 0 and r.out.splitlines()[0] == "unknot"
     r = cli("identify")
     assert r.code == 2
 
@@ -120,7 +121,7 @@ def test_a_goal_by_knot_type(cli, tmp_path):
     assert r.code == 0, r.out
     g.write_text("initial: E_l-E_r\ngoal: {knot: 5_2}\n")
     r = cli("check-plan", g, plan_file)
-    assert r.code == 1 and "not at the goal 5_2 (any opening of its diagram)" in r.out
+    assert r.code == 1 and "not at the goal 5_2 (any opening of its table diagram)" in r.out
 
 
 def test_bad_knot_goals(cli, tmp_path):
@@ -134,3 +135,75 @@ def test_bad_knot_goals(cli, tmp_path):
     f.write_text("initial: E_l-E_r\ngoal: {knot: 4_1}\n")  # 4 openings: alternative goals
     r = cli("solve", f, "--method", "horizon")
     assert r.code == 2 and "explicit search" in r.err
+
+
+def _from_table_pd(k):
+    return from_code(k["pd"].replace("[[", "[(").replace("]]", ")]").replace("],[", "),("),
+                     "pd")
+
+
+def test_the_alexander_polynomial_is_knotinfo_s_for_every_table_knot():
+    """knotasp's own Alexander polynomial of each KnotInfo PD code (read as a rope and
+    closed again) is KnotInfo's, for all prime knots of up to 10 crossings."""
+    import database_knotinfo
+    from knotasp.data.make_knot_table import parse_jones
+    theirs = {k["name"]: alexander_normal(parse_jones(k["alexander_polynomial"]))
+              for k in database_knotinfo.link_list()
+              if k.get("crossing_number", "").isdigit() and "_" in k["name"]}
+    knots = [k for k in table()["knots"] if k["crossings"] >= 3]
+    assert len(knots) == 249
+    for k in knots:
+        assert alexander(_from_table_pd(k)) == theirs[k["name"]], k["name"]
+    assert alexander(knotasp.parse("E_l-C1+a-C1+b-E_r")) == {0: 1}
+    assert alexander(knotasp.load("granny").initial) == {-2: 1, -1: -2, 0: 3, 1: -2, 2: 1}
+
+
+def test_identify_shows_both_polynomials(cli):
+    doc = cli("identify", "figure-eight", "--format", "json").json()
+    assert doc["knot"] == "4_1"
+    assert doc["invariants"] == {"jones": "t^-2 - t^-1 + 1 - t + t^2",
+                                 "alexander": "-t^-1 + 3 - t"}
+    assert "  Alexander polynomial: -t^-1 + 3 - t" in cli("identify", "figure-eight").out
+
+
+def test_the_unknot_goal_is_every_state_of_at_most_2_crossings():
+    """goal: unknot stands for the states of at most 2 crossings whose closure is the
+    unknot: here every state that the rules reach from the straight rope without
+    passing 2 crossings (a closure above the rope could add crossings, but for
+    these it does not make a knot)."""
+    from knotasp.knot_names import openings, unknot_diagrams
+    g = knotasp.network("straight", ops="all", max_crossings=2)
+    reached = {d["state"].key() for _, d in g.nodes(data=True)}
+    assert {s.key() for s in openings("unknot")} == reached
+    assert len(reached) == 23
+    # with 3 crossings, the states whose closure is the unknot are a part of those
+    three = unknot_diagrams(3)
+    assert all(identify(s).knot == "unknot" for s in three)
+    g = knotasp.network("straight", ops="all", max_crossings=3)
+    states = [d["state"] for _, d in g.nodes(data=True)]
+    assert {s.key() for s in three} < {s.key() for s in states}
+    assert any(s.n == 3 for s in three)
+
+
+def test_untying_to_the_unknot_stops_at_the_first_unknotted_state(cli, tmp_path):
+    f = tmp_path / "untie.yaml"
+    f.write_text("name: untie\ninitial: E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r\n"
+                 "goal: unknot\nfixed: [left]\n")
+    doc = cli("solve", f, "--format", "json").json()
+    assert doc["N_t"] == 1 and doc["goal_knot"] == "unknot"
+    last = knotasp.parse(doc["plans"][0]["states"][-1])
+    assert last.n == 2 and identify(last).knot == "unknot"
+    out = cli("solve", f).out
+    assert "goal: unknot, any state of at most 2 crossings whose closure is the " \
+           "unknot; reached E_l-C1+a-C2+b-C1+b-C2+a-E_r" in out
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps(doc))
+    assert cli("check-plan", f, plan).code == 0
+    # the same as {knot: unknot} and as --goal-knot unknot, from any task
+    f2 = tmp_path / "untie2.yaml"
+    f2.write_text(f.read_text().replace("goal: unknot", "goal: {knot: unknot}"))
+    assert cli("solve", f2, "--format", "json").json()["N_t"] == 1
+    doc = cli("solve", "stevedore", "--goal-knot", "unknot", "--format", "json").json()
+    assert identify(knotasp.parse(doc["plans"][0]["states"][-1])).knot == "unknot"
+    # raveling alone reaches the straight rope from one crossing, one of the goals
+    assert cli("solve", "kink", "--goal-knot", "unknot", "--ops", "raveling").code == 0

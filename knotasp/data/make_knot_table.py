@@ -5,8 +5,9 @@
 Source: the KnotInfo database (Livingston and Moore, knotinfo.math.indiana.edu) as
 the database-knotinfo package gives it, the version recorded in the table.  For every
 prime knot of at most MAX_CROSSINGS crossings: its name, its crossing number, whether
-it is amphicheiral (the same as its mirror image), its PD code, and the Jones
-polynomial of KnotInfo's diagram, as {exponent of t: coefficient}.
+it is amphicheiral (the same as its mirror image), its PD code, the Jones
+polynomial of KnotInfo's diagram, as {exponent of t: coefficient}, and its Alexander
+polynomial, made symmetric with Delta(1) = 1 (knotasp.invariants.alexander_normal).
 """
 
 from __future__ import annotations
@@ -17,11 +18,14 @@ from pathlib import Path
 
 import database_knotinfo
 
+from knotasp.invariants import alexander_normal
+
 MAX_CROSSINGS = 10
 
 
 def parse_jones(text: str) -> dict:
-    """KnotInfo's writing of a Laurent polynomial in t, e.g. 't^(-2)-t^(-1)+ 1-t+ t^2'."""
+    """KnotInfo's writing of a Laurent polynomial in t, e.g. 't^(-2)-t^(-1)+ 1-t+ t^2'
+    (its Jones and its Alexander polynomials)."""
     out: dict = {}
     for sign, coef, power in re.findall(r"([+-]?)\s*(\d*)\*?(t(?:\^\(?-?\d+\)?)?)?",
                                         text.replace(" ", "")):
@@ -48,7 +52,9 @@ def main() -> None:
                       "amphicheiral": "amphicheiral" in symmetry,
                       "pd": k["pd_notation"],
                       "jones": {str(e): c for e, c in sorted(parse_jones(
-                          k["jones_polynomial"]).items())}})
+                          k["jones_polynomial"]).items())},
+                      "alexander": {str(e): c for e, c in sorted(alexander_normal(
+                          parse_jones(k["alexander_polynomial"])).items())}})
     table = {"source": "KnotInfo (knotinfo.math.indiana.edu), through the "
                        f"database-knotinfo package {database_knotinfo.version()}",
              "max_crossings": MAX_CROSSINGS, "knots": knots}

@@ -77,13 +77,15 @@ class Ball:
                 self.levels[0].append(k)
 
 
-def _window(n_other: int, remaining: int, step: int | None, max_crossings: int):
+def _window(n_other, remaining: int, step: int | None, max_crossings: int):
     """The crossing counts a successor may have when ``remaining`` transitions are
-    left after it to reach a state of ``n_other`` crossings: within ``step`` x
-    remaining of it (``step=None``: no such bound), and at most ``max_crossings``."""
+    left after it to reach a state of ``n_other`` crossings (a number, or the
+    ``(fewest, most)`` of alternative goals): within ``step`` x remaining of it
+    (``step=None``: no such bound), and at most ``max_crossings``."""
+    lo, hi = n_other if isinstance(n_other, tuple) else (n_other, n_other)
     if step is None:
         return 0, max_crossings
-    return max(0, n_other - step * remaining), min(max_crossings, n_other + step * remaining)
+    return max(0, lo - step * remaining), min(max_crossings, hi + step * remaining)
 
 
 #: states in the first clingo call of a level; later calls are sized to take about
@@ -168,7 +170,7 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
                        max_steps: int, limit: int = STATE_LIMIT, progress=None
                        ) -> Layers | None:
     """The fewest transitions from ``initial`` to ``goal`` (a state, or a list of
-    alternative goals of one crossing count: any of them is the goal) and the shortest-path
+    alternative goals: any of them is the goal) and the shortest-path
     network; ``None`` if no plan has at most ``max_steps`` transitions.  ``step``:
     the most crossings one transition changes (``None``: unknown, no pruning);
     ``shortest``: no plan is shorter (from the same bound).  Raises
@@ -190,8 +192,8 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
         def tick():
             progress(length, time.perf_counter() - start)
     goals = [g.renumbered() for g in goal] if isinstance(goal, list) else [goal.renumbered()]
-    goal = goals[0]  # every alternative goal has its crossing count (checked by the caller)
     goal_keys = {g.key() for g in goals}
+    goal_n = (min(g.n for g in goals), max(g.n for g in goals))   # their crossing counts
     stats["lengths"] = []  # per length tried: states expanded, seconds, found or not
     for length in range(shortest, max_steps + 1):
         if progress:
@@ -205,7 +207,7 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
         # per state than a forward raveling one) until the depths add up to length
         while len(fwd.levels) - 1 + (len(bwd.levels) - 1 if bwd else 0) < length:
             if bwd is None or fwd.cost() <= bwd.cost():
-                _grow(fwd, goal.n, lambda d: length - d, step, max_crossings, fixed,
+                _grow(fwd, goal_n, lambda d: length - d, step, max_crossings, fixed,
                       limit, total, stats, tick)
             else:
                 _grow(bwd, initial.n, lambda d: length - d, step, max_crossings, fixed,
