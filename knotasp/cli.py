@@ -645,8 +645,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--to", dest="target", required=True, choices=FORMATS,
                     help="the format to write")
     sp.add_argument("--cut", type=int, metavar="K",
-                    help="where a closed code is cut open: gauss, before its passage K "
-                         "(from 0; default 0); pd, in arc K (default: the last arc)")
+                    help="where a closed code is cut open: gauss and dt, before its "
+                         "passage K (from 0; default 0); pd, in arc K (default: the last "
+                         "arc)")
     fmt(sp)
     sp.set_defaults(func=cmd_convert)
 

@@ -231,8 +231,9 @@ def to_dt(state: State) -> str:
     return " ".join(map(str, out))
 
 
-def from_dt(text: str) -> State:
-    """A rope from a DT code, cut open before passage 1.  A DT code does not give
+def from_dt(text: str, cut: int = 0) -> State:
+    """A rope from a DT code, cut open before passage 1 (before passage ``cut`` + 1,
+    counted from 0 as for ``gauss``).  A DT code does not give
     the crossings' types: those of a planar diagram are found by trying every
     assignment (the first crossing's type is fixed: the other choice is the mirror
     image of the projection, the same diagram seen in a mirror, so the knot may come
@@ -261,7 +262,8 @@ def from_dt(text: str) -> State:
                     for c, over in (where[q] for q in range(1, 2 * n + 1))]
         state = State(tuple(passages)).renumbered()
         if is_realizable(state):
-            return state
+            # cut elsewhere: the closed diagram is planar, so every opening is a rope
+            return State(tuple(_cut(list(state.passages), cut, "dt"))).renumbered()
     raise _bad("the DT code is not planar: no knot diagram has it")
 
 
@@ -278,7 +280,7 @@ def from_code(text: str, fmt: str, cut: int | None = None) -> State:
     if fmt == "pd":
         return from_pd(text, cut)
     if fmt == "dt":
-        return from_dt(text)
+        return from_dt(text, cut or 0)
     raise KnotaspInputError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}",
                             kind="usage", token=fmt)
 

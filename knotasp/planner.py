@@ -116,13 +116,9 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     ``message=None`` (the same task, more time gone by)."""
     encoding = encoding or Encoding(KINDS)
     goals = list(goal) if isinstance(goal, (list, tuple)) else [goal]
-    # alternative goals (by knot type): the first stands for them where one state is
-    # needed (the horizon search, the crossing bound: the most crossings of any)
+    # alternative goals (by knot type): the one of most crossings stands for them
+    # where one state is needed (the default crossing bound)
     goal = goals[0] if len(goals) == 1 else max(goals, key=lambda g: g.n)
-    if len(goals) > 1 and method == "horizon":
-        raise KnotaspInputError("a goal by knot type (alternative goal states) is planned "
-                                "by the explicit search: use method auto or explicit",
-                                kind="usage")
     targets = [*via, goal]
     # impossible when it is so for every goal (one of each crossing count)
     reasons = [impossible_reason(initial, [*via, g], encoding)
@@ -143,14 +139,12 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         with no_cyclic_gc():  # bulk reading of moves: no reference cycles to collect
             found = _explicit(initial, legs, encoding, fixed, max_steps, max_crossings,
                               bound, grasps, plans, grasp_facts, mode, progress,
-                              state_limit if method == "auto" and len(goals) == 1 else None)
+                              state_limit if method == "auto" else None)
         if found is not None:
             return found
-        if len(goals) > 1:
-            raise NoPlanError("no plan to any of the goal states with at most "
-                              f"manipulators={grasp_facts['manipulators']}",
-                              kind="manipulator-limit")
-    if direction == "auto" and backwards(encoding):
+    if len(goals) > 1:   # alternative goals (goal.lp's alternative/2), planned forwards
+        targets = [*via, goals]
+    elif direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
         inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
                                         key=KINDS.index)))
@@ -259,9 +253,8 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
     if not found:
         return None  # every plan of N_t breaks the manipulator limit
     out = [with_grasps(p, gm, cost) for p, gm, cost in found]
-    if len(out) < plans and not stopped and not any(isinstance(t, list) for t in targets):
-        # more plans than N_t has: the horizon search goes on from N_t + 1 (not for
-        # alternative goals, which only the explicit search plans)
+    if len(out) < plans and not stopped:
+        # more plans than N_t has: the horizon search goes on from N_t + 1
         try:
             more, log2 = search(initial, targets, encoding, fixed, max_steps, max_crossings,
                                 mode, progress, grasp=True, plans=plans - len(out),

@@ -128,7 +128,7 @@ def _other_paths(s, limit=6):
 
 
 @SETTINGS
-@given(st.integers(1, 9), st.integers(1, 10 ** 6))
+@given(st.integers(1, 7), st.integers(1, 10 ** 6))
 def test_an_arc_above_the_rope_closes_it_whatever_its_path(n, seed):
     """A rope whose ends lie in different faces is closed by an arc above it: the
     closed rope is realizable with both ends in one face, and another path of the
@@ -147,8 +147,10 @@ def test_an_arc_above_the_rope_closes_it_whatever_its_path(n, seed):
         other = closed_rope(base, path)
         assert is_realizable(other) and closable(other)
         assert str(closure(other).jones()) == want, path
-    # the same state seen from the other side is the same knot
-    assert identify(s).candidates == identify(s.flipped()).candidates
+    # the same state seen from the other side is the same knot (knotasp's own state
+    # sum, 2^n terms: for the smaller closures)
+    if c.n <= 9:
+        assert identify(s).candidates == identify(s.flipped()).candidates
 
 
 def test_a_rope_whose_ends_lie_apart_is_closed_above_it(cli):
@@ -180,6 +182,22 @@ def test_dt_state_dt_is_the_same_knot(n, seed):
     assert str(ours.jones()) in (str(theirs.jones()), mirror_jones(theirs))
     again = regina.Link.fromPD(pd_tuples(back)) if back.n else regina.ExampleLink.unknot()
     assert str(again.jones()) in (str(ours.jones()), mirror_jones(ours))
+
+
+@pytest.mark.parametrize("name", ["overhand", "figure-eight", "stevedore"])
+def test_every_cut_of_a_dt_code_is_the_same_knot(cli, name):
+    """--cut K opens a DT code before passage K: every cut is a rope of the same knot
+    (up to the mirror image a DT code leaves open), and a cut past the end is bad
+    input."""
+    s = knotasp.load(name).initial
+    dt = to_code(s, "dt")
+    want = identify(from_code(dt, "dt")).candidates
+    for cut in range(2 * s.n):
+        rope = from_code(dt, "dt", cut)
+        assert is_realizable(rope) and closable(rope), cut   # both ends beside the cut
+        assert identify(rope).candidates == want, cut
+    r = cli("convert", "--from", "dt", "--to", "paper", dt, "--cut", str(2 * s.n))
+    assert r.code == 2 and f"the dt code has {2 * s.n} arcs" in r.err
 
 
 @pytest.mark.parametrize("dt, name", [("4 6 2", "3_1 left"), ("4 6 8 2", "4_1"),

@@ -132,9 +132,6 @@ def test_bad_knot_goals(cli, tmp_path):
     f.write_text("initial: E_l-E_r\ngoal: {knot: 5_2 left}\n")
     r = cli("solve", f)
     assert r.code == 2 and "trefoils only" in r.err
-    f.write_text("initial: E_l-E_r\ngoal: {knot: 4_1}\n")  # 4 openings: alternative goals
-    r = cli("solve", f, "--method", "horizon")
-    assert r.code == 2 and "explicit search" in r.err
 
 
 def _from_table_pd(k):
@@ -207,3 +204,38 @@ def test_untying_to_the_unknot_stops_at_the_first_unknotted_state(cli, tmp_path)
     assert identify(knotasp.parse(doc["plans"][0]["states"][-1])).knot == "unknot"
     # raveling alone reaches the straight rope from one crossing, one of the goals
     assert cli("solve", "kink", "--goal-knot", "unknot", "--ops", "raveling").code == 0
+
+
+@pytest.mark.parametrize("goal, initial, fixed, n_t, bound", [
+    ("unknot", "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r", ["left"], 1, 3),
+    ("{knot: 3_1 left}", "E_l-E_r", [], 3, 3),
+    ("{knot: 4_1}", "E_l-E_r", [], 3, 4)])
+def test_both_searches_plan_to_alternative_goals(cli, tmp_path, goal, initial, fixed, n_t,
+                                                 bound):
+    """A goal by knot type is a set of alternative goals: the explicit search and the
+    horizon search (goal.lp's alternative/2) find the same N_t, and each plan ends at
+    one of them and passes check-plan."""
+    f = tmp_path / "task.yaml"
+    f.write_text(f"name: task\ninitial: {initial}\ngoal: {goal}\nfixed: {fixed}\n")
+    goals = {g.key() for g in knotasp.load(f).goals}
+    for method in ("explicit", "horizon"):
+        doc = cli("solve", f, "--method", method, "--max-crossings", bound, "--format",
+                  "json").json()
+        assert doc["N_t"] == n_t and doc["method"] == method
+        assert knotasp.parse(doc["plans"][0]["states"][-1]).key() in goals
+        plan = tmp_path / f"{method}.json"
+        plan.write_text(json.dumps(doc))
+        assert cli("check-plan", f, plan).code == 0, method
+
+
+def test_no_ranked_plan_passes_a_goal_before_its_end():
+    """With alternative goals a longer plan could meet one goal and go on to another;
+    such a plan could stop at the first, so it is never ranked (goal.lp)."""
+    task = knotasp.loads("name: u\ninitial: E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r\n"
+                         "goal: unknot\nfixed: [left]\n")
+    goals = {g.key() for g in task.goals}
+    result = knotasp.plan(task.initial, task.goals, fixed=task.fixed, plans=5)
+    assert result.plans and result.plans[0].N_t == 1
+    for p in result.plans:
+        assert p.states[-1].key() in goals
+        assert not any(s.key() in goals for s in p.states[:-1]), p.operations

@@ -6,9 +6,17 @@
 %   t_layer(I,P,L)       ... position P has layer L
 %   t_sign(I,P,G)        ... position P is a passage of a crossing of type G
 %   goal(G)              target G is the goal, the last one
+%   alternative(G,J)     (a goal by knot type) the goal G is met by any of the targets
+%                        J > G: G itself then has no target/2 facts, each J has them
 % A state is a target when they agree after renumbering, or after renumbering and
 % flipping every layer (docs/model.md section 2): the same pairs of positions, the same
 % types at each position, and the same layers or all the opposite ones.
+
+#program base.
+
+% goal_len(G,M): the goal G (or one of its alternatives) has M passages
+goal_len(G,M) :- goal(G), target(G,M).
+goal_len(G,M) :- goal(G), alternative(G,J), target(J,M).
 
 #program target(t).
 
@@ -22,11 +30,13 @@ layers_differ(t,I,flipped) :- t_layer(I,P,L), at(t,P,_,L).
 % meets(t,I): the state at t is target I
 meets(t,I) :- target(I,M), len(t,M), not mismatch(t,I), not layers_differ(t,I,same).
 meets(t,I) :- target(I,M), len(t,M), not mismatch(t,I), not layers_differ(t,I,flipped).
+meets(t,G) :- alternative(G,J), meets(t,J).
 
-% reached(t,I): targets 1..I have been met in order at steps 0..t
+% reached(t,I): targets 1..I have been met in order at steps 0..t (the goal's
+% alternatives are not targets of their own in that order)
 reached(t,0).
 reached(t,I) :- reached(t-1,I), t > 0.
-reached(t,I) :- reached(t,I-1), meets(t,I).
+reached(t,I) :- reached(t,I-1), meets(t,I), goal(G), I <= G.
 
 % ---- Test: a shortest plan never comes back to a state ---------------------------
 % A plan that meets the same state twice with the same targets met in between can
@@ -53,10 +63,16 @@ differ(T,t,flipped) :- at(T,P,C,L), flip(L,L2), not at(t,P,C,L2), T < t.
 #external query(t).
 :- query(t), goal(G), not meets(t,G).
 :- query(t), goal(G), not reached(t,G).
+% A plan that meets the goal (one of its alternatives) after every via, before its
+% last step, could stop there: it is not a plan of its horizon (for one goal state the
+% no-return test above already says so).
+:- query(t), goal(G), meets(T,G), reached(T,G-1), T < t.
 
 % ---- Test (redundant): the goal's crossings are within reach ----------------------
 % change_bound(D): no operation changes the walk by more than D passages (bound.lp;
 % no fact, no such test).  At step T the state is then at most D*(t-T) passages away
 % from the goal.  Implied by the goal test, but known to the solver early.
-:- query(t), goal(G), target(G,MG), len(T,M), T = 0..t, change_bound(D),
-   |M - MG| > D*(t-T).
+% within(t,T): at step T the state is within reach of the goal (of one alternative)
+within(t,T) :- goal(G), goal_len(G,MG), len(T,M), T = 0..t, change_bound(D),
+               |M - MG| <= D*(t-T).
+:- query(t), len(T,_), T = 0..t, change_bound(_), not within(t,T).

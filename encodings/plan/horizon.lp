@@ -54,8 +54,8 @@ last_state(h,h).
 % crossings than the initial state, the operations that delete the most are tried
 % first; when it has more, those that add the most.
 % toward(fewer|more): the goal has fewer / more crossings than the initial state
-toward(fewer) :- goal(G), target(G,MG), len(0,M), MG < M.
-toward(more)  :- goal(G), target(G,MG), len(0,M), MG > M.
+toward(fewer) :- goal(G), goal_len(G,MG), len(0,M), MG < M.
+toward(more)  :- goal(G), goal_len(G,MG), len(0,M), MG > M.
 % deletes(T,O,N) / adds(T,O,N): operation O of the state at T deletes / adds N crossings
 deletes(t-1,O,N) :- op(t-1,O,_,_), toward(fewer), N = #count{ C : del(t-1,O,C) }, N > 0.
 adds(t-1,O,N)    :- op(t-1,O,_,_), toward(more), N = #count{ X : new_sign(t-1,O,X,_) }, N > 0.

@@ -43,7 +43,7 @@ def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_
     plans are taken best first (clingo optimization, each found plan then excluded)
     until ``plans`` are found or the horizon has no more.  Returns the found plans as
     ``(states, done, grasps, cost)`` and the log of horizons."""
-    goal = targets[-1]
+    goals = targets[-1] if isinstance(targets[-1], list) else [targets[-1]]
     facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
     facts += bound.facts()
     log: list[dict] = []
@@ -56,7 +56,7 @@ def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_
     graded_from = None  # the first horizon whose grasps are grounded
     states_only: list = []  # the model of crossing states found at graded_from
     # no plan is shorter: the given minimum, or what the crossing-count bound allows
-    shortest = max(min_horizon, bound.fewest_steps(initial.n, goal.n))
+    shortest = max(min_horizon, min(bound.fewest_steps(initial.n, g.n) for g in goals))
     found: list = []
     for h in range(max_steps + 1):
         if progress and h >= shortest:

@@ -26,15 +26,24 @@ def default_max_crossings(initial: State, targets) -> int:
 
 def problem_facts(initial: State, targets: list[State], fixed, max_crossings: int,
                   grasped=(), manipulators: int | None = None) -> list[str]:
-    """Facts of a planning problem: the state at 0, the targets in order, fixed ends,
+    """Facts of a planning problem: the state at 0, the targets in order (the last,
+    the goal, may be a list of alternative goals), fixed ends,
     the crossing bound, the initial grasps (segment numbers of ``initial``) and the
     manipulator limit."""
     facts = fixed_facts(fixed)
     facts.append(f"max_len({2 * max_crossings}).")
     state_facts(0, initial.renumbered(), facts)
-    for i, s in enumerate(targets, start=1):
+    *vias, goal = targets
+    for i, s in enumerate(vias, start=1):
         target_facts(i, s, facts)
-    facts.append(f"goal({len(targets)}).")
+    g = len(targets)
+    if isinstance(goal, list):   # alternative goals: targets g+1, g+2, ... (goal.lp)
+        for j, s in enumerate(goal, start=g + 1):
+            target_facts(j, s, facts)
+            facts.append(f"alternative({g},{j}).")
+    else:
+        target_facts(g, goal, facts)
+    facts.append(f"goal({g}).")
     facts.extend(f"grasped({k})." for k in grasped)
     if manipulators is not None:
         facts.append(f"manipulators({manipulators}).")
