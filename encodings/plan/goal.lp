@@ -63,16 +63,19 @@ differ(T,t,flipped) :- at(T,P,C,L), flip(L,L2), not at(t,P,C,L2), T < t.
 #external query(t).
 :- query(t), goal(G), not meets(t,G).
 :- query(t), goal(G), not reached(t,G).
-% A plan that meets the goal (one of its alternatives) after every via, before its
+% With alternative goals, a plan that meets one of them after every via, before its
 % last step, could stop there: it is not a plan of its horizon (for one goal state the
 % no-return test above already says so).
-:- query(t), goal(G), meets(T,G), reached(T,G-1), T < t.
+:- query(t), goal(G), alternative(G,_), meets(T,G), reached(T,G-1), T < t.
 
 % ---- Test (redundant): the goal's crossings are within reach ----------------------
 % change_bound(D): no operation changes the walk by more than D passages (bound.lp;
 % no fact, no such test).  At step T the state is then at most D*(t-T) passages away
 % from the goal.  Implied by the goal test, but known to the solver early.
-% within(t,T): at step T the state is within reach of the goal (of one alternative)
-within(t,T) :- goal(G), goal_len(G,MG), len(T,M), T = 0..t, change_bound(D),
-               |M - MG| <= D*(t-T).
-:- query(t), len(T,_), T = 0..t, change_bound(_), not within(t,T).
+:- query(t), goal(G), target(G,MG), len(T,M), T = 0..t, change_bound(D),
+   |M - MG| > D*(t-T).
+% within(t,T): at step T the state is within reach of one of the alternative goals
+within(t,T) :- goal(G), alternative(G,J), target(J,MG), len(T,M), T = 0..t,
+               change_bound(D), |M - MG| <= D*(t-T).
+:- query(t), goal(G), alternative(G,_), len(T,_), T = 0..t, change_bound(_),
+   not within(t,T).
