@@ -52,6 +52,7 @@ def best(f, *a, runs=3):
 
 
 def draw_table():
+    import statistics
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -70,6 +71,25 @@ def draw_table():
             save(draw_state(g), io.BytesIO(), "png")
             tp = time.perf_counter() - t0
             print(f"| random {n}, seed {seed} ({g.method}) | {t:.3f} | {tp:.3f} |", flush=True)
+    # the orthogonal layout against Tutte's (the layout used without spherogram), on
+    # the same 20 random states (seeds 1-20) of each size, one run each
+    print("\n| crossings | layout | mean s | max s | layouts used | smallest crossing "
+          "angle: median, min |")
+    print("|---|---|---|---|---|---|")
+    for n in (6, 12, 16):
+        for layout in ("auto", "tutte"):
+            times, angles, used = [], [], {}
+            for seed in range(1, 21):
+                state = random_state(n, seed)
+                t0 = time.perf_counter()
+                g = geometry(state, layout=layout)
+                times.append(time.perf_counter() - t0)
+                angles.append(g.min_angle)
+                used[g.method] = used.get(g.method, 0) + 1
+            name = "orthogonal" if layout == "auto" else "Tutte"
+            print(f"| {n} | {name} | {statistics.mean(times):.3f} | {max(times):.3f} | "
+                  f"{', '.join(f'{k} {v}' for k, v in sorted(used.items()))} | "
+                  f"{statistics.median(angles):.0f}°, {min(angles):.0f}° |", flush=True)
 
 
 if __name__ == "__main__":

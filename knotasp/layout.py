@@ -1,6 +1,11 @@
 """A state's geometry: the rope as a curve of 3-D points whose projection is the
 state's diagram.
 
+With spherogram installed (the ``draw`` extra), the rope is first drawn on a grid by
+its orthogonal layout (:mod:`knotasp.orthogonal`): every crossing a right angle.
+Where that is not available, or does not read back as the state (the check below),
+the layout is Tutte's:
+
 1. The diagram is the planar embedding of the state's rotation system
    (:func:`knotasp.planarity.embedding`: crossings, the two ends, and two vertices
    on every segment).
@@ -59,8 +64,9 @@ class Geometry:
     #: the corner-cutting rounds the curve kept (fewer when more would have made
     #: the curve touch itself)
     smoothing: int = 0
-    #: the layout that gave it: "tutte+" (Tutte's, each crossing's neighbours then
-    #: spread a quarter turn apart), "tutte", or "grid" where those do not read back
+    #: the layout that gave it: "orthogonal" (spherogram's grid layout, with the
+    #: ``draw`` extra), "tutte+" (Tutte's, each crossing's neighbours then spread a
+    #: quarter turn apart), "tutte", or "grid" where those do not read back
     method: str = "tutte+"
 
     def to_json(self) -> dict:
@@ -180,9 +186,23 @@ def _chaikin(np, pts, keep, rounds):
     return pts, keep
 
 
-def geometry(state: State, smoothing: int = SMOOTHING) -> Geometry:
-    """The rope of ``state`` as a curve (see the module's description)."""
+def geometry(state: State, smoothing: int = SMOOTHING, layout: str = "auto") -> Geometry:
+    """The rope of ``state`` as a curve (see the module's description); ``layout=
+    "tutte"`` skips the orthogonal layout (for comparison)."""
     state = state.renumbered()
+    from . import orthogonal
+    got = orthogonal.polyline(state) if layout == "auto" else None
+    if got is not None:   # spherogram's orthogonal layout, seen from either side
+        base, flags, crossing_at = got
+        for up, height in ((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)):
+            b = base.copy()
+            b[:, 1] *= up
+            b[:, 2] *= height
+            g = _finish(state, b, flags, smoothing,
+                        {c: (x, up * y) for c, (x, y) in crossing_at.items()})
+            if g is not None:
+                g.method = "orthogonal"
+                return g
     for method in ("tutte+", "tutte", "grid"):
         pos = _positions(state, method.rstrip("+"))
         if method.endswith("+"):
@@ -264,7 +284,6 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str,
     (``"corner"``), the strands turned apart to MIN_ANGLE with ``widen``; None if it
     does not read back as ``state``."""
     np = numpy_module()
-    from .curve import state_from_curve
     m = len(state.passages)
     directions = _directions(np, state, pos, widen)
 
@@ -309,8 +328,15 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str,
             for w in (("h", p, 0), *(("m", p, i) for i in range(1, EXTRA + 1)), ("h", p, 1)):
                 pts.append((*pos[w], 0.0))
                 keep.append(False)
-    base = np.array(pts, dtype=float)
-    flags = np.array(keep)
+    return _finish(state, np.array(pts, dtype=float), np.array(keep), smoothing, crossing_at)
+
+
+def _finish(state: State, base, flags, smoothing: int, crossing_at: dict) -> Geometry | None:
+    """The polyline ``base`` (N x 3; ``flags``: points corner cutting keeps) rounded
+    by ``smoothing`` rounds of corner cutting, or fewer, as far as it still reads back
+    as ``state``; None if not even the polyline does."""
+    np = numpy_module()
+    from .curve import state_from_curve
     for rounds in sorted({smoothing, 0}, reverse=True):  # rounded, else as laid out
         curve, _ = _chaikin(np, base, flags, rounds)
         try:

@@ -33,7 +33,8 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
     g = state if isinstance(state, Geometry) else geometry(state)
     s = g.state
     if ax is None:
-        fig, ax = plt.subplots(figsize=(4, 4))
+        side = 4.0 + 0.3 * max(0, s.n - 4)   # more crossings, a larger picture
+        fig, ax = plt.subplots(figsize=(side, side))
     else:
         fig = ax.figure
     pts = g.points
@@ -57,9 +58,10 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                     solid_capstyle="round")
     if labels:
         sign = {p.crossing: p.sign for p in s.passages}
-        for c, (x, y) in g.crossings.items():
-            ax.annotate(f"C{c}{sign[c]}", (x, y), xytext=(7, 7), textcoords="offset points",
-                        fontsize=9, color="#444", zorder=5)
+        place = _LabelPlacer(np, xy, list(g.crossings.values()), 0.045 * span)
+        for c, (x, y) in sorted(g.crossings.items()):
+            ax.annotate(f"C{c}{sign[c]}", place((x, y)), fontsize=9, color="#444",
+                        ha="center", va="center", zorder=5)
         for end, p in (("E_l", xy[0]), ("E_r", xy[-1])):
             side = "left" if end == "E_l" else "right"
             ax.plot(*p, "o", color=ROPE, ms=5, zorder=5)
@@ -67,8 +69,8 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                 ax.add_patch(plt.Rectangle((p[0] - 0.04 * span, p[1] - 0.04 * span),
                                            0.08 * span, 0.08 * span, hatch="////",
                                            fill=False, color="#666", zorder=5))
-            ax.annotate(end, p, xytext=(-14, -14), textcoords="offset points", fontsize=9,
-                        color="#222", zorder=5)
+            ax.annotate(end, place(p, far=1.3), fontsize=9, color="#222", ha="center",
+                        va="center", zorder=5)
     if segments:
         centre = xy.mean(axis=0)
         for k, (a, b) in g.segments.items():
@@ -94,6 +96,35 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
     if title:
         ax.set_title(title, fontsize=9)
     return fig
+
+
+class _LabelPlacer:
+    """Where to put a label next to a point: of the eight places around it (the four
+    diagonals, then the four sides), the one farthest from the rope, the crossings
+    and the labels placed so far."""
+
+    def __init__(self, np, rope, crossings, step: float):
+        self.np = np
+        self.rope = rope[:: max(1, len(rope) // 600)]
+        self.taken = [np.asarray(c, float) for c in crossings]
+        self.step = step
+
+    def __call__(self, point, far: float = 1.0):
+        np = self.np
+        p = np.asarray(point, float)
+        r = self.step * far
+        dirs = [(1, 1), (-1, 1), (1, -1), (-1, -1), (1.4, 0), (-1.4, 0), (0, 1.4), (0, -1.4)]
+        best, score = None, -1.0
+        for dx, dy in dirs:
+            q = p + r * np.array([dx, dy])
+            near_rope = float(np.min(np.linalg.norm(self.rope - q, axis=1)))
+            others = [float(np.linalg.norm(t - q)) for t in self.taken
+                      if float(np.linalg.norm(t - p)) > 1e-9]
+            s = min([near_rope * 2, *others]) if others else near_rope * 2
+            if s > score + 1e-9:
+                best, score = q, s
+        self.taken.append(best)
+        return tuple(best)
 
 
 def save(fig, out, fmt: str | None = None) -> None:

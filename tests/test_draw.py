@@ -23,8 +23,8 @@ sys.path.insert(0, str(ROOT / "bench"))
 from network_bench import random_state  # noqa: E402
 
 
-def round_trip(s):
-    g = geometry(s)
+def round_trip(s, layout="auto"):
+    g = geometry(s, layout=layout)
     # through the JSON of `knotasp draw --format json`
     points = json.loads(json.dumps(g.to_json()))["points"]
     assert state_from_curve(points).passages == s.renumbered().passages
@@ -41,6 +41,33 @@ def test_a_random_state_of_up_to_12_crossings_draws_as_itself(n, seed):
 @given(states(max_ops=3))
 def test_small_states_with_loops_draw_as_themselves(s):
     round_trip(s)
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(1, 9), st.integers(1, 10 ** 6))
+def test_tutte_s_layout_still_draws_a_state_as_itself(n, seed):
+    """The layout used without spherogram, or where the orthogonal one does not fit."""
+    assert round_trip(random_state(n, seed), layout="tutte").method in ("tutte+", "tutte",
+                                                                         "grid")
+
+
+@pytest.mark.skipif(not __import__("knotasp.orthogonal").orthogonal.available(),
+                    reason="spherogram is not installed")
+def test_the_orthogonal_layout_crosses_at_right_angles_the_same_way_every_run():
+    """With spherogram every crossing is at a right angle, up to 16 crossings, and a
+    state is drawn alike in separate processes (spherogram's own choices follow the
+    order of its objects, not their addresses)."""
+    import subprocess
+    for n in (4, 12, 16):
+        for seed in (1, 2, 3):
+            g = round_trip(random_state(n, seed))
+            assert g.method == "orthogonal" and g.min_angle > 89.9, (n, seed)
+    code = ("import sys; sys.path.insert(0, 'bench'); from network_bench import "
+            "random_state; from knotasp.layout import geometry; "
+            "print(geometry(random_state(12, 3)).points.round(9).tobytes().hex())")
+    runs = {subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                           text=True, check=True).stdout for _ in range(2)}
+    assert len(runs) == 1
 
 
 @pytest.mark.parametrize("name", bundled_knots())
