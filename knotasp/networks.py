@@ -49,9 +49,13 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
     states = [start]
     # first[v]: the first layer of state v as stored (its orientation)
     first = [start.passages[0].layer if start.passages else None]
-    # edges[(u, v, type)]: [kind, operation names, whether each one's result is the
-    # stored state v flipped]; put into the graph at the end
-    edges: dict[tuple, list] = {}
+    # the transitions go into the graph as they are found (node attributes at the
+    # end): edge (u, v, type) holds the names of its operations and, for each one,
+    # whether its result is the stored state v flipped.  Names are interned: the
+    # same name recurs on many edges of a large network.
+    g = nx.MultiDiGraph()
+    g.add_node(0)
+    names: dict[str, str] = {}
     frontier = [0]
     while frontier:
         nxt = []
@@ -84,20 +88,18 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
                     # the result is the stored state turned over when its first layer
                     # differs (both are numbered by first appearance)
                     flipped = bool(m.walk) and m.walk[0][2] != first[v]
-                    e = edges.get((u, v, m.type))
+                    name = names.setdefault(m.name, m.name)
+                    e = g.succ[u].get(v, {}).get(m.type)
                     if e is None:
-                        edges[u, v, m.type] = [m.kind, [m.name], [flipped]]
-                    elif m.name not in e[1]:
-                        e[1].append(m.name)
-                        e[2].append(flipped)
+                        g.add_edge(u, v, m.type, type=m.type, kind=m.kind,
+                                   operations=[name], flipped=[flipped])
+                    elif name not in e["operations"]:
+                        e["operations"].append(name)
+                        e["flipped"].append(flipped)
         if progress:
-            progress(len(states), len(edges))
+            progress(len(states), g.number_of_edges())
         frontier = nxt
-    g = nx.MultiDiGraph()
     g.add_nodes_from((v, {"state": s, "crossings": s.n}) for v, s in enumerate(states))
-    g.add_edges_from((u, v, ty, {"type": ty, "kind": kind, "operations": names,
-                                 "flipped": flips})
-                     for (u, v, ty), (kind, names, flips) in edges.items())
     return g
 
 

@@ -1,6 +1,6 @@
 """Make knotasp/data/knots.json, the table `knotasp identify` names knots by.
 
-    pip install database-knotinfo && python knotasp/data/make_knot_table.py
+    pip install 'knotasp[tables]' && python knotasp/data/make_knot_table.py
 
 Source: the KnotInfo database (Livingston and Moore, knotinfo.math.indiana.edu) as
 the database-knotinfo package gives it, the version recorded in the table.  For every
