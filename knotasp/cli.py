@@ -17,7 +17,7 @@ from .describe import describe, render_text
 from .errors import KnotaspError, KnotaspInputError, NoPlanError, cli_spelling
 from .encoding import Encoding, parse_kinds
 from .knotfile import load as _load_task
-from .networks import network, to_dot, to_graphml, to_json, to_text
+from .networks import network, to_dot, to_graphml, write_json, write_text
 from .planner import MAX_STEPS, RANK_TIME, plan
 from .search.problem import default_max_crossings
 from .validate import check_plan, load_plans
@@ -371,13 +371,13 @@ def cmd_network(args) -> int:
                                    lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
     _clear_progress(args)
     if args.format == "json":
-        _emit_json(to_json(g))
+        write_json(g, sys.stdout)
     elif args.format == "dot":
         print(to_dot(g))
     elif args.format == "graphml":
         print(to_graphml(g))
     else:
-        print(to_text(g))
+        write_text(g, sys.stdout)
     if args.draw:
         from .picture import draw_network, save
         save(draw_network(g, title=f"{task.name}: {args.ops} network from the "

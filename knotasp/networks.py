@@ -89,9 +89,10 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
                     # differs (both are numbered by first appearance)
                     flipped = bool(m.walk) and m.walk[0][2] != first[v]
                     name = names.setdefault(m.name, m.name)
-                    e = g.succ[u].get(v, {}).get(m.type)
+                    ty = names.setdefault(m.type, m.type)
+                    e = g.succ[u].get(v, {}).get(ty)
                     if e is None:
-                        g.add_edge(u, v, m.type, type=m.type, kind=m.kind,
+                        g.add_edge(u, v, ty, type=ty, kind=names.setdefault(m.kind, m.kind),
                                    operations=[name], flipped=[flipped])
                     elif name not in e["operations"]:
                         e["operations"].append(name)
@@ -112,22 +113,54 @@ def find_state(g: nx.MultiDiGraph, state: State) -> int | None:
     return None
 
 
+def _json_states(g):
+    for v, d in g.nodes(data=True):
+        yield {"id": v + 1, "notation": d["state"].notation(), "crossings": d["crossings"]}
+
+
+def _json_transitions(g):
+    for u, v, d in g.edges(data=True):
+        yield {"source": u + 1, "target": v + 1, "type": d["type"], "kind": d["kind"],
+               "operations": d["operations"], "flipped": d["flipped"]}
+
+
+def write_json(g: nx.MultiDiGraph, out) -> None:
+    """Write :func:`to_json` of ``g`` to the text stream ``out`` as ``json.dumps(...,
+    indent=2)`` would, one state or transition at a time: a network of 600 000
+    transitions is not held as text (or as dicts) all at once."""
+    import json
+    out.write("{")
+    for i, (key, items) in enumerate((("states", _json_states(g)),
+                                      ("transitions", _json_transitions(g)))):
+        out.write(("," if i else "") + f'\n  "{key}": [')
+        first = True
+        for item in items:
+            body = json.dumps(item, indent=2).replace("\n", "\n    ")
+            out.write(("\n    " if first else ",\n    ") + body)
+            first = False
+        out.write("]" if first else "\n  ]")
+    out.write("\n}\n")
+
+
 def to_json(g: nx.MultiDiGraph) -> dict:
     """``{"states": [...], "transitions": [...]}``.  States are numbered from 1, as
     in the paper's Fig. 6 and in every other output (``"id": 1`` is the start, S1);
     ``source`` and ``target`` are these numbers (graph node ``v`` is ``v + 1``)."""
-    return {
-        "states": [{"id": v + 1, "notation": d["state"].notation(),
-                    "crossings": d["crossings"]} for v, d in g.nodes(data=True)],
-        "transitions": [{"source": u + 1, "target": v + 1, "type": d["type"],
-                         "kind": d["kind"],
-                         "operations": d["operations"], "flipped": d["flipped"]}
-                        for u, v, d in g.edges(data=True)],
-    }
+    return {"states": list(_json_states(g)), "transitions": list(_json_transitions(g))}
 
 
 def to_text(g: nx.MultiDiGraph) -> str:
     """The text report: a count line, states by crossings (as Fig. 6), transitions."""
+    return "\n".join(_text_lines(g))
+
+
+def write_text(g: nx.MultiDiGraph, out) -> None:
+    """Write :func:`to_text` of ``g`` and a newline to ``out``, a line at a time."""
+    for line in _text_lines(g):
+        out.write(line + "\n")
+
+
+def _text_lines(g: nx.MultiDiGraph):
     lines = [f"{count(g.number_of_nodes(), 'state')}, "
              f"{count(g.number_of_edges(), 'transition')}"]
     by_n: dict[int, list[int]] = {}
@@ -141,9 +174,9 @@ def to_text(g: nx.MultiDiGraph) -> str:
             lines.append(f"    S{v + 1:<4} {g.nodes[v]['state'].notation()}")
     lines.append("")
     lines.append("transitions:")
+    yield from lines
     for u, v, d in g.edges(data=True):
-        lines.append(f"  S{u + 1} -> S{v + 1}  {d['kind']:<9} {' / '.join(d['operations'])}")
-    return "\n".join(lines)
+        yield f"  S{u + 1} -> S{v + 1}  {d['kind']:<9} {' / '.join(d['operations'])}"
 
 
 def to_dot(g: nx.MultiDiGraph) -> str:

@@ -15,7 +15,7 @@ orientation it was given.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import NamedTuple
 
 SIGNS = ("+", "-")
@@ -65,6 +65,13 @@ class Passage(NamedTuple):
         return f"C{self.crossing}{self.sign}{self.layer or ''}"
 
 
+@lru_cache(maxsize=4096)
+def passage(crossing: int, sign: str | None, layer: str | None) -> Passage:
+    """``Passage(crossing, sign, layer)``, one shared object per value: the states of a
+    large network hold millions of passages, of few different values."""
+    return Passage(crossing, sign, layer)
+
+
 @dataclass(frozen=True)
 class State:
     """A crossing state: the passages met from ``E_l`` to ``E_r``."""
@@ -75,7 +82,7 @@ class State:
     @classmethod
     def from_tuples(cls, items) -> "State":
         """Build from ``(crossing, sign, layer)`` triples."""
-        return cls(tuple([Passage(int(c), s, l) for c, s, l in items]))
+        return cls(tuple([passage(int(c), s, l) for c, s, l in items]))
 
     # -- basic facts ---------------------------------------------------------------
     @property
@@ -108,7 +115,7 @@ class State:
     def renumbered(self, numbering: dict[int, int] | None = None) -> "State":
         """Crossings numbered 1..n by first appearance from ``E_l``."""
         new = self.numbering() if numbering is None else numbering
-        return State(tuple(Passage(new[p.crossing], p.sign, p.layer) for p in self.passages))
+        return State(tuple(passage(new[p.crossing], p.sign, p.layer) for p in self.passages))
 
     def flipped(self) -> "State":
         """The rope turned over: every layer swapped, walk and types kept."""

@@ -1,6 +1,7 @@
 """State transition networks from the ASP rules (paper Fig. 5, 6; docs/model.md section 4)."""
 
 import networkx as nx
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -141,3 +142,21 @@ def test_a_bounded_crossing_network_is_the_naive_one(s, fixed, bound):
     got = {(g.nodes[u]["state"].key(), d["type"], g.nodes[v]["state"].key(), name)
            for u, v, d in g.edges(data=True) for name in d["operations"]}
     assert got == edges
+
+
+@pytest.mark.parametrize("name", ["fig2", "straight", "overhand"])
+def test_the_streamed_network_output_is_the_whole_one(name):
+    """knotasp network writes its JSON and text a state or transition at a time; the
+    text is exactly json.dumps(to_json(g), indent=2) and to_text(g)."""
+    import io
+    import json
+
+    import knotasp
+    from knotasp.networks import to_json, to_text, write_json, write_text
+    g = knotasp.network(name, ops="raveling,arranging")
+    out = io.StringIO()
+    write_json(g, out)
+    assert out.getvalue() == json.dumps(to_json(g), indent=2) + "\n"
+    out = io.StringIO()
+    write_text(g, out)
+    assert out.getvalue() == to_text(g) + "\n"
