@@ -25,11 +25,9 @@ from collections import deque
 
 import networkx as nx
 
-from .planarity import end_faces, faces
+from .planarity import PAPER_TYPE, end_faces, faces
 from .state import State
 
-#: knot sign -> the paper's type (README, "Sign convention")
-_PAPER_TYPE = {1: "-", -1: "+"}
 
 
 def dual(state: State) -> tuple[nx.MultiGraph, int, int]:
@@ -97,7 +95,7 @@ def closed_rope(state: State, path: list[tuple[int, bool]] | None = None) -> Sta
         walk.append((p.crossing, p.sign, p.layer))
         if pos in under_at:   # segment pos runs from position pos to pos + 1
             c, ltr = under_at[pos]
-            walk.append((c, _PAPER_TYPE[1 if ltr else -1], "b"))
+            walk.append((c, PAPER_TYPE[1 if ltr else -1], "b"))
     for j, (k, ltr) in enumerate(path):
-        walk.append((first_new + j, _PAPER_TYPE[1 if ltr else -1], "a"))
+        walk.append((first_new + j, PAPER_TYPE[1 if ltr else -1], "a"))
     return State.from_tuples(walk)

@@ -14,6 +14,9 @@ and the rewritten rules of :mod:`knotasp.relax`, then reads back:
 
 Each literal is shown with the documentation comment of its predicate, taken from
 the encodings (every predicate is documented where it is introduced).
+
+:func:`ground_instances` lists, from the same witness rules, every ground instance of
+the operation files' rules for a state (``knotasp ground``).
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from clingo import ast
 from .control import control, ground
 from .encoding import Encoding, fixed_facts, state_facts
 from .errors import KnotaspInputError
-from .relax import ground_literal, rewrite, unnamed, variables, witnesses
+from .relax import atom_of, ground_literal, rewrite, unnamed, variables, witnesses
 from .state import State
 from .successors import successors
 
@@ -146,7 +149,7 @@ def ground_instances(state: State, encoding: Encoding | None = None, fixed=(),
     for s in atoms.get("_why", []):
         rid = s.arguments[0].number
         info = infos[rid]
-        vals = _values(info, info.variables, s.arguments[2])
+        vals = _values(info.variables, s.arguments[2])
         head = ground_literal(info.head_literal, vals, step=0)
         body = "; ".join(ground_literal(b, vals, step=0) for b in info.body)
         found.setdefault(rid, []).append(f"{head} :- {body}." if body else f"{head}.")
@@ -239,7 +242,8 @@ def explain_op(state: State, name: str, encoding: Encoding | None = None,
     return out
 
 
-def _values(info, names, values: clingo.Symbol) -> dict:
+def _values(names, values: clingo.Symbol) -> dict:
+    """A rule's variable names and the tuple of their values -> a dict."""
     return dict(zip(names, values.arguments))
 
 
@@ -251,7 +255,7 @@ def _named(values: clingo.Symbol) -> dict:
 def _literal(info, j: int, vals: dict, docs, lit=None) -> dict:
     lit = info.body[j] if lit is None else lit
     d = {"literal": ground_literal(lit, vals)}
-    fn = _fn(lit)
+    fn = atom_of(lit)
     if fn is not None:
         doc = docs.get((fn.name, len(fn.arguments)))
         if doc:
@@ -259,23 +263,15 @@ def _literal(info, j: int, vals: dict, docs, lit=None) -> dict:
     return d
 
 
-def _fn(lit):
-    if lit.ast_type == ast.ASTType.Literal and lit.atom.ast_type == ast.ASTType.SymbolicAtom:
-        sym = lit.atom.symbol
-        if sym.ast_type == ast.ASTType.Function:
-            return sym
-    return None
-
-
 def _instance(infos, rid: int, values, why, docs, depth: int) -> dict:
     """One ground rule instance that fires: the rule, its values, its body, and below
     each body atom of a rewritten predicate the rule that derives it."""
     info = infos[rid]
-    vals = _values(info, info.variables, values)
+    vals = _values(info.variables, values)
     body = []
     for j, lit in enumerate(info.body):
         d = _literal(info, j, vals, docs)
-        fn = _fn(lit)
+        fn = atom_of(lit)
         if depth > 0 and fn is not None and lit.sign == ast.Sign.NoSign \
                 and not (variables(lit) - set(vals)) and "_" not in d["literal"]:
             atom = clingo.parse_term(ground_literal(lit, vals, step=0))
@@ -336,7 +332,7 @@ def _chain(top, fault, via, infos) -> list[dict]:
             break
         rid, j, values = steps[0]
         info = infos[rid]
-        vals = _values(info, info.variables, values)
+        vals = _values(info.variables, values)
         chain.append({"rule": f"{info.source}:{info.line}", "text": info.text,
                       "with": {k: str(v) for k, v in vals.items()}})
         atom = clingo.parse_term(ground_literal(info.body[j], vals, step=0))

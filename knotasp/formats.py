@@ -45,14 +45,13 @@ import re
 
 from .closure import closed_rope
 from .errors import KnotaspInputError
-from .planarity import KNOT_SIGN, is_realizable
+from .planarity import KNOT_SIGN, PAPER_TYPE, is_realizable
 from .state import Passage, State
 
 FORMATS = ("paper", "ext-gauss", "gauss", "pd", "dt")
 #: the most crossings a DT code may have to be read (its crossing types are found by
 #: trying every assignment for a planar one)
 DT_MAX = 10
-_PAPER_TYPE = {1: "-", -1: "+"}  # knot sign -> the paper's type
 
 
 def _bad(message: str, token: str | None = None) -> KnotaspInputError:
@@ -96,7 +95,7 @@ def from_ext_gauss(text: str) -> State:
             raise _bad(f"expected an entry like 1+c or 2-a (crossing, + over or - under, "
                        f"c or a), got {token!r}", token)
         c, over, hand = m.groups()
-        passages.append(Passage(int(c), _PAPER_TYPE[1 if hand == "c" else -1],
+        passages.append(Passage(int(c), PAPER_TYPE[1 if hand == "c" else -1],
                                 "a" if over == "+" else "b"))
     return _check(passages, "ext-gauss")
 
@@ -131,7 +130,7 @@ def from_gauss(text: str, cut: int = 0) -> State:
     if "".join(tokens) != compact:
         raise _bad("expected a signed Gauss code such as O1+U2-O3+U1+O2-U3+ (O or U, the "
                    "crossing, its sign)", text.strip()[:40])
-    passages = [Passage(int(t[1:-1]), _PAPER_TYPE[1 if t[-1] == "+" else -1],
+    passages = [Passage(int(t[1:-1]), PAPER_TYPE[1 if t[-1] == "+" else -1],
                         "a" if t[0] in "Oo" else "b") for t in tokens]
     return _check(_cut(passages, cut, "gauss"), "gauss")
 
@@ -201,8 +200,8 @@ def from_pd(text: str, cut: int | None = None) -> State:
         else:
             raise _bad(f"crossing {c}: its over strand must join two consecutive arcs",
                        f"{i},{j},{k},{l}")
-        passages[i] = Passage(c, _PAPER_TYPE[sign], "b")
-        passages[o_in] = Passage(c, _PAPER_TYPE[sign], "a")
+        passages[i] = Passage(c, PAPER_TYPE[sign], "b")
+        passages[o_in] = Passage(c, PAPER_TYPE[sign], "a")
     # the rope begins with the passage at the end of arc `cut` (default: the last arc,
     # so that arc 1 runs from the rope's first passage to its second)
     cut = m if cut is None else cut

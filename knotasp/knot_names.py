@@ -143,13 +143,13 @@ def unknot_diagrams(max_crossings: int = UNKNOT_CROSSINGS) -> list[State]:
     A state whose ends share a face and that has at most 2 crossings always does (no
     knot has a smaller diagram than 3 crossings); one whose ends lie apart may not:
     the arc that closes it adds crossings."""
-    from itertools import product as combinations
+    from itertools import product
     from .planarity import is_realizable
     out: dict = {}
     for n in range(max_crossings + 1):
         for word in _gauss_words(n):
-            for signs in combinations("+-", repeat=n):
-                for layers in combinations("ab", repeat=n):
+            for signs in product("+-", repeat=n):
+                for layers in product("ab", repeat=n):
                     seen: set = set()
                     walk = []
                     for c in word:

@@ -30,6 +30,8 @@ from .state import FLIP, Passage, State
 
 #: the paper's crossing type -> the usual knot-theory sign
 KNOT_SIGN = {"+": -1, "-": +1}
+#: knot sign -> the paper's type (the inverse of KNOT_SIGN)
+PAPER_TYPE = {sign: t for t, sign in KNOT_SIGN.items()}
 
 
 def _arm_node(k: int, end: int):

@@ -101,7 +101,7 @@ def _binding_vars(term) -> set[str]:
     return set()
 
 
-def _atom(lit):
+def atom_of(lit):
     """The function term of a plain literal (positive or negative), else None."""
     if lit.ast_type == ast.ASTType.Literal and lit.atom.ast_type == ast.ASTType.SymbolicAtom:
         sym = lit.atom.symbol
@@ -128,7 +128,7 @@ def _bound(body) -> set[str]:
         changed = False
         for lit in body:
             new: set[str] = set()
-            fn = _atom(lit)
+            fn = atom_of(lit)
             if fn is not None and _is_positive(lit):
                 new = _binding_vars(fn)
             elif (lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.NoSign
@@ -183,7 +183,7 @@ def _widened(fn, keep: set[str]):
 
 def _negated(lit):
     """The literal that is true when ``lit`` is false, or None."""
-    fn = _atom(lit)
+    fn = atom_of(lit)
     if fn is not None:
         return _lit(lit.location, fn, ast.Sign.Negation if _is_positive(lit) else ast.Sign.NoSign) \
             if lit.sign != ast.Sign.DoubleNegation else None
@@ -208,7 +208,7 @@ def _named_anonymous(rule):
                 return v
             k[0] += 1
             return ast.Variable(v.location, f"_A{k[0]}")
-    body = [N()(b) if _atom(b) is not None and _is_positive(b) else b for b in rule.body]
+    body = [N()(b) if atom_of(b) is not None and _is_positive(b) else b for b in rule.body]
     return rule.update(body=body)
 
 
@@ -248,7 +248,7 @@ def _rewritten(rules) -> list:
     for name, part, r in rules:
         if part not in PARTS or r.head.ast_type != ast.ASTType.Literal:
             continue
-        fn = _atom(r.head)
+        fn = atom_of(r.head)
         if fn is not None and _is_positive(r.head):
             defining.setdefault(_pred(fn), []).append((name, part, r))
     want, todo = set(), [p for p in ROOTS if p in defining]
@@ -259,7 +259,7 @@ def _rewritten(rules) -> list:
         want.add(p)
         for _, _, r in defining[p]:
             for lit in r.body:
-                fn = _atom(lit)
+                fn = atom_of(lit)
                 if fn is not None and _is_positive(lit) and _pred(fn) in defining:
                     todo.append(_pred(fn))
     return [x for p in sorted(want) for x in defining[p]], want
@@ -270,7 +270,7 @@ def _drop(rest, lit, want):
     negation, after a widened copy that binds what only ``lit`` bound; None where no
     such drop is made."""
     lit = unnamed(lit)   # its own "_" again: "no such passage", not "not this layer"
-    fn = _atom(lit)
+    fn = atom_of(lit)
     neg = _negated(lit)
     if neg is None:
         return None
@@ -303,7 +303,7 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
     infos = []
     for rid, (name, part, r) in enumerate(rules):
         loc = r.location
-        head = _atom(r.head)
+        head = atom_of(r.head)
         names_r = tuple(sorted(variables(r)))
         body = list(r.body)
         add = out.setdefault(part, []).append
@@ -339,14 +339,14 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
                                                                ast.Comparison(b, [ast.Guard(lt, a)]))])]
 
         viable = [j for j, lit in enumerate(body)
-                  if _atom(lit) is not None and _is_positive(lit) and _pred(_atom(lit)) in want]
+                  if atom_of(lit) is not None and _is_positive(lit) and _pred(atom_of(lit)) in want]
         add(ast.Rule(loc, _lit(loc, _fun(loc, "_why", [rnum, head, _tuple(loc, names_r)])),
                      body))
         for j, lit in enumerate(body):
             rest = body[:j] + body[j + 1:]
             if j in viable:
                 # relaxed through a rewritten predicate (any number of faults below)
-                via = rest + [relaxed(_atom(lit), "F__")]
+                via = rest + [relaxed(atom_of(lit), "F__")]
                 f = ast.Variable(loc, "F__")
                 add(ast.Rule(loc, _lit(loc, _fun(loc, "_rx", [head, f])), via))
                 add(ast.Rule(loc, _lit(loc, _fun(loc, "_rxvia", [head, rnum, num(j),
@@ -375,14 +375,14 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
                     d_i = _drop(rest2, lit_i, want)
                     if d_i is None:
                         continue
-                    rx, g = relaxed1(_atom(body[via_i]), 1)
+                    rx, g = relaxed1(atom_of(body[via_i]), 1)
                     lits = rest2 + d_i + [rx]
                     for term, cond in ordered(fault(false_i, lits), g):
                         derive(term, lits, cond)
                 # both relaxed, by one fault each
                 if j in viable and k in viable:
-                    rx1, a_ = relaxed1(_atom(lit), 1)
-                    rx2, b_ = relaxed1(_atom(other), 2)
+                    rx1, a_ = relaxed1(atom_of(lit), 1)
+                    rx2, b_ = relaxed1(atom_of(other), 2)
                     for term, cond in ordered(a_, b_):
                         derive(term, rest2 + [rx1, rx2], cond)
         arg = {"op": 1, "label": 2}.get(head.name)
@@ -453,7 +453,7 @@ def witnesses(files, parts=("step", "name", "region")) -> tuple[list, list[RuleI
     out: dict[str, list] = {}
     infos = []
     for name, part, r in _parse(files):
-        head = _atom(r.head) if r.head.ast_type == ast.ASTType.Literal else None
+        head = atom_of(r.head) if r.head.ast_type == ast.ASTType.Literal else None
         if part not in parts or head is None:
             continue
         loc = r.location
