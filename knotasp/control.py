@@ -57,7 +57,12 @@ def ground(ctl: clingo.Control, parts) -> None:
 
 def encoding_error(ctl: clingo.Control, name: str | None, what: str) -> KnotaspInputError:
     """The first error clingo reported, as a KnotaspInputError with file and line."""
-    messages = getattr(ctl, "knotasp_messages", [])
+    return messages_error(getattr(ctl, "knotasp_messages", []), name, what)
+
+
+def messages_error(messages: list[str], name: str | None, what: str) -> KnotaspInputError:
+    """The first of clingo's ``messages`` that names a place, as a KnotaspInputError
+    with file and line (``name`` for text that clingo read as a string)."""
     for text in messages:
         m = _LOCATED.match(text.strip())
         if m:

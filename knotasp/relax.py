@@ -33,6 +33,8 @@ from dataclasses import dataclass
 import clingo
 from clingo import ast
 
+from .control import messages_error
+
 #: the predicates that name an operation, from which the rewriting starts
 ROOTS = (("op", 4), ("label", 3))
 #: the program parts whose rules are rewritten
@@ -238,7 +240,12 @@ def _parse(files) -> list:
             elif node.ast_type == ast.ASTType.Rule:
                 for r in node.unpool():
                     out.append((name, part[0], _named_anonymous(r)))
-        ast.parse_string(text, take)
+        messages: list[str] = []
+        try:
+            ast.parse_string(text, take, logger=lambda code, msg: messages.append(msg),
+                             message_limit=10)
+        except RuntimeError:
+            raise messages_error(messages, name, "cannot parse") from None
     return out
 
 

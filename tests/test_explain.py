@@ -153,6 +153,15 @@ def test_an_operation_from_an_extension_file_is_explained(cli, tmp_path):
     assert ((f"{ext}:5", "at(t,3,1,_)"),) in _fails(doc)
 
 
+def test_a_rule_file_that_does_not_parse_is_bad_input_for_explain_and_ground(cli, tmp_path):
+    bad = tmp_path / "bad.lp"
+    bad.write_text("#program step(t).\nop(t,x(C),\"X\",raveling) :- at(t,P,C,_), foo(.\n")
+    for args in (("explain", "fig2", "--op", "RO_I(C1)"), ("ground", "fig2")):
+        r = cli(*args, "--encoding", bad)
+        assert r.code == 2 and f"{bad}:2: cannot parse the rules: syntax error" in r.err
+        assert "Traceback" not in r.err
+
+
 def test_bad_explain_op_requests(cli):
     r = cli("explain", "fig2", "--op", "RO_II(C4")
     assert r.code == 2 and "expected a name such as RO_II(C4,C5)" in r.err
