@@ -655,8 +655,8 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Explain from the rules: --op NAME says whether the "
                                     "operation applies to the state (a knot file's initial "
                                     "state, --state or --code), by the ground rules that "
-                                    "derive it, or which single precondition fails, with "
-                                    "file and line; --why-optimal gives the lower bound "
+                                    "derive it, or which precondition fails (one, else "
+                                    "two), with file and line; --why-optimal gives the lower bound "
                                     "used and where it comes from, each horizon below N_t "
                                     "and how it was refuted, and the criteria of the best "
                                     "plan against the next best; --compare I J puts two "
@@ -691,8 +691,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_ground)
 
     sp = sub.add_parser("identify", help="name the knot a rope ties",
-                        description="Name the knot type of the rope's closure (closed in "
-                                    "the face of both ends), with its chirality, by its "
+                        description="Name the knot type of the rope's closure (by an arc in "
+                                    "the face of both ends, else above the whole rope), "
+                                    "with its chirality, by its "
                                     "Jones and Alexander polynomials, from KnotInfo's table of prime knots "
                                     "of up to 10 crossings and their connected sums of two. "
                                     "When several knots fit, all are listed.")

@@ -27,7 +27,7 @@ import clingo
 from clingo import ast
 
 from .control import control, ground
-from .encoding import Encoding, fixed_facts, state_facts
+from .encoding import KINDS, Encoding, fixed_facts, state_facts
 from .errors import KnotaspInputError
 from .relax import atom_of, ground_literal, rewrite, unnamed, variables, witnesses
 from .state import State
@@ -133,11 +133,13 @@ def ground_instances(state: State, encoding: Encoding | None = None, fixed=(),
     rule, ``(RuleInfo, [ground rule text, ...])``, every instance whose body holds, in
     the order of the files.  ``files`` keeps the operation files whose name ends so
     (e.g. ``["ravel_ii.lp"]``); an unknown one is bad input."""
-    encoding = encoding or Encoding(("raveling", "arranging", "crossing"))
+    encoding = encoding or Encoding(KINDS)
     ops, _ = _op_files(encoding)
     if files:
-        keep = [(n, t) for n, t in ops if any(n == f or n.endswith("/" + f) for f in files)]
-        missing = [f for f in files if not any(n == f or n.endswith("/" + f) for n, _ in ops)]
+        def named(n, f):   # "ravel_ii.lp" names "ops/ravel_ii.lp"
+            return n == f or n.endswith("/" + f)
+        keep = [(n, t) for n, t in ops if any(named(n, f) for f in files)]
+        missing = [f for f in files if not any(named(n, f) for n, _ in ops)]
         if missing:
             raise KnotaspInputError(f"--op-file {missing[0]}: not an operation file of the rules "
                                     f"loaded; they are {', '.join(n for n, _ in ops)}",
@@ -185,7 +187,7 @@ def explain_op(state: State, name: str, encoding: Encoding | None = None,
                fixed=()) -> dict:
     """Whether the operation printed ``name`` applies to ``state``, with the reasons
     (see the module's doc).  ``encoding`` defaults to every built-in kind."""
-    encoding = encoding or Encoding(("raveling", "arranging", "crossing"))
+    encoding = encoding or Encoding(KINDS)
     want = parse_name(name)
     ops, texts = _op_files(encoding)
     parts, infos = rewrite(ops)

@@ -182,7 +182,8 @@ def polyline(state: State):
         return out
 
     def cut(points, f):
-        """The point at fraction f of the polyline's length, and the part before it."""
+        """The point at fraction f of the polyline's length, and the index of the
+        piece it lies on."""
         lengths = [float(np.linalg.norm(b - a)) for a, b in zip(points, points[1:])]
         goal = f * sum(lengths)
         for k, seg in enumerate(lengths):
@@ -208,13 +209,8 @@ def polyline(state: State):
     out += [(*p, 0.0) for p in after_l]
     keep += [False] * len(after_l)
     body = path(end_l_to, end_r_from)
-    tags_on = {}
-    j = end_l_to
-    for k in range(len(body)):
-        tags_on[k] = walk[j][1]
-        j = (j + 1) % n
     for k, p in enumerate(body):
-        tag = tags_on[k]
+        tag = walk[(end_l_to + k) % n][1]
         if tag is None or tag[0] > n0:   # a corner, or a strand the arc passed over
             out.append((*p, 0.0))
             keep.append(False)
@@ -233,7 +229,7 @@ def polyline(state: State):
     out.append((*e_r, 0.0))
     keep.append(True)
     arr = np.array(out, float)
-    # a unit box, the y axis up
+    # a unit box (which way up reads back as the state, layout.geometry tries)
     lo, hi = arr[:, :2].min(axis=0), arr[:, :2].max(axis=0)
     scale = float(max(hi - lo)) or 1.0
     arr[:, :2] = (arr[:, :2] - lo) / scale

@@ -97,7 +97,7 @@ def _binding_vars(term) -> set[str]:
         return set() if term.name == "_" else {term.name}
     if t in (ast.ASTType.Function, ast.ASTType.Pool):
         out: set[str] = set()
-        for a in (term.arguments if t == ast.ASTType.Function else term.arguments):
+        for a in term.arguments:
             out |= _binding_vars(a)
         return out
     return set()
@@ -199,8 +199,12 @@ def _negated(lit):
 
 # ---- the rewriting ------------------------------------------------------------------
 
+#: the prefix of the names given to ``_`` (no encoding's own variable starts so)
+_ANON = "_Anon__"
+
+
 def _named_anonymous(rule):
-    """``rule`` with each ``_`` of a positive body literal named (``_A1``, ...), so
+    """``rule`` with each ``_`` of a positive body literal named (``_Anon__1``, ...), so
     that a witness gives its value too; ``_`` elsewhere (under ``not``) stays."""
     k = [0]
 
@@ -209,7 +213,7 @@ def _named_anonymous(rule):
             if v.name != "_":
                 return v
             k[0] += 1
-            return ast.Variable(v.location, f"_A{k[0]}")
+            return ast.Variable(v.location, f"{_ANON}{k[0]}")
     body = [N()(b) if atom_of(b) is not None and _is_positive(b) else b for b in rule.body]
     return rule.update(body=body)
 
@@ -218,7 +222,7 @@ def unnamed(lit):
     """``lit`` with the names ``_named_anonymous`` gave made ``_`` again."""
     class U(ast.Transformer):
         def visit_Variable(self, v):
-            return ast.Variable(v.location, "_") if v.name.startswith("_A") else v
+            return ast.Variable(v.location, "_") if v.name.startswith(_ANON) else v
     return U()(lit)
 
 
@@ -300,6 +304,24 @@ def _named_values(loc, names):
                                   for n in names], 0)
 
 
+def _witness(rid: int, name: str, r) -> tuple:
+    """Rule ``r`` (the ``rid``-th, from file ``name``): its witness rule
+    ``_why(R,H,V) :- body.`` and its :class:`RuleInfo`."""
+    loc = r.location
+    head = atom_of(r.head)
+    names_r = tuple(sorted(variables(r)))
+    why = ast.Rule(loc, _lit(loc, _fun(loc, "_why", [ast.SymbolicTerm(loc, clingo.Number(rid)),
+                                                   head, _tuple(loc, names_r)])),
+                   list(r.body))
+    arg = {"op": 1, "label": 2}.get(head.name)
+    term = head.arguments[arg] if arg is not None and len(head.arguments) > arg else None
+    functor = term.name if term is not None and term.ast_type == ast.ASTType.Function else None
+    info = RuleInfo(source=name, line=loc.begin.line, text=_text(r), functor=functor,
+                    head=f"{head.name}/{len(head.arguments)}", head_literal=r.head,
+                    variables=names_r, body=tuple(r.body))
+    return why, info
+
+
 def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
     """The witness and relaxation rules for the operation files ``files``
     (``(name, text)`` pairs), as ``(part, [AST rules])`` to add, and the
@@ -311,14 +333,15 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
     for rid, (name, part, r) in enumerate(rules):
         loc = r.location
         head = atom_of(r.head)
-        names_r = tuple(sorted(variables(r)))
+        why, info = _witness(rid, name, r)
+        names_r = info.variables
         body = list(r.body)
         add = out.setdefault(part, []).append
-        rnum = ast.SymbolicTerm(loc, _number(rid))
+        rnum = ast.SymbolicTerm(loc, clingo.Number(rid))
         head_vars = variables(head)
 
         def num(n):
-            return ast.SymbolicTerm(loc, _number(n))
+            return ast.SymbolicTerm(loc, clingo.Number(n))
 
         def fault(j, lits):
             bound = _bound(lits)
@@ -347,8 +370,7 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
 
         viable = [j for j, lit in enumerate(body)
                   if atom_of(lit) is not None and _is_positive(lit) and _pred(atom_of(lit)) in want]
-        add(ast.Rule(loc, _lit(loc, _fun(loc, "_why", [rnum, head, _tuple(loc, names_r)])),
-                     body))
+        add(why)
         for j, lit in enumerate(body):
             rest = body[:j] + body[j + 1:]
             if j in viable:
@@ -392,18 +414,8 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
                     rx2, b_ = relaxed1(atom_of(other), 2)
                     for term, cond in ordered(a_, b_):
                         derive(term, rest2 + [rx1, rx2], cond)
-        arg = {"op": 1, "label": 2}.get(head.name)
-        term = head.arguments[arg] if arg is not None and len(head.arguments) > arg else None
-        functor = term.name if term is not None and term.ast_type == ast.ASTType.Function \
-            else None
-        infos.append(RuleInfo(source=name, line=loc.begin.line, text=_text(r), functor=functor,
-                              head=f"{head.name}/{len(head.arguments)}", head_literal=r.head,
-                              variables=names_r, body=tuple(body)))
+        infos.append(info)
     return list(out.items()), infos
-
-
-def _number(n: int):
-    return clingo.Number(n)
 
 
 def ground_literal(lit, values: dict, step: int | None = None) -> str:
@@ -463,12 +475,7 @@ def witnesses(files, parts=("step", "name", "region")) -> tuple[list, list[RuleI
         head = atom_of(r.head) if r.head.ast_type == ast.ASTType.Literal else None
         if part not in parts or head is None:
             continue
-        loc = r.location
-        names_r = tuple(sorted(variables(r)))
-        out.setdefault(part, []).append(ast.Rule(loc, _lit(loc, _fun(loc, "_why", [
-            ast.SymbolicTerm(loc, _number(len(infos))), head, _tuple(loc, names_r)])),
-            list(r.body)))
-        infos.append(RuleInfo(source=name, line=loc.begin.line, text=_text(r),
-                              head=f"{head.name}/{len(head.arguments)}", head_literal=r.head,
-                              variables=names_r, body=tuple(r.body)))
+        why, info = _witness(len(infos), name, r)
+        out.setdefault(part, []).append(why)
+        infos.append(info)
     return list(out.items()), infos
