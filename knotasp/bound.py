@@ -11,7 +11,7 @@ file is never trusted: a bound too small would cut real plans.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import clingo
@@ -59,14 +59,39 @@ def change_bound(encoding: Encoding, fixed, max_len: int) -> ChangeBound:
 
 
 @lru_cache(maxsize=None)
-def builtin_bound() -> int:
-    """``change_bound/1`` of plan/bound.lp's part ``builtin`` (read once per process)."""
+def _builtin_part() -> clingo.Control:
     ctl = control()
     ctl.add("base", [], encoding_text("plan/bound.lp"))
     ground(ctl, [("builtin", [])])
+    return ctl
+
+
+@lru_cache(maxsize=None)
+def builtin_bound() -> int:
+    """``change_bound/1`` of plan/bound.lp's part ``builtin`` (read once per process)."""
     (d,) = [a.symbol.arguments[0].number
-            for a in ctl.symbolic_atoms.by_signature("change_bound", 1)]
+            for a in _builtin_part().symbolic_atoms.by_signature("change_bound", 1)]
     return d
+
+
+@lru_cache(maxsize=None)
+def builtin_changes() -> dict[str, tuple[int, int]]:
+    """``crossing_change/3`` of plan/bound.lp's part ``builtin``: the crossing-count
+    change ``(fewest, most)`` of every operation of each built-in operation file."""
+    return {a.symbol.arguments[0].string: (a.symbol.arguments[1].number,
+                                           a.symbol.arguments[2].number)
+            for a in _builtin_part().symbolic_atoms.by_signature("crossing_change", 3)}
+
+
+def ops_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
+    """``encoding`` with only the built-in operation files whose results from a state
+    of ``n`` crossings can have ``lo..hi`` crossings (``crossing_change/3``).
+    Extension files are always kept: their changes are not declared."""
+    changes = builtin_changes()
+    keep = tuple(name for name in encoding.op_files()
+                 if name not in changes
+                 or (n + changes[name][0] <= hi and n + changes[name][1] >= lo))
+    return encoding if keep == encoding.op_files() else replace(encoding, ops=keep)
 
 
 def derive_bound(encoding: Encoding, fixed, max_len: int,

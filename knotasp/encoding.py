@@ -53,8 +53,23 @@ class Encoding:
 
     kinds: tuple[str, ...] = ("raveling",)
     extra: tuple[str, ...] = field(default_factory=tuple)
+    #: the built-in operation files to load, by name (``None``: every file of the
+    #: kinds); a bounded search leaves out the files whose results it does not want
+    #: (:func:`knotasp.bound.ops_for`)
+    ops: tuple[str, ...] | None = None
 
-    def files(self, plan: bool = False, grasps: bool | None = None) -> list[tuple]:
+    def op_files(self) -> tuple[str, ...]:
+        """The built-in operation files loaded (names in ``encodings/ops/``)."""
+        return tuple(name for name in _builtin_ops()
+                     if any(name.startswith(_PREFIX[k]) for k in self.kinds)
+                     and (self.ops is None or name in self.ops))
+
+    def applies(self) -> bool:
+        """Whether any operation file is loaded (else no state has a successor)."""
+        return bool(self.op_files() or self.extra)
+
+    def files(self, plan: bool = False, grasps: bool | None = None,
+              window: bool = False) -> list[tuple]:
         """``(name, text, path)`` of every file to load, in order: built-in files with
         their text, extension files on disk with their ``path`` (and no text): clingo
         loads them itself, so that its messages name them.
@@ -66,13 +81,14 @@ class Encoding:
         of ``encodings/grasp/`` come with ``plan``, or when ``grasps`` says so (a
         network never needs them).  Built-in files are read once per process;
         extension files are read by clingo at every load, so that an edited file is
-        seen (e.g. in a notebook)."""
+        seen (e.g. in a notebook).  With ``window``, ``window.lp`` replaces
+        ``show.lp``: only the operations whose result lies in the crossing window of
+        ``window/3`` are shown."""
         out = [("state.lp", _builtin("state.lp"), None), ("types.lp", _builtin("types.lp"), None)]
-        if "crossing" in self.kinds or self.extra:
+        ops = self.op_files()
+        if self.extra or any(name.startswith(_PREFIX["crossing"]) for name in ops):
             out.append(("faces.lp", _builtin("faces.lp"), None))
-        for name in _builtin_ops():
-            if any(name.startswith(_PREFIX[k]) for k in self.kinds):
-                out.append((f"ops/{name}", _builtin(f"ops/{name}"), None))
+        out.extend((f"ops/{name}", _builtin(f"ops/{name}"), None) for name in ops)
         if plan if grasps is None else grasps:
             out.extend((f"grasp/{n}", _builtin(f"grasp/{n}"), None) for n in GRASP_FILES)
         for name in self.extra:
@@ -96,14 +112,16 @@ class Encoding:
             names = NETWORK_PLAN_FILES if plan == "network" else PLAN_FILES
             out.extend((f"plan/{n}", _builtin(f"plan/{n}"), None) for n in names)
         else:
-            out.append(("show.lp", _builtin("show.lp"), None))
+            name = "window.lp" if window else "show.lp"
+            out.append((name, _builtin(name), None))
         return out
 
-    def add_to(self, ctl, plan: bool = False, grasps: bool | None = None) -> None:
+    def add_to(self, ctl, plan: bool = False, grasps: bool | None = None,
+               window: bool = False) -> None:
         """Add every file to a clingo Control made by :func:`knotasp.control.control`
         (each file opens its own ``#program`` parts).  An error names the file and
         line."""
-        add_files(ctl, self.files(plan, grasps))
+        add_files(ctl, self.files(plan, grasps, window))
 
 
 #: text of a built-in encoding file, read once per process
@@ -133,15 +151,3 @@ def state_facts(t: int, state: State, out: list[str]) -> None:
 
 def fixed_facts(fixed) -> list[str]:
     return [f"fixed({e})." for e in fixed]
-
-
-def kinds_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
-    """The kinds of ``encoding`` that can lead from ``n`` crossings into the window
-    ``lo..hi``: raveling lowers the count, crossing raises it, arranging keeps it
-    (a property test checks it of the built-in rules; extension files are kept)."""
-    if encoding.extra:
-        return encoding
-    keep = tuple(k for k in encoding.kinds
-                 if (k == "raveling" and lo < n) or (k == "crossing" and hi > n)
-                 or (k == "arranging" and lo <= n <= hi))
-    return Encoding(keep) if keep != encoding.kinds else encoding

@@ -13,7 +13,8 @@ from collections.abc import Callable
 
 import networkx as nx
 
-from .encoding import Encoding, kinds_for
+from .bound import ops_for
+from .encoding import Encoding
 from .errors import KnotaspInputError
 from .state import State
 from .successors import no_cyclic_gc, successors
@@ -70,7 +71,7 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
             for u in chunk:
                 enc = encoding
                 if max_crossings is not None:
-                    enc = kinds_for(encoding, states[u].n, 0, max_crossings)
+                    enc = ops_for(encoding, states[u].n, 0, max_crossings)
                 groups.setdefault(enc, []).append(u)
             found: dict = {}
             for enc, us in groups.items():

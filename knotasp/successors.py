@@ -102,14 +102,16 @@ class _Edit:
     region: list = field(default_factory=list)
 
 
-#: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python"
-STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0}
+#: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python";
+#: and the ground atoms of all calls ("atoms", a measure of the work that does not
+#: depend on the machine)
+STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0, "atoms": 0}
 
 
 def _control(encoding: Encoding, facts: list[str], steps: list[int],
-             parts=("state", "step", "name")) -> clingo.Control:
+             parts=("state", "step", "name"), window: bool = False) -> clingo.Control:
     ctl = control()
-    encoding.add_to(ctl, grasps="options" in parts)
+    encoding.add_to(ctl, grasps="options" in parts, window=window)
     ctl.add("base", [], "\n".join(facts))
     ground(ctl, [("base", [])] + [(part, [clingo.Number(t)]) for t in steps
                                   for part in parts])
@@ -206,8 +208,9 @@ def _edit(edits: list[dict], t: int, key: str) -> "_Edit":
     return e
 
 
-#: ``name(t,O,rest)`` where O is a constant or has flat arguments without strings
-_ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\([^()"]*\))?),(.*)\)$')
+#: ``name(t,O,rest)`` where O is a constant or has flat arguments (numbers, constants,
+#: strings without commas, quotes or parentheses, e.g. ``co_i(3,"+",a)``)
+_ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\((?:[^()"]|"[^"(),\\]*")*\))?),(.*)\)$')
 #: a term with flat arguments and no strings (a label that can be named from its text)
 _FLAT = re.compile(r'\w+(?:\([^()"]*\))?$')
 
@@ -287,17 +290,20 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     ``regions``, also each operation's crossing region (program part region(t)).
 
     ``window``, if given, holds one ``(fewest, most)`` crossing count per state: the
-    operations whose result has a count outside it are left out before their edit is
-    applied (a bounded search asks for no more; the rules still match them).  With
+    operations whose result has a count outside it are left out of the model
+    (``window.lp``: a bounded search asks for no more; the rules still match them).  With
     ``names=False`` the ``name(t)`` parts are not grounded, and the moves have no
     :attr:`Move.name` (a search that only needs the states)."""
     t0 = time.perf_counter()
     facts = fixed_facts(fixed)
     for t, s in enumerate(states):
         state_facts(t, s, facts)
+    if window is not None:
+        facts.extend(f"window({t},{lo},{hi if hi is not None else len(s.passages)})."
+                     for t, ((lo, hi), s) in enumerate(zip(window, states)))
     t1 = time.perf_counter()
     parts = ("state", "step") + (("name",) if names else ()) + (("region",) if regions else ())
-    ctl = _control(encoding, facts, list(range(len(states))), parts)
+    ctl = _control(encoding, facts, list(range(len(states))), parts, window is not None)
     t2 = time.perf_counter()
     edits: list[dict] = [dict() for _ in states]
     ranks = type_ranks(ctl)
@@ -317,15 +323,9 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     for t, (s, per) in enumerate(zip(states, edits)):
         moves = []
         top = max((p.crossing for p in s.passages), default=0)
-        size = len(s.passages)
-        lo, hi = window[t] if window is not None else (0, None)
         for key, e in per.items():
             if not e.type:
                 continue  # effect atoms of an operation that is not applicable
-            if window is not None:
-                n = (size - 2 * len(e.dels) + len(e.ins)) // 2
-                if n < lo or (hi is not None and n > hi):
-                    continue
             walk, new_ids = _apply(s.passages, e, top)
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(e.type, e.kind, tuple(walk), key, region,
@@ -339,6 +339,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     STATS["solve"] += t3 - t2
     STATS["python"] += (t1 - t0) + (t4 - t3)
     STATS["calls"] += 1
+    STATS["atoms"] += len(ctl.symbolic_atoms)
     return result
 
 

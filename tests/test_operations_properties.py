@@ -144,3 +144,51 @@ def test_model_read_from_text_is_the_model_read_through_symbols(batch, fixed):
     with mock.patch.object(successors_module, "_read_text", lambda *a: False):
         by_symbol = successors(batch, ALL, fixed, regions=True)
     assert fields(by_text) == fields(by_symbol)
+
+
+# -- a search bounded by crossing counts: window.lp and the files it loads -------------
+WINDOWS = st.tuples(st.integers(0, 6), st.integers(0, 6)).map(sorted)
+
+
+@SETTINGS
+@given(states(), FIXED, WINDOWS)
+def test_a_window_keeps_exactly_the_moves_within_it(s, fixed, window):
+    """successors(window=) (window.lp, and only the operation files that can reach
+    the window, bound.ops_for) gives the moves of the unbounded call whose result
+    has a crossing count within the window: the same terms, the same results."""
+    from knotasp.bound import ops_for
+    lo, hi = window
+    every = succ(s, ALL, fixed)
+    want = sorted((m.term, m.key) for m in every if lo <= m.n <= hi)
+    got = successors([s], ops_for(ALL, s.n, lo, hi), fixed, window=[(lo, hi)],
+                     names=False)[0]
+    assert sorted((m.term, m.key) for m in got) == want
+
+
+def test_each_built_in_files_crossing_change_holds_for_every_walk():
+    """plan/bound.lp's crossing_change(F,Lo,Hi) is a fact of the rules: over every
+    walk of up to 4 crossings (the bound part's generic walks), no operation of file
+    F changes the crossing count outside Lo..Hi, and some operation of F applies.
+    Every built-in operation file has a range."""
+    import clingo
+
+    from knotasp.bound import builtin_changes
+    from knotasp.control import control, ground
+    from knotasp.encoding import _builtin_ops
+    changes = builtin_changes()
+    assert sorted(changes) == sorted(_builtin_ops())
+
+    def solve(name, extra):
+        ctl = control()
+        Encoding(KINDS, ops=(name,)).add_to(ctl, plan=True)
+        ctl.add("base", [], "max_len(8).\n" + extra)
+        n = clingo.Number
+        ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)]),
+                     ("edit", [n(1)])])
+        return ctl.solve()
+
+    for name, (lo, hi) in changes.items():
+        assert Encoding(KINDS, ops=(name,)).op_files() == (name,)
+        outside = f":- size(1,N), len(0,M), {2 * lo} <= N-M, N-M <= {2 * hi}."
+        assert solve(name, outside).unsatisfiable, name
+        assert solve(name, "").satisfiable, name

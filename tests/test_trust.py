@@ -287,8 +287,9 @@ def test_the_progress_line_ticks_while_clingo_searches():
     import time
     from knotasp import load, plan
     calls = []
-    task_text = ("initial: " + load("stevedore").initial.notation() + "\n"
-                 "goal: " + load("overhand").initial.notation() + "\nfixed: [left]\n")
+    # overhand-mirror -> granny, left end fixed: N_t = 9, about 30 s (docs/bench.md)
+    task_text = ("initial: " + load("overhand-mirror").initial.notation() + "\n"
+                 "goal: " + load("granny").initial.notation() + "\nfixed: [left]\n")
     task = loads(task_text)
     with pytest.raises(KeyboardInterrupt):  # stopped from the progress line after 3 s
         def progress(what, seconds):

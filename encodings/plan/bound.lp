@@ -10,9 +10,9 @@
 %   builtin   the built-in operation files (ops/*.lp), and nothing else, are loaded:
 %             no built-in operation changes the walk by more than 4 passages (RO_II
 %             and CO_II delete / add two crossings; RO_I, RO_IV, CO_I, CO_IV one;
-%             AO_III none).  knotasp reads this value, when no extension file is
-%             loaded, and gives it to goal.lp as a fact; a test derives the same
-%             value with the part below.
+%             AO_III none: crossing_change/3 below).  knotasp reads this value,
+%             when no extension file is loaded, and gives it to goal.lp as a fact;
+%             a test derives the same value with the part below.
 %   bound     any files: clingo derives the largest change itself, over generic walks
 %             (below), in a Control of its own and within a time limit.  If the
 %             optimum is not proven in time, knotasp uses no bound, searches every
@@ -20,8 +20,19 @@
 
 #program builtin.
 
-% change_bound(D): no operation changes the walk by more than D passages
-change_bound(4).
+% crossing_change(F,Lo,Hi): every operation of the built-in file ops/F changes the
+% crossing count by Lo..Hi.  A search bounded by crossing counts (knotasp's explicit
+% search, a network with a crossing bound) loads a file only where its results can
+% lie within the bound.  A test proves each range over every walk of up to 4
+% crossings, as for change_bound below.
+crossing_change("ravel_i.lp",-1,-1).    crossing_change("cross_i.lp",1,1).
+crossing_change("ravel_ii.lp",-2,-2).   crossing_change("cross_ii.lp",2,2).
+crossing_change("ravel_iv.lp",-1,-1).   crossing_change("cross_iv.lp",1,1).
+crossing_change("arrange_iii.lp",0,0).
+
+% change_bound(D): no operation changes the walk by more than D passages (two per
+% crossing)
+change_bound(2*D) :- D = #max{ |X| : crossing_change(_,X,_) ; |X| : crossing_change(_,_,X) }.
 
 #program bound.
 % The walks here are generic: every crossing met twice, once above and once below,

@@ -27,9 +27,10 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from ..encoding import Encoding, kinds_for
+from ..bound import ops_for
+from ..encoding import KINDS, Encoding
 from ..state import State
-from ..successors import no_cyclic_gc, successors
+from ..successors import STATS, no_cyclic_gc, successors
 
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
 INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
@@ -43,38 +44,82 @@ class TooLarge(Exception):
     """The explicit search would hold more than its state limit."""
 
 
+#: one object per passage value, ``(crossing, sign, layer)``, shared by the keys held
+_PASSAGES: dict = {}
+
+
+@dataclass
+class Side:
+    """What the search from one end has found, kept from one plan length to the next:
+    each state reached, numbered in order, and the successors of each state expanded,
+    found within a crossing window.  A longer plan widens the windows (or keeps
+    them), so a state's successors are computed again only when its window has
+    grown; a window inside the one computed is served by the results' crossing
+    counts, which is all that the rules' window test (window.lp) looks at."""
+
+    encoding: Encoding
+    #: the keys of the states reached, by number, and the number of each key
+    keys: list = field(default_factory=list)
+    ids: dict = field(default_factory=dict)
+    #: number -> (lo, hi, {crossings: (numbers of the successors, ...)}), within lo..hi
+    succ: dict = field(default_factory=dict)
+    #: states whose successors clingo computed, and the ground atoms of those calls
+    computed: int = 0
+    atoms: int = 0
+
+    def add(self, key) -> int:
+        """The number of the state of ``key``, numbered now if new.  A key is kept
+        with its passages shared (one object per value, :data:`_PASSAGES`): a large
+        search holds a hundred thousand keys."""
+        i = self.ids.get(key)
+        if i is None:
+            key = tuple([_PASSAGES.setdefault(p, p) for p in key])
+            i = self.ids[key] = len(self.keys)
+            self.keys.append(key)
+        return i
+
+    def state(self, i: int) -> State:
+        """State number ``i`` (in the orientation of its key)."""
+        return State.from_tuples(self.keys[i])
+
+    def covers(self, i: int, window) -> bool:
+        """Whether the successors of state ``i`` within ``window`` are known."""
+        got = self.succ.get(i)
+        return got is not None and got[0] <= window[0] and window[1] <= got[1]
+
+    def per_state(self) -> float:
+        """Ground atoms per state computed so far (one unmeasured state counts as a
+        thousand): the cost of the next states, in a unit that does not depend on the
+        machine, so that the search grows the same balls on every run."""
+        return self.atoms / self.computed if self.computed else 1000.0
+
+
 @dataclass
 class Ball:
-    """States reached from one end: depth of each (by key), and for each state at
-    depth d > 0 the keys of the states at depth d-1 it was reached from."""
+    """States reached from one end for one plan length, by their numbers in
+    ``side``: the depth of each, and for each state at depth d > 0 the states at
+    depth d-1 it was reached from."""
 
-    start: State
-    encoding: Encoding
+    side: Side
+    starts: tuple
     depth: dict = field(default_factory=dict)
     parents: dict = field(default_factory=dict)
-    states: dict = field(default_factory=dict)  # key -> State (as first reached)
-    levels: list = field(default_factory=list)  # keys at each depth
-    #: states expanded and seconds spent on them (the cost of growing this ball)
-    expanded: int = 0
-    seconds: float = 0.0
-
-    def cost(self) -> float:
-        """The expected seconds of growing the next depth: the frontier times the
-        seconds per state so far (one state, unmeasured, counts as a unit)."""
-        per_state = self.seconds / self.expanded if self.expanded else 1e-3
-        return len(self.levels[-1]) * per_state
-
-    #: more states to start from, at depth 0 too (alternative goals)
-    more: tuple = ()
+    levels: list = field(default_factory=list)  # state numbers at each depth
 
     def __post_init__(self):
         self.levels.append([])
-        for s in (self.start, *self.more):
-            k = s.key()
-            if k not in self.depth:
-                self.depth[k] = 0
-                self.states[k] = s
-                self.levels[0].append(k)
+        for s in self.starts:
+            i = self.side.add(s.key())
+            if i not in self.depth:
+                self.depth[i] = 0
+                self.levels[0].append(i)
+
+    def cost(self, window) -> float:
+        """The expected work of growing the next depth with successors in ``window``:
+        the frontier states whose successors are not known yet, times the atoms per
+        state so far."""
+        todo = sum(not self.side.covers(i, window) for i in self.levels[-1])
+        return todo * self.side.per_state()
 
 
 def _window(n_other, remaining: int, step: int | None, max_crossings: int):
@@ -88,68 +133,79 @@ def _window(n_other, remaining: int, step: int | None, max_crossings: int):
     return max(0, lo - step * remaining), min(max_crossings, hi + step * remaining)
 
 
-#: states in the first clingo call of a level; later calls are sized to take about
-#: CALL_TIME seconds each (between two progress reports)
+#: ground atoms of one clingo call (about 0.05 s, and its memory, under 100 MB, is
+#: freed before the next), so that progress is reported often;
+#: the first call of a level has CHUNK states
+CALL_ATOMS = 100_000
 CHUNK = 8
-CALL_TIME = 0.2
 
 
-def _grow(ball: Ball, n_other: int, length_left, step, max_crossings: int, fixed,
-          limit: int, total: list, stats: dict, tick=None) -> None:
-    """Add one depth to ``ball``; ``length_left(d)``: transitions left after depth d
-    for the plan length being proved; ``tick()`` is called after every clingo
-    call."""
+def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> None:
+    """Compute the successors of the states ``todo`` (numbers) within ``window`` and
+    keep them in ``side``."""
+    groups: dict = {}  # the states by the kinds that can reach the window from them
+    for i in todo:
+        groups.setdefault(ops_for(side.encoding, len(side.keys[i]) // 2, *window),
+                          []).append(i)
+    t0 = time.perf_counter()
+    for enc, part_ids in groups.items():
+        if not enc.applies():
+            for i in part_ids:
+                side.succ[i] = (*window, {})
+            continue
+        j, chunk = 0, CHUNK
+        while j < len(part_ids):
+            part = part_ids[j:j + chunk]
+            atoms = STATS["atoms"]
+            moves = successors([side.state(i) for i in part], enc, fixed,
+                               window=[window] * len(part), names=False)
+            atoms = STATS["atoms"] - atoms
+            side.atoms += atoms
+            side.computed += len(part)
+            for i, here in zip(part, moves):
+                by_n: dict = {}
+                for m in here:
+                    by_n.setdefault(m.n, []).append(side.add(m.key))
+                side.succ[i] = (*window, {n: tuple(v) for n, v in by_n.items()})
+            j += len(part)
+            chunk = max(1, min(2000, int(CALL_ATOMS * len(part) / max(atoms, 1))))
+            if tick:
+                tick()
+    stats["successors"] += time.perf_counter() - t0
+    stats["expanded"] += len(todo)
+
+
+def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
+          tick=None) -> None:
+    """Add one depth to ``ball``, its states within ``window``; ``tick()`` is called
+    after every clingo call."""
     d = len(ball.levels)
     frontier = ball.levels[-1]
-    remaining = length_left(d)
     new: list = []
-    if remaining < 0 or not frontier:
+    if window is None or not frontier:
         ball.levels.append(new)
         return
-    window = _window(n_other, remaining, step, max_crossings)
-    groups: dict = {}  # the states by the kinds that can reach the window from them
-    for k in frontier:
-        s = ball.states[k]
-        groups.setdefault(kinds_for(ball.encoding, s.n, *window), []).append(k)
-    t0 = time.perf_counter()
-    order, moves = [], []
-    for enc, keys in groups.items():
-        order += keys
-        if enc.kinds or enc.extra:
-            i, chunk = 0, CHUNK
-            while i < len(keys):
-                part = keys[i:i + chunk]
-                t1 = time.perf_counter()
-                moves += successors([ball.states[k] for k in part], enc, fixed,
-                                    window=[window] * len(part), names=False)
-                i += len(part)
-                # about CALL_TIME seconds per call, so that progress is reported often
-                per_state = (time.perf_counter() - t1) / len(part)
-                chunk = max(1, min(2000, int(CALL_TIME / max(per_state, 1e-6))))
-                if tick:
-                    tick()
-        else:
-            moves += [[] for _ in keys]
-    frontier = order
-    spent = time.perf_counter() - t0
-    stats["successors"] += spent
-    stats["expanded"] += len(frontier)
-    ball.seconds += spent
-    ball.expanded += len(frontier)
-    for k, here in zip(frontier, moves):
-        for m in here:
-            key = m.key
-            seen = ball.depth.get(key)
-            if seen is None:
-                ball.depth[key] = d
-                ball.states[key] = m.target
-                ball.parents[key] = {k}
-                new.append(key)
-                total[0] += 1
-                if total[0] > limit:
-                    raise TooLarge
-            elif seen == d:
-                ball.parents[key].add(k)
+    side = ball.side
+    todo = [i for i in frontier if not side.covers(i, window)]
+    if todo:
+        _expand(side, todo, window, fixed, stats, tick)
+    lo, hi = window
+    depth, parents = ball.depth, ball.parents
+    for i in frontier:
+        for n, targets in side.succ[i][2].items():
+            if n < lo or n > hi:
+                continue
+            for j in targets:
+                seen = depth.get(j)
+                if seen is None:
+                    depth[j] = d
+                    parents[j] = {i}
+                    new.append(j)
+                    total[0] += 1
+                    if total[0] > limit:
+                        raise TooLarge
+                elif seen == d:
+                    parents[j].add(i)
     ball.levels.append(new)
 
 
@@ -184,7 +240,8 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
             limit, progress):
     inverse = None
     if not encoding.extra:
-        inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds})))
+        inverse = Encoding(tuple(k for k in KINDS
+                                 if k in {INVERSE[k] for k in encoding.kinds}))
     stats = {"expanded": 0, "held": 0, "successors": 0.0}
     start = time.perf_counter()
     tick = None
@@ -194,45 +251,60 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
     goals = [g.renumbered() for g in goal] if isinstance(goal, list) else [goal.renumbered()]
     goal_keys = {g.key() for g in goals}
     goal_n = (min(g.n for g in goals), max(g.n for g in goals))   # their crossing counts
+    fwd_side = Side(encoding)
+    bwd_side = Side(inverse) if inverse else None
     stats["lengths"] = []  # per length tried: states expanded, seconds, found or not
     for length in range(shortest, max_steps + 1):
         if progress:
             progress(length, time.perf_counter() - start)
         t_length, expanded_before = time.perf_counter(), stats["expanded"]
         total = [2]
-        fwd = Ball(initial.renumbered(), encoding)
-        bwd = Ball(goals[0], inverse, more=tuple(goals[1:])) if inverse else None
-        # grow the ball that is cheaper to grow (its frontier times its measured
-        # seconds per state: a backward step under crossing operations costs more
-        # per state than a forward raveling one) until the depths add up to length
+        fwd = Ball(fwd_side, (initial.renumbered(),))
+        bwd = Ball(bwd_side, tuple(goals)) if inverse else None
+
+        def window(ball, n_other):
+            # the successors' window at the ball's next depth d: length - d left
+            remaining = length - len(ball.levels)
+            return None if remaining < 0 else _window(n_other, remaining, step,
+                                                      max_crossings)
+        # grow the ball that is cheaper to grow (its frontier times its ground atoms
+        # per state: a backward step under crossing operations costs more per state
+        # than a forward raveling one) until the depths add up to length
         while len(fwd.levels) - 1 + (len(bwd.levels) - 1 if bwd else 0) < length:
-            if bwd is None or fwd.cost() <= bwd.cost():
-                _grow(fwd, goal_n, lambda d: length - d, step, max_crossings, fixed,
-                      limit, total, stats, tick)
+            wf = window(fwd, goal_n)
+            wb = window(bwd, initial.n) if bwd else None
+            if bwd is None or (wf is not None and fwd.cost(wf) <= bwd.cost(wb)):
+                _grow(fwd, wf, fixed, limit, total, stats, tick)
             else:
-                _grow(bwd, initial.n, lambda d: length - d, step, max_crossings, fixed,
-                      limit, total, stats, tick)
+                _grow(bwd, wb, fixed, limit, total, stats, tick)
         a = len(fwd.levels) - 1
         b = length - a
         stats["held"] = max(stats["held"], total[0])
         if bwd is None:
-            meet = [k for k in goal_keys if fwd.depth.get(k) == length]
+            meet = [fwd_side.ids[k] for k in goal_keys
+                    if fwd.depth.get(fwd_side.ids.get(k)) == length]
         else:
-            meet = [k for k in bwd.levels[b] if fwd.depth.get(k) == a]
+            meet = [fwd_side.ids[bwd_side.keys[j]] for j in bwd.levels[b]
+                    if fwd.depth.get(fwd_side.ids.get(bwd_side.keys[j])) == a]
         stats["lengths"].append({"length": length,
                                  "expanded": stats["expanded"] - expanded_before,
                                  "seconds": time.perf_counter() - t_length,
                                  "plan": bool(meet)})
         if not meet:
             continue
-        # trace the shortest-path network back from the meeting states
+        # trace the shortest-path network back from the meeting states, as keys
         layers: list = [None] * (length + 1)
-        layers[a] = set(meet)
+        at = set(meet)
+        layers[a] = at
         for i in range(a, 0, -1):
-            layers[i - 1] = set().union(*(fwd.parents[k] for k in layers[i]))
-        for j in range(b, 0, -1):  # depth j backwards is step length - j
-            layers[length - j + 1] = set().union(*(bwd.parents[k] for k in layers[length - j]))
-        states = {**(bwd.states if bwd else {}), **fwd.states}
+            layers[i - 1] = at = set().union(*(fwd.parents[k] for k in at))
+        layers[:a + 1] = [{fwd_side.keys[k] for k in layer} for layer in layers[:a + 1]]
+        if b:
+            at = {bwd_side.ids[k] for k in layers[a]}
+            for j in range(b, 0, -1):  # depth j backwards is step length - j
+                at = set().union(*(bwd.parents[k] for k in at))
+                layers[length - j + 1] = {bwd_side.keys[k] for k in at}
+        states = {k: State.from_tuples(k) for layer in layers for k in layer}
         stats["time"] = time.perf_counter() - start
         return Layers(length, [sorted(layer) for layer in layers], states, stats)
     return None

@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import clingo
 
 from ..control import control, ground
-from ..encoding import Encoding, fixed_facts, kinds_for, state_facts
+from ..bound import ops_for
+from ..encoding import Encoding, fixed_facts, state_facts
 from ..manipulation import GraspModel, Plan, Step
 from ..state import State
 from ..successors import Move, successors
@@ -60,10 +61,10 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
         groups: dict = {}
         for u in current:
             s = nodes[u][0]
-            groups.setdefault(kinds_for(encoding, s.n, lo, hi), []).append(u)
+            groups.setdefault(ops_for(encoding, s.n, lo, hi), []).append(u)
         nxt = []
         for enc, us in groups.items():
-            if not enc.kinds and not enc.extra:
+            if not enc.applies():
                 continue
             moves = successors([nodes[u][0] for u in us], enc, fixed, regions=regions,
                                window=[(lo, hi)] * len(us))
