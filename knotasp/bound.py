@@ -83,15 +83,23 @@ def builtin_changes() -> dict[str, tuple[int, int]]:
             for a in _builtin_part().symbolic_atoms.by_signature("crossing_change", 3)}
 
 
-def ops_for(encoding: Encoding, n: int, lo: int, hi: int) -> Encoding:
-    """``encoding`` with only the built-in operation files whose results from a state
-    of ``n`` crossings can have ``lo..hi`` crossings (``crossing_change/3``).
-    Extension files are always kept: their changes are not declared."""
+@lru_cache(maxsize=4096)
+def ops_for(encoding: Encoding, n: int, lo: int, hi: int) -> tuple[Encoding, bool]:
+    """What a search that wants only results of ``lo..hi`` crossings loads for a state
+    of ``n`` crossings: ``encoding`` with only the built-in operation files whose
+    results can lie in the window (``crossing_change/3``), and whether the rules must
+    still test the window (``window.lp``): not when every result of those files lies
+    in it.  Extension files are always kept and always tested: their changes are not
+    declared."""
     changes = builtin_changes()
-    keep = tuple(name for name in encoding.op_files()
+    files = encoding.op_files()
+    keep = tuple(name for name in files
                  if name not in changes
                  or (n + changes[name][0] <= hi and n + changes[name][1] >= lo))
-    return encoding if keep == encoding.op_files() else replace(encoding, ops=keep)
+    test = bool(encoding.extra) or any(
+        name not in changes or n + changes[name][0] < lo or n + changes[name][1] > hi
+        for name in keep)
+    return (encoding if keep == files else replace(encoding, ops=keep)), test
 
 
 def derive_bound(encoding: Encoding, fixed, max_len: int,

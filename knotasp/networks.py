@@ -9,7 +9,9 @@ edge lists the operations that make it.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
+from json.encoder import encode_basestring_ascii
 
 import networkx as nx
 
@@ -17,10 +19,11 @@ from .bound import ops_for
 from .encoding import Encoding
 from .errors import KnotaspInputError
 from .state import State
-from .successors import no_cyclic_gc, successors
+from .successors import CallSizer, no_cyclic_gc
 from .words import count
 
-#: states per clingo call; large levels are split so memory stays flat
+#: most states per clingo call (fewer when their ground atoms add up to a call's,
+#: successors.CALL_ATOMS); large levels are split so memory stays flat
 BATCH = 2000
 
 
@@ -58,26 +61,34 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
     g.add_node(0)
     names: dict[str, str] = {}
     frontier = [0]
+    sizer = CallSizer()
     while frontier:
         nxt = []
         # with a crossing bound, a state at the bound needs no crossing operation, and
-        # no operation whose result is past the bound is applied (the rules still
+        # no operation whose result is past the bound is read back (the rules still
         # match it): both only save work, the network is the same.  One chunk of the
-        # level at a time, in breadth-first order, so that states keep their numbers
-        # and memory stays flat.
-        for c in range(0, len(frontier), BATCH):
-            chunk = frontier[c:c + BATCH]
+        # level at a time, in breadth-first order, so that states keep their numbers;
+        # a chunk is about one clingo call's worth of ground atoms, so that memory
+        # stays flat.
+        c = 0
+        while c < len(frontier):
+            chunk, budget = [], sizer.atoms
             groups: dict = {}
-            for u in chunk:
-                enc = encoding
+            while c < len(frontier) and budget > 0 and len(chunk) < BATCH:
+                u = frontier[c]
+                enc, test = encoding, False
                 if max_crossings is not None:
-                    enc = ops_for(encoding, states[u].n, 0, max_crossings)
-                groups.setdefault(enc, []).append(u)
+                    enc, test = ops_for(encoding, states[u].n, 0, max_crossings)
+                per = sizer.per_state(enc)
+                budget -= sizer.atoms / sizer.first if per is None else per
+                groups.setdefault((enc, test), []).append(u)
+                chunk.append(u)
+                c += 1
             found: dict = {}
-            for enc, us in groups.items():
-                window = None if max_crossings is None else [(0, max_crossings)] * len(us)
-                found.update(zip(us, successors([states[u] for u in us], enc, fixed,
-                                                window=window)))
+            for (enc, test), us in groups.items():
+                window = [(0, max_crossings)] * len(us) if test else None
+                found.update(zip(us, sizer.successors([states[u] for u in us], enc, fixed,
+                                                      window=window)))
             for u in chunk:
                 for m in found.pop(u):
                     v = ids.get(m.key)
@@ -129,18 +140,47 @@ def write_json(g: nx.MultiDiGraph, out) -> None:
     """Write :func:`to_json` of ``g`` to the text stream ``out`` as ``json.dumps(...,
     indent=2)`` would, one state or transition at a time: a network of 600 000
     transitions is not held as text (or as dicts) all at once."""
-    import json
     out.write("{")
     for i, (key, items) in enumerate((("states", _json_states(g)),
                                       ("transitions", _json_transitions(g)))):
         out.write(("," if i else "") + f'\n  "{key}": [')
         first = True
         for item in items:
-            body = json.dumps(item, indent=2).replace("\n", "\n    ")
-            out.write(("\n    " if first else ",\n    ") + body)
+            out.write(("\n    " if first else ",\n    ") + _indented(item, "    "))
             first = False
         out.write("]" if first else "\n  ]")
     out.write("\n}\n")
+
+
+def _indented(value, pad: str) -> str:
+    """``json.dumps(value, indent=2)`` of a dict or list, its lines after the first
+    indented by ``pad``.  json formats with an indent in pure Python, several times
+    slower than this for the flat items of a network (a test checks that both are
+    the same text)."""
+    if isinstance(value, dict):
+        if not value:
+            return "{}"
+        inner = pad + "  "
+        return ("{\n" + ",\n".join(f"{inner}{_scalar(k)}: {_indented(v, inner)}"
+                                    for k, v in value.items()) + "\n" + pad + "}")
+    if isinstance(value, list):
+        if not value:
+            return "[]"
+        inner = pad + "  "
+        return "[\n" + ",\n".join(inner + _indented(v, inner) for v in value) + "\n" + pad + "]"
+    return _scalar(value)
+
+
+def _scalar(value) -> str:
+    if value is True:
+        return "true"
+    if value is False:
+        return "false"
+    if isinstance(value, str):
+        return encode_basestring_ascii(value)
+    if type(value) is int:
+        return int.__repr__(value)
+    return json.dumps(value)
 
 
 def to_json(g: nx.MultiDiGraph) -> dict:

@@ -22,7 +22,7 @@ import clingo
 from .control import control, ground
 from .encoding import Encoding, fixed_facts, state_facts
 from .errors import KnotaspInputError
-from .state import State, walk_key
+from .state import State, passage, walk_key
 
 
 #: the label of a move found without names (``successors(names=False)``)
@@ -60,7 +60,7 @@ class Move:
             raise ValueError("this move was found with successors(names=False)")
         new_number = {}
         if self.new_ids:
-            renum = State.from_tuples(self.walk).numbering()
+            renum = _numbering(self.walk)
             new_number = {x: renum[i] for x, i in self.new_ids}
         return operation_name(self.label if self.label is not None else self.term,
                               new_number)
@@ -68,7 +68,8 @@ class Move:
     @cached_property
     def target(self) -> State:
         """The result renumbered by first appearance, in the orientation reached."""
-        return State.from_tuples(self.walk).renumbered()
+        num = _numbering(self.walk)
+        return State(tuple([passage(num[c], g, layer) for c, g, layer in self.walk]))
 
     @property
     def code(self) -> tuple[tuple[int, str, str], ...]:
@@ -84,6 +85,16 @@ class Move:
     def n(self) -> int:
         """Crossings of the target."""
         return len(self.walk) // 2
+
+
+def _numbering(walk) -> dict[int, int]:
+    """Crossing -> its number by first appearance in ``walk`` (as
+    :meth:`State.numbering`, on ``(crossing, sign, layer)`` triples)."""
+    num: dict[int, int] = {}
+    for c, _, _ in walk:
+        if c not in num:
+            num[c] = len(num) + 1
+    return num
 
 
 @dataclass
@@ -155,10 +166,11 @@ def operation_name(sym: clingo.Symbol | str, new_number: dict[str, int]) -> str:
 
     Number arguments are crossings of the source state; ``new(I)`` arguments are new
     crossings, named by their numbers in the target (``new_number``), in that order.
-    A term may also be given as its text when its arguments are flat (no ``new(I)``,
-    no strings), as the model reader keeps it."""
+    A term may also be given as its text when its arguments are flat (numbers,
+    constants, strings without commas or parentheses, ``new(I)``), as the model reader
+    keeps it."""
     if isinstance(sym, str):
-        return _text_name(sym)
+        return _text_name(sym) if not new_number else _text_new_name(sym, new_number)
     if not new_number:
         return _plain_name(sym)
     return _name(sym, new_number)
@@ -177,6 +189,21 @@ def _text_name(text: str) -> str:
     if i < 0:
         return text.upper()
     args = [f"C{a}" if a.lstrip("-").isdigit() else a for a in text[i + 1:-1].split(",")]
+    return f"{text[:i].upper()}({','.join(args)})"
+
+
+def _text_new_name(text: str, new_number: dict[str, int]) -> str:
+    """:func:`_name` of a term given as text with flat or ``new(I)`` arguments."""
+    i = text.find("(")
+    if i < 0:
+        return text.upper()
+    args, new = [], []
+    for a in text[i + 1:-1].split(","):
+        if a.startswith("new("):
+            new.append(new_number[a])
+        else:
+            args.append(f"C{a}" if a.lstrip("-").isdigit() else a)
+    args += [f"C{n}" for n in sorted(new)]
     return f"{text[:i].upper()}({','.join(args)})"
 
 
@@ -211,8 +238,9 @@ def _edit(edits: list[dict], t: int, key: str) -> "_Edit":
 #: ``name(t,O,rest)`` where O is a constant or has flat arguments (numbers, constants,
 #: strings without commas, quotes or parentheses, e.g. ``co_i(3,"+",a)``)
 _ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\((?:[^()"]|"[^"(),\\]*")*\))?),(.*)\)$')
-#: a term with flat arguments and no strings (a label that can be named from its text)
-_FLAT = re.compile(r'\w+(?:\([^()"]*\))?$')
+#: a label that can be named from its text: arguments that are numbers, constants,
+#: strings without commas, quotes or parentheses, or new(I)
+_LABEL = re.compile(r'\w+(?:\((?:[^()"]|new\(\d+\)|"[^"(),\\]*")*\))?$')
 
 
 def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
@@ -230,7 +258,7 @@ def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
             e.type, e.kind, e.term = ty[1:-1], kind, key
         elif name == "label":
             e = _edit(edits, int(t), key)
-            e.label = rest if _FLAT.match(rest) and "new(" not in rest else sym.arguments[2]
+            e.label = rest if _LABEL.match(rest) else sym.arguments[2]
         elif name == "del":
             _edit(edits, int(t), key).dels.add(int(rest))
         elif name == "swap":
@@ -342,6 +370,44 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     STATS["atoms"] += len(ctl.symbolic_atoms)
     return result
 
+
+
+#: ground atoms of one clingo call of a large batch: about 0.05 s, and the call's
+#: memory (under 100 MB) is freed before the next one; a call costs 3 to 6 ms besides
+CALL_ATOMS = 100_000
+
+
+class CallSizer:
+    """How many states to give one clingo call, so that each call grounds about
+    ``atoms`` atoms: learnt per encoding from the calls so far (ground atoms per
+    state); an encoding not seen yet gets ``first`` states.  The sizes depend on the
+    rules and the states only, not on the machine."""
+
+    def __init__(self, atoms: int = CALL_ATOMS, first: int = 8, most: int = 2000):
+        self.atoms, self.first, self.most = atoms, first, most
+        self._seen: dict = {}  # encoding -> [states, atoms]
+
+    def per_state(self, encoding: Encoding) -> float | None:
+        """Ground atoms per state of ``encoding`` so far (``None``: not seen)."""
+        n, atoms = self._seen.get(encoding, (0, 0))
+        return atoms / n if n else None
+
+    def size(self, encoding: Encoding) -> int:
+        """States for the next call with ``encoding``."""
+        per = self.per_state(encoding)
+        if per is None:
+            return self.first
+        return max(1, min(self.most, int(self.atoms / max(per, 1.0))))
+
+    def successors(self, states: list[State], encoding: Encoding, fixed=(), **options
+                   ) -> list[list[Move]]:
+        """:func:`successors` of ``states`` (one call), its atoms recorded."""
+        before = STATS["atoms"]
+        out = successors(states, encoding, fixed, **options)
+        seen = self._seen.setdefault(encoding, [0, 0])
+        seen[0] += len(states)
+        seen[1] += STATS["atoms"] - before
+        return out
 
 
 def _grasps_of(s: clingo.Symbol) -> frozenset:

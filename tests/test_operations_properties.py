@@ -155,14 +155,18 @@ WINDOWS = st.tuples(st.integers(0, 6), st.integers(0, 6)).map(sorted)
 def test_a_window_keeps_exactly_the_moves_within_it(s, fixed, window):
     """successors(window=) (window.lp, and only the operation files that can reach
     the window, bound.ops_for) gives the moves of the unbounded call whose result
-    has a crossing count within the window: the same terms, the same results."""
+    has a crossing count within the window: the same terms, the same results; and
+    so does the call without window.lp where ops_for says that every result of the
+    files it loads lies within the window."""
     from knotasp.bound import ops_for
     lo, hi = window
     every = succ(s, ALL, fixed)
     want = sorted((m.term, m.key) for m in every if lo <= m.n <= hi)
-    got = successors([s], ops_for(ALL, s.n, lo, hi), fixed, window=[(lo, hi)],
-                     names=False)[0]
-    assert sorted((m.term, m.key) for m in got) == want
+    enc, test = ops_for(ALL, s.n, lo, hi)
+    # the rules' window test, and without it where ops_for says it is not needed
+    for asked in ([(lo, hi)], [(lo, hi)] if test else None):
+        got = successors([s], enc, fixed, window=asked, names=False)[0]
+        assert sorted((m.term, m.key) for m in got) == want, asked
 
 
 def test_each_built_in_files_crossing_change_holds_for_every_walk():

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 from ..bound import ops_for
 from ..encoding import KINDS, Encoding
 from ..state import State
-from ..successors import STATS, no_cyclic_gc, successors
+from ..successors import STATS, CallSizer, no_cyclic_gc
 
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
 INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
@@ -66,6 +66,8 @@ class Side:
     #: states whose successors clingo computed, and the ground atoms of those calls
     computed: int = 0
     atoms: int = 0
+    #: the size of each clingo call
+    sizer: CallSizer = field(default_factory=CallSizer)
 
     def add(self, key) -> int:
         """The number of the state of ``key``, numbered now if new.  A key is kept
@@ -133,34 +135,27 @@ def _window(n_other, remaining: int, step: int | None, max_crossings: int):
     return max(0, lo - step * remaining), min(max_crossings, hi + step * remaining)
 
 
-#: ground atoms of one clingo call (about 0.05 s, and its memory, under 100 MB, is
-#: freed before the next), so that progress is reported often;
-#: the first call of a level has CHUNK states
-CALL_ATOMS = 100_000
-CHUNK = 8
-
-
 def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> None:
     """Compute the successors of the states ``todo`` (numbers) within ``window`` and
     keep them in ``side``."""
     groups: dict = {}  # the states by the kinds that can reach the window from them
     for i in todo:
         groups.setdefault(ops_for(side.encoding, len(side.keys[i]) // 2, *window),
-                          []).append(i)
+                          []).append(i)  # (encoding, whether the rules test the window)
     t0 = time.perf_counter()
-    for enc, part_ids in groups.items():
+    for (enc, test), part_ids in groups.items():
         if not enc.applies():
             for i in part_ids:
                 side.succ[i] = (*window, {})
             continue
-        j, chunk = 0, CHUNK
+        j = 0
         while j < len(part_ids):
-            part = part_ids[j:j + chunk]
+            part = part_ids[j:j + side.sizer.size(enc)]
             atoms = STATS["atoms"]
-            moves = successors([side.state(i) for i in part], enc, fixed,
-                               window=[window] * len(part), names=False)
-            atoms = STATS["atoms"] - atoms
-            side.atoms += atoms
+            moves = side.sizer.successors([side.state(i) for i in part], enc, fixed,
+                                          window=[window] * len(part) if test else None,
+                                          names=False)
+            side.atoms += STATS["atoms"] - atoms
             side.computed += len(part)
             for i, here in zip(part, moves):
                 by_n: dict = {}
@@ -168,7 +163,6 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> No
                     by_n.setdefault(m.n, []).append(side.add(m.key))
                 side.succ[i] = (*window, {n: tuple(v) for n, v in by_n.items()})
             j += len(part)
-            chunk = max(1, min(2000, int(CALL_ATOMS * len(part) / max(atoms, 1))))
             if tick:
                 tick()
     stats["successors"] += time.perf_counter() - t0

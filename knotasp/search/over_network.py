@@ -63,11 +63,11 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
             s = nodes[u][0]
             groups.setdefault(ops_for(encoding, s.n, lo, hi), []).append(u)
         nxt = []
-        for enc, us in groups.items():
+        for (enc, test), us in groups.items():
             if not enc.applies():
                 continue
             moves = successors([nodes[u][0] for u in us], enc, fixed, regions=regions,
-                               window=[(lo, hi)] * len(us))
+                               window=[(lo, hi)] * len(us) if test else None)
             for u, here in zip(us, moves):
                 for m in here:
                     if m.key not in allowed:
