@@ -768,8 +768,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("solve", help="plan from the initial state to the goal",
                         description="Find a plan with the fewest transitions N_t from a knot "
                                     "file's initial state, through its via states, to its "
-                                    "goal, by clingo with an incremental horizon; N_t is "
-                                    "proven minimal.  Exit status 1 when there is no plan.")
+                                    "goal, and rank the plans by their grasps; N_t and the "
+                                    "ranking are proven by clingo over the rules in "
+                                    "encodings/.  Exit status 1 when there is no plan.")
     sp.add_argument("file", help="knot file, or the name of a bundled knot")
     _add_ops_options(sp, "all")
     sp.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="H",
@@ -796,8 +797,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="how N_t is proven: explicit (breadth-first over the states from "
                          "both ends, then grasps ranked over the shortest-path network), "
                          "horizon (iterative deepening in clingo), or auto: explicit "
-                         "unless the task has via states or the explicit search grows "
-                         "too large (default: auto; docs/planning.md)")
+                         "(leg by leg between via states) unless it grows too large "
+                         "(default: auto; docs/planning.md)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp)
     sp.set_defaults(func=cmd_solve)

@@ -303,14 +303,15 @@ def test_ctrl_c_stops_a_long_search_cleanly(tmp_path):
     import time
 
     f = tmp_path / "long.yaml"
-    f.write_text("initial: " + load("stevedore").initial.notation() + "\n"
-                 "goal: " + load("overhand").initial.notation() + "\nfixed: [left]\n")
+    # overhand-mirror -> granny, left end fixed: about 30 s (docs/bench.md)
+    f.write_text("initial: " + load("overhand-mirror").initial.notation() + "\n"
+                 "goal: " + load("granny").initial.notation() + "\nfixed: [left]\n")
     # the child gets Ctrl-C's default disposition: a test run started in the
     # background of a shell inherits SIGINT ignored, and so would the child
     proc = subprocess.Popen([sys.executable, "-m", "knotasp", "solve", str(f), "-q"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    time.sleep(4)  # well inside the search: no plan of 5 steps takes over a minute to rule out
+    time.sleep(4)  # well inside the search
     assert proc.poll() is None, proc.communicate()
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=30)
