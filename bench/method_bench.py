@@ -158,6 +158,7 @@ def listing_table():
 def pairs_table(limit: float):
     print("| from \\ to | " + " | ".join(KNOTS) + " |")
     print("|---" * (len(KNOTS) + 1) + "|")
+    by_nt: dict = {}
     for a in KNOTS:
         cells = []
         for b in KNOTS:
@@ -167,7 +168,16 @@ def pairs_table(limit: float):
             r = timed(load(a).initial, load(b).initial, ALL, ("left",), method="explicit",
                       limit=limit)
             cells.append("> %gs" % limit if r is None else f"{r[1]} ({r[0]:.1f} s)")
+            if r is not None:
+                by_nt.setdefault(r[1], []).append(r[0])
         print(f"| {a} | " + " | ".join(cells) + " |", flush=True)
+    # the growth with N_t: the same runs, by N_t
+    print("\n| N_t | pairs | fastest s | median s | slowest s |")
+    print("|---|---|---|---|---|")
+    for n_t, times in sorted(by_nt.items()):
+        times.sort()
+        print(f"| {n_t} | {len(times)} | {times[0]:.1f} | {times[len(times) // 2]:.1f} "
+              f"| {times[-1]:.1f} |")
 
 
 if __name__ == "__main__":

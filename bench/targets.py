@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -110,16 +111,22 @@ def run(checkout: Path, code: str, args: dict, limit: float | None):
     with tempfile.NamedTemporaryFile("r", suffix=".txt") as rss:
         env = {**os.environ, "PYTHONPATH": str(checkout)}
         t0 = time.perf_counter()
+        # a session of its own, so that a row past the limit is stopped whole
+        # (/usr/bin/time and the Python process under it)
+        p = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", rss.name, sys.executable,
+                              "-c", code, json.dumps(args)], cwd=checkout, env=env,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             start_new_session=True)
         try:
-            p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss.name, sys.executable,
-                                "-c", code, json.dumps(args)], cwd=checkout, env=env,
-                               capture_output=True, text=True, timeout=limit)
+            out, err = p.communicate(timeout=limit)
         except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.communicate()
             return None
         seconds = time.perf_counter() - t0
         if p.returncode != 0:
-            raise RuntimeError(f"{checkout}: {p.stderr[-2000:]}")
-        return seconds, int(rss.read().split()[-1]) / 1024, json.loads(p.stdout.splitlines()[-1])
+            raise RuntimeError(f"{checkout}: {err[-2000:]}")
+        return seconds, int(rss.read().split()[-1]) / 1024, json.loads(out.splitlines()[-1])
 
 
 def rows():
@@ -158,11 +165,14 @@ def main():
     ap.add_argument("--baseline", type=Path, required=True, help="a checkout of an older commit")
     ap.add_argument("--limit", type=float, default=150.0,
                     help="seconds after which a baseline row is stopped (default 150)")
+    ap.add_argument("--rows", default="", help="only the rows whose task contains this text")
     a = ap.parse_args()
     this = HERE.parent
     print("| task | this s (MiB) | baseline s (MiB) | this / baseline | BFS or listing s |")
     print("|---|---|---|---|---|")
     for name, (code, args), other in rows():
+        if a.rows not in name:
+            continue
         mine = run(this, code, args, None)
         base = run(a.baseline.resolve(), code, args, a.limit)
         if base is not None:

@@ -17,6 +17,13 @@ n crossings is kept only if the goal's count is within D/2 x (L - d) of n, and
 likewise backwards with the initial state's count.  So every length below N_t is
 refuted exhaustively, which is the proof that N_t is minimal.
 
+clingo is asked only for the successors within that window of crossing counts: the
+operation files whose results can lie in it (``crossing_change/3``), and window.lp
+where some of their results could still fall outside (:func:`knotasp.bound.ops_for`).
+A longer plan only widens the windows, so each end's successors are kept from one
+length to the next (:class:`Side`), and the end whose next depth costs fewer ground
+atoms grows first: the same balls on every run and machine.
+
 The result is the shortest-path network, layer by layer: every state that lies on
 some plan of N_t transitions.  Grasps are then ranked over it (``plan/network.lp``).
 Extension files are not inverted, so with them only the forward ball grows.
@@ -37,7 +44,7 @@ INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arrangi
 
 #: default most states the explicit search may hold before it gives up (the horizon
 #: search takes over)
-STATE_LIMIT = 60000
+STATE_LIMIT = 300_000
 
 
 class TooLarge(Exception):
@@ -138,10 +145,12 @@ def _window(n_other, remaining: int, step: int | None, max_crossings: int):
 def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> None:
     """Compute the successors of the states ``todo`` (numbers) within ``window`` and
     keep them in ``side``."""
-    groups: dict = {}  # the states by the kinds that can reach the window from them
+    # the states by the operation files that can reach the window from them, and by
+    # whether the rules must still test the window (bound.ops_for)
+    groups: dict = {}
     for i in todo:
         groups.setdefault(ops_for(side.encoding, len(side.keys[i]) // 2, *window),
-                          []).append(i)  # (encoding, whether the rules test the window)
+                          []).append(i)
     t0 = time.perf_counter()
     for (enc, test), part_ids in groups.items():
         if not enc.applies():
