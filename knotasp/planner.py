@@ -18,7 +18,7 @@ from .errors import NoPlanError
 from .knotfile import KnotTask, load
 from .errors import KnotaspInputError
 from .manipulation import Plan, with_grasps
-from .search.explicit import STATE_LIMIT, TooLarge, fewest_transitions, join
+from .search.explicit import INVERSE, STATE_LIMIT, TooLarge, fewest_transitions, join
 from .search.horizon import search
 from .search.over_network import oriented, rank, simplest_plan
 from .search.naming import name_all, name_steps
@@ -264,10 +264,6 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
         except NoPlanError:
             pass
     return PlanResult(out, log=log, **common)
-
-
-#: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
-INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
 
 
 def backwards(encoding: Encoding) -> bool:

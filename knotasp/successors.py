@@ -114,9 +114,9 @@ class _Edit:
 
 
 #: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python";
-#: and the ground atoms of all calls ("atoms", a measure of the work that does not
-#: depend on the machine)
-STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0, "atoms": 0}
+#: and the ground atoms and shown atoms of all calls ("atoms", "shown": measures of
+#: the work that do not depend on the machine)
+STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0, "atoms": 0, "shown": 0}
 
 
 def _control(encoding: Encoding, facts: list[str], steps: list[int],
@@ -343,7 +343,8 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                                     "extension file may hold a constraint that fails",
                                     kind="bad-encoding", source=", ".join(encoding.extra)
                                     or None)
-        for sym in model.symbols(shown=True):
+        shown = model.symbols(shown=True)
+        for sym in shown:
             text = str(sym)
             if not _read_text(text, edits, sym):
                 _read_symbol(sym, edits)
@@ -368,6 +369,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     STATS["python"] += (t1 - t0) + (t4 - t3)
     STATS["calls"] += 1
     STATS["atoms"] += len(ctl.symbolic_atoms)
+    STATS["shown"] += len(shown)
     return result
 
 

@@ -21,8 +21,9 @@ clingo is asked only for the successors within that window of crossing counts: t
 operation files whose results can lie in it (``crossing_change/3``), and window.lp
 where some of their results could still fall outside (:func:`knotasp.bound.ops_for`).
 A longer plan only widens the windows, so each end's successors are kept from one
-length to the next (:class:`Side`), and the end whose next depth costs fewer ground
-atoms grows first: the same balls on every run and machine.
+length to the next (:class:`Side`), and the end whose next depth costs less grows
+first, the cost counted in ground and shown atoms (:func:`work`): the same balls on
+every run and machine.
 
 The result is the shortest-path network, layer by layer: every state that lies on
 some plan of N_t transitions.  Grasps are then ranked over it (``plan/network.lp``).
@@ -70,7 +71,7 @@ class Side:
     ids: dict = field(default_factory=dict)
     #: number -> (lo, hi, {crossings: (numbers of the successors, ...)}), within lo..hi
     succ: dict = field(default_factory=dict)
-    #: states whose successors clingo computed, and the ground atoms of those calls
+    #: states whose successors clingo computed, and the work of those calls (:func:`work`)
     computed: int = 0
     atoms: int = 0
     #: the size of each clingo call
@@ -97,7 +98,7 @@ class Side:
         return got is not None and got[0] <= window[0] and window[1] <= got[1]
 
     def per_state(self) -> float:
-        """Ground atoms per state computed so far (one unmeasured state counts as a
+        """The work per state computed so far (one unmeasured state counts as a
         thousand): the cost of the next states, in a unit that does not depend on the
         machine, so that the search grows the same balls on every run."""
         return self.atoms / self.computed if self.computed else 1000.0
@@ -125,7 +126,7 @@ class Ball:
 
     def cost(self, window) -> float:
         """The expected work of growing the next depth with successors in ``window``:
-        the frontier states whose successors are not known yet, times the atoms per
+        the frontier states whose successors are not known yet, times the work per
         state so far."""
         todo = sum(not self.side.covers(i, window) for i in self.levels[-1])
         return todo * self.side.per_state()
@@ -140,6 +141,17 @@ def _window(n_other, remaining: int, step: int | None, max_crossings: int):
     if step is None:
         return 0, max_crossings
     return max(0, lo - step * remaining), min(max_crossings, hi + step * remaining)
+
+
+#: what reading one shown atom back costs, in ground atoms (both measured on states
+#: of 4 to 8 crossings: about 5 us against 1.2 us)
+SHOWN_WEIGHT = 4
+
+
+def work() -> int:
+    """The successor calls' work so far: ground atoms, and shown atoms read back
+    (:data:`SHOWN_WEIGHT` each)."""
+    return STATS["atoms"] + SHOWN_WEIGHT * STATS["shown"]
 
 
 def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> None:
@@ -160,11 +172,11 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> No
         j = 0
         while j < len(part_ids):
             part = part_ids[j:j + side.sizer.size(enc)]
-            atoms = STATS["atoms"]
+            before = work()
             moves = side.sizer.successors([side.state(i) for i in part], enc, fixed,
                                           window=[window] * len(part) if test else None,
                                           names=False)
-            side.atoms += STATS["atoms"] - atoms
+            side.atoms += work() - before
             side.computed += len(part)
             for i, here in zip(part, moves):
                 by_n: dict = {}
