@@ -111,7 +111,7 @@ def run(checkout: Path, code: str, args: dict, limit: float | None):
     with tempfile.NamedTemporaryFile("r", suffix=".txt") as rss:
         env = {**os.environ, "PYTHONPATH": str(checkout)}
         t0 = time.perf_counter()
-        # a session of its own, so that a row past the limit is stopped whole
+        # a process group of its own, so that a row past the limit is stopped whole
         # (/usr/bin/time and the Python process under it)
         p = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", rss.name, sys.executable,
                               "-c", code, json.dumps(args)], cwd=checkout, env=env,
