@@ -327,8 +327,8 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     for t, s in enumerate(states):
         state_facts(t, s, facts)
     if window is not None:
-        facts.extend(f"window({t},{lo},{hi if hi is not None else len(s.passages)})."
-                     for t, ((lo, hi), s) in enumerate(zip(window, states)))
+        facts.extend(f"window({t},{lo},{hi if hi is not None else 1 << 30})."
+                     for t, (lo, hi) in enumerate(window))
     t1 = time.perf_counter()
     parts = ("state", "step") + (("name",) if names else ()) + (("region",) if regions else ())
     ctl = _control(encoding, facts, list(range(len(states))), parts, window is not None)

@@ -255,8 +255,8 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
             limit, progress):
     inverse = None
     if not encoding.extra:
-        inverse = Encoding(tuple(k for k in KINDS
-                                 if k in {INVERSE[k] for k in encoding.kinds}))
+        undo = {INVERSE[k] for k in encoding.kinds}
+        inverse = Encoding(tuple(k for k in KINDS if k in undo))
     stats = {"expanded": 0, "held": 0, "successors": 0.0}
     start = time.perf_counter()
     tick = None
@@ -282,9 +282,10 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
             remaining = length - len(ball.levels)
             return None if remaining < 0 else _window(n_other, remaining, step,
                                                       max_crossings)
-        # grow the ball that is cheaper to grow (its frontier times its ground atoms
-        # per state: a backward step under crossing operations costs more per state
-        # than a forward raveling one) until the depths add up to length
+        # grow the ball that is cheaper to grow (the frontier states not expanded
+        # yet times the work per state: a backward step under crossing operations
+        # costs more per state than a forward raveling one) until the depths add up
+        # to length
         while len(fwd.levels) - 1 + (len(bwd.levels) - 1 if bwd else 0) < length:
             wf = window(fwd, goal_n)
             wb = window(bwd, initial.n) if bwd else None
