@@ -118,3 +118,17 @@ def test_past_the_state_limit_auto_takes_the_horizon_search():
     t = load("figure-eight-to-overhand")
     r = plan(t.initial, t.goal, fixed=t.fixed, state_limit=5, grasps=False)
     assert r.method == "horizon" and r.horizon == 5
+
+
+def test_the_explicit_search_grows_the_same_balls_on_every_run():
+    """The side to grow is chosen by counted work (ground and shown atoms), not by
+    measured time: two runs of one task expand as many states at every length, and
+    give the same plan."""
+    from knotasp.encoding import KINDS, Encoding
+    task = (load("figure-eight").initial, load("overhand").initial)
+    runs = [plan(*task, encoding=Encoding(KINDS), fixed=("left",), grasps=False,
+                 method="explicit") for _ in range(2)]
+    logs = [[(e["horizon"], e["expanded"]) for e in r.log] for r in runs]
+    assert logs[0] == logs[1]
+    assert runs[0].horizon == runs[1].horizon == 5
+    assert [p.operations for p in runs[0].plans] == [p.operations for p in runs[1].plans]
