@@ -134,22 +134,12 @@ def listing_table():
     (tests/reference.py) listing the state's whole raveling + arranging network."""
     sys.path.insert(0, str(ROOT.parent / "tests"))
     import reference as ref
-    from knotasp.state import State
     print("| state | network states | reference lists s | explicit plan, grasps ranked s |")
     print("|---|---|---|---|")
     for n, seed in ((11, 1), (11, 2), (11, 3), (12, 1), (12, 3)):
         s = random_state(n, seed)
         t0 = time.perf_counter()
-        seen, frontier = {s.key()}, [s.key()]
-        while frontier:
-            nxt = []
-            for k in frontier:
-                st = State.from_tuples(k)
-                for _, t in ref.raveling(st) | ref.arranging(st):
-                    if t not in seen:
-                        seen.add(t)
-                        nxt.append(t)
-            frontier = nxt
+        seen = ref.raveling_network(s)
         listed = time.perf_counter() - t0
         e = timed(s, STRAIGHT, RA, method="explicit")
         print(f"| random{n}, seed {seed} | {len(seen)} | {listed:.2f} | {e[0]:.2f} |", flush=True)

@@ -89,19 +89,8 @@ import json, sys
 sys.path.insert(0, "tests")
 import reference as ref
 from knotasp import parse
-from knotasp.state import State
 s = parse(json.loads(sys.argv[1])["initial"])
-seen, frontier = {s.key()}, [s.key()]
-while frontier:
-    nxt = []
-    for k in frontier:
-        st = State.from_tuples(k)
-        for _, t in ref.raveling(st) | ref.arranging(st):
-            if t not in seen:
-                seen.add(t)
-                nxt.append(t)
-    frontier = nxt
-print(json.dumps({"N_t": None, "states": len(seen)}))
+print(json.dumps({"N_t": None, "states": len(ref.raveling_network(s))}))
 """
 
 

@@ -92,3 +92,19 @@ def crossing(s: State, fixed=()) -> set:
                     if (ty, key) in raveling(t, fixed):
                         out.add((ty, t.key()))
     return out
+
+
+def raveling_network(s: State) -> set:
+    """The keys of every state reachable from ``s`` by raveling and arranging
+    operations (breadth-first; the benchmarks' "listing the network")."""
+    seen, frontier = {s.key()}, [s.key()]
+    while frontier:
+        nxt = []
+        for k in frontier:
+            st = State.from_tuples(k)
+            for _, t in raveling(st) | arranging(st):
+                if t not in seen:
+                    seen.add(t)
+                    nxt.append(t)
+        frontier = nxt
+    return seen
