@@ -18,7 +18,7 @@ from .errors import NoPlanError
 from .knotfile import KnotTask, load
 from .errors import KnotaspInputError
 from .manipulation import Plan, with_grasps
-from .search.explicit import INVERSE, STATE_LIMIT, TooLarge, fewest_transitions, join
+from .search.explicit import STATE_LIMIT, TooLarge, fewest_transitions, inverse, join
 from .search.horizon import search
 from .search.over_network import oriented, rank, simplest_plan
 from .search.naming import name_all, name_steps
@@ -146,10 +146,9 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
         targets = [*via, goals]
     elif direction == "auto" and backwards(encoding):
         # the paper's way: ravel the goal down to the initial state, then reverse
-        inverse = Encoding(tuple(sorted({INVERSE[k] for k in encoding.kinds},
-                                        key=KINDS.index)))
-        found, log = search(goal, [*reversed(via), initial], inverse, fixed, max_steps,
-                             max_crossings, mode, progress, grasp=False, bound=bound)
+        found, log = search(goal, [*reversed(via), initial], inverse(encoding), fixed,
+                             max_steps, max_crossings, mode, progress, grasp=False,
+                             bound=bound)
         states = found[0][0][::-1]
         if states[0] != initial.renumbered() and states[0].flipped() == initial.renumbered():
             states = [s.flipped() for s in states]  # keep the user's orientation

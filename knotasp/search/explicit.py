@@ -43,6 +43,13 @@ from ..successors import STATS, CallSizer, no_cyclic_gc
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
 INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
 
+
+def inverse(encoding: Encoding) -> Encoding:
+    """The built-in kinds that undo ``encoding``'s (extension files are not
+    inverted), in the order of KINDS."""
+    undo = {INVERSE[k] for k in encoding.kinds}
+    return Encoding(tuple(k for k in KINDS if k in undo))
+
 #: default most states the explicit search may hold before it gives up (the horizon
 #: search takes over)
 STATE_LIMIT = 300_000
@@ -73,7 +80,7 @@ class Side:
     succ: dict = field(default_factory=dict)
     #: states whose successors clingo computed, and the work of those calls (:func:`work`)
     computed: int = 0
-    atoms: int = 0
+    work: int = 0
     #: the size of each clingo call
     sizer: CallSizer = field(default_factory=CallSizer)
 
@@ -101,7 +108,7 @@ class Side:
         """The work per state computed so far (one unmeasured state counts as a
         thousand): the cost of the next states, in a unit that does not depend on the
         machine, so that the search grows the same balls on every run."""
-        return self.atoms / self.computed if self.computed else 1000.0
+        return self.work / self.computed if self.computed else 1000.0
 
 
 @dataclass
@@ -176,7 +183,7 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> No
             moves = side.sizer.successors([side.state(i) for i in part], enc, fixed,
                                           window=[window] * len(part) if test else None,
                                           names=False)
-            side.atoms += work() - before
+            side.work += work() - before
             side.computed += len(part)
             for i, here in zip(part, moves):
                 by_n: dict = {}
@@ -253,10 +260,7 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
 
 def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_steps,
             limit, progress):
-    inverse = None
-    if not encoding.extra:
-        undo = {INVERSE[k] for k in encoding.kinds}
-        inverse = Encoding(tuple(k for k in KINDS if k in undo))
+    undo = None if encoding.extra else inverse(encoding)
     stats = {"expanded": 0, "held": 0, "successors": 0.0}
     start = time.perf_counter()
     tick = None
@@ -267,7 +271,7 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
     goal_keys = {g.key() for g in goals}
     goal_n = (min(g.n for g in goals), max(g.n for g in goals))   # their crossing counts
     fwd_side = Side(encoding)
-    bwd_side = Side(inverse) if inverse else None
+    bwd_side = Side(undo) if undo else None
     stats["lengths"] = []  # per length tried: states expanded, seconds, found or not
     for length in range(shortest, max_steps + 1):
         if progress:
@@ -275,7 +279,7 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
         t_length, expanded_before = time.perf_counter(), stats["expanded"]
         total = [2]
         fwd = Ball(fwd_side, (initial.renumbered(),))
-        bwd = Ball(bwd_side, tuple(goals)) if inverse else None
+        bwd = Ball(bwd_side, tuple(goals)) if undo else None
 
         def window(ball, n_other):
             # the successors' window at the ball's next depth d: length - d left
