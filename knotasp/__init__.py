@@ -18,15 +18,32 @@ Reference: docs/api.md.
 
 __version__ = "0.1.0"
 
-from .describe import describe
-from .explain import explain
-from .errors import KnotaspError, KnotaspInputError, NoPlanError
-from .knotfile import KnotTask, load, loads
-from .notation import parse_state
-from .planarity import faces, infer_layers, is_realizable
-from .manipulation import Grasp, Plan, Step
-from .planner import PlanResult, network, plan, solve
-from .state import Passage, State
+import importlib
+
+#: where each public name lives; a name is imported when first used (PEP 562), so that
+#: ``import knotasp`` is cheap and the command line starts fast
+_LAZY = {
+    "describe": ".description", "explain": ".explanation",
+    "KnotaspError": ".errors", "KnotaspInputError": ".errors", "NoPlanError": ".errors",
+    "KnotTask": ".knotfile", "load": ".knotfile", "loads": ".knotfile",
+    "parse_state": ".notation",
+    "faces": ".planarity", "infer_layers": ".planarity", "is_realizable": ".planarity",
+    "Grasp": ".manipulation", "Plan": ".manipulation", "Step": ".manipulation",
+    "PlanResult": ".planner", "network": ".planner", "plan": ".planner", "solve": ".planner",
+    "Passage": ".state", "State": ".state",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'knotasp' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
 
 
 def draw(what, **kw):
@@ -34,6 +51,7 @@ def draw(what, **kw):
     :func:`knotasp.picture.draw_state`: ``segments``, ``grasp``, ``fixed``) or of a
     :class:`Plan` (a storyboard, :func:`knotasp.picture.draw_plan`: ``fixed``).
     Needs the ``draw`` extra."""
+    from .manipulation import Plan
     from .picture import draw_plan, draw_state
     if isinstance(what, Plan):
         return draw_plan(what.states, what.steps, **kw)
@@ -54,8 +72,10 @@ def identify(state):
     return _identify(parse(state) if isinstance(state, str) else state)
 
 
-def parse(text: str) -> State:
-    """Parse notation and complete the layers by planarity (checked)."""
+def parse(text: str):
+    """Parse notation and complete the layers by planarity (checked): a :class:`State`."""
+    from .notation import parse_state
+    from .planarity import infer_layers
     return infer_layers(parse_state(text))
 
 

@@ -8,12 +8,13 @@ Bad input never shows a traceback: the message names the file, line or token.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from pathlib import Path
 
-from . import __version__
-from .describe import describe, render_text
+from . import __version__, limits
+from .description import describe, render_text
 from .errors import KnotaspError, KnotaspInputError, NoPlanError, cli_spelling
 from .encoding import Encoding, parse_kinds
 from .knotfile import load as _load_task
@@ -25,6 +26,38 @@ from .notation import parse_state
 from .planarity import infer_layers, is_realizable
 from .resources import bundled_knots
 from .words import count
+
+
+def _number(kind, lo, hi, what: str | None = None):
+    """An argparse type: a whole number (``kind=int``) or a finite number of seconds
+    (``kind=float``) from ``lo`` to ``hi``; anything else is a usage error (exit 2)
+    that says what was expected, never a value wrapped by clingo's 32-bit integers."""
+    import math
+
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"expected {'a whole number' if kind is int else 'a number'}, got "
+                f"{text!r}") from None
+        if kind is float and not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(
+                f"expected {lo:g} to {hi:g}{' (' + what + ')' if what else ''}, got {text}")
+        return value
+
+    parse.__name__ = "number"
+    return parse
+
+
+#: the command line's numbers, each checked at the boundary
+_STEPS = _number(int, 0, limits.MAX_STEPS)
+_CROSSINGS = _number(int, 0, limits.MAX_CROSSINGS)
+_MANIPULATORS = _number(int, 0, limits.MAX_MANIPULATORS, "more means no limit: leave it out")
+_PLAN_NUMBER = _number(int, 1, limits.MAX_PLANS)
+_SECONDS = _number(float, 0, limits.MAX_SECONDS)
 
 
 def _emit_json(obj) -> None:
@@ -74,44 +107,71 @@ def _add_state_options(sp) -> None:
 
 def cmd_draw(args) -> int:
     from .layout import geometry
+    as_json = args.format == "json" or (args.output or "").lower().endswith(".json")
+    if args.output:
+        _output_path(args.output, "-o", (".json",) if as_json else PICTURES)
     state, task, _ = _given_state(args, "draw")
     fixed: tuple = ()
     if task is not None:
         state = task.goal if args.goal else task.initial
         fixed = task.fixed
+    elif args.goal:
+        raise KnotaspInputError("--goal draws a knot file's goal state: give a knot FILE, "
+                                "not --state or --code", kind="usage")
     names = state.renumbered().segments()
     for g in args.grasp or ():
         if g not in names:
             raise KnotaspInputError(f"--grasp {g}: not a segment of {state.notation()}; "
                                     f"its segments are {', '.join(names)}", kind="usage",
                                     token=g)
-    if args.output:
-        _picture_path(args.output)
     geo = geometry(state)
-    if args.format == "json":
-        _emit_json(geo.to_json())
+    if as_json:
+        if args.output:
+            from .output import atomic_write
+            with atomic_write(args.output) as f:
+                f.write(json.dumps(geo.to_json(), indent=2) + "\n")
+        else:
+            _emit_json(geo.to_json())
         return 0
     from .picture import draw_state, save
     fig = draw_state(geo, segments=args.segments, grasp=args.grasp or (), fixed=fixed)
     if args.output:
-        save(fig, _picture_path(args.output))
+        save(fig, args.output, dpi=args.dpi)
     else:
         save(fig, sys.stdout.buffer, "svg")
     return 0
 
 
-def _picture_path(out: str) -> str:
-    suffix = out.rsplit(".", 1)[-1].lower() if "." in out else ""
-    if suffix not in ("svg", "png", "pdf"):
-        raise KnotaspInputError(f"{out}: expected a .svg, .png or .pdf file", kind="usage",
+class _Version(argparse.Action):
+    """``--version``: the version and the folder the rules are read from, unwrapped
+    (a path must stay whole to be opened)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .resources import encodings_location
+        print(f"knotasp {__version__}\nencodings: {encodings_location()}")
+        parser.exit()
+
+
+#: the suffixes of the pictures knotasp writes
+PICTURES = (".svg", ".png", ".pdf")
+
+
+def _output_path(out: str, option: str, suffixes=PICTURES) -> str:
+    """Check an output path before the work starts: its suffix is one of ``suffixes``
+    and a file can be written there (bad input otherwise)."""
+    from .output import check_writable
+    if not out.lower().endswith(tuple(suffixes)):
+        kinds = ", ".join(suffixes[:-1]) + (" or " if len(suffixes) > 1 else "") + suffixes[-1]
+        raise KnotaspInputError(f"{option} {out}: expected a {kinds} file", kind="usage",
                                 token=out)
+    check_writable(out, option)
     return out
 
 
 def cmd_draw_plan(args) -> int:
     from .picture import draw_plan, save
+    _output_path(args.output, "-o")
     task = load(args.file)
-    _picture_path(args.output)
     try:
         doc = json.loads(Path(args.plan_file).read_text(encoding="utf-8"))
     except FileNotFoundError:
@@ -134,7 +194,7 @@ def cmd_draw_plan(args) -> int:
                            source=args.plan_file) for x in p["states"]]
     steps = p.get("steps") or [{"operation": o} for o in p.get("operations", [])]
     save(draw_plan(states, steps, fixed=task.fixed, title=f"{task.name}, plan {args.plan}"),
-         args.output)
+         args.output, dpi=args.dpi)
     return 0
 
 
@@ -160,7 +220,7 @@ def load(path):
 
 
 def cmd_explain(args) -> int:
-    from .explain import compare, compare_text, why_optimal, why_optimal_text
+    from .explanation import compare, compare_text, why_optimal, why_optimal_text
     if sum((bool(args.why_optimal), args.compare is not None, args.op is not None)) != 1:
         raise KnotaspInputError("explain takes --op NAME, --why-optimal or --compare I J "
                                 "(one of them)", kind="usage")
@@ -357,6 +417,8 @@ def _clear_progress(args) -> None:
 # -- network ------------------------------------------------------------------------------
 
 def cmd_network(args) -> int:
+    if args.draw:
+        _output_path(args.draw, "--draw")
     task = load(args.file)
     kinds = parse_kinds(args.ops)
     start = task.initial if args.start == "initial" else task.goal
@@ -364,12 +426,14 @@ def cmd_network(args) -> int:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
                                 f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
     enc = Encoding(kinds, tuple(args.encoding or ()))
-    if args.draw:
-        _picture_path(args.draw)
     g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
                 progress=_progress(not args.quiet,
                                    lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
     _clear_progress(args)
+    if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
+        from .picture import draw_network, save
+        save(draw_network(g, title=f"{task.name}: {args.ops} network from the "
+                                   f"{args.start} state"), args.draw, dpi=args.dpi)
     if args.format == "json":
         write_json(g, sys.stdout)
     elif args.format == "dot":
@@ -378,10 +442,6 @@ def cmd_network(args) -> int:
         print(to_graphml(g))
     else:
         write_text(g, sys.stdout)
-    if args.draw:
-        from .picture import draw_network, save
-        save(draw_network(g, title=f"{task.name}: {args.ops} network from the "
-                                   f"{args.start} state"), args.draw)
     return 0
 
 
@@ -457,7 +517,10 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
         lines.append(f"{count(len(result.plans), 'plan')}, best first: fewest N_t, then N_c, then "
                      f"best realizability, then fewest max N_m (* = a new grasp)")
         lines += render_ranking(result.plans)
-        if len(result.plans) < asked and all(q.proven for q in result.plans):
+        if len(result.plans) < asked and result.ranking_stopped:
+            lines.append(f"(the {count(len(result.plans), 'plan')} ranked within "
+                         "--rank-time; more may exist)")
+        elif len(result.plans) < asked and all(q.proven for q in result.plans):
             lines.append(f"(only {count(len(result.plans), 'plan')} of up to "
                          f"{count(max_steps, 'transition')}"
                          + (f" through states of at most {count(max_crossings, 'crossing')}"
@@ -512,9 +575,16 @@ def render_plan(task, result, ops: str, manipulators, max_crossings: int | None,
     return "\n".join(lines)
 
 
+def _encodings_used(enc: Encoding) -> dict:
+    """The encodings folder and the files a plan is made with, for --verbose and JSON."""
+    from .resources import encodings_location
+    return {"folder": encodings_location(),
+            "files": [name for name, _, _ in enc.files(plan=True, grasps=True)]}
+
+
 def cmd_solve(args) -> int:
     if args.draw:
-        _picture_path(args.draw)
+        _output_path(args.draw, "--draw")
     task = load(args.file)
     _check_bounds(args, task)
     kinds = parse_kinds(args.ops)
@@ -539,8 +609,14 @@ def cmd_solve(args) -> int:
         print(f"knotasp: no plan: {cli_spelling(e.message)}", file=sys.stderr)
         return 1
     _clear_progress(args)
+    if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
+        from .picture import draw_plan, save
+        best = result.plans[0]
+        save(draw_plan(best.states, best.steps, fixed=task.fixed,
+                       title=f"{task.name}, plan 1"), args.draw, dpi=args.dpi)
     if args.format == "json":
         doc = {"file": task.path, **result.to_json(), "ops": list(kinds),
+               "encodings": _encodings_used(enc),
                "goal_knot": task.goal_knot,
                "max_crossings": result.max_crossings, "manipulators": manipulators,
                "fixed": task.fixed}
@@ -551,11 +627,10 @@ def cmd_solve(args) -> int:
         print(render_plan(task, result, ",".join(kinds), manipulators,
                           result.max_crossings if bounded else None, args.plans,
                           args.max_steps))
-    if args.draw:
-        from .picture import draw_plan, save
-        best = result.plans[0]
-        save(draw_plan(best.states, best.steps, fixed=task.fixed,
-                       title=f"{task.name}, plan 1"), args.draw)
+        if args.verbose:
+            used = _encodings_used(enc)
+            print(f"encodings: {used['folder']}")
+            print(f"  files: {', '.join(used['files'])}")
     return 0
 
 
@@ -601,6 +676,13 @@ def cmd_check_plan(args) -> int:
     return 0 if valid else 1
 
 
+def _add_dpi_option(sp) -> None:
+    from .picture import DPI
+    sp.add_argument("--dpi", type=_number(int, 10, 1200), default=DPI, metavar="DPI",
+                    help=f"resolution of a PNG picture, dots per inch (10 to 1200, "
+                         f"default: {DPI})")
+
+
 def _add_ops_options(sp, default: str) -> None:
     sp.add_argument("--ops", default=default,
                     help="operation kinds: a comma list of raveling, arranging, crossing, "
@@ -616,7 +698,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="knotasp",
         description="Plan rope manipulation, knotting and unknotting, over qualitative "
                     "crossing states (Wakamatsu et al.), with ASP rules solved by clingo.")
-    p.add_argument("--version", action="version", version=f"knotasp {__version__}")
+    p.add_argument("--version", action=_Version, nargs=0,
+                   help="show the version and the encodings folder read, and exit")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
 
@@ -644,7 +727,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="the code's format")
     sp.add_argument("--to", dest="target", required=True, choices=FORMATS,
                     help="the format to write")
-    sp.add_argument("--cut", type=int, metavar="K",
+    sp.add_argument("--cut", type=_number(int, 0, 10 ** 6), metavar="K",
                     help="where a closed code is cut open: gauss and dt, before its "
                          "passage K (from 0; default 0); pd, in arc K (default: the last "
                          "arc)")
@@ -668,10 +751,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "apply, and why (or why not)")
     sp.add_argument("--why-optimal", action="store_true", help="the proof of N_t, horizon "
                                                                "by horizon")
-    sp.add_argument("--compare", type=int, nargs=2, metavar=("I", "J"),
+    sp.add_argument("--compare", type=_PLAN_NUMBER, nargs=2, metavar=("I", "J"),
                     help="compare ranked plans I and J")
     _add_ops_options(sp, "all")
-    sp.add_argument("--manipulators", type=int, metavar="N",
+    sp.add_argument("--manipulators", type=_MANIPULATORS, metavar="N",
                     help="available manipulators (default: the file's)")
     sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
                     help="how N_t is proven (default: auto)")
@@ -716,7 +799,10 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--segments", action="store_true", help="label every segment L_{x,y}")
     sp.add_argument("--grasp", action="append", metavar="SEG",
                     help="highlight segment SEG, e.g. 'L_{3b,r}' (repeatable)")
-    fmt(sp)
+    _add_dpi_option(sp)
+    sp.add_argument("--format", choices=("svg", "json"), default="svg",
+                    help="svg: the picture (its kind from -o's suffix); json: the rope as "
+                         "3-D points, which from-curve reads (also chosen by -o OUT.json)")
     sp.set_defaults(func=cmd_draw)
 
     sp = sub.add_parser("draw-plan", help="draw a plan as a storyboard",
@@ -730,8 +816,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("plan_file", metavar="PLAN.json", help="the plan")
     sp.add_argument("-o", "--output", required=True, metavar="OUT",
                     help="write OUT.svg, OUT.png or OUT.pdf")
-    sp.add_argument("--plan", type=int, default=1, metavar="N",
+    sp.add_argument("--plan", type=_PLAN_NUMBER, default=1, metavar="N",
                     help="which plan of the file (default: 1)")
+    _add_dpi_option(sp)
     sp.set_defaults(func=cmd_draw_plan, format="text")
 
     sp = sub.add_parser("from-curve", help="the crossing state of a rope given as 3-D points",
@@ -755,12 +842,13 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--from", dest="start", choices=("initial", "goal"), default="initial",
                     help="the state to start from (default: initial)")
     _add_ops_options(sp, "raveling")
-    sp.add_argument("--max-crossings", type=int, metavar="N",
+    sp.add_argument("--max-crossings", type=_CROSSINGS, metavar="N",
                     help="keep states of at most N crossings (required with crossing "
                          "operations)")
     sp.add_argument("--draw", metavar="OUT", help="also draw the network (paper Fig. 6) to "
                                                 "OUT.svg, .png or .pdf: states in rows by "
                                                 "crossings, each drawn up to 40 states")
+    _add_dpi_option(sp)
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     fmt(sp, ("text", "json", "dot", "graphml"))
     sp.set_defaults(func=cmd_network)
@@ -773,17 +861,17 @@ def build_parser() -> argparse.ArgumentParser:
                                     "encodings/.  Exit status 1 when there is no plan.")
     sp.add_argument("file", help="knot file, or the name of a bundled knot")
     _add_ops_options(sp, "all")
-    sp.add_argument("--max-steps", type=int, default=MAX_STEPS, metavar="H",
+    sp.add_argument("--max-steps", type=_STEPS, default=MAX_STEPS, metavar="H",
                     help=f"largest number of transitions to try (default: {MAX_STEPS})")
-    sp.add_argument("--max-crossings", type=int, metavar="N",
+    sp.add_argument("--max-crossings", type=_CROSSINGS, metavar="N",
                     help="no state of the plan has more than N crossings (default: the "
                          "most crossings among the initial, via and goal states)")
-    sp.add_argument("--manipulators", type=int, metavar="N",
+    sp.add_argument("--manipulators", type=_MANIPULATORS, metavar="N",
                     help="available manipulators: no plan needs more at once (default: "
                          "the file's 'manipulators', else no limit)")
-    sp.add_argument("--plans", type=int, default=1, metavar="K",
+    sp.add_argument("--plans", type=_PLAN_NUMBER, default=1, metavar="K",
                     help="print the K best plans, ranked as in paper Table 2 (default: 1)")
-    sp.add_argument("--rank-time", type=float, default=RANK_TIME, metavar="SEC",
+    sp.add_argument("--rank-time", type=_SECONDS, default=RANK_TIME, metavar="SEC",
                     help="seconds for ranking plans by their grasps; past it the best "
                          "plan found is printed, marked as not proven (default: "
                          f"{RANK_TIME:g}; 0: no limit)")
@@ -793,6 +881,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--draw", metavar="OUT", help="also write plan 1 as a storyboard (one "
                                                 "panel per state, paper Fig. 7) to OUT.svg, "
                                                 ".png or .pdf (the draw extra)")
+    _add_dpi_option(sp)
     sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
                     help="how N_t is proven: explicit (breadth-first over the states from "
                          "both ends, then grasps ranked over the shortest-path network), "
@@ -800,6 +889,8 @@ def build_parser() -> argparse.ArgumentParser:
                          "(leg by leg between via states) unless it grows too large "
                          "(default: auto; docs/planning.md)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    sp.add_argument("-v", "--verbose", action="store_true",
+                    help="also say which encodings folder and files the plan was made with")
     fmt(sp)
     sp.set_defaults(func=cmd_solve)
 
@@ -811,10 +902,10 @@ def build_parser() -> argparse.ArgumentParser:
                                     "status 0 valid, 1 invalid, 2 bad input.")
     sp.add_argument("file", help="knot file, or the name of a bundled knot")
     sp.add_argument("plan", help="plan file (JSON)")
-    sp.add_argument("--plan", dest="plan_number", type=int, metavar="N",
+    sp.add_argument("--plan", dest="plan_number", type=_PLAN_NUMBER, metavar="N",
                     help="check only the N-th plan of the file (default: every plan)")
     _add_ops_options(sp, "all")
-    sp.add_argument("--manipulators", type=int, metavar="N",
+    sp.add_argument("--manipulators", type=_MANIPULATORS, metavar="N",
                     help="available manipulators, for checking the plan's grasps "
                          "(default: the file's 'manipulators')")
     fmt(sp)
@@ -847,14 +938,35 @@ class _Parser(argparse.ArgumentParser):
 _ARGV: list[str] | None = None
 
 
+def _parse(parser: argparse.ArgumentParser, argv):
+    """The arguments; an unknown option is reported with the usage of its own command
+    (``knotasp solve --frobnicate`` shows solve's usage, not the top level's)."""
+    args, unknown = parser.parse_known_args(argv)
+    if unknown:
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        sub.choices[args.command].error(f"unrecognized arguments: {' '.join(unknown)}")
+    return args
+
+
+def _quiet_stdout() -> None:
+    """After the reader of stdout has gone (``| head``): send what is left to
+    /dev/null, so that Python's own flush at exit does not fail once more."""
+    import os
+    with contextlib.suppress(OSError, ValueError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+
+
 def main(argv: list[str] | None = None) -> int:
     global _ARGV
     parser = build_parser()
     _ARGV = argv
-    args = parser.parse_args(argv)
+    args = _parse(parser, argv)
     as_json = getattr(args, "format", "text") == "json"
     try:
-        return args.func(args)
+        code = args.func(args)
+        sys.stdout.flush()
+        return code
     except KnotaspInputError as e:
         print(f"knotasp: error: {e}", file=sys.stderr)
         if as_json:
@@ -865,9 +977,13 @@ def main(argv: list[str] | None = None) -> int:
         if as_json:
             _error_json(getattr(e, "kind", "error"), str(e))
         return 1
-    except BrokenPipeError:  # e.g. piped into head
-        sys.stderr.close()
+    except BrokenPipeError:  # e.g. piped into head: what was asked for was read
+        _quiet_stdout()
         return 0
+    except OSError as e:  # the output cannot be written: a full disk, a closed terminal
+        _quiet_stdout()
+        print(f"knotasp: error: cannot write the output: {e.strerror or e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("knotasp: interrupted", file=sys.stderr)
         return 130

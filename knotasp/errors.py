@@ -53,7 +53,9 @@ class NoPlanError(KnotaspError):
     """The planner found no plan: a result, not bad input (exit status 1).
 
     ``kind`` is ``"impossible-goal"`` when no plan can exist at any horizon (with a
-    proof in the message), ``"horizon-exhausted"`` when none exists within the
+    proof in the message), ``"unreachable"`` when the search reached every state it
+    can reach within the crossing bound and none is on a plan, ``"horizon-exhausted"``
+    when none exists within the
     ``max_steps`` given, ``"manipulator-limit"`` when the plans of crossing states
     all need more manipulators at once.  ``horizon`` is the largest horizon searched.
     The message names the Python parameters (``max_steps=20``); the CLI names its

@@ -29,6 +29,7 @@ from clingo import ast
 from .control import control, ground
 from .encoding import KINDS, Encoding, fixed_facts, state_facts
 from .errors import KnotaspInputError
+from .opname import label_key, op_key
 from .relax import atom_of, ground_literal, rewrite, unnamed, variables, witnesses
 from .state import State
 from .successors import successors
@@ -44,6 +45,7 @@ SHOWN = 4
 def parse_name(text: str) -> tuple[str, tuple[str, ...]]:
     """``"RO_II(C4,C5)"`` -> ``("ro_ii", ("4", "5"))``: the functor as the encoding
     writes it and the arguments, a crossing ``Ci`` as its number."""
+    op_key(text)  # one set of spellings for every command (knotasp/opname.py)
     m = _NAME.match(text)
     if not m:
         raise KnotaspInputError(f"cannot read the operation '{text}': expected a name such as "
@@ -205,9 +207,10 @@ def explain_op(state: State, name: str, encoding: Encoding | None = None,
     why: dict = {}
     for s in atoms.get("_why", []):
         why.setdefault(s.arguments[1], []).append((s.arguments[0].number, s.arguments[2]))
-    shown = name.replace(" ", "")
+    key = op_key(name)
     every = successors([state], encoding, fixed)[0]
-    moves = [m for m in every if m.name == shown]
+    moves = [m for m in every if label_key(m.name) == key]
+    shown = moves[0].name if moves else key
     out = {"operation": shown, "state": state.notation(), "applies": bool(moves)}
     if moves:
         terms = {m.term: m for m in moves}

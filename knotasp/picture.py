@@ -3,7 +3,10 @@ the paper's figures, the under strand broken at each crossing."""
 
 from __future__ import annotations
 
+import os
+
 from .errors import KnotaspInputError
+from .output import atomic_write
 from .layout import Geometry, geometry
 from .state import State
 
@@ -127,16 +130,28 @@ class _LabelPlacer:
         return tuple(best)
 
 
-def save(fig, out, fmt: str | None = None) -> None:
+#: the resolution of a PNG picture, dots per inch, unless asked for another
+DPI = 100
+
+
+def save(fig, out, fmt: str | None = None, dpi: int = DPI) -> None:
     """Write ``fig`` to ``out`` (a path, or a binary stream with ``fmt``), with no
-    date or random ids in the file, so that the same drawing gives the same bytes."""
+    date or random ids in the file, so that the same drawing gives the same bytes.
+    A path is written whole or not at all (:func:`knotasp.output.atomic_write`)."""
     plt = _plt()
     suffix = fmt or str(out).rsplit(".", 1)[-1].lower()
     meta = {"svg": {"Date": None}, "pdf": {"CreationDate": None, "ModDate": None},
             "png": {}}.get(suffix, {})
-    with plt.rc_context({"svg.hashsalt": "knotasp", "svg.fonttype": "none"}):
-        fig.savefig(out, format=suffix, metadata=meta, bbox_inches="tight")
-    plt.close(fig)
+    try:
+        with plt.rc_context({"svg.hashsalt": "knotasp", "svg.fonttype": "none"}):
+            if isinstance(out, (str, os.PathLike)):
+                with atomic_write(out, binary=True) as f:  # complete, or not there
+                    fig.savefig(f, format=suffix, metadata=meta, bbox_inches="tight", dpi=dpi)
+            else:
+                fig.savefig(out, format=suffix, metadata=meta, bbox_inches="tight",
+                            dpi=dpi)
+    finally:
+        plt.close(fig)
 
 
 def svg(state: State, **kw) -> str:

@@ -18,7 +18,8 @@ from .errors import NoPlanError
 from .knotfile import KnotTask, load
 from .errors import KnotaspInputError
 from .manipulation import Plan, with_grasps
-from .search.explicit import STATE_LIMIT, TooLarge, fewest_transitions, inverse, join
+from .search.explicit import (STATE_LIMIT, Exhausted, TooLarge, fewest_transitions, inverse,
+                              join)
 from .search.horizon import search
 from .search.over_network import oriented, rank, simplest_plan
 from .search.naming import name_all, name_steps
@@ -57,6 +58,12 @@ class PlanResult:
     #: (iterative deepening in clingo); see docs/planning.md
     method: str = "horizon"
 
+    @property
+    def ranking_stopped(self) -> bool:
+        """Whether ``rank_time`` ran out before every plan asked for was ranked."""
+        return any(r.get("stopped") or "(time limit)" in str(r.get("result", ""))
+                   for r in self.log)
+
     def __repr__(self) -> str:
         best = repr(self.plans[0])[len("<Plan "):-1] if self.plans else "none"
         return (f"<PlanResult {len(self.plans)} plan{'s' if len(self.plans) != 1 else ''}, "
@@ -79,6 +86,7 @@ class PlanResult:
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
                 "N_t": self.horizon, "method": self.method, "direction": self.direction,
+                "ranking_stopped": self.ranking_stopped,
                 "bound": self.bound.to_json() if self.bound else None,
                 "time": {"ground": round(sum(r["ground"] for r in self.log), 4),
                          "solve": round(sum(r["solve"] for r in self.log), 4)}}
@@ -121,7 +129,7 @@ def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = Non
     goal = goals[0] if len(goals) == 1 else max(goals, key=lambda g: g.n)
     targets = [*via, goal]
     # impossible when it is so for every goal (one of each crossing count)
-    reasons = [impossible_reason(initial, [*via, g], encoding)
+    reasons = [impossible_reason(initial, [*via, g], encoding, fixed)
                for g in {g.n: g for g in goals}.values()]
     why = reasons[0] if all(reasons) else None
     if why:
@@ -221,6 +229,16 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
                 layers.states[layers.layers[-1][0]]
     except TooLarge:
         return None
+    except Exhausted as e:
+        where = ("from the initial state" if e.end == "initial"
+                 else "backwards from the goal")
+        raise NoPlanError(
+            f"no plan at any length through states of at most "
+            f"{count(max_crossings, 'crossing')}: every state reachable {where} "
+            f"({count(e.states, 'state')}) was searched, and none is on a plan"
+            + (f"; a bound above max_crossings={max_crossings} may give one"
+               if "crossing" in encoding.kinds or encoding.extra else ""),
+            kind="unreachable", horizon=None) from None
     if layers is None:
         raise NoPlanError(f"no plan within {count(max_steps, 'step')} (max_steps="
                           f"{max_steps}); every horizon up to {max_steps} was searched",
@@ -241,10 +259,10 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
 
         def tick():
             progress(None, time.perf_counter() - start)
+    deadline = None if rank_time is None else time.perf_counter() + rank_time
     found, stopped, times = rank(
         net, encoding, fixed, max_crossings, plans=plans, grasped=grasp_facts["grasped"],
-        manipulators=grasp_facts["manipulators"],
-        deadline=None if rank_time is None else time.perf_counter() + rank_time, tick=tick)
+        manipulators=grasp_facts["manipulators"], deadline=deadline, tick=tick)
     log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],
                 "result": f"{len(found)} ranked" + (" (time limit)" if stopped else "")})
     if not found and stopped:
@@ -257,7 +275,8 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
         try:
             more, log2 = search(initial, targets, encoding, fixed, max_steps, max_crossings,
                                 mode, progress, grasp=True, plans=plans - len(out),
-                                min_horizon=layers.N_t + 1, **grasp_facts)
+                                min_horizon=layers.N_t + 1, deadline=deadline,
+                                **grasp_facts)
             out += name_all(more, encoding, fixed)
             log += log2
         except NoPlanError:

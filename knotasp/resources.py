@@ -28,6 +28,15 @@ def encodings_dir():
     return _folder("knotasp.encodings", "encodings")
 
 
+def encodings_location() -> str:
+    """Where the built-in encodings are read from, as a path a user can open: the
+    checkout's ``encodings/`` in an editable install (``pip install -e``), where an
+    edit takes effect at once, or the copy inside an installed wheel."""
+    d = encodings_dir()
+    paths = getattr(d, "_paths", None)  # a namespace package's MultiplexedPath
+    return str(paths[0] if paths else d)
+
+
 def knots_dir():
     """The folder of bundled knot files (a Traversable)."""
     return _folder("knotasp.knots", "knots")
@@ -47,12 +56,13 @@ def bundled_knots() -> list[str]:
 
 
 def resolve_knot_file(arg: str) -> tuple[str, str]:
-    """Find a knot file: an existing path, else a bundled knot by name.
-
-    ``overhand``, ``overhand.yaml`` and ``knots/overhand.yaml`` all work from any
-    directory.  Returns ``(display name, text)``.
-    """
+    """Find a knot file: an existing path, else, for a bare name (``overhand`` or
+    ``overhand.yaml``, no directory), a bundled knot.  A path that does not exist is
+    not looked up among the bundled knots.  Returns ``(display name, text)``."""
     p = Path(arg)
+    if p.is_dir():
+        raise KnotaspInputError("is a directory, expected a knot file (.yaml)",
+                                kind="missing-file", source=arg)
     if p.is_file():
         try:
             return str(p), p.read_text(encoding="utf-8")
@@ -60,8 +70,14 @@ def resolve_knot_file(arg: str) -> tuple[str, str]:
             raise KnotaspInputError(f"cannot read knot file: {e}", kind="missing-file",
                                     source=arg) from None
     stem = p.name[:-5] if p.name.endswith(".yaml") else p.name
-    if stem in bundled_knots():
+    bare = len(p.parts) == 1 and "/" not in arg and "\\" not in arg
+    if bare and stem in bundled_knots():
         return f"{stem}.yaml", (knots_dir() / f"{stem}.yaml").read_text(encoding="utf-8")
+    if not bare:
+        hint = (f" (the bundled knot of that name is given by its bare name: {stem})"
+                if stem in bundled_knots() else "")
+        raise KnotaspInputError(f"no such knot file{hint}", kind="missing-file",
+                                source=arg)
     raise KnotaspInputError(
-        f"no such knot file, and no bundled knot of that name: {arg} "
+        f"no such knot file, and no bundled knot of that name "
         f"(bundled: {', '.join(bundled_knots())})", kind="missing-file", source=arg)

@@ -16,6 +16,7 @@ import json
 from dataclasses import dataclass
 
 from .encoding import Encoding
+from .opname import label_key, op_key
 from .errors import KnotaspInputError
 from .grasp_check import GraspError, check_grasps
 from .knotfile import KnotTask
@@ -144,8 +145,9 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
 
     met = meet(cur)
     for i, name in enumerate(operations, start=1):
+        key = op_key(name, source)
         moves = successors([cur], encoding, task.fixed)[0]
-        named = [m for m in moves if m.name == name]
+        named = [m for m in moves if label_key(m.name) == key]
         if not named:
             allowed = ", ".join(sorted({m.name for m in moves})) or "none"
             return Verdict(False, f"step {i}: {name} does not apply to {cur} "

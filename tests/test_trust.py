@@ -282,9 +282,10 @@ def test_errors_are_json_under_format_json(cli, args, kind):
 
 
 def test_the_progress_line_ticks_while_clingo_searches():
-    """A search of several seconds reports its progress at least every second, saying
-    what it is proving."""
-    import time
+    """A search of several seconds reports its progress while it runs, saying what it
+    is proving first and then ticking with the time gone by: checked by the content
+    and order of the calls, with no wall-clock bound that a loaded machine could
+    break."""
     from knotasp import load, plan
     calls = []
     # overhand-mirror -> granny, left end fixed: N_t = 9, about 30 s (docs/bench.md)
@@ -293,15 +294,20 @@ def test_the_progress_line_ticks_while_clingo_searches():
     task = loads(task_text)
     with pytest.raises(KeyboardInterrupt):  # stopped from the progress line after 3 s
         def progress(what, seconds):
-            calls.append((time.perf_counter(), what, seconds))
+            calls.append((what, seconds))
             if seconds > 3:
                 raise KeyboardInterrupt
         plan(task.initial, task.goal, fixed=task.fixed, progress=progress,
              encoding=Encoding(("raveling", "arranging", "crossing")))
-    times = [t for t, _, _ in calls]
-    assert max(b - a for a, b in zip(times, times[1:])) < 1.0
-    assert any(w and w.startswith("proving whether a plan of") for _, w, _ in calls)
-    assert any(w is None for _, w, _ in calls)
+    first = calls[0][0]
+    assert first and first.startswith("proving whether a plan of")
+    ticks = [sec for what, sec in calls if what is None]
+    # the line is rewritten while one length is being searched, with the time going on
+    assert len(ticks) >= 3 and ticks == sorted(ticks) and ticks[-1] > 3
+    # and says what it proves each time the length changes, in increasing lengths
+    lengths = [int(w.split("plan of ")[1].split()[0]) for w, _ in calls
+               if w and w.startswith("proving")]
+    assert lengths == sorted(lengths) and len(set(lengths)) == len(lengths)
 
 
 # -- every plan printed passes check-plan, with the criteria it states ---------------------

@@ -59,6 +59,16 @@ class TooLarge(Exception):
     """The explicit search would hold more than its state limit."""
 
 
+class Exhausted(Exception):
+    """Every state reachable from one end (within the crossing bound) was reached and
+    none is on a plan: no plan exists at any length.  ``end`` is "initial" or "goal",
+    ``states`` how many states were reached from it."""
+
+    def __init__(self, end: str, states: int):
+        super().__init__(end, states)
+        self.end, self.states = end, states
+
+
 #: one object per passage value, ``(crossing, sign, layer)``, shared by the keys held
 _PASSAGES: dict = {}
 
@@ -122,6 +132,10 @@ class Ball:
     depth: dict = field(default_factory=dict)
     parents: dict = field(default_factory=dict)
     levels: list = field(default_factory=list)  # state numbers at each depth
+    #: every depth so far was grown with every crossing count allowed
+    full: bool = True
+    #: ... and the last depth added no state: the ball holds every reachable state
+    closed: bool = False
 
     def __post_init__(self):
         self.levels.append([])
@@ -195,6 +209,16 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> No
                 tick()
     stats["successors"] += time.perf_counter() - t0
     stats["expanded"] += len(todo)
+
+
+def _exhausted(fwd: Ball, bwd: Ball | None, goal_keys, initial: State) -> None:
+    """Raise :class:`Exhausted` when a ball holds every state reachable from its end
+    and the other end is not among them."""
+    if fwd.closed and not any(fwd.side.ids.get(k) in fwd.depth for k in goal_keys):
+        raise Exhausted("initial", len(fwd.depth))
+    if bwd is not None and bwd.closed \
+            and bwd.side.ids.get(initial.renumbered().key()) not in bwd.depth:
+        raise Exhausted("goal", len(bwd.depth))
 
 
 def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
@@ -294,9 +318,13 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
             wf = window(fwd, goal_n)
             wb = window(bwd, initial.n) if bwd else None
             if bwd is None or (wf is not None and fwd.cost(wf) <= bwd.cost(wb)):
-                _grow(fwd, wf, fixed, limit, total, stats, tick)
+                ball, w = fwd, wf
             else:
-                _grow(bwd, wb, fixed, limit, total, stats, tick)
+                ball, w = bwd, wb
+            _grow(ball, w, fixed, limit, total, stats, tick)
+            if not ball.closed:  # once closed, later (narrower) depths change nothing
+                ball.full = ball.full and w == (0, max_crossings)
+                ball.closed = ball.full and not ball.levels[-1]
         a = len(fwd.levels) - 1
         b = length - a
         stats["held"] = max(stats["held"], total[0])
@@ -311,6 +339,7 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
                                  "seconds": time.perf_counter() - t_length,
                                  "plan": bool(meet)})
         if not meet:
+            _exhausted(fwd, bwd, goal_keys, initial)
             continue
         # trace the shortest-path network back from the meeting states, as keys
         layers: list = [None] * (length + 1)

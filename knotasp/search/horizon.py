@@ -35,13 +35,17 @@ SOLVER_OPTIONS = ("--heuristic=Domain",)
 def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
             max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
             grasped=(), manipulators: int | None = None, min_horizon: int = 0,
-            rank_time: float | None = None, bound: ChangeBound):
+            rank_time: float | None = None, deadline: float | None = None,
+            bound: ChangeBound):
     """Iterative deepening, then ranking.
 
     Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
     plan; from then on every horizon also grounds the grasps and criteria, and its
     plans are taken best first (clingo optimization, each found plan then excluded)
-    until ``plans`` are found or the horizon has no more.  Returns the found plans as
+    until ``plans`` are found or the horizon has no more.  Ranking stops at
+    ``deadline`` (a :func:`time.perf_counter` time), else ``rank_time`` seconds after
+    it starts, over all horizons: a horizon is not grounded past it, and the last
+    entry of the log then has ``"stopped": True``.  Returns the found plans as
     ``(states, done, grasps, cost)`` and the log of horizons."""
     goals = targets[-1] if isinstance(targets[-1], list) else [targets[-1]]
     facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
@@ -59,6 +63,10 @@ def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_
     shortest = max(min_horizon, min(bound.fewest_steps(initial.n, g.n) for g in goals))
     found: list = []
     for h in range(max_steps + 1):
+        if graded_from is not None and deadline is not None and time.perf_counter() > deadline:
+            log.append({"horizon": h, "ground": 0.0, "solve": 0.0,
+                        "result": "not ranked (time limit)", "stopped": True})
+            return found, log
         if progress and h >= shortest:
             progress(f"proving whether a plan of {count(h, 'transition')} exists",
                      time.perf_counter() - start)
@@ -106,13 +114,14 @@ def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_
                 progress(f"ranking the plans of {count(h, 'transition')} by their grasps",
                          time.perf_counter() - start)
             t2 = time.perf_counter()
+            if deadline is None and rank_time is not None:
+                deadline = t2 + rank_time  # one time limit for every horizon ranked
             before = len(found)
-            more, stopped = ranked(ctl, h, query, plans - len(found),
-                                    None if rank_time is None else t2 + rank_time, tick)
+            more, stopped = ranked(ctl, h, query, plans - len(found), deadline, tick)
             found += more
             log.append({"horizon": h, "ground": 0.0, "solve": time.perf_counter() - t2,
                         "result": f"{len(found) - before} ranked"
-                                  + (" (time limit)" if stopped else "")})
+                                  + (" (time limit)" if stopped else ""), "stopped": stopped})
             if stopped and not found and states_only:
                 # no grasp plan within the time: give the plan of crossing states alone
                 states, done = read_states(states_only[-1], h)
@@ -148,6 +157,8 @@ def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, t
     out = []
     ctl.configuration.solve.opt_mode = "opt"
     while len(out) < k:
+        if out and deadline is not None and time.perf_counter() > deadline:
+            return out, True  # the plans so far are proven; no time for the next
         best: list = []
         res, stopped = solve_interruptible(ctl, lambda m: best.append((m.symbols(shown=True),
                                                          tuple(m.cost))), deadline, tick)

@@ -62,14 +62,47 @@ def grasped_segments(state: State, grasped) -> list[int]:
     return out
 
 
-def impossible_reason(initial: State, targets: list[State], encoding: Encoding) -> str | None:
-    """Why no plan can exist, from the crossing counts alone; ``None`` if it may exist.
+#: the most crossings of a closure whose Jones polynomial is compared (2^n states)
+JONES_CROSSINGS = 12
+
+
+def knot_type_difference(a: State, b: State) -> str | None:
+    """Why the closures of ``a`` and ``b`` are different knots, by an invariant that
+    differs (the Alexander polynomial, then the Jones polynomial while the closure is
+    small); ``None`` if none tells them apart."""
+    from ..closure import closed_rope
+    from ..invariants import alexander, jones
+    if alexander(a) != alexander(b):
+        return "their Alexander polynomials differ"
+    if max(closed_rope(s.renumbered()).n for s in (a, b)) <= JONES_CROSSINGS \
+            and jones(a) != jones(b):
+        return "their Jones polynomials differ"
+    return None
+
+
+def impossible_reason(initial: State, targets: list[State], encoding: Encoding,
+                      fixed=()) -> str | None:
+    """Why no plan can exist, from the crossing counts and the knot type; ``None``
+    if it may exist.
 
     Without crossing operations no operation adds a crossing, without raveling
-    operations none removes one (extension files may do either, so with extensions
-    nothing is concluded)."""
+    operations none removes one.  With both ends fixed no type IV operation applies
+    (each moves an end), and types I to III keep the knot type of the rope's
+    closure, so a target whose closure is another knot cannot be reached at any
+    length.  Extension files may do anything, so with extensions nothing is
+    concluded."""
     if encoding.extra:
         return None
+    if {"left", "right"} <= set(fixed):
+        prev, prev_name = initial, "the initial state"
+        for i, s in enumerate(targets, start=1):
+            name = "the goal" if i == len(targets) else f"via state {i}"
+            why = knot_type_difference(prev, s)
+            if why:
+                return (f"both ends are fixed, so only operations of types I to III apply, "
+                        f"and they keep the knot type of the rope's closure; {prev_name} "
+                        f"and {name} close to different knots ({why})")
+            prev, prev_name = s, name
     ops = ",".join(encoding.kinds)
     prev, prev_name = initial, "the initial state"
     for i, s in enumerate(targets, start=1):
