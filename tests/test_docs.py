@@ -107,6 +107,7 @@ def _failing(text: str, cli) -> list[int]:
     ("N_t = 1 (optimal: no plan has fewer", "N_t = 2 (optimal: no plan has fewer"),
     ("(14, 32)", "(14, 31)"),
     ("  S1 -> S3  raveling  RO_I2(C1,C2)\n", "  S1 -> S3  raveling  RO_I(C1)\n")])
+@pytest.mark.slow
 def test_breaking_one_shown_output_of_the_tutorial_fails_its_test(cli, monkeypatch, shown,
                                                                    broken):
     """The tutorial as written passes; with one shown output changed, exactly the block

@@ -54,6 +54,7 @@ _FILE = {("I", "raveling"): "ops/ravel_i.lp", ("II", "raveling"): "ops/ravel_ii.
          ("IV", "crossing"): "ops/cross_iv.lp"}
 
 
+@pytest.mark.slow
 def test_every_operation_that_applies_to_fig2_is_explained_by_its_rule(cli):
     """Each name the successor rules give on the paper's Fig. 2 state is explained by
     the op/4 rule of its type's file, instantiated to exactly the operations of that

@@ -7,6 +7,7 @@ import re
 from itertools import product
 
 import clingo
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -132,6 +133,7 @@ def test_grasp_sets_are_mirror_consistent(s, fixed):
     assert all(mine), "every operation can be performed"
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(states(max_ops=2), st.sampled_from([(), ("left",), ("right",)]))
 def test_every_built_in_operation_has_a_grasp_set(s, fixed):

@@ -228,6 +228,7 @@ def test_both_searches_plan_to_alternative_goals(cli, tmp_path, goal, initial, f
         assert cli("check-plan", f, plan).code == 0, method
 
 
+@pytest.mark.slow
 def test_no_ranked_plan_passes_a_goal_before_its_end():
     """With alternative goals a longer plan could meet one goal and go on to another;
     such a plan could stop at the first, so it is never ranked (goal.lp)."""

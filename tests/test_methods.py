@@ -65,6 +65,7 @@ def tasks(draw):
     return s, goal, fixed, kinds
 
 
+@pytest.mark.slow
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(tasks())
 def test_every_method_finds_the_reference_N_t(task):

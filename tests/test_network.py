@@ -115,6 +115,7 @@ def test_missing_extension_file(cli):
     assert r.code == 2 and "no such encoding file" in r.err
 
 
+@pytest.mark.slow
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(states(max_ops=2), st.sampled_from([(), ("left",)]), st.integers(2, 3))
 def test_a_bounded_crossing_network_is_the_naive_one(s, fixed, bound):

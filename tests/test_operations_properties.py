@@ -45,6 +45,7 @@ def states(draw, max_ops=3):
     return s
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(states(), FIXED)
 def test_every_successor_is_realizable(s, fixed):
@@ -53,6 +54,7 @@ def test_every_successor_is_realizable(s, fixed):
         assert m.key == m.target.key() and m.n == m.target.n
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(states(), FIXED)
 def test_crossing_operations_are_undone_by_raveling(s, fixed):
@@ -71,6 +73,7 @@ def test_ao_iii_twice_gives_back_the_state(s):
         assert s.key() in again
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(states(), FIXED)
 def test_raveling_lowers_and_crossing_raises_the_crossings(s, fixed):
@@ -79,6 +82,7 @@ def test_raveling_lowers_and_crossing_raises_the_crossings(s, fixed):
         assert (m.target.n > s.n) - (m.target.n < s.n) == delta
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(states(), FIXED, st.permutations(range(1, 5)))
 def test_renaming_or_flipping_does_not_change_successors(s, fixed, perm):
@@ -95,6 +99,7 @@ def test_raveling_and_arranging_agree_with_the_reference(s, fixed):
     assert got == ref.raveling(s, fixed) | ref.arranging(s)
 
 
+@pytest.mark.slow
 @settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(states(max_ops=1), FIXED)
 def test_crossing_operations_agree_with_brute_force(s, fixed):
@@ -127,6 +132,7 @@ def test_every_operation_has_a_crossing_region(s, fixed):
         assert {r for r, _ in m.region} <= roles[m.type], (s, m)
 
 
+@pytest.mark.slow
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(states(), min_size=1, max_size=4), FIXED)
 def test_model_read_from_text_is_the_model_read_through_symbols(batch, fixed):
@@ -150,6 +156,7 @@ def test_model_read_from_text_is_the_model_read_through_symbols(batch, fixed):
 WINDOWS = st.tuples(st.integers(0, 6), st.integers(0, 6)).map(sorted)
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(states(), FIXED, WINDOWS)
 def test_a_window_keeps_exactly_the_moves_within_it(s, fixed, window):

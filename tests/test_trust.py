@@ -312,6 +312,7 @@ def test_the_progress_line_ticks_while_clingo_searches():
 
 # -- every plan printed passes check-plan, with the criteria it states ---------------------
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(states(max_ops=3).filter(lambda s: s.n > 0),
        st.sampled_from([(), ("left",), ("right",)]),
