@@ -9,6 +9,7 @@ replay check that names the steps.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -92,6 +93,25 @@ class PlanResult:
                          "solve": round(sum(r["solve"] for r in self.log), 4)}}
 
 
+def _rule_located(fn):
+    """A fault of an extension's atoms found while ranking (where the encoding is not
+    at hand) is given the file and line of the rule that shows such atoms."""
+    @functools.wraps(fn)
+    def located(initial, goal, **kw):
+        try:
+            return fn(initial, goal, **kw)
+        except KnotaspInputError as e:
+            enc = kw.get("encoding")
+            if e.kind == "bad-extension" and e.source is None and enc is not None:
+                from .extension_check import locate
+                files = [f for f in enc.files() if f[2] is not None
+                         or f[0].startswith("extensions/")]
+                e.source, e.line = locate(files, e.token or "op", None)
+            raise
+    return located
+
+
+@_rule_located
 def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
          fixed=(), grasped=(), manipulators: int | None = None, plans: int = 1,
          grasps: bool = True, rank_time: float | None = RANK_TIME,

@@ -157,6 +157,12 @@ def _apply(passages: tuple, e: _Edit, top: int) -> tuple[list, dict]:
 def named_region(state: State, region) -> tuple[tuple[str, str], ...]:
     """A crossing region's ``(role, segment number)`` pairs as ``(role, segment
     name)`` pairs of ``state``, in walk order."""
+    m = len(state.passages)
+    for role, k in region:
+        if not 0 <= k <= m:  # only an extension's rule can show this (region/4)
+            raise KnotaspInputError(
+                f"region(t,O,{role},{k}) on {state.notation()}: segment K must be 0 to {m}",
+                kind="bad-extension", token="region")
     return tuple((role, state.segment_name(k))
                  for role, k in sorted(region, key=lambda r: (r[1], r[0])))
 
@@ -344,9 +350,13 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                                     kind="bad-encoding", source=", ".join(encoding.extra)
                                     or None)
         shown = model.symbols(shown=True)
+        checked = _Checker(encoding, states) if encoding.extra and _Checker else None
         for sym in shown:
             text = str(sym)
-            if not _read_text(text, edits, sym):
+            if checked is not None and checked.wants(text):
+                checked.atom(sym)
+                _read_symbol(sym, edits)
+            elif not _read_text(text, edits, sym):
                 _read_symbol(sym, edits)
     result = []
     for t, (s, per) in enumerate(zip(states, edits)):
@@ -355,7 +365,12 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
         for key, e in per.items():
             if not e.type:
                 continue  # effect atoms of an operation that is not applicable
+            mine = checked is not None and checked.mine(e.term)
+            if mine:
+                checked.signs(t, e)
             walk, new_ids = _apply(s.passages, e, top)
+            if mine:
+                checked.result(t, e, walk, new_ids)
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(e.type, e.kind, tuple(walk), key, region,
                               ranks.get(e.type, ranks[None]),
@@ -372,6 +387,99 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
     STATS["shown"] += len(shown)
     return result
 
+
+
+class _Checker:
+    """The checks of an extension's atoms and results (knotasp/extension_check.py),
+    for one successors() call: each fault is bad input naming the rule."""
+
+    def __init__(self, encoding: Encoding, states: list[State]):
+        from . import extension_check
+        self.ec = extension_check
+        self.states = states
+        self.files = [f for f in encoding.files()
+                      if f[2] is not None or f[0].startswith("extensions/")]
+        self.shape = [(len(s.passages), {p.crossing for p in s.passages}) for s in states]
+        # the operations the extension's rules can show atoms of: by the functor of
+        # their operation term, or (a rule whose term is a variable) of every one
+        self.functors: dict = {}
+        for name, text, path in self.files:
+            for pred, functor, _ in self.ec.rules(name, text, path):
+                self.functors.setdefault(pred, set()).add(functor)
+        effects = set().union(*(self.functors.get(p, set())
+                                for p in ("op", "del", "swap", "ins", "new_sign")))
+        self.every = None in effects
+        self.effects = effects
+
+    def wants(self, text: str) -> bool:
+        """Whether the shown atom written ``text`` is one the extension's rules may
+        derive (the built-in operations' atoms are proven well formed)."""
+        i = text.find("(")
+        functors = self.functors.get(text[:i])
+        if not functors:
+            return False
+        if None in functors:
+            return True
+        rest = text[text.find(",", i) + 1:]
+        j = min((k for k in (rest.find("("), rest.find(",")) if k >= 0), default=len(rest))
+        return rest[:j] in functors
+
+    def mine(self, term) -> bool:
+        """Whether the result of the operation ``term`` is to be checked."""
+        if self.every:
+            return True
+        t = str(term)
+        return t.split("(", 1)[0] in self.effects
+
+    def _raise(self, fault, t: int, term) -> None:
+        functor = term.name if isinstance(term, clingo.Symbol) and \
+            term.type == clingo.SymbolType.Function else str(term).split("(")[0]
+        raise self.ec.fault_error(self.files, fault, functor, str(term),
+                                  self.states[t].notation()) from None
+
+    def atom(self, sym: clingo.Symbol) -> None:
+        args = sym.arguments
+        if len(args) < 2 or args[0].type != clingo.SymbolType.Number \
+                or not 0 <= args[0].number < len(self.states):
+            return
+        t = args[0].number
+        try:
+            self.ec.check_atom(sym, *self.shape[t])
+        except self.ec.ExtensionFault as fault:
+            self._raise(fault, t, args[1])
+
+    def signs(self, t: int, e: "_Edit") -> None:
+        missing = sorted({x for _, _, x, _ in e.ins if x not in e.signs})
+        if missing:
+            self._raise(self.ec.ExtensionFault(
+                "ins", f"the new crossing {missing[0]} has no new_sign"), t, e.term)
+
+    def result(self, t: int, e: "_Edit", walk, new_ids) -> None:
+        why = self.ec.check_result(walk, new_ids, e.signs)
+        state = None
+        if why is None:
+            from .planarity import is_realizable
+            num = _numbering(walk)
+            state = State(tuple(passage(num[c], g, layer) for c, g, layer in walk))
+            if not _realizable(state.key(), state, is_realizable):
+                why = (f"the result {state.renumbered().notation()} is not a real rope "
+                       "(its rotation system is not planar)")
+        if why is not None:
+            pred = "op" if state is not None else ("ins" if e.ins else "del")
+            self._raise(self.ec.ExtensionFault(pred, why), t, e.term)
+
+
+#: planarity of the results of extension operations, by state key (a network meets
+#: one result from many states)
+_REALIZABLE: dict = {}
+
+
+def _realizable(key, state: State, test) -> bool:
+    if key not in _REALIZABLE:
+        if len(_REALIZABLE) > 200_000:
+            _REALIZABLE.clear()
+        _REALIZABLE[key] = test(state)
+    return _REALIZABLE[key]
 
 
 #: ground atoms of one clingo call of a large batch: about 0.05 s, and the call's

@@ -126,8 +126,17 @@ def check_plan(task: KnotTask, operations: list[str], states: list[str] | None =
     encoding = encoding or Encoding()
     stated = None
     if states is not None:
-        stated = [infer_layers(parse_state(s, source=f"{source}: state {i}"),
-                               source=f"{source}: state {i}") for i, s in enumerate(states)]
+        stated = []
+        for i, s in enumerate(states):
+            try:
+                stated.append(infer_layers(parse_state(s, source=f"{source}: state {i}"),
+                                           source=f"{source}: state {i}"))
+            except KnotaspInputError as e:
+                if e.kind != "not-realizable":
+                    raise
+                # well written, but no rope: the plan is invalid, not the input
+                return Verdict(False, f"state {i + 1} of the plan, {s}, is not a real rope "
+                                      "(its rotation system is not planar)", i, stated)
         if not stated[0].same_as(task.initial):
             return Verdict(False, f"the plan starts from {stated[0]}, the task from "
                                   f"{task.initial}", 0)
