@@ -23,7 +23,7 @@ from .planner import MAX_STEPS, RANK_TIME, plan
 from .search.problem import default_max_crossings
 from .validate import check_plan, load_plans
 from .notation import parse_state
-from .planarity import infer_layers, is_realizable
+from .planarity import infer_layers
 from .resources import bundled_knots
 from .words import count
 
@@ -69,10 +69,10 @@ def cmd_from_curve(args) -> int:
     from .curve import read_points, state_from_curve
     points = read_points(args.points, args.points_format)
     state = state_from_curve(points, source=args.points)
-    realizable = is_realizable(state)
     if args.format == "json":
+        # a projection of a curve in space is planar by construction: no test needed
         _emit_json({"file": args.points, "points": len(points), "state": state.notation(),
-                    "crossings": state.n, "realizable": realizable})
+                    "crossings": state.n, "realizable": True})
     else:
         print(state.notation())
     return 0
@@ -173,26 +173,28 @@ def cmd_draw_plan(args) -> int:
     _output_path(args.output, "-o")
     task = load(args.file)
     try:
-        doc = json.loads(Path(args.plan_file).read_text(encoding="utf-8"))
+        text = Path(args.plan_file).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise KnotaspInputError(f"no such file: {args.plan_file}", kind="missing-file",
                                 source=args.plan_file) from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+    except (OSError, UnicodeDecodeError) as e:
         raise KnotaspInputError(f"cannot read the plan: {e}", kind="bad-plan",
                                 source=args.plan_file) from None
-    plans = doc.get("plans") if isinstance(doc, dict) and "plans" in doc else [doc]
-    if not isinstance(plans, list) or not (1 <= args.plan <= len(plans)):
+    plans = load_plans(text, args.plan_file)  # the one reader of plans, as check-plan's
+    if not 1 <= args.plan <= len(plans):
         raise KnotaspInputError(f"--plan {args.plan}: the file holds "
-                                f"{count(len(plans) if isinstance(plans, list) else 0, 'plan')}",
-                                kind="usage", source=args.plan_file)
-    p = plans[args.plan - 1]
-    if not isinstance(p, dict) or not isinstance(p.get("states"), list):
-        raise KnotaspInputError('a plan needs "states" (and "steps"), as knotasp solve '
-                                "--format json writes it", kind="bad-plan",
+                                f"{count(len(plans), 'plan')}", kind="usage",
                                 source=args.plan_file)
-    states = [infer_layers(parse_state(str(x), source=args.plan_file),
-                           source=args.plan_file) for x in p["states"]]
-    steps = p.get("steps") or [{"operation": o} for o in p.get("operations", [])]
+    p = plans[args.plan - 1]
+    if p.states is None:
+        raise KnotaspInputError('a plan to draw needs its "states", as knotasp solve '
+                                "--format json writes them", kind="bad-plan",
+                                source=args.plan_file)
+    states = [infer_layers(parse_state(x, source=args.plan_file), source=args.plan_file)
+              for x in p.states]
+    steps = [st if isinstance(st, dict) else {} for st in (p.steps or [])] or \
+        [{"operation": o} for o in p.operations]
+    steps = [{**st, "operation": o} for st, o in zip(steps, p.operations)]
     save(draw_plan(states, steps, fixed=task.fixed, title=f"{task.name}, plan {args.plan}"),
          args.output, dpi=args.dpi)
     return 0

@@ -25,7 +25,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .errors import KnotaspInputError
+from .errors import KnotaspInputError, reading
 from .planarity import KNOT_SIGN
 from .state import Passage, State
 
@@ -46,6 +46,7 @@ def _bad(message: str, source, line=None) -> KnotaspInputError:
     return KnotaspInputError(message, kind="bad-curve", source=source, line=line)
 
 
+@reading("the points", "bad-curve", source_arg=0)
 def read_points(path, fmt: str | None = None):
     """The points of a curve file as an (N, 3) float array: CSV (``x,y,z`` per line,
     ``#`` comments and one header line allowed), JSON (``[[x,y,z], ...]``) or a

@@ -80,3 +80,33 @@ def cli_spelling(message: str) -> str:
     """A message with the Python parameters it names (``max_steps=20``) written as
     the CLI's options (``--max-steps 20``)."""
     return _PARAMETER.sub(lambda m: CLI_OPTIONS[m.group(1)] + " ", message)
+
+
+#: what malformed data makes Python's own parsing raise: at a parser's boundary each
+#: becomes a KnotaspInputError that says what could not be read
+MALFORMED = (ValueError, TypeError, KeyError, IndexError, AttributeError, ZeroDivisionError,
+             RecursionError, EOFError, SyntaxError, OverflowError, UnicodeError)
+
+
+def reading(what: str, kind: str, source_arg: int | None = None):
+    """Decorate a parser so that malformed input gives "cannot read WHAT: why" as bad
+    input (``kind``), never a traceback; ``source_arg`` is the index of the argument
+    that names the file, if any.  Errors knotasp raises itself pass unchanged."""
+    import functools
+
+    def wrap(fn):
+        @functools.wraps(fn)
+        def guarded(*args, **kw):
+            try:
+                return fn(*args, **kw)
+            except KnotaspError:
+                raise
+            except MALFORMED as e:
+                why = ("it is nested too deeply" if isinstance(e, RecursionError)
+                       else str(e).split("\n")[0] or type(e).__name__)
+                source = args[source_arg] if source_arg is not None and \
+                    len(args) > source_arg and isinstance(args[source_arg], str) else None
+                raise KnotaspInputError(f"cannot read {what}: {why}", kind=kind,
+                                        source=source) from None
+        return guarded
+    return wrap

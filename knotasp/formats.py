@@ -44,7 +44,8 @@ import ast
 import re
 
 from .closure import closed_rope
-from .errors import KnotaspInputError
+from . import limits
+from .errors import KnotaspInputError, reading
 from .planarity import KNOT_SIGN, PAPER_TYPE, is_realizable
 from .state import Passage, State
 
@@ -175,6 +176,9 @@ def from_pd(text: str, cut: int | None = None) -> State:
                    "[(1,5,2,4), ...]", text[:40]) from None
     if any(len(t) != 4 for t in tuples):
         raise _bad("every crossing of a PD code has 4 arcs")
+    bad = next((a for t in tuples for a in t if type(a) is not int), None)
+    if bad is not None:
+        raise _bad(f"the arcs of a PD code are whole numbers, not {bad!r}", str(bad)[:20])
     m = 2 * len(tuples)
     uses: dict = {}
     for t in tuples:
@@ -269,6 +273,24 @@ def from_dt(text: str, cut: int = 0) -> State:
 # -- one entry point ----------------------------------------------------------------------------
 def from_code(text: str, fmt: str, cut: int | None = None) -> State:
     """The state of ``text`` in format ``fmt`` (see the module's description)."""
+    if not isinstance(text, str):
+        raise KnotaspInputError(f"a code is text, not {type(text).__name__}", kind="bad-code")
+    if fmt not in FORMATS:
+        raise KnotaspInputError(f"unknown format {fmt!r}: expected one of "
+                                f"{', '.join(FORMATS)}", kind="usage", token=str(fmt))
+    if len(text) > limits.TEXT_CHARS:
+        raise KnotaspInputError(f"the code has {len(text)} characters, more than the "
+                                f"{limits.TEXT_CHARS} knotasp reads", kind="too-large")
+    too_long = re.search(r"\d{%d,}" % (limits.NUMBER_DIGITS + 1), text)
+    if too_long:
+        raise KnotaspInputError(f"the number {too_long.group()[:12]}... has more than "
+                                f"{limits.NUMBER_DIGITS} digits", kind="bad-code",
+                                token=too_long.group()[:20])
+    return _from_code(text, fmt, cut)
+
+
+@reading("the code", "bad-code")
+def _from_code(text: str, fmt: str, cut: int | None) -> State:
     from . import parse
     if fmt == "paper":
         return parse(text)

@@ -24,7 +24,8 @@ from pathlib import Path
 
 import yaml
 
-from .errors import KnotaspInputError
+from . import limits
+from .errors import KnotaspInputError, reading
 from .notation import parse_state
 from .planarity import infer_layers
 from .state import State
@@ -81,7 +82,8 @@ def _goal_knot(node, source) -> str | None:
     if isinstance(node, yaml.ScalarNode) and node.value.strip() == "unknot":
         return "unknot"
     if isinstance(node, yaml.MappingNode):
-        fields = {k.value: v for k, v in node.value}
+        fields = {k.value if isinstance(k, yaml.ScalarNode) else str(k.value): v
+                  for k, v in node.value}
         if set(fields) == {"knot"}:
             return _scalar_str(fields["knot"], "knot", source)
     return None
@@ -140,6 +142,14 @@ def _str_list(node, key, source) -> list[tuple[str, yaml.Node]]:
 
 def loads(text: str, source: str = "<string>") -> KnotTask:
     """Parse and validate the text of a knot file."""
+    if not isinstance(text, str):
+        raise KnotaspInputError(f"a knot file's text is a string, not {type(text).__name__}",
+                                kind="wrong-type", source=source)
+    return _loads(text, source)
+
+
+@reading("the knot file", "malformed-yaml", source_arg=1)
+def _loads(text: str, source: str) -> KnotTask:
     try:
         root = yaml.compose(text)
     except yaml.YAMLError as e:
@@ -206,8 +216,10 @@ def loads(text: str, source: str = "<string>") -> KnotTask:
             task.grasped.append(value)
     if "manipulators" in nodes:
         n = nodes["manipulators"]
-        if not isinstance(n, yaml.ScalarNode) or n.tag != "tag:yaml.org,2002:int" or int(n.value) < 0:
-            raise _err("'manipulators' must be a whole number (0 or more)", "wrong-type", source, n)
+        if not isinstance(n, yaml.ScalarNode) or n.tag != "tag:yaml.org,2002:int" \
+                or not n.value.isdigit() or int(n.value) > limits.MAX_MANIPULATORS:
+            raise _err(f"'manipulators' must be a whole number, written in digits, from 0 to "
+                       f"{limits.MAX_MANIPULATORS}", "wrong-type", source, n)
         task.manipulators = int(n.value)
     name = _goal_knot(nodes["goal"], source)
     if name is not None:

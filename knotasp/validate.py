@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 from .encoding import Encoding
 from .opname import label_key, op_key
-from .errors import KnotaspInputError
+from .errors import KnotaspInputError, reading
 from .grasp_check import GraspError, check_grasps
 from .knotfile import KnotTask
 from .notation import parse_state
@@ -53,6 +53,8 @@ class PlanDoc:
     states: list[str] | None = None
     grasps: list[list[dict]] | None = None
     criteria: dict | None = None
+    #: the steps as written (dicts with "operation", "grasps", ...), for drawing
+    steps: list[dict] | None = None
 
 
 def _reach(n: int) -> str:
@@ -64,6 +66,7 @@ def _bad(msg: str, source: str) -> KnotaspInputError:
     return KnotaspInputError(msg, kind="bad-plan", source=source)
 
 
+@reading("the plan", "bad-plan", source_arg=1)
 def load_plans(text: str, source: str) -> list[PlanDoc]:
     """Every plan in a JSON text, in order.
 
@@ -82,7 +85,12 @@ def load_plans(text: str, source: str) -> list[PlanDoc]:
 
 
 def _plan_doc(doc, source: str, where: str) -> PlanDoc:
-    """One plan object, checked for shape (``where`` prefixes the messages)."""
+    """One plan object, checked for shape (``where`` prefixes the messages).  Its
+    operations are ``"operations"``, or else those of its ``"steps"``."""
+    if isinstance(doc, dict) and "operations" not in doc and isinstance(doc.get("steps"), list) \
+            and doc["steps"] and all(isinstance(st, dict) and isinstance(st.get("operation"), str)
+                    for st in doc["steps"]):
+        doc = {**doc, "operations": [st["operation"] for st in doc["steps"]]}
     if not isinstance(doc, dict) or not isinstance(doc.get("operations"), list) \
             or not all(isinstance(o, str) for o in doc["operations"]):
         raise _bad(f'{where}expected a plan object with "operations": a list of names such '
@@ -112,7 +120,8 @@ def _plan_doc(doc, source: str, where: str) -> PlanDoc:
                 grasps.append(gs)
     criteria = {k: doc[k] for k in ("N_c", "N_m", "realizability")
                 if isinstance(doc.get(k), (int, float)) and not isinstance(doc.get(k), bool)}
-    return PlanDoc(doc["operations"], states, grasps, criteria or None)
+    return PlanDoc(doc["operations"], states, grasps, criteria or None,
+                   steps if steps is not None else None)
 
 
 def check_plan(task: KnotTask, operations: list[str], states: list[str] | None = None,
