@@ -128,11 +128,16 @@ def candidate_pairs(np, a0, a1):
         cell = extent or 1.0
     cell = max(cell, extent / 4096)  # at most 4096 cells a side
     origin = lo.min(axis=0)
-    c0 = np.floor((lo - origin) / cell).astype(np.int64)
-    c1 = np.floor((hi - origin) / cell).astype(np.int64)
-    nx_ = c1[:, 0] - c0[:, 0] + 1
-    ny_ = c1[:, 1] - c0[:, 1] + 1
-    counts = nx_ * ny_
+    budget = 16 * n + 4096  # cells covered in all: a few per segment, as on a real rope
+    while True:  # a few long segments among many short ones must not cover millions
+        c0 = np.floor((lo - origin) / cell).astype(np.int64)
+        c1 = np.floor((hi - origin) / cell).astype(np.int64)
+        nx_ = c1[:, 0] - c0[:, 0] + 1
+        ny_ = c1[:, 1] - c0[:, 1] + 1
+        counts = nx_ * ny_
+        if int(counts.sum()) <= budget or cell >= extent:
+            break
+        cell *= 2
     seg = np.repeat(np.arange(n), counts)
     first = np.repeat(np.cumsum(counts) - counts, counts)
     k = np.arange(len(seg)) - first

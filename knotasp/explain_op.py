@@ -135,6 +135,11 @@ def ground_instances(state: State, encoding: Encoding | None = None, fixed=(),
     rule, ``(RuleInfo, [ground rule text, ...])``, every instance whose body holds, in
     the order of the files.  ``files`` keeps the operation files whose name ends so
     (e.g. ``["ravel_ii.lp"]``); an unknown one is bad input."""
+    from . import limits
+    if state.n > limits.GROUND_CROSSINGS:
+        raise KnotaspInputError(f"ground prints the ground rules of states of at most "
+                                f"{limits.GROUND_CROSSINGS} crossings, not {state.n}",
+                                kind="too-large")
     encoding = encoding or Encoding(KINDS)
     ops, _ = _op_files(encoding)
     if files:

@@ -21,13 +21,14 @@ import json
 from dataclasses import dataclass, field
 from functools import lru_cache
 
+from . import limits
 from .errors import KnotaspInputError
 from .invariants import alexander, jones, mirror, multiply, to_text
 from .state import State
 from .words import count
 
-#: the most crossings whose Jones polynomial is computed (2^n states)
-MAX_CROSSINGS = 16
+#: the most crossings of a closure whose Jones polynomial is computed (2^n states)
+MAX_CROSSINGS = limits.IDENTIFY_CROSSINGS
 
 
 @lru_cache(maxsize=1)
@@ -88,10 +89,12 @@ class Identification:
 def identify(state: State) -> Identification:
     """Name the knot of ``state``'s closure (see the module's description)."""
     state = state.renumbered()
-    if state.n > MAX_CROSSINGS:
-        raise KnotaspInputError(f"identify computes the Jones polynomial of states of at "
-                                f"most {MAX_CROSSINGS} crossings, not {state.n}",
-                                kind="usage")
+    from .closure import closed_rope
+    closure = closed_rope(state).n
+    if closure > MAX_CROSSINGS:
+        raise KnotaspInputError(f"identify computes the Jones polynomial of closures of at "
+                                f"most {MAX_CROSSINGS} crossings; this state's closure has "
+                                f"{closure}", kind="too-large")
     v, delta = jones(state), alexander(state)
     inv = {"jones": to_text(v), "alexander": to_text(delta)}
     if v == {0: 1} and delta == {0: 1}:

@@ -21,12 +21,14 @@ MAX_MANIPULATORS = 2 * MAX_CROSSINGS + 1
 MAX_PLANS = 1000
 #: the longest time limit for ranking, in seconds (--rank-time): a week
 MAX_SECONDS = 7 * 24 * 3600.0
-#: the most crossings of a state whose layers are inferred by planarity
-INFER_CROSSINGS = 64
-#: the most crossings of a closure that the knot invariants are computed for
-IDENTIFY_CROSSINGS = 40
-#: the most crossings of a state that ``ground`` and ``explain --op`` ground
-GROUND_CROSSINGS = 24
+#: the most crossings of a state whose layers are inferred by planarity: every one of
+#: the 2^(n-1) assignments is tested (about 1 s at 10 crossings)
+INFER_CROSSINGS = 10
+#: the most crossings of a closure whose Jones polynomial is computed: a state sum
+#: over 2^n states (about 1 s at 14 crossings)
+IDENTIFY_CROSSINGS = 14
+#: the most crossings of a state whose ground rules ``knotasp ground`` prints
+GROUND_CROSSINGS = 16
 #: the most points of a curve (from-curve)
 CURVE_POINTS = 10_000_000
 #: the most digits of a number in a code or notation (Python's own limit is 4300)

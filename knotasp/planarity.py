@@ -170,6 +170,12 @@ def infer_layers(state: State, *, source: str | None = None, line: int | None = 
                 f"crossings cannot be drawn in the plane (the rotation system is not planar)",
                 kind="not-realizable", source=source, line=line, token=state.notation())
         return state
+    from . import limits
+    if state.n > limits.INFER_CROSSINGS:
+        raise KnotaspInputError(
+            f"the layers of a state of {state.n} crossings are not inferred (knotasp tries "
+            f"every assignment, and does so for at most {limits.INFER_CROSSINGS} crossings): "
+            "write the layers (a/b)", kind="too-large", source=source, line=line)
     good = [s for s in layer_assignments(state) if is_realizable(s)]
     if not good:
         raise KnotaspInputError(
