@@ -858,9 +858,10 @@ def build_parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("solve", help="plan from the initial state to the goal",
                         description="Find a plan with the fewest transitions N_t from a knot "
                                     "file's initial state, through its via states, to its "
-                                    "goal, and rank the plans by their grasps; N_t and the "
-                                    "ranking are proven by clingo over the rules in "
-                                    "encodings/.  Exit status 1 when there is no plan.")
+                                    "goal, and rank the plans by their grasps; N_t is "
+                                    "proven by breadth-first search over the states "
+                                    "the rules in encodings/ give (or clingo's horizon "
+                                    "search), the ranking by clingo's optimization.  Exit status 1 when there is no plan.")
     sp.add_argument("file", help="knot file, or the name of a bundled knot")
     _add_ops_options(sp, "all")
     sp.add_argument("--max-steps", type=_STEPS, default=MAX_STEPS, metavar="H",

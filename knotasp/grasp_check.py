@@ -22,6 +22,7 @@ from .search.parts import criteria_part, grasp_parts, horizon_parts
 from .search.problem import grasped_segments, problem_facts
 from .state import State
 from .successors import grasp_sets
+from .words import count
 
 _MOTION = re.compile(r"([TR]_[cp])([+-])")
 _TERMS = {v: k for k, v in MOTION_NAMES.items()}
@@ -112,8 +113,9 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
                                    f"perform {op} (grasp sets of realizability > 0: "
                                    f"{listed})")
         if manipulators is not None and len(moving) + len(still) > manipulators:
-            raise GraspError(step, f"step {step}: needs {len(moving) + len(still)} "
-                                   f"manipulators, the task has {manipulators}")
+            raise GraspError(step, f"step {step}: needs "
+                                   f"{count(len(moving) + len(still), 'manipulator')}, the "
+                                   f"task has {manipulators}")
         for s in at_step("do", 2, t):
             if str(s.arguments[1]) not in term:
                 assume.append((s, False))
