@@ -207,8 +207,11 @@ def cmd_convert(args) -> int:
     if args.format == "json":
         _emit_json({"from": args.source, "to": args.target, "code": out,
                     "state": state.notation(), "crossings": state.n})
-    else:
+    elif out:
         print(out)
+    else:  # an empty code: no line of output, and a word on what it is
+        print(f"knotasp: the {args.target} code of a state with no crossing is empty",
+              file=sys.stderr)
     return 0
 
 
@@ -368,11 +371,22 @@ def cmd_knots(args) -> int:
         _emit_json(rows)
         return 0
     w = max(len(r["file"]) for r in rows)
-    print(f"{'file':<{w}}  crossings  knot           description")
+    k = max(len("knot"), *(len(r["knot"] or "-") for r in rows))
+    print(f"{'file':<{w}}  crossings  {'knot':<{k}}  description")
     for r in rows:
         xs = f"{r['initial_crossings']} -> {r['goal_crossings']}"
-        print(f"{r['file']:<{w}}  {xs:<9}  {r['knot'] or '-':<13}  {r['description'][:60]}")
+        print(f"{r['file']:<{w}}  {xs:<9}  {r['knot'] or '-':<{k}}  "
+              f"{_first_words(r['description'], 60)}")
     return 0
+
+
+def _first_words(text: str, width: int) -> str:
+    """``text`` cut after a whole word to at most ``width`` characters, with an
+    ellipsis where it was cut."""
+    if len(text) <= width:
+        return text
+    cut = text[:width - 1].rsplit(" ", 1)[0].rstrip(",;:")
+    return cut + "\u2026"
 
 
 # -- progress -----------------------------------------------------------------------------

@@ -23,11 +23,11 @@ paper's notation (README, "Sign convention": the paper's type ``+`` is knot sign
   give the crossings' types, so reading it finds a planar assignment (up to the
   mirror image).
 
-**Closing a rope.**  ``gauss`` and ``pd`` describe the closed knot.  knotasp closes
-the rope by an arc from E_r back to E_l through the face in which both ends lie, so
-the closure adds no crossing; ``knotasp show`` says whether the ends share a face.
-When they do not, writing the closure is refused with that reason (a closing arc
-would have to cross strands).
+**Closing a rope.**  ``gauss``, ``pd`` and ``dt`` describe the closed knot.  knotasp
+closes the rope by an arc from E_r back to E_l through the face in which both ends
+lie, so the closure adds no crossing; ``knotasp show`` says whether the ends share a
+face.  When they do not, the arc runs above the whole rope, over the fewest strands
+(knotasp/closure.py), and each strand it passes over is a crossing of the closure.
 
 **Opening a closed code.**  Reading ``gauss`` or ``pd`` cuts the closed knot open in
 one arc, and the rope begins with the passage after the cut: for ``gauss``,
@@ -118,7 +118,9 @@ def _cut(passages: list, cut: int, fmt: str) -> list:
 
 # -- signed Gauss (regina) ------------------------------------------------------------------
 def to_gauss(state: State) -> str:
-    state = closed(state)
+    # crossings numbered by first appearance along the code (a closing arc's crossings
+    # too), so that reading the code back and writing it again gives the same text
+    state = closed(state).renumbered()
     return "".join(f"{'O' if p.layer == 'a' else 'U'}{p.crossing}"
                    f"{'+' if KNOT_SIGN[p.sign] > 0 else '-'}" for p in state.passages)
 
@@ -307,8 +309,11 @@ def _from_code(text: str, fmt: str, cut: int | None) -> State:
 
 
 def to_code(state: State, fmt: str) -> str:
-    """``state`` written in format ``fmt``."""
+    """``state`` written in format ``fmt``; a state of no crossing is ``[]`` in PD
+    and the empty text in the other codes."""
     state = state.renumbered()
+    if fmt == "pd" and state.n == 0:
+        return "[]"
     if fmt == "paper":
         return state.notation()
     if fmt == "ext-gauss":

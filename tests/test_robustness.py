@@ -249,3 +249,48 @@ def test_a_search_that_reaches_every_state_says_no_plan_at_any_length(tmp_path):
              encoding=Encoding(KINDS, (str(ROOT / "docs" / "examples" / "two_loops.lp"),)))
     assert e.value.kind == "unreachable"
     assert "no plan at any length through states of at most 3 crossings" in e.value.message
+
+
+# -- small things -------------------------------------------------------------------------
+
+def test_gauss_codes_are_stable_under_a_round_trip():
+    """paper -> gauss -> paper -> gauss gives the same code, also for ropes whose ends
+    lie in different faces (the closing arc's crossings numbered along the code)."""
+    sys.path.insert(0, str(ROOT / "bench"))
+    from network_bench import random_state
+
+    from knotasp.formats import from_code, to_code
+    for n in range(3, 9):
+        for seed in range(8):
+            s = random_state(n, seed)
+            g = to_code(s, "gauss")
+            assert to_code(from_code(g, "gauss"), "gauss") == g, s.notation()
+
+
+def test_the_knots_table_is_aligned_and_cut_at_words(cli):
+    r = cli("knots")
+    lines = r.out.splitlines()
+    start = lines[0].index("description")
+    knot = lines[0].index("knot ")
+    for line in lines[1:]:
+        assert line[start - 2:start] == "  " and line[start] != " ", line
+        assert line[knot - 2:knot] == "  ", line
+        desc = line[start:]
+        assert len(desc) <= 60
+        assert not desc.endswith("\u2026") or desc[-2].isalnum() or desc[-2] in ").", desc
+
+
+def test_an_empty_code_is_no_empty_line(cli):
+    r = cli("convert", "--from", "paper", "--to", "pd", "E_l-E_r")
+    assert r.code == 0 and r.out == "[]\n"
+    r = cli("convert", "--from", "paper", "--to", "gauss", "E_l-E_r")
+    assert r.code == 0 and r.out == "" and "is empty" in r.err
+    assert cli("convert", "--from", "pd", "--to", "paper", "[]").out == "E_l-E_r\n"
+
+
+def test_one_manipulator_is_singular(cli, tmp_path):
+    plan = tmp_path / "p.json"
+    doc = cli("solve", "overhand", "--format", "json").json()
+    plan.write_text(json.dumps(doc))
+    r = cli("check-plan", "overhand", plan, "--manipulators", "0")
+    assert r.code == 1 and "needs 1 manipulator, the task has 0" in r.out
