@@ -52,6 +52,22 @@ def _number(kind, lo, hi, what: str | None = None):
     return parse
 
 
+def _direction(text: str) -> tuple[float, float, float]:
+    """An argparse type: a direction in space, ``X,Y,Z`` or an axis ``x``, ``y``, ``z``."""
+    import math
+    axes = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+    if text.strip().lower() in axes:
+        return axes[text.strip().lower()]
+    try:
+        v = tuple(float(c) for c in text.split(","))
+    except ValueError:
+        v = ()
+    if len(v) != 3 or not all(math.isfinite(c) for c in v) or not any(v):
+        raise argparse.ArgumentTypeError(f"expected X,Y,Z (three numbers, not all 0) or "
+                                         f"x, y or z, got {text!r}")
+    return v
+
+
 #: the command line's numbers, each checked at the boundary
 _STEPS = _number(int, 0, limits.MAX_STEPS)
 _CROSSINGS = _number(int, 0, limits.MAX_CROSSINGS)
@@ -68,7 +84,7 @@ def _emit_json(obj) -> None:
 def cmd_from_curve(args) -> int:
     from .curve import read_points, state_from_curve
     points = read_points(args.points, args.points_format)
-    state = state_from_curve(points, source=args.points)
+    state = state_from_curve(points, source=args.points, direction=args.view)
     if args.format == "json":
         # a projection of a curve in space is planar by construction: no test needed
         _emit_json({"file": args.points, "points": len(points), "state": state.notation(),
@@ -845,9 +861,15 @@ def build_parser() -> argparse.ArgumentParser:
                                     "handedness (README, 'Sign convention').  Needs numpy "
                                     "(pip install 'knotasp[draw]').")
     sp.add_argument("points", help="points file: CSV (x,y,z per line), JSON "
-                                   "([[x,y,z], ...]) or NumPy .npy")
+                                   "([[x,y,z], ...], or draw --format json's object) or "
+                                   "NumPy .npy; - reads standard input")
     sp.add_argument("--points-format", choices=("csv", "json", "npy"),
-                    help="the file's format (default: from its suffix)")
+                    help="the file's format (default: from its suffix; for - JSON or CSV "
+                         "by the text)")
+    sp.add_argument("--view", type=_direction, default=(0.0, 0.0, 1.0), metavar="X,Y,Z",
+                    help="the direction towards the viewer: the rope is projected along it "
+                         "and what is nearer the viewer is above (default: 0,0,1, the "
+                         "xy-plane seen from above; x, y and z name the axes)")
     fmt(sp)
     sp.set_defaults(func=cmd_from_curve)
 

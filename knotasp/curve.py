@@ -10,9 +10,15 @@ over strand), and the paper's type is ``-`` for knot sign +1 and ``+`` for -1
 (README, "Sign convention").  The crossings are then numbered by first appearance
 along the rope.
 
+The rope may be seen along another direction than z (``direction``): the points are
+turned so that it becomes z, by a right-handed frame, which keeps every crossing's
+handedness.  Repeated points, and consecutive points one above the other in the view
+(what simulators and perception give), make no segment of the projection and are
+passed over; the heights on either side are kept.
+
 Degenerate geometry is bad input, named by point or segment (segment i joins points
 i and i+1, both counted from 0): NaN, infinite or huge coordinates, fewer than 2 points, a
-closed curve, a segment of zero length, segments that touch or overlap in the plane
+closed curve, a rope of no length in the view, segments that touch or overlap in the plane
 (tangent, collinear, or meeting at a vertex), a crossing where both strands have the
 same height, and three strands through one point.
 
@@ -52,6 +58,14 @@ def read_points(path, fmt: str | None = None):
     ``#`` comments and one header line allowed), JSON (``[[x,y,z], ...]``) or a
     NumPy ``.npy`` array of shape (N, 3)."""
     np = numpy_module()
+    if str(path) == "-":  # standard input: the format given, else JSON or CSV by its text
+        import io
+        import sys
+        if fmt == "npy":
+            return _npy(np, io.BytesIO(sys.stdin.buffer.read()), "<stdin>")
+        text = sys.stdin.read()
+        fmt = fmt or ("json" if text.lstrip()[:1] in ("[", "{") else "csv")
+        return _parse_text(np, text, fmt, "<stdin>")
     path = Path(path)
     src = str(path)
     fmt = fmt or FORMATS.get(path.suffix.lower())
@@ -61,16 +75,7 @@ def read_points(path, fmt: str | None = None):
                                 source=src)
     try:
         if fmt == "npy":
-            try:
-                a = np.load(path, allow_pickle=False)
-            except ValueError as e:
-                raise _bad(f"not a NumPy array file: {e}", src) from None
-            if a.ndim != 2 or a.shape[1] != 3:
-                raise _bad(f"expected an array of shape (N, 3), got {a.shape}", src)
-            try:
-                return np.asarray(a, dtype=float)
-            except (TypeError, ValueError):
-                raise _bad("the array does not hold numbers", src) from None
+            return _npy(np, path, src)
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise KnotaspInputError(f"no such file: {path}", kind="missing-file",
@@ -78,13 +83,34 @@ def read_points(path, fmt: str | None = None):
     except (OSError, UnicodeDecodeError) as e:
         raise KnotaspInputError(f"cannot read points file: {e}", kind="missing-file",
                                 source=src) from None
+    return _parse_text(np, text, fmt, src)
+
+
+def _npy(np, f, src):
+    try:
+        a = np.load(f, allow_pickle=False)
+    except (ValueError, EOFError, OSError) as e:
+        raise _bad(f"not a NumPy array file: {e}", src) from None
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise _bad(f"expected an array of shape (N, 3), got {a.shape}", src)
+    try:
+        return np.asarray(a, dtype=float)
+    except (TypeError, ValueError):
+        raise _bad("the array does not hold numbers", src) from None
+
+
+def _parse_text(np, text: str, fmt: str, src: str):
+    """The points of a CSV or JSON text."""
     if fmt == "json":
         try:
             data = json.loads(text)
         except json.JSONDecodeError as e:
             raise _bad(f"malformed JSON: {e.msg}", src, e.lineno) from None
+        if isinstance(data, dict) and "points" in data:  # as draw --format json writes it
+            data = data["points"]
         if not isinstance(data, list):
-            raise _bad("expected a list of points [[x, y, z], ...]", src)
+            raise _bad("expected a list of points [[x, y, z], ...], or an object with "
+                       '"points", as knotasp draw --format json writes it', src)
         rows = []
         for i, p in enumerate(data):
             if (not isinstance(p, list) or len(p) != 3
@@ -193,13 +219,38 @@ def plane_crossings(points):
     return _proper(i, j, *_orientations(np, a0, a1, i, j))
 
 
-def state_from_curve(points, source: str | None = None) -> State:
+def view_basis(np, direction):
+    """Orthonormal ``(u, v, w)``, right-handed, with ``w`` along ``direction``: a point
+    ``q`` is seen at ``(q.u, q.v)`` in the plane and at height ``q.w`` (larger is
+    above).  For the direction z this is x, y, z itself."""
+    w = np.asarray(direction, dtype=float)
+    norm = float(np.linalg.norm(w)) if w.shape == (3,) and np.isfinite(w).all() else 0.0
+    if norm == 0:
+        raise KnotaspInputError("the direction to project along is three finite numbers, "
+                                "not all zero, e.g. 0,0,1", kind="usage")
+    w = w / norm
+    if w[2] > 0.999999:
+        return np.eye(3)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(w[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    u = np.cross(helper, w)
+    u /= np.linalg.norm(u)
+    return np.stack([u, np.cross(w, u), w])
+
+
+def state_from_curve(points, source: str | None = None, direction=(0, 0, 1)) -> State:
     """The crossing state of a rope given as an (N, 3) array of points from E_l to
-    E_r (see the module's description); bad geometry raises
-    :class:`KnotaspInputError` naming the point or segment."""
+    E_r (see the module's description), seen along ``direction`` (towards the viewer:
+    the default z sees the xy-plane, larger z above); bad geometry raises
+    :class:`KnotaspInputError` naming the point or segment.  Repeated points, and
+    consecutive points one above the other in the view (a vertical step), are no
+    segment of the projection: they are passed over, and the heights on either side
+    are kept."""
     np = numpy_module()
     src = source or "<curve>"
     p = np.asarray(points, dtype=float)
+    if p.ndim == 2 and p.shape[1] == 3 and tuple(direction) != (0, 0, 1) \
+            and np.isfinite(p).all():
+        p = p @ view_basis(np, direction).T
     if p.ndim != 2 or p.shape[1] != 3:
         raise _bad(f"expected points of three coordinates, got shape {p.shape}", src)
     if len(p) < 2:
@@ -216,14 +267,15 @@ def state_from_curve(points, source: str | None = None) -> State:
     if len(p) > 2 and np.linalg.norm(p[0] - p[-1]) <= eps:
         raise _bad("the curve is closed (its first and last points coincide); a rope has "
                    "two ends", src)
-    a0, a1 = xy[:-1], xy[1:]
+    step = xy[1:] - xy[:-1]
+    keep = np.flatnonzero(np.hypot(step[:, 0], step[:, 1]) > eps)  # segments of the view
+    if len(keep) == 0:
+        raise _bad("every point lies at one place in the view: the rope has no length "
+                   "there", src)
+    a0, a1 = xy[keep], xy[keep + 1]
+    z0, z1 = p[keep, 2], p[keep + 1, 2]
     d = a1 - a0
     length = np.hypot(d[:, 0], d[:, 1])
-    zero = length <= eps
-    if zero.any():
-        i = int(np.argmax(zero))
-        raise _bad(f"segment {i} (points {i} and {i + 1}) has no length in the xy-plane "
-                   "(a vertical or repeated point)", src)
     # adjacent segments fold back onto each other when they point in opposite
     # directions along one line
     cross_adj = d[:-1, 0] * d[1:, 1] - d[:-1, 1] * d[1:, 0]
@@ -231,8 +283,8 @@ def state_from_curve(points, source: str | None = None) -> State:
     fold = (np.abs(cross_adj) <= 1e-12 * length[:-1] * length[1:]) & (dot_adj < 0)
     if fold.any():
         i = int(np.argmax(fold))
-        raise _bad(f"segments {i} and {i + 1} overlap (the curve turns back on itself at "
-                   f"point {i + 1})", src)
+        raise _bad(f"segments {int(keep[i])} and {int(keep[i + 1])} overlap (the curve "
+                   f"turns back on itself at point {int(keep[i]) + 1})", src)
     pairs = candidate_pairs(np, a0, a1)
     crossings = []
     if len(pairs):
@@ -248,17 +300,19 @@ def state_from_curve(points, source: str | None = None) -> State:
                  | on(a0[j], d[j], length[j], a0[i], o3) | on(a0[j], d[j], length[j], a1[i], o4))
         if touch.any():
             k = int(np.argmax(touch))
-            raise _bad(f"segments {int(i[k])} and {int(j[k])} touch or overlap in the "
+            raise _bad(f"segments {int(keep[i[k]])} and {int(keep[j[k]])} touch or overlap in "
+                       "the "
                        "xy-plane (tangent, collinear or through a point) instead of "
                        "crossing", src)
         i, ti, j, tj = _proper(i, j, o1, o2, o3, o4)
-        zi = p[i, 2] + ti * (p[i + 1, 2] - p[i, 2])
-        zj = p[j, 2] + tj * (p[j + 1, 2] - p[j, 2])
+        zi = z0[i] + ti * (z1[i] - z0[i])
+        zj = z0[j] + tj * (z1[j] - z0[j])
         zscale = max(float(np.abs(p[:, 2]).max()), scale)
         flat = np.abs(zi - zj) <= 1e-9 * zscale
         if flat.any():
             k = int(np.argmax(flat))
-            raise _bad(f"segments {int(i[k])} and {int(j[k])} cross at equal heights "
+            raise _bad(f"segments {int(keep[i[k]])} and {int(keep[j[k]])} cross at equal "
+                       "heights "
                        f"(z = {float(zi[k]):g}): which one is above is not known", src)
         where = a0[i] + ti[:, None] * d[i]
         crossings = list(zip(i.tolist(), ti.tolist(), j.tolist(), tj.tolist(),
@@ -272,7 +326,7 @@ def state_from_curve(points, source: str | None = None) -> State:
             k = order[int(np.argmax(near))]
             c = crossings[k]
             raise _bad(f"three strands cross at one point ({c[5][0]:g}, {c[5][1]:g}), on "
-                       f"segment {c[0]} and others", src)
+                       f"segment {int(keep[c[0]])} and others", src)
     passages = []
     for n, (si, ti_, sj, tj_, i_above, _) in enumerate(crossings):
         over, under = (si, sj) if i_above else (sj, si)

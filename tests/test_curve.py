@@ -73,7 +73,9 @@ BAD = {
     "NaN": ([(0, 0, 0), (1, float("nan"), 0), (2, 0, 0)], "point 1 has a NaN"),
     "one point": ([(0, 0, 0)], "at least 2 points"),
     "closed": ([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 0, 0)], "closed"),
-    "vertical segment": ([(0, 0, 0), (1, 0, 0), (1, 0, 1), (2, 0, 1)], "segment 1"),
+    # a vertical step is passed over (tests/test_robustness.py); a rope that is one
+    # point in the view is not a rope there
+    "one point in the view": ([(0, 0, 0), (0, 0, 1), (0, 0, 2)], "no length"),
 }
 
 

@@ -294,3 +294,52 @@ def test_one_manipulator_is_singular(cli, tmp_path):
     plan.write_text(json.dumps(doc))
     r = cli("check-plan", "overhand", plan, "--manipulators", "0")
     assert r.code == 1 and "needs 1 manipulator, the task has 0" in r.out
+
+
+# -- from-curve reads what draw writes, and what simulators give --------------------------
+
+def _drawn(cli, tmp_path, name="overhand"):
+    out = tmp_path / f"{name}.json"
+    assert cli("draw", name, "-o", out).code == 0
+    doc = json.loads(out.read_text())
+    return out, doc["state"], doc["points"]
+
+
+def test_from_curve_reads_draw_s_json_and_stdin(cli, tmp_path):
+    out, state, _ = _drawn(cli, tmp_path)
+    assert cli("from-curve", out).out.strip() == state
+    proc = subprocess.run([sys.executable, "-m", "knotasp", "from-curve", "-"],
+                          input=out.read_text(), capture_output=True, text=True)
+    assert proc.returncode == 0 and proc.stdout.strip() == state
+
+
+def test_repeated_points_and_vertical_steps_are_passed_over(cli, tmp_path):
+    _, state, pts = _drawn(cli, tmp_path, "figure-eight")
+    more = []
+    for i, p in enumerate(pts):
+        more.append(p)
+        if i % 5 == 0:
+            more.append(list(p))                    # the same point again
+        if i % 7 == 0:
+            more.append([p[0], p[1], p[2] + 1e-3])  # one above the other
+    f = tmp_path / "sim.json"
+    f.write_text(json.dumps(more))
+    r = cli("from-curve", f)
+    assert r.code == 0 and r.out.strip() == state
+    f.write_text(json.dumps([(0, 0, 0), (1, 0, 0), (1, 0, 1), (2, 0, 1)]))
+    assert cli("from-curve", f).out.strip() == "E_l-E_r"
+
+
+@pytest.mark.parametrize("view,turn", [("x", [[0, 0, 1], [1, 0, 0], [0, 1, 0]]),
+                                       ("y", [[0, 1, 0], [0, 0, 1], [1, 0, 0]]),
+                                       ("0,0,-1", [[1, 0, 0], [0, -1, 0], [0, 0, -1]])])
+def test_a_curve_seen_along_another_direction(cli, tmp_path, view, turn):
+    """The drawn rope turned so that its z axis points along the view: seen along it,
+    it is the same state (every crossing keeps its handedness)."""
+    import numpy as np
+    _, state, pts = _drawn(cli, tmp_path)
+    f = tmp_path / "turned.npy"
+    np.save(f, np.array(pts) @ np.array(turn, dtype=float).T)
+    r = cli("from-curve", f, "--view", view)
+    assert r.code == 0 and r.out.strip() == state, r.err
+    assert cli("from-curve", f, "--view", "0,0,0").code == 2
