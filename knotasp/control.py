@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 import time
+from pathlib import Path
 
 import clingo
 
@@ -38,19 +39,94 @@ def add_files(ctl: clingo.Control, files) -> None:
     by clingo from there, so that its messages name it; the others are added as
     text."""
     for name, text, path in files:
+        if path is not None:
+            check_includes(Path(path))
         try:
             if path is not None:
                 ctl.load(str(path))
             else:
                 ctl.add("base", [], text)
-        except RuntimeError:
+        except RuntimeError as e:
+            # some errors (a #script where clingo has no Python) come in the exception
+            # alone, not through the logger
+            getattr(ctl, "knotasp_messages", []).append(str(e))
             raise encoding_error(ctl, name, "cannot parse") from None
 
 
-def ground(ctl: clingo.Control, parts) -> None:
-    """``ctl.ground(parts)``; a rule that cannot be grounded is bad input."""
+_INCLUDE = re.compile(r'^\s*#include\s*"([^"]*)"\s*\.', re.M)
+
+
+def check_includes(path: Path, depth: int = 0) -> None:
+    """Every ``#include "F".`` of a rule file (and of the files it includes) names a
+    regular file: a device or a pipe (``/dev/stdin``) would make clingo wait for
+    input, a directory or a missing file is an error with the line."""
     try:
-        ctl.ground(parts)
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return  # reported when clingo loads it
+    code = re.sub(r"%[^\n]*", "", text)  # comments out, lines kept
+    for m in _INCLUDE.finditer(code):
+        target = Path(m.group(1))
+        if not target.is_absolute():
+            here = path.parent / target
+            target = here if here.exists() else target
+        if target.exists() and not target.is_file():
+            line = code[:m.start(1)].count("\n") + 1
+            raise KnotaspInputError(f'#include "{m.group(1)}": not a regular file (a '
+                                    "device, pipe or directory); include a rule file",
+                                    kind="bad-encoding", source=str(path), line=line)
+        if target.is_file() and depth < 20:
+            check_includes(target, depth + 1)
+
+
+class _Grounder:
+    """One daemon thread that grounds, so that the main thread, waiting on it, takes
+    Ctrl-C at once: clingo's interrupt does not reach its grounder, and a rule that
+    grounds millions of atoms would otherwise hold the program for as long (clingo's
+    calls run without Python's lock, so the wait is the only cost, some microseconds).
+    The grounding that was interrupted is left to end in the background; the program
+    ends at once (:mod:`knotasp.launch`)."""
+
+    def __init__(self):
+        import queue
+        import threading
+        self._jobs: queue.Queue = queue.Queue()
+        self._thread = threading.Thread(target=self._run, name="knotasp-ground", daemon=True)
+        self._thread.start()
+
+    def _run(self):
+        while True:
+            ctl, parts, done, out = self._jobs.get()
+            try:
+                ctl.ground(parts)
+            except BaseException as e:  # handed to the waiting thread
+                out.append(e)
+            done.set()
+
+    def ground(self, ctl: clingo.Control, parts) -> None:
+        import threading
+        done, out = threading.Event(), []
+        self._jobs.put((ctl, parts, done, out))
+        done.wait()  # Ctrl-C interrupts this wait, not the grounding
+        if out:
+            raise out[0]
+
+
+_GROUNDER: _Grounder | None = None
+
+
+def ground(ctl: clingo.Control, parts, interruptible: bool = True) -> None:
+    """``ctl.ground(parts)``, interruptible by Ctrl-C (unless ``interruptible`` is
+    False: a grounding known to be short); a rule that cannot be grounded is bad
+    input."""
+    global _GROUNDER
+    if _GROUNDER is None and interruptible:
+        _GROUNDER = _Grounder()
+    try:
+        if interruptible:
+            _GROUNDER.ground(ctl, parts)
+        else:
+            ctl.ground(parts)
     except RuntimeError:
         raise encoding_error(ctl, None, "cannot ground") from None
 

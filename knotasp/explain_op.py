@@ -26,7 +26,7 @@ import re
 import clingo
 from clingo import ast
 
-from .control import control, ground
+from .control import check_includes, control, ground
 from .encoding import KINDS, Encoding, fixed_facts, state_facts
 from .errors import KnotaspInputError
 from .opname import label_key, op_key
@@ -122,6 +122,7 @@ def _op_files(encoding: Encoding) -> tuple[list, list]:
     texts, ops = [], []
     for name, text, path in files:
         if text is None:
+            check_includes(path)  # as clingo's load does (knotasp.control)
             text = path.read_text(encoding="utf-8")
         texts.append(text)
         if name not in _BASE_FILES:

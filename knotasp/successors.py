@@ -124,8 +124,11 @@ def _control(encoding: Encoding, facts: list[str], steps: list[int],
     ctl = control()
     encoding.add_to(ctl, grasps="options" in parts, window=window)
     ctl.add("base", [], "\n".join(facts))
+    # the built-in rules on a batch sized by CallSizer ground in some milliseconds:
+    # here, and only here, grounding is not handed to the interruptible thread, whose
+    # hand-over would cost more than 2 % of a network made of many such calls
     ground(ctl, [("base", [])] + [(part, [clingo.Number(t)]) for t in steps
-                                  for part in parts])
+                                  for part in parts], interruptible=bool(encoding.extra))
     return ctl
 
 

@@ -343,3 +343,53 @@ def test_a_curve_seen_along_another_direction(cli, tmp_path, view, turn):
     r = cli("from-curve", f, "--view", view)
     assert r.code == 0 and r.out.strip() == state, r.err
     assert cli("from-curve", f, "--view", "0,0,0").code == 2
+
+
+# -- rule files -------------------------------------------------------------------------
+
+def test_a_script_in_a_rule_file_gets_clingo_s_reason(cli, tmp_path):
+    f = tmp_path / "script.lp"
+    f.write_text("#script (python)\ndef f(): return 1\n#end.\n#program step(t).\n")
+    r = cli("network", "overhand", "--encoding", f)
+    assert r.code == 2 and f"{f}:1: cannot parse the rules: python support not available" \
+        in r.err
+
+
+@pytest.mark.parametrize("command", [("network", "overhand"),
+                                     ("explain", "overhand", "--op", "RO_IV(C3)"),
+                                     ("solve", "overhand", "-q")])
+def test_an_include_of_a_device_is_refused_not_waited_on(tmp_path, command):
+    """#include "/dev/stdin" would make clingo read the terminal: refused with its
+    line, while standard input stays open and empty."""
+    f = tmp_path / "inc.lp"
+    f.write_text('% reads the terminal\n#include "/dev/stdin".\n')
+    proc = subprocess.Popen([sys.executable, "-m", "knotasp", *command, "--encoding", str(f)],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        out, err = proc.communicate(timeout=60)  # stdin is never closed by the test...
+    except subprocess.TimeoutExpired:          # ... communicate closes it: so check
+        proc.kill()
+        raise
+    assert proc.returncode == 2 and f"{f}:2: #include \"/dev/stdin\": not a regular file" \
+        in err
+
+
+def test_ctrl_c_ends_a_long_grounding_at_once(tmp_path):
+    """A rule that grounds 9 million atoms a state runs for minutes; Ctrl-C during its
+    grounding ends the program with "interrupted" and status 130 at once (it had taken
+    47 s: clingo's interrupt does not reach its grounder)."""
+    f = tmp_path / "big.lp"
+    f.write_text("#program step(t).\nbig(t,X,Y) :- X=1..3000, Y=1..3000, len(t,_).\n")
+    proc = subprocess.Popen([sys.executable, "-m", "knotasp", "network", "overhand", "-q",
+                             "--encoding", str(f)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(3)  # well inside the grounding
+    assert proc.poll() is None
+    start = time.perf_counter()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    took = time.perf_counter() - start
+    assert proc.returncode == 130 and err.strip() == "knotasp: interrupted" and out == ""
+    assert took < 10  # far above the milliseconds it takes, far below the grounding
