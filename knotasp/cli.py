@@ -463,7 +463,12 @@ def cmd_network(args) -> int:
                                    lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
     _clear_progress(args)
     if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
-        from .picture import draw_network, save
+        from .picture import DENSE_NETWORK, draw_network, save
+        if g.number_of_nodes() > DENSE_NETWORK:
+            print(f"knotasp: warning: a network of {count(g.number_of_nodes(), 'state')} and "
+                  f"{count(g.number_of_edges(), 'transition')} is drawn by state numbers "
+                  "and is dense to read; --max-crossings or fewer --ops give a smaller one",
+                  file=sys.stderr)
         save(draw_network(g, title=f"{task.name}: {args.ops} network from the "
                                    f"{args.start} state"), args.draw, dpi=args.dpi)
     if args.format == "json":

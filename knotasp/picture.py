@@ -65,28 +65,57 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
         for c, (x, y) in sorted(g.crossings.items()):
             ax.annotate(f"C{c}{sign[c]}", place((x, y)), fontsize=9, color="#444",
                         ha="center", va="center", zorder=5)
-        for end, p in (("E_l", xy[0]), ("E_r", xy[-1])):
+        gap = float(np.linalg.norm(xy[0] - xy[-1]))  # the ends may lie side by side
+        for end, p, inward in (("E_l", xy[0], xy[1]), ("E_r", xy[-1], xy[-2])):
             side = "left" if end == "E_l" else "right"
             ax.plot(*p, "o", color=ROPE, ms=5, zorder=5)
             if side in fixed:
-                ax.add_patch(plt.Rectangle((p[0] - 0.04 * span, p[1] - 0.04 * span),
-                                           0.08 * span, 0.08 * span, hatch="////",
+                # the fixture holds the end from beyond its tip, along the rope's
+                # direction there, and no larger than the gap to the other end
+                out = p - inward
+                out = out / (np.linalg.norm(out) or 1.0)
+                half = min(0.04 * span, 0.3 * gap) if gap > 0 else 0.04 * span
+                centre = p + out * half * 1.1
+                ax.add_patch(plt.Rectangle((centre[0] - half, centre[1] - half),
+                                           2 * half, 2 * half, hatch="////",
                                            fill=False, color="#666", zorder=5))
+                place.taken.append(np.asarray(centre, float))
             ax.annotate(end, place(p, far=1.3), fontsize=9, color="#222", ha="center",
                         va="center", zorder=5)
     if segments:
         centre = xy.mean(axis=0)
+        taken = list(place.taken) if labels else [np.asarray(c, float)
+                                                  for c in g.crossings.values()]
         for k, (a, b) in g.segments.items():
             if b < a:
                 continue
-            i = (a + b) // 2
-            mid = xy[i]
-            tangent = xy[min(i + 1, len(xy) - 1)] - xy[max(i - 1, 0)]
-            normal = np.array([-tangent[1], tangent[0]])
-            normal /= np.linalg.norm(normal) or 1.0
-            if normal @ (mid - centre) < 0:  # the label outside the curve's bend
-                normal = -normal
-            ax.annotate(f"${names[k]}$", mid + 0.06 * span * normal, fontsize=8,
+            # of a few places beside the segment (at a third, half and two thirds of
+            # it, on either side), the one farthest from the crossing labels, the
+            # other segment labels and the rope
+            best, score = None, -1e9
+            for frac in (0.5, 0.35, 0.65, 0.2, 0.8, 0.1, 0.9):
+                i = a + int(round(frac * (b - a)))
+                mid = xy[i]
+                tangent = xy[min(i + 1, len(xy) - 1)] - xy[max(i - 1, 0)]
+                normal = np.array([-tangent[1], tangent[0]])
+                normal /= np.linalg.norm(normal) or 1.0
+                if normal @ (mid - centre) < 0:  # outside the curve's bend first
+                    normal = -normal
+                for side in (1.0, -1.0):
+                    q = mid + side * 0.075 * span * normal
+                    d_rope = float(np.min(np.linalg.norm(place.rope - q, axis=1))) \
+                        if labels else 0.06 * span
+                    # labels are wider than tall: apart when either gap is enough
+                    d_taken = min((max(abs(float(t[0] - q[0])) / 2.4,
+                                       abs(float(t[1] - q[1]))) for t in taken),
+                                  default=span)
+                    sc = min(d_taken, 1.5 * d_rope) - (0.0 if side > 0 else 1e-6)
+                    if d_taken < 0.05 * span:  # it would cover a label placed before
+                        sc -= span
+                    if sc > score + 1e-9:
+                        best, score = q, sc
+            taken.append(best)
+            ax.annotate(f"${names[k]}$", best, fontsize=8,
                         color=HIGHLIGHT if k in hl else "#1b7837", ha="center",
                         va="center", zorder=6,
                         bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none",
@@ -248,10 +277,29 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
             head += "\n" + ", ".join((f"{m} of {sg}" if m else f"hold {sg}")
                                      + (" (new)" if new else "") for sg, m, new in grasps)
         ax.set_title(head, fontsize=8)
+    kinds = {new for step in steps for new in _grasp_news(step)}
+    if kinds:  # a legend for the two colours, below the panels
+        handles = [plt.Line2D([], [], color=NEW_GRASP, lw=5, alpha=0.75,
+                              label="a new grasp (N_c counts it)")] if True in kinds else []
+        if False in kinds:
+            handles.append(plt.Line2D([], [], color=KEPT_GRASP, lw=5, alpha=0.75,
+                                      ls=(0, (2, 1)), label="a grasp carried over"))
+        fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8,
+                   frameon=False)
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06 if kinds else 0, 1, 1))
     return fig
+
+
+def _grasp_news(step) -> list[bool]:
+    """For each grasp of a step that moves or holds a segment: whether it is new."""
+    raw = step.grasps if hasattr(step, "grasps") else (step.get("grasps") or [])
+    return [gr.new if hasattr(gr, "new") else bool(gr.get("new", False)) for gr in raw]
+
+
+#: past this many states a network's picture is dense, and the CLI says so
+DENSE_NETWORK = 100
 
 
 def draw_network(g, *, pictures: int = 40, title: str | None = None):
@@ -265,15 +313,28 @@ def draw_network(g, *, pictures: int = 40, title: str | None = None):
     for v, n in g.nodes(data="crossings"):
         rows.setdefault(n, []).append(v)
     levels = sorted(rows, reverse=True)
-    width = max(len(vs) for vs in rows.values())
     small = g.number_of_nodes() <= pictures
+    # a row of many states is folded into lines of at most ``per_line``, so that a
+    # large network is drawn about as wide as it is tall, not as a strip
+    import math
+    per_line = max(8, math.ceil(2 * math.sqrt(g.number_of_nodes())))
+    width = min(per_line, max(len(vs) for vs in rows.values()))
+    lines = {n: math.ceil(len(rows[n]) / per_line) for n in levels}
     cell = 1.6 if small else 0.6
-    fig, ax = plt.subplots(figsize=(max(4.0, cell * width + 1), max(3.0, cell * 1.25 * len(levels) + 0.5)))
+    height = sum(lines.values())
+    fig, ax = plt.subplots(figsize=(max(4.0, cell * width + 1),
+                                    max(3.0, cell * 1.25 * height + 0.5)))
     pos = {}
-    for r, n in enumerate(levels):
+    level_y = {}
+    line_y = 0.0  # the height of the next line of states
+    for n in levels:
         vs = rows[n]
-        for j, v in enumerate(vs):
-            pos[v] = np.array(((j - (len(vs) - 1) / 2) * 1.0, -r * 1.25))
+        level_y[n] = line_y - 1.25 * (lines[n] - 1) / 2
+        for start in range(0, len(vs), per_line):
+            line = vs[start:start + per_line]
+            for j, v in enumerate(line):
+                pos[v] = np.array(((j - (len(line) - 1) / 2) * 1.0, line_y))
+            line_y -= 1.25
     drawn = set()
     for u, v, d in g.edges(data=True):
         if u == v or (u, v) in drawn:
@@ -299,18 +360,19 @@ def draw_network(g, *, pictures: int = 40, title: str | None = None):
         else:
             ax.text(x, y, f"S{v + 1}", fontsize=6, ha="center", va="center",
                     bbox={"boxstyle": "round,pad=0.2", "fc": "#f4f4f4", "ec": "#999"})
-    for r, n in enumerate(levels):
-        ax.text(-width / 2 - 0.6, -r * 1.25, f"{n} crossing{'s' if n != 1 else ''}",
+    for n in levels:
+        ax.text(-width / 2 - 0.6, level_y[n], f"{n} crossing{'s' if n != 1 else ''}",
                 fontsize=8, ha="right", va="center")
     xs = [p[0] for p in pos.values()]
     ax.set_xlim(min(xs) - 1.6, max(xs) + 0.6)
-    ax.set_ylim(-1.25 * (len(levels) - 1) - 0.6, 0.6)
+    ax.set_ylim(line_y + 1.25 - 0.6, 0.6)
     ax.set_aspect("equal")
     ax.axis("off")
     handles = [plt.Line2D([], [], color=c, label=k) for k, c in KIND_COLOUR.items()
                if any(d["kind"] == k for _, _, d in g.edges(data=True))]
     if handles:
-        ax.legend(handles=handles, fontsize=7, loc="lower right", frameon=False)
+        ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0),
+                  frameon=False)
     if title:
         ax.set_title(title, fontsize=9)
     return fig
