@@ -319,18 +319,45 @@ def cmd_identify(args) -> int:
     from .formats import to_code
     to_code(state, "pd")  # the closure must exist: same message as convert
     r = identify(state)
+    if args.code is not None and args.code[0] == "dt":
+        from .formats import dt_readings
+        readings = dt_readings(args.code[1])
+        if len(readings) > 1:  # a composite diagram: each summand may be turned over
+            from .knot_names import mirror_name
+            names: list = []
+            for s in readings:
+                for n in identify(s).candidates:
+                    for m in (n, mirror_name(n)):
+                        if m not in names:
+                            names.append(m)
+            if args.format == "json":
+                _emit_json({**r.to_json(), "knot": None, "candidates": names,
+                            "state": state.renumbered().notation(), "claimed": None,
+                            "agrees": None, "dt_readings": len(readings)})
+                return 0
+            print("the DT code can be any of: " + ", ".join(names))
+            print(f"  a DT code does not record how each summand of a composite diagram is "
+                  f"turned over: {count(len(readings), 'diagram')} fit it, and their mirror "
+                  "images")
+            return 0
     if args.format == "json":
         _emit_json({**r.to_json(), "state": state.renumbered().notation(),
                     "claimed": claimed,
                     "agrees": None if claimed is None else same_knot(claimed, r)})
         return 0
+    top = r.table_crossings
     if r.knot:
         print(r.knot)
+    elif r.candidates and not r.beyond_table:
+        print("ambiguous: " + ", ".join(r.candidates))
+    elif r.candidates:
+        print("one of: " + ", ".join(r.candidates) + ", or a knot beyond the table")
     else:
-        from .knot_names import table
-        print("ambiguous: " + ", ".join(r.candidates) if r.candidates else
-              f"not in the table (prime knots of up to {table()['max_crossings']} "
-              "crossings, and their connected sums of two)")
+        print(f"not in the table (prime knots of up to {top} crossings, and their "
+              "connected sums)")
+    if r.beyond_table:
+        print(f"  a diagram of {count(r.bound, 'crossing')} was found, more than the "
+              f"table's {top}: a knot beyond the table may share these polynomials")
     print(f"  Jones polynomial: {r.invariants['jones']}")
     print(f"  Alexander polynomial: {r.invariants['alexander']}")
     return 0
@@ -815,8 +842,11 @@ def build_parser() -> argparse.ArgumentParser:
                                     "the face of both ends, else above the whole rope), "
                                     "with its chirality, by its "
                                     "Jones and Alexander polynomials, from KnotInfo's table of prime knots "
-                                    "of up to 10 crossings and their connected sums of two. "
-                                    "When several knots fit, all are listed.")
+                                    "of up to 10 crossings (13 with the tables extra) and "
+                                    "their connected sums, no knot of more crossings than "
+                                    "the simplified diagram.  When several knots fit, all "
+                                    "are listed; past the table, no name is chosen.  Knot "
+                                    "names: docs/formats.md.")
     _add_state_options(sp)
     fmt(sp)
     sp.set_defaults(func=cmd_identify)

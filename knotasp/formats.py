@@ -243,7 +243,6 @@ def from_dt(text: str, cut: int = 0) -> State:
     assignment (the first crossing's type is fixed: the other choice is the mirror
     image of the projection, the same diagram seen in a mirror, so the knot may come
     out as its mirror image)."""
-    from itertools import product
     try:
         evens = [int(x) for x in re.split(r"[\s,]+", text.strip()) if x]
     except ValueError:
@@ -261,15 +260,39 @@ def from_dt(text: str, cut: int = 0) -> State:
     for k, e in enumerate(evens, start=1):
         where[2 * k - 1] = (k, e > 0)
         where[abs(e)] = (k, e < 0)
+    for state in _dt_assignments(where, n):
+        # cut elsewhere: the closed diagram is planar, so every opening is a rope
+        return State(tuple(_cut(list(state.passages), cut, "dt"))).renumbered()
+    raise _bad("the DT code is not planar: no knot diagram has it")
+
+
+def _dt_assignments(where: dict, n: int):
+    """Each planar choice of the crossings' types for a DT code's passages, the first
+    crossing's type fixed (the other is the mirror image)."""
+    from itertools import product
     for types in product("+-", repeat=n - 1):
         sign = ("+", *types)
         passages = [Passage(c, sign[c - 1], "a" if over else "b")
                     for c, over in (where[q] for q in range(1, 2 * n + 1))]
         state = State(tuple(passages)).renumbered()
         if is_realizable(state):
-            # cut elsewhere: the closed diagram is planar, so every opening is a rope
-            return State(tuple(_cut(list(state.passages), cut, "dt"))).renumbered()
-    raise _bad("the DT code is not planar: no knot diagram has it")
+            yield state
+
+
+def dt_readings(text: str) -> list[State]:
+    """Every diagram a DT code can be, as ropes cut before passage 1: one per planar
+    choice of the crossings' types, up to the mirror image.  A prime diagram has one;
+    a composite one has one per way of turning a summand over (the square knot's
+    ``4 6 2 10 12 8`` is also the granny's), which a DT code does not record."""
+    first = from_dt(text)  # checks the code
+    if first.n == 0:
+        return [first]
+    evens = [int(x) for x in re.split(r"[\s,]+", text.strip()) if x]
+    where = {}
+    for k, e in enumerate(evens, start=1):
+        where[2 * k - 1] = (k, e > 0)
+        where[abs(e)] = (k, e < 0)
+    return list(_dt_assignments(where, len(evens)))
 
 
 # -- one entry point ----------------------------------------------------------------------------

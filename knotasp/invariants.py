@@ -221,3 +221,22 @@ def alexander_normal(p: Poly) -> Poly:
         raise ValueError("not the Alexander polynomial of a knot")
     shift = low + (high - low) // 2
     return {e - shift: sign * c for e, c in p.items()}
+
+
+def parse_laurent(text: str) -> Poly:
+    """KnotInfo's writing of a Laurent polynomial in t, e.g. ``t^(-2)-t^(-1)+ 1-t+ t^2``
+    (its Jones and Alexander polynomials), as ``{exponent: coefficient}``."""
+    import re
+    out: dict = {}
+    for sign, coef, power in re.findall(r"([+-]?)\s*(\d*)\*?(t(?:\^\(?-?\d+\)?)?)?",
+                                        text.replace(" ", "")):
+        if not coef and not power:
+            continue
+        c = int(coef) if coef else 1
+        if power:
+            m = re.fullmatch(r"t(?:\^\(?(-?\d+)\)?)?", power)
+            e = int(m.group(1)) if m.group(1) else 1
+        else:
+            e = 0
+        out[e] = out.get(e, 0) + (-c if sign == "-" else c)
+    return {e: c for e, c in out.items() if c}

@@ -30,6 +30,10 @@ def reference(name: str):
         return regina.ExampleLink.trefoilLeft()
     if name == "3_1 right":
         return regina.ExampleLink.trefoilRight()
+    if name.endswith(" mirror"):  # KnotInfo's name and its mirror image
+        link = reference(name[:-len(" mirror")])
+        link.reflect()
+        return link
     return regina.Link.fromDT(DT[name])
 
 

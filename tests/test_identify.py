@@ -68,10 +68,14 @@ def test_knotinfo_prime_knots_up_to_8_crossings_are_named_back():
         if len(r.candidates) > 1:
             ambiguous.append((k["name"], r.candidates))
     assert matched == len(knots) == 35
-    # the three knots of up to 8 crossings whose Jones and Alexander polynomials a
-    # 10-crossing knot shares (KnotInfo's table, up to mirror images): said, not guessed
-    assert {name for name, _ in ambiguous} == {"5_1", "8_8", "8_16"}
-    assert dict(ambiguous)["5_1"] == ["5_1", "10_132 mirror"]
+    # 5_1, 8_8 and 8_16 share their Jones and Alexander polynomials with 10-crossing
+    # knots (10_132 mirror, 10_129, 10_156), but a diagram of 5 or 8 crossings cannot be
+    # a knot of crossing number 10: each is named alone
+    assert ambiguous == []
+    r = identify(from_code(next(k["pd"] for k in knots if k["name"] == "5_1")
+                           .replace("[[", "[(").replace("]]", ")]").replace("],[", "),("),
+                           "pd"))
+    assert r.knot == "5_1" and r.bound == 5
 
 
 def test_identify_on_the_command_line(cli, tmp_path):

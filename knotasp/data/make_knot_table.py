@@ -13,32 +13,17 @@ polynomial, made symmetric with Delta(1) = 1 (knotasp.invariants.alexander_norma
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import database_knotinfo
 
-from knotasp.invariants import alexander_normal
+from knotasp.invariants import alexander_normal, parse_laurent
 
 MAX_CROSSINGS = 10
 
 
-def parse_jones(text: str) -> dict:
-    """KnotInfo's writing of a Laurent polynomial in t, e.g. 't^(-2)-t^(-1)+ 1-t+ t^2'
-    (its Jones and its Alexander polynomials)."""
-    out: dict = {}
-    for sign, coef, power in re.findall(r"([+-]?)\s*(\d*)\*?(t(?:\^\(?-?\d+\)?)?)?",
-                                        text.replace(" ", "")):
-        if not coef and not power:
-            continue
-        c = int(coef) if coef else 1
-        if power:
-            m = re.fullmatch(r"t(?:\^\(?(-?\d+)\)?)?", power)
-            e = int(m.group(1)) if m.group(1) else 1
-        else:
-            e = 0
-        out[e] = out.get(e, 0) + (-c if sign == "-" else c)
-    return {e: c for e, c in out.items() if c}
+#: KnotInfo's writing of a Laurent polynomial (knotasp.invariants.parse_laurent)
+parse_jones = parse_laurent
 
 
 def main() -> None:
