@@ -190,6 +190,14 @@ def _loads(text: str, source: str) -> KnotTask:
         if key in nodes and not (isinstance(nodes[key], yaml.ScalarNode)
                                  and nodes[key].tag == "tag:yaml.org,2002:null"):
             setattr(task, key, _scalar_str(nodes[key], key, source))
+    if task.knot is not None:  # one vocabulary of knot names (docs/formats.md)
+        from .knot_names import parse_knot
+        try:
+            parse_knot(task.knot)
+        except KnotaspInputError as e:
+            raise KnotaspInputError(f"'knot': {e.message}", kind=e.kind, source=source,
+                                    line=nodes["knot"].start_mark.line + 1,
+                                    token=e.token) from None
     if "via" in nodes:
         if not isinstance(nodes["via"], yaml.SequenceNode):
             raise _err("'via' must be a list of states", "wrong-type", source, nodes["via"])

@@ -5,7 +5,6 @@ plan reaches at any length."""
 from __future__ import annotations
 
 import json
-import os
 import signal
 import subprocess
 import sys
