@@ -392,3 +392,34 @@ def test_ctrl_c_ends_a_long_grounding_at_once(tmp_path):
     took = time.perf_counter() - start
     assert proc.returncode == 130 and err.strip() == "knotasp: interrupted" and out == ""
     assert took < 10  # far above the milliseconds it takes, far below the grounding
+
+
+# -- documented limits where the cost grows fast ------------------------------------------
+
+def _many(n: int, layers: bool) -> str:
+    first = " ".join(f"C{i}+" + ("a" if layers else "") for i in range(1, n + 1))
+    second = " ".join(f"C{i}+" + ("b" if layers else "") for i in range(1, n + 1))
+    return f"E_l {first} {second} E_r"
+
+
+def test_layers_are_inferred_up_to_the_documented_limit(cli):
+    from knotasp import limits
+    r = cli("show", "--state", _many(limits.INFER_CROSSINGS + 2, False))
+    assert r.code == 2 and "write the layers (a/b)" in r.err
+    assert f"at most {limits.INFER_CROSSINGS} crossings" in r.err
+
+
+def test_ground_refuses_a_state_past_its_limit(cli):
+    from knotasp import limits
+    s = "E_l-" + "-".join(f"C{i}+a-C{i}+b" for i in range(1, limits.GROUND_CROSSINGS + 2)) \
+        + "-E_r"
+    r = cli("ground", "--state", s)
+    assert r.code == 2 and f"at most {limits.GROUND_CROSSINGS} crossings" in r.err
+
+
+def test_identify_simplifies_before_it_counts(cli):
+    """A rope of 20 kinks closes to 20 crossings, past the Jones polynomial's limit,
+    but simplifies to the unknot."""
+    s = "E_l-" + "-".join(f"C{i}+a-C{i}+b" for i in range(1, 21)) + "-E_r"
+    r = cli("identify", "--state", s)
+    assert r.code == 0 and r.out.splitlines()[0] == "unknot"
