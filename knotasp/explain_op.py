@@ -249,8 +249,98 @@ def explain_op(state: State, name: str, encoding: Encoding | None = None,
         parts2, infos2 = rewrite([(n, t) for n, t in ops if n in mine], faults=2)
         reasons = _failures(_atoms(state, encoding, fixed, parts2), infos2, docs, want,
                             labelled)
+    if not reasons:
+        # named by crossings that no part of the state joins as the rules need: a
+        # precondition that binds the parts is taken false, the parts ranging over the
+        # walk's numbers (relax.rewrite, domain)
+        mine = {i.source for i in infos if i.functor == functor}
+        parts3, infos3 = rewrite([(n, t) for n, t in ops if n in mine], domain=True)
+        atoms3 = _atoms(state, encoding, fixed, parts3)
+        reasons = _grouped(_failures(atoms3, infos3, docs, want, labelled), infos3,
+                           atoms3, docs)
     out["reasons"] = reasons
+    _segment_names(out, state)
     return out
+
+
+def _segment_names(out: dict, state: State) -> None:
+    """Beside each value of a segment variable (K1, K2, ...), the segment's name in
+    the state, ``L_{1a,2b}``: the explanation speaks of the state's own parts."""
+    m = len(state.passages)
+
+    def names(vals: dict) -> dict:
+        return {k: state.segment_name(int(v)) for k, v in vals.items()
+                if re.fullmatch(r"K\d+", k) and v.lstrip("-").isdigit() and 0 <= int(v) <= m}
+    for r in out.get("reasons", []):
+        for f in r.get("fails", []):
+            f["segments"] = names(f["with"])
+        for c in r.get("through", []):
+            c["segments"] = names(c["with"])
+
+
+def _grouped(reasons, infos, atoms, docs) -> list[dict]:
+    """The reasons of a relaxation over the walk's numbers, one per failing literal
+    and values of the variables the rest of the rule binds (the others: any value),
+    each with why that literal fails one level down: the first precondition of its
+    rules that no atom of the state meets."""
+    out, seen = [], set()
+    for r in reasons:
+        if len(r["fails"]) != 1:
+            continue
+        f = r["fails"][0]
+        rid, j = f["_rule_id"], f["_literal"]
+        info = infos[rid]
+        lit = info.body[j]
+        # the literal's variables that no other precondition binds: in the relaxation
+        # they ran over every number, so any value is as good (the head's operation
+        # term holds them too, but the name printed does not)
+        others = set().union(*(variables(b) for i, b in enumerate(info.body) if i != j))
+        free = sorted(v for v in variables(lit) - others if not v.startswith("_"))
+        kept = {k: v for k, v in f["with"].items() if k not in free}
+        key = (rid, j, tuple(sorted(kept.items())))
+        if key in seen:
+            continue
+        seen.add(key)
+        f = {**f, "with": kept, "any": free}
+        f["literal"] = ground_literal(lit, {k: clingo.parse_term(v) for k, v in kept.items()})
+        below = _first_unmet(atom_of(lit), kept, infos, atoms, docs)
+        if below:
+            f["because"] = below
+        out.append({**r, "fails": [f]})
+    return out
+
+
+def _first_unmet(fn, vals: dict, infos, atoms, docs) -> dict | None:
+    """Of the rules that define the predicate of ``fn`` (with ``vals`` bound), the
+    first positive body literal that no atom of the state matches."""
+    if fn is None:
+        return None
+    pred = f"{fn.name}/{len(fn.arguments)}"
+    want = [vals.get(a.name) if a.ast_type == ast.ASTType.Variable else None
+            for a in fn.arguments]
+    for info in infos:
+        if info.head != pred:
+            continue
+        head = atom_of(info.head_literal)
+        bind = {}
+        for a, w in zip(head.arguments, want):
+            if a.ast_type == ast.ASTType.Variable and w is not None:
+                bind[a.name] = w
+        for k, lit in enumerate(info.body):
+            b = atom_of(lit)
+            if b is None or lit.sign != ast.Sign.NoSign:
+                continue
+            pattern = [bind.get(a.name) if a.ast_type == ast.ASTType.Variable else None
+                       for a in b.arguments]
+            if not any(s.name == b.name and len(s.arguments) == len(pattern) and all(
+                    p is None or str(x) == p for x, p in zip(s.arguments, pattern))
+                    for s in atoms.get(b.name, [])[:200000]):
+                d = _literal(info, k, {n: clingo.parse_term(v) for n, v in bind.items()},
+                             docs, unnamed(lit))
+                d.update({"rule": f"{info.source}:{info.line}", "text": info.text,
+                          "with": bind})
+                return d
+    return None
 
 
 def _values(names, values: clingo.Symbol) -> dict:
@@ -330,7 +420,7 @@ def _fault(f: clingo.Symbol, infos, docs) -> dict:
     if lit.ast_type == ast.ASTType.Literal and lit.sign == ast.Sign.Negation:
         d["holds"] = d["literal"].removeprefix("not ").strip()
     d.update({"rule": f"{info.source}:{info.line}", "text": info.text,
-              "with": {k: str(v) for k, v in vals.items()}})
+              "with": {k: str(v) for k, v in vals.items()}, "_rule_id": rid, "_literal": j})
     return d
 
 
@@ -372,25 +462,35 @@ def explain_op_text(d: dict) -> str:
     for r in d["reasons"][:SHOWN]:
         for k, f in enumerate(r["fails"]):
             what = f"{f['holds']} holds" if "holds" in f else f"{f['literal']} is false"
+            if f.get("any"):
+                what += " for every " + ", ".join(f["any"])
             lead = "  - " if k == 0 else "    and "
             lines.append(lead + what + (f"    {f['doc']}" if f.get("doc") else ""))
             lines.append(f"      in {f['rule']}  {f['text']}")
             if _with(f["with"]):
-                lines.append("        with " + _with(f["with"]))
+                lines.append("        with " + _with(f["with"], f.get("segments")))
+            b = f.get("because")
+            if b:
+                lines.append(f"      because no {b['literal']} holds"
+                             + (f"    {b['doc']}" if b.get("doc") else ""))
+                lines.append(f"        in {b['rule']}  {b['text']}")
         for c in r["through"][::-1]:
             if c["text"].startswith("label("):   # the naming rule: no precondition
                 continue
             lines.append(f"      for {c['rule']}  {c['text']}")
             if _with(c["with"]):
-                lines.append("        with " + _with(c["with"]))
+                lines.append("        with " + _with(c["with"], c.get("segments")))
     if len(d["reasons"]) > SHOWN:
         lines.append(f"  and {len(d['reasons']) - SHOWN} more (--format json lists them all)")
     return "\n".join(lines)
 
 
-def _with(vals: dict) -> str:
-    """The values of a rule's own variables (not those named for ``_``)."""
-    return ", ".join(f"{k} = {v}" for k, v in vals.items() if not k.startswith("_"))
+def _with(vals: dict, segments: dict | None = None) -> str:
+    """The values of a rule's own variables (not those named for ``_``), a segment's
+    with its name in the state."""
+    segments = segments or {}
+    return ", ".join(f"{k} = {v}" + (f" ({segments[k]})" if k in segments else "")
+                     for k, v in vals.items() if not k.startswith("_"))
 
 
 def _rule_lines(r: dict, indent: int) -> list[str]:

@@ -276,10 +276,13 @@ def _rewritten(rules) -> list:
     return [x for p in sorted(want) for x in defining[p]], want
 
 
-def _drop(rest, lit, want):
+def _drop(rest, lit, want, domain: bool = False):
     """What replaces ``lit`` when it is the false literal, beside ``rest``: its
     negation, after a widened copy that binds what only ``lit`` bound; None where no
-    such drop is made."""
+    such drop is made.  With ``domain``, a rewritten predicate that alone binds some
+    variables is dropped too, each of them ranging over ``_dom/2`` (the numbers of
+    the walk's positions, segments and crossings): "no segments K1, K2, K3 make
+    tri_ok(t,K1,K2,K3) true"."""
     lit = unnamed(lit)   # its own "_" again: "no such passage", not "not this layer"
     fn = atom_of(lit)
     neg = _negated(lit)
@@ -287,6 +290,10 @@ def _drop(rest, lit, want):
         return None
     if fn is not None and _is_positive(lit):
         need = variables(lit) - _bound(rest)
+        if need and _pred(fn) in want and domain and fn.arguments and _is_step(fn.arguments[0]):
+            loc = lit.location
+            return [*(_lit(loc, _fun(loc, "_dom", [fn.arguments[0], ast.Variable(loc, v)]))
+                      for v in sorted(need) if not v.startswith("_")), neg]
         if need and _pred(fn) in want:
             return None   # a rewritten predicate is explained from its own rules
         if need:
@@ -322,13 +329,21 @@ def _witness(rid: int, name: str, r) -> tuple:
     return why, info
 
 
-def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
+def rewrite(files, faults: int = 1, domain: bool = False) -> tuple[list, list[RuleInfo]]:
     """The witness and relaxation rules for the operation files ``files``
     (``(name, text)`` pairs), as ``(part, [AST rules])`` to add, and the
     :class:`RuleInfo` of each rule, indexed by R.  With ``faults=2``, the
-    relaxations by two false literals (``faults(F1,F2)``, F1 < F2) are made too."""
+    relaxations by two false literals (``faults(F1,F2)``, F1 < F2) are made too.
+    With ``domain``, a precondition that alone binds variables may be the false one,
+    the variables ranging over the walk's numbers (see :func:`_drop`), in naming rules
+    too: how an operation named by its crossings fails when no segments of the state
+    give it that name (AO_III(C1,C2,C3) with no triangle at C1, C2, C3)."""
     rules, want = _rewritten(_parse(files))
     out: dict[str, list] = {}
+    if domain:
+        ast.parse_string("#program step(t). _dom(t,0..M+1) :- len(t,M).",
+                         lambda node: out.setdefault("step", []).append(node)
+                         if node.ast_type == ast.ASTType.Rule else None)
     infos = []
     for rid, (name, part, r) in enumerate(rules):
         loc = r.location
@@ -380,8 +395,10 @@ def rewrite(files, faults: int = 1) -> tuple[list, list[RuleInfo]]:
                 add(ast.Rule(loc, _lit(loc, _fun(loc, "_rx", [head, f])), via))
                 add(ast.Rule(loc, _lit(loc, _fun(loc, "_rxvia", [head, rnum, num(j),
                                                  _tuple(loc, names_r), f])), via))
-            # a naming rule (label/3) is no precondition: it is only relaxed through op/4
-            dropped = None if head.name == "label" else _drop(rest, lit, want)
+            # a naming rule (label/3) is no precondition: it is only relaxed through op/4,
+            # or, with domain, by any of its literals (the parts it names not joined)
+            dropped = (_drop(rest, lit, want, domain)
+                       if head.name != "label" or domain else None)
             if dropped is not None:
                 derive(fault(j, rest + dropped), rest + dropped)
             if faults == 1 or head.name == "label":

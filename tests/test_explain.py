@@ -222,3 +222,22 @@ def test_the_python_solve_plans_to_any_opening_of_a_knot_goal(tmp_path, cli):
     assert result.horizon == doc["N_t"]
     last = result.plans[0].states[-1]
     assert last.key() in {g.key() for g in task.goals}
+
+
+def test_an_operation_named_by_crossings_no_face_joins_is_explained(cli):
+    """AO_III(C1,C2,C3) on Fig. 2: no triangle has those corners.  The answer names a
+    failing precondition and, one level down, the face that is missing, in the
+    state's segments, not "no rule gives an operation of that name"."""
+    r = cli("explain", "fig2", "--op", "AO_III(C1,C2,C3)")
+    assert r.code == 0 and "no rule gives" not in r.out
+    assert "tri_ok(t,1,10,K3) is false for every K3" in r.out
+    assert "because no triangle(t,1,10,K3) holds    triangle(t,K1,K2,K3): segments K1 < " \
+           "K2, K3 are the sides of a face of three sides" in r.out
+    assert "K1 = 1 (L_{1a,2b}), K2 = 10 (L_{3a,r})" in r.out
+    doc = cli("explain", "fig2", "--op", "AO_III(C1,C2,C3)", "--format", "json").json()
+    first = doc["reasons"][0]["fails"][0]
+    assert first["any"] == ["K3"] and first["segments"]["K1"] == "L_{1a,2b}"
+    assert first["because"]["literal"].startswith("triangle(t,1,10,")
+    for name in ("RO_II(C1,C4)", "RO_II(C2,C4)", "RO_II(C3,C5)"):
+        doc = cli("explain", "fig2", "--op", name, "--format", "json").json()
+        assert not doc["applies"] and doc["reasons"], name
