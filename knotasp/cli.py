@@ -1060,6 +1060,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         print("knotasp: interrupted", file=sys.stderr)
+        if argv is None:  # the program itself: end now, without freeing what the
+            import os     # interrupted work built (a large network takes seconds)
+            sys.stderr.flush()
+            os._exit(130)
         return 130
 
 
