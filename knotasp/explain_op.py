@@ -254,10 +254,14 @@ def explain_op(state: State, name: str, encoding: Encoding | None = None,
         # precondition that binds the parts is taken false, the parts ranging over the
         # walk's numbers (relax.rewrite, domain)
         mine = {i.source for i in infos if i.functor == functor}
-        parts3, infos3 = rewrite([(n, t) for n, t in ops if n in mine], domain=True)
-        atoms3 = _atoms(state, encoding, fixed, parts3)
-        reasons = _grouped(_failures(atoms3, infos3, docs, want, labelled), infos3,
-                           atoms3, docs)
+        for faults in (1, 2):
+            parts3, infos3 = rewrite([(n, t) for n, t in ops if n in mine], faults=faults,
+                                     domain=True)
+            atoms3 = _atoms(state, encoding, fixed, parts3)
+            reasons = _grouped(_failures(atoms3, infos3, docs, want, labelled), infos3,
+                               atoms3, docs)
+            if reasons:
+                break
     out["reasons"] = reasons
     _segment_names(out, state)
     return out
@@ -286,6 +290,10 @@ def _grouped(reasons, infos, atoms, docs) -> list[dict]:
     out, seen = [], set()
     for r in reasons:
         if len(r["fails"]) != 1:
+            key = tuple((f["_rule_id"], f["_literal"]) for f in r["fails"])
+            if key not in seen:  # two faults: one entry per pair of literals
+                seen.add(key)
+                out.append(r)
             continue
         f = r["fails"][0]
         rid, j = f["_rule_id"], f["_literal"]

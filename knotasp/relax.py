@@ -401,15 +401,15 @@ def rewrite(files, faults: int = 1, domain: bool = False) -> tuple[list, list[Ru
                        if head.name != "label" or domain else None)
             if dropped is not None:
                 derive(fault(j, rest + dropped), rest + dropped)
-            if faults == 1 or head.name == "label":
+            if faults == 1 or (head.name == "label" and not domain):
                 continue
             for k in range(j + 1, len(body)):
                 rest2 = [b for i, b in enumerate(body) if i not in (j, k)]
                 other = body[k]
-                d_k = _drop(rest2, other, want)
+                d_k = _drop(rest2, other, want, domain)
                 # j and k both false
                 if dropped is not None and d_k is not None:
-                    d_j = _drop(rest2 + d_k, lit, want)
+                    d_j = _drop(rest2 + d_k, lit, want, domain)
                     if d_j is not None:
                         lits = rest2 + d_k + d_j
                         for term, cond in ordered(fault(j, lits), fault(k, lits)):
@@ -418,7 +418,7 @@ def rewrite(files, faults: int = 1, domain: bool = False) -> tuple[list, list[Ru
                 for false_i, lit_i, via_i in ((j, lit, k), (k, other, j)):
                     if via_i not in viable:
                         continue
-                    d_i = _drop(rest2, lit_i, want)
+                    d_i = _drop(rest2, lit_i, want, domain)
                     if d_i is None:
                         continue
                     rx, g = relaxed1(atom_of(body[via_i]), 1)

@@ -241,3 +241,21 @@ def test_an_operation_named_by_crossings_no_face_joins_is_explained(cli):
     for name in ("RO_II(C1,C4)", "RO_II(C2,C4)", "RO_II(C3,C5)"):
         doc = cli("explain", "fig2", "--op", name, "--format", "json").json()
         assert not doc["applies"] and doc["reasons"], name
+
+
+@pytest.mark.slow
+def test_every_operation_that_does_not_apply_gets_a_reason():
+    """Every name of types I, II, III and IV over the crossings of Fig. 2 and the
+    overhand: it applies, or its answer names at least one failing precondition."""
+    import itertools
+    from knotasp import load
+    from knotasp.explain_op import explain_op
+    for knot in ("fig2", "overhand"):
+        s = load(knot).initial
+        cs = range(1, s.n + 1)
+        names = ([f"RO_I(C{i})" for i in cs] + [f"RO_IV(C{i})" for i in cs]
+                 + [f"RO_II(C{a},C{b})" for a, b in itertools.combinations(cs, 2)]
+                 + [f"AO_III(C{a},C{b},C{c})" for a, b, c in itertools.combinations(cs, 3)])
+        for name in names:
+            d = explain_op(s, name)
+            assert d["applies"] or d["reasons"], (knot, name)
