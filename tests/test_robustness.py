@@ -423,3 +423,19 @@ def test_identify_simplifies_before_it_counts(cli):
     s = "E_l-" + "-".join(f"C{i}+a-C{i}+b" for i in range(1, 21)) + "-E_r"
     r = cli("identify", "--state", s)
     assert r.code == 0 and r.out.splitlines()[0] == "unknot"
+
+
+def test_from_curve_does_not_test_planarity_of_a_curve_s_projection(cli, tmp_path,
+                                                                    monkeypatch):
+    """The projection of a curve in space is planar by construction: from-curve reads
+    10^4 points without the planarity test that had taken most of its time."""
+    import knotasp.planarity
+    out, state, _ = _drawn(cli, tmp_path)
+
+    def refuse(*a, **k):
+        raise AssertionError("planarity tested")
+    monkeypatch.setattr(knotasp.planarity, "is_realizable", refuse)
+    import knotasp.cli
+    monkeypatch.setattr(knotasp.cli, "is_realizable", refuse, raising=False)
+    r = cli("from-curve", out, "--format", "json")
+    assert r.code == 0 and r.json()["state"] == state and r.json()["realizable"] is True
