@@ -20,10 +20,24 @@ from knotasp.encoding import Encoding, parse_kinds
 from knotasp.networks import network
 
 
+class _Unchecked:
+    """A checker that checks nothing: every atom read as for the built-in operations,
+    no result tested."""
+
+    def __init__(self, encoding, states):
+        pass
+
+    def wants(self, text) -> bool:
+        return False
+
+    def mine(self, term) -> bool:
+        return False
+
+
 def _time(task, enc, max_crossings, checked: bool) -> tuple[float, int]:
     saved = successors._Checker
     if not checked:
-        successors._Checker = None
+        successors._Checker = _Unchecked
     try:
         successors._REALIZABLE.clear()
         t0 = time.perf_counter()

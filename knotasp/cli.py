@@ -208,9 +208,8 @@ def cmd_draw_plan(args) -> int:
                                 source=args.plan_file)
     states = [infer_layers(parse_state(x, source=args.plan_file), source=args.plan_file)
               for x in p.states]
-    steps = [st if isinstance(st, dict) else {} for st in (p.steps or [])] or \
-        [{"operation": o} for o in p.operations]
-    steps = [{**st, "operation": o} for st, o in zip(steps, p.operations)]
+    steps = [{**(st if isinstance(st, dict) else {}), "operation": o}
+             for st, o in zip(p.steps or [{}] * len(p.operations), p.operations)]
     save(draw_plan(states, steps, fixed=task.fixed, title=f"{task.name}, plan {args.plan}"),
          args.output, dpi=args.dpi)
     return 0
@@ -323,13 +322,8 @@ def cmd_identify(args) -> int:
         from .formats import dt_readings
         readings = dt_readings(args.code[1])
         if len(readings) > 1:  # a composite diagram: each summand may be turned over
-            from .knot_names import mirror_name
-            names: list = []
-            for s in readings:
-                for n in identify(s).candidates:
-                    for m in (n, mirror_name(n)):
-                        if m not in names:
-                            names.append(m)
+            from .knot_names import knots_of_diagrams
+            names = knots_of_diagrams(readings)
             if args.format == "json":
                 _emit_json({**r.to_json(), "knot": None, "candidates": names,
                             "state": state.renumbered().notation(), "claimed": None,
@@ -511,18 +505,8 @@ def cmd_network(args) -> int:
 
 # -- solve --------------------------------------------------------------------------------
 def _check_bounds(args, task) -> None:
-    if args.max_steps < 0:
-        raise KnotaspInputError("--max-steps must be 0 or more", kind="usage",
-                                token=str(args.max_steps))
-    if args.manipulators is not None and args.manipulators < 0:
-        raise KnotaspInputError("--manipulators must be 0 or more", kind="usage",
-                                token=str(args.manipulators))
-    if args.rank_time < 0:
-        raise KnotaspInputError("--rank-time must be 0 (no limit) or more", kind="usage",
-                                token=str(args.rank_time))
-    if args.plans < 1:
-        raise KnotaspInputError("--plans must be 1 or more", kind="usage",
-                                token=str(args.plans))
+    """What the numbers' own ranges (checked by argparse) do not say: the crossing
+    bound is below no state of the task."""
     most = default_max_crossings(task.initial, [*task.via, task.goal])
     if args.max_crossings is not None and args.max_crossings < most:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the {most} "
@@ -1061,8 +1045,8 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("knotasp: interrupted", file=sys.stderr)
         if argv is None:  # the program itself: end now, without freeing what the
-            import os     # interrupted work built (a large network takes seconds)
-            sys.stderr.flush()
+            import os     # interrupted work built (a large network takes seconds) or
+            sys.stderr.flush()  # waiting for a grounding left in its thread (control.py)
             os._exit(130)
         return 130
 

@@ -301,8 +301,7 @@ def state_from_curve(points, source: str | None = None, direction=(0, 0, 1)) -> 
         if touch.any():
             k = int(np.argmax(touch))
             raise _bad(f"segments {int(keep[i[k]])} and {int(keep[j[k]])} touch or overlap in "
-                       "the "
-                       "xy-plane (tangent, collinear or through a point) instead of "
+                       "the xy-plane (tangent, collinear or through a point) instead of "
                        "crossing", src)
         i, ti, j, tj = _proper(i, j, o1, o2, o3, o4)
         zi = z0[i] + ti * (z1[i] - z0[i])
@@ -312,8 +311,7 @@ def state_from_curve(points, source: str | None = None, direction=(0, 0, 1)) -> 
         if flat.any():
             k = int(np.argmax(flat))
             raise _bad(f"segments {int(keep[i[k]])} and {int(keep[j[k]])} cross at equal "
-                       "heights "
-                       f"(z = {float(zi[k]):g}): which one is above is not known", src)
+                       f"heights (z = {float(zi[k]):g}): which one is above is not known", src)
         where = a0[i] + ti[:, None] * d[i]
         crossings = list(zip(i.tolist(), ti.tolist(), j.tolist(), tj.tolist(),
                              (zi > zj).tolist(), where.tolist()))

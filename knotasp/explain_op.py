@@ -242,21 +242,20 @@ def explain_op(state: State, name: str, encoding: Encoding | None = None,
                        "the result; none of those that apply gives it that number")
         return out
     reasons = _failures(atoms, infos, docs, want, labelled)
+    # the files that define the operation, for the larger groundings below
+    mine = {i.source for i in infos if i.functor == functor}
+    own = [(n, t) for n, t in ops if n in mine]
     if not reasons:
         # no single failing precondition: look for two (a second, larger grounding)
-        # in the files that define the operation
-        mine = {i.source for i in infos if i.functor == functor}
-        parts2, infos2 = rewrite([(n, t) for n, t in ops if n in mine], faults=2)
+        parts2, infos2 = rewrite(own, faults=2)
         reasons = _failures(_atoms(state, encoding, fixed, parts2), infos2, docs, want,
                             labelled)
     if not reasons:
         # named by crossings that no part of the state joins as the rules need: a
         # precondition that binds the parts is taken false, the parts ranging over the
         # walk's numbers (relax.rewrite, domain)
-        mine = {i.source for i in infos if i.functor == functor}
         for faults in (1, 2):
-            parts3, infos3 = rewrite([(n, t) for n, t in ops if n in mine], faults=faults,
-                                     domain=True)
+            parts3, infos3 = rewrite(own, faults=faults, domain=True)
             atoms3 = _atoms(state, encoding, fixed, parts3)
             reasons = _grouped(_failures(atoms3, infos3, docs, want, labelled), infos3,
                                atoms3, docs)
@@ -342,7 +341,7 @@ def _first_unmet(fn, vals: dict, infos, atoms, docs) -> dict | None:
                        for a in b.arguments]
             if not any(s.name == b.name and len(s.arguments) == len(pattern) and all(
                     p is None or str(x) == p for x, p in zip(s.arguments, pattern))
-                    for s in atoms.get(b.name, [])[:200000]):
+                    for s in atoms.get(b.name, [])):
                 d = _literal(info, k, {n: clingo.parse_term(v) for n, v in bind.items()},
                              docs, unnamed(lit))
                 d.update({"rule": f"{info.source}:{info.line}", "text": info.text,

@@ -100,13 +100,11 @@ def _span(crossings: set[int]) -> str:
     return f"C1 to C{max(crossings)}" if crossings else "none"
 
 
-def check_result(walk, new: dict, signs: dict) -> str | None:
+def check_result(walk) -> str | None:
     """What is wrong with the result of an edit (``(crossing, sign, layer)``
     triples), or ``None``: each crossing met twice with one type, one ``a`` and one
-    ``b``, every new crossing given a type by ``new_sign``."""
-    missing = sorted(x for x in new if x not in signs)
-    if missing:
-        return f"the new crossing {missing[0]} has no new_sign"
+    ``b``.  (That each new crossing has a ``new_sign`` is checked before the edit is
+    applied, which needs it.)"""
     seen: dict = {}
     for c, g, layer in walk:
         seen.setdefault(c, []).append((g, layer))

@@ -243,33 +243,40 @@ def from_dt(text: str, cut: int = 0) -> State:
     assignment (the first crossing's type is fixed: the other choice is the mirror
     image of the projection, the same diagram seen in a mirror, so the knot may come
     out as its mirror image)."""
+    where = _dt_passages(text)
+    if not where:
+        return State(())
+    for state in _dt_assignments(where):
+        # cut elsewhere: the closed diagram is planar, so every opening is a rope
+        return State(tuple(_cut(list(state.passages), cut, "dt"))).renumbered()
+    raise _bad("the DT code is not planar: no knot diagram has it")
+
+
+def _dt_passages(text: str) -> dict:
+    """A DT code read and checked: passage number -> (crossing, over?)."""
     try:
         evens = [int(x) for x in re.split(r"[\s,]+", text.strip()) if x]
     except ValueError:
         raise _bad("expected a DT code of even numbers such as 4 6 2", text.strip()[:40]) \
             from None
     n = len(evens)
-    if n == 0:
-        return State(())
-    if sorted(abs(e) for e in evens) != list(range(2, 2 * n + 1, 2)):
+    if n and sorted(abs(e) for e in evens) != list(range(2, 2 * n + 1, 2)):
         raise _bad(f"a DT code of {n} crossings holds the even numbers 2 to {2 * n}, each "
                    "once (wrong parity or a repeated number)", text.strip()[:40])
     if n > DT_MAX:
         raise _bad(f"this version reads DT codes of at most {DT_MAX} crossings")
-    where = {}  # passage number -> (crossing, over?)
+    where = {}
     for k, e in enumerate(evens, start=1):
         where[2 * k - 1] = (k, e > 0)
         where[abs(e)] = (k, e < 0)
-    for state in _dt_assignments(where, n):
-        # cut elsewhere: the closed diagram is planar, so every opening is a rope
-        return State(tuple(_cut(list(state.passages), cut, "dt"))).renumbered()
-    raise _bad("the DT code is not planar: no knot diagram has it")
+    return where
 
 
-def _dt_assignments(where: dict, n: int):
+def _dt_assignments(where: dict):
     """Each planar choice of the crossings' types for a DT code's passages, the first
     crossing's type fixed (the other is the mirror image)."""
     from itertools import product
+    n = len(where) // 2
     for types in product("+-", repeat=n - 1):
         sign = ("+", *types)
         passages = [Passage(c, sign[c - 1], "a" if over else "b")
@@ -284,15 +291,13 @@ def dt_readings(text: str) -> list[State]:
     choice of the crossings' types, up to the mirror image.  A prime diagram has one;
     a composite one has one per way of turning a summand over (the square knot's
     ``4 6 2 10 12 8`` is also the granny's), which a DT code does not record."""
-    first = from_dt(text)  # checks the code
-    if first.n == 0:
-        return [first]
-    evens = [int(x) for x in re.split(r"[\s,]+", text.strip()) if x]
-    where = {}
-    for k, e in enumerate(evens, start=1):
-        where[2 * k - 1] = (k, e > 0)
-        where[abs(e)] = (k, e < 0)
-    return list(_dt_assignments(where, len(evens)))
+    where = _dt_passages(text)
+    if not where:
+        return [State(())]
+    readings = list(_dt_assignments(where))
+    if not readings:
+        raise _bad("the DT code is not planar: no knot diagram has it")
+    return readings
 
 
 # -- one entry point ----------------------------------------------------------------------------

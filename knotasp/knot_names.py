@@ -24,6 +24,7 @@ table may share them, and no name is chosen either.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -93,23 +94,6 @@ def _name(entry: dict, mirrored: bool) -> str:
     return f"{n} mirror" if mirrored else n
 
 
-def _key(p: dict) -> tuple:
-    return tuple(sorted(p.items()))
-
-
-@lru_cache(maxsize=1)
-def _by_jones() -> dict:
-    """Jones polynomial -> names of the table knots (and mirrors) that have it."""
-    out: dict = {}
-    for k in table()["knots"]:
-        for mirrored, v in ((False, k["jones"]), (True, mirror(k["jones"]))):
-            name = _name(k, mirrored)
-            names = out.setdefault(_key(v), [])
-            if name not in names:
-                names.append(name)
-    return out
-
-
 @dataclass
 class Identification:
     """The knot of a closure: ``knot`` when exactly one name fits and no knot beyond
@@ -137,12 +121,11 @@ class Identification:
                                              "their connected sums"}
 
 
-def simplified(state: State) -> State:
-    """A diagram of the same knot as ``state``'s closure with as few crossings as
-    spherogram's simplification finds (Reidemeister moves and global moves), as a
-    rope; the closure itself when spherogram is not installed (the draw extra)."""
-    from .closure import closed_rope
-    closure = closed_rope(state.renumbered())
+def simplified(closure: State) -> State:
+    """A diagram of the same knot as ``closure`` (a rope whose ends share a face, as
+    :func:`knotasp.closure.closed_rope` gives) with as few crossings as spherogram's
+    simplification finds (Reidemeister moves and global moves), as a rope; the closure
+    itself when spherogram is not installed (the draw extra)."""
     try:
         import spherogram
     except ImportError:
@@ -167,9 +150,9 @@ def simplified(state: State) -> State:
 def identify(state: State) -> Identification:
     """Name the knot of ``state``'s closure (see the module's description)."""
     from .closure import closed_rope
-    state = state.renumbered()
-    closure = closed_rope(state).n
-    small = simplified(state)  # the same knot, in as few crossings as found
+    diagram = closed_rope(state.renumbered())
+    closure = diagram.n
+    small = simplified(diagram)  # the same knot, in as few crossings as found
     bound = min(closure, small.n)
     if bound > MAX_CROSSINGS:
         raise KnotaspInputError(f"identify computes the Jones polynomial of diagrams of at "
@@ -248,6 +231,8 @@ def _candidates(v: dict, delta: dict, bound: int) -> list[str]:
 #: the words of a chirality after a knot's name: KnotInfo's diagram, its mirror
 #: image, either; and for the trefoil its handedness (KnotInfo's 3_1 is right-handed)
 CHIRALITY = ("", "mirror", "any", "left", "right")
+#: KnotInfo's names of the knots past the shipped table, 11 to 13 crossings
+_KNOTINFO_NAME = re.compile(r"1[1-3][an]_\d+")
 
 
 def parse_knot(text: str) -> list[tuple[dict | None, set[bool]]]:
@@ -267,8 +252,7 @@ def parse_knot(text: str) -> list[tuple[dict | None, set[bool]]]:
             out.append((None, {False}))
             continue
         entry = next((k for k in table()["knots"] if k["name"] == base), None)
-        if entry is None and base[:2].isdigit() and int(base.split("_")[0].rstrip("an")
-                                                       or 0) > table()["max_crossings"]:
+        if entry is None and _KNOTINFO_NAME.fullmatch(base):  # 11a_175, 12n_3, 13a_1
             entry = next((k for k in knotinfo_knots() if k["name"] == base), None)
         if entry is None or entry["name"] == "0_1" or word not in CHIRALITY:
             raise KnotaspInputError(
@@ -307,10 +291,22 @@ def mirror_name(name: str) -> str:
     """The name of the mirror image of the knot ``name`` (as :func:`identify` writes
     names): each chiral summand's chirality turned."""
     out = []
-    for (entry, ms), part in zip(parse_knot(name), name.split("#")):
+    for entry, ms in parse_knot(name):
         out.append("unknot" if entry is None else _name(entry, not next(iter(ms))))
     out = [n for n in out if n != "unknot"] or ["unknot"]
     return " # ".join(sorted(out))
+
+
+def knots_of_diagrams(diagrams) -> list[str]:
+    """Every knot that one of ``diagrams`` or its mirror image can be (the readings of
+    a DT code: :func:`knotasp.formats.dt_readings`), each once, in order."""
+    names: list[str] = []
+    for s in diagrams:
+        for n in identify(s).candidates:
+            for m in (n, mirror_name(n)):
+                if m not in names:
+                    names.append(m)
+    return names
 
 
 def same_knot(claimed: str, identified: Identification) -> bool:

@@ -16,11 +16,4 @@ def main() -> int:
     except KeyboardInterrupt:
         sys.stderr.write("knotasp: interrupted\n")
         return 130
-    code = run()
-    if code == 130:
-        # interrupted: a grounding may still run in its thread (knotasp.control); end
-        # now rather than wait for it at the interpreter's exit
-        import os
-        sys.stderr.flush()
-        os._exit(130)
-    return code
+    return run()

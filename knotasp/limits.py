@@ -29,8 +29,6 @@ INFER_CROSSINGS = 10
 IDENTIFY_CROSSINGS = 14
 #: the most crossings of a state whose ground rules ``knotasp ground`` prints
 GROUND_CROSSINGS = 16
-#: the most points of a curve (from-curve)
-CURVE_POINTS = 10_000_000
 #: the most digits of a number in a code or notation (Python's own limit is 4300)
 NUMBER_DIGITS = 9
 #: the most characters of a notation or code given on the command line or in a file

@@ -171,14 +171,15 @@ def save(fig, out, fmt: str | None = None, dpi: int = DPI) -> None:
     suffix = fmt or str(out).rsplit(".", 1)[-1].lower()
     meta = {"svg": {"Date": None}, "pdf": {"CreationDate": None, "ModDate": None},
             "png": {}}.get(suffix, {})
-    try:
+    def write(target):
         with plt.rc_context({"svg.hashsalt": "knotasp", "svg.fonttype": "none"}):
-            if isinstance(out, (str, os.PathLike)):
-                with atomic_write(out, binary=True) as f:  # complete, or not there
-                    fig.savefig(f, format=suffix, metadata=meta, bbox_inches="tight", dpi=dpi)
-            else:
-                fig.savefig(out, format=suffix, metadata=meta, bbox_inches="tight",
-                            dpi=dpi)
+            fig.savefig(target, format=suffix, metadata=meta, bbox_inches="tight", dpi=dpi)
+    try:
+        if isinstance(out, (str, os.PathLike)):
+            with atomic_write(out, binary=True) as f:  # complete, or not there
+                write(f)
+        else:
+            write(out)
     finally:
         plt.close(fig)
 
@@ -248,15 +249,7 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
         ax.axis("off")
     for i, s in enumerate(states):
         ax = axes.flat[i]
-        step = steps[i] if i < len(steps) else None
-        grasps = []
-        if step is not None:
-            raw = step.grasps if hasattr(step, "grasps") else step.get("grasps", [])
-            for gr in raw:
-                if hasattr(gr, "segment"):
-                    grasps.append((gr.segment, gr.motion, gr.new))
-                else:
-                    grasps.append((gr["segment"], gr.get("motion"), gr.get("new", False)))
+        grasps = _grasps_of(steps[i]) if i < len(steps) else []
         g = geometry(s)
         draw_state(g, ax=ax, fixed=fixed, labels=True)
         for segment, motion, new in grasps:
@@ -277,7 +270,7 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
             head += "\n" + ", ".join((f"{m} of {sg}" if m else f"hold {sg}")
                                      + (" (new)" if new else "") for sg, m, new in grasps)
         ax.set_title(head, fontsize=8)
-    kinds = {new for step in steps for new in _grasp_news(step)}
+    kinds = {new for step in steps for _, _, new in _grasps_of(step)}
     if kinds:  # a legend for the two colours, below the panels
         handles = [plt.Line2D([], [], color=NEW_GRASP, lw=5, alpha=0.75,
                               label="a new grasp (N_c counts it)")] if True in kinds else []
@@ -292,10 +285,13 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
     return fig
 
 
-def _grasp_news(step) -> list[bool]:
-    """For each grasp of a step that moves or holds a segment: whether it is new."""
-    raw = step.grasps if hasattr(step, "grasps") else (step.get("grasps") or [])
-    return [gr.new if hasattr(gr, "new") else bool(gr.get("new", False)) for gr in raw]
+def _grasps_of(step) -> list[tuple]:
+    """A step's grasps as ``(segment, motion, new)``: from a :class:`Step`, or from a
+    step of the JSON of ``knotasp solve``."""
+    if hasattr(step, "grasps"):
+        return [(gr.segment, gr.motion, gr.new) for gr in step.grasps]
+    return [(gr["segment"], gr.get("motion"), gr.get("new", False))
+            for gr in step.get("grasps") or []]
 
 
 #: past this many states a network's picture is dense, and the CLI says so

@@ -62,8 +62,7 @@ class PlanResult:
     @property
     def ranking_stopped(self) -> bool:
         """Whether ``rank_time`` ran out before every plan asked for was ranked."""
-        return any(r.get("stopped") or "(time limit)" in str(r.get("result", ""))
-                   for r in self.log)
+        return any(r.get("stopped") for r in self.log)
 
     def __repr__(self) -> str:
         best = repr(self.plans[0])[len("<Plan "):-1] if self.plans else "none"
@@ -284,7 +283,8 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
         net, encoding, fixed, max_crossings, plans=plans, grasped=grasp_facts["grasped"],
         manipulators=grasp_facts["manipulators"], deadline=deadline, tick=tick)
     log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],
-                "result": f"{len(found)} ranked" + (" (time limit)" if stopped else "")})
+                "result": f"{len(found)} ranked" + (" (time limit)" if stopped else ""),
+                "stopped": stopped})
     if not found and stopped:
         return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
     if not found:

@@ -68,8 +68,7 @@ class Move:
     @cached_property
     def target(self) -> State:
         """The result renumbered by first appearance, in the orientation reached."""
-        num = _numbering(self.walk)
-        return State(tuple([passage(num[c], g, layer) for c, g, layer in self.walk]))
+        return walk_state(self.walk)
 
     @property
     def code(self) -> tuple[tuple[int, str, str], ...]:
@@ -85,6 +84,13 @@ class Move:
     def n(self) -> int:
         """Crossings of the target."""
         return len(self.walk) // 2
+
+
+def walk_state(walk) -> State:
+    """The state of a walk of ``(crossing, sign, layer)`` triples, renumbered by
+    first appearance."""
+    num = _numbering(walk)
+    return State(tuple([passage(num[c], g, layer) for c, g, layer in walk]))
 
 
 def _numbering(walk) -> dict[int, int]:
@@ -353,7 +359,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                                     kind="bad-encoding", source=", ".join(encoding.extra)
                                     or None)
         shown = model.symbols(shown=True)
-        checked = _Checker(encoding, states) if encoding.extra and _Checker else None
+        checked = _Checker(encoding, states) if encoding.extra else None
         for sym in shown:
             text = str(sym)
             if checked is not None and checked.wants(text):
@@ -373,7 +379,7 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                 checked.signs(t, e)
             walk, new_ids = _apply(s.passages, e, top)
             if mine:
-                checked.result(t, e, walk, new_ids)
+                checked.result(t, e, walk)
             region = named_region(s, e.region) if e.region else ()
             moves.append(Move(e.type, e.kind, tuple(walk), key, region,
                               ranks.get(e.type, ranks[None]),
@@ -452,37 +458,32 @@ class _Checker:
             self._raise(fault, t, args[1])
 
     def signs(self, t: int, e: "_Edit") -> None:
+        """Before the edit is applied: every new crossing is given a type."""
         missing = sorted({x for _, _, x, _ in e.ins if x not in e.signs})
         if missing:
             self._raise(self.ec.ExtensionFault(
                 "ins", f"the new crossing {missing[0]} has no new_sign"), t, e.term)
 
-    def result(self, t: int, e: "_Edit", walk, new_ids) -> None:
-        why = self.ec.check_result(walk, new_ids, e.signs)
-        state = None
-        if why is None:
-            from .planarity import is_realizable
-            num = _numbering(walk)
-            state = State(tuple(passage(num[c], g, layer) for c, g, layer in walk))
-            if not _realizable(state.key(), state, is_realizable):
-                why = (f"the result {state.renumbered().notation()} is not a real rope "
-                       "(its rotation system is not planar)")
+    def result(self, t: int, e: "_Edit", walk) -> None:
+        """After it: the result is a state, and a real rope."""
+        why = self.ec.check_result(walk)
         if why is not None:
-            pred = "op" if state is not None else ("ins" if e.ins else "del")
-            self._raise(self.ec.ExtensionFault(pred, why), t, e.term)
+            self._raise(self.ec.ExtensionFault("ins" if e.ins else "del", why), t, e.term)
+        key = walk_key(walk)
+        if key not in _REALIZABLE:
+            from .planarity import is_realizable
+            if len(_REALIZABLE) > 200_000:
+                _REALIZABLE.clear()
+            _REALIZABLE[key] = is_realizable(walk_state(walk))
+        if not _REALIZABLE[key]:
+            self._raise(self.ec.ExtensionFault(
+                "op", f"the result {walk_state(walk).notation()} is not a real rope (its "
+                      "rotation system is not planar)"), t, e.term)
 
 
-#: planarity of the results of extension operations, by state key (a network meets
+#: planarity of the results of extension operations, by walk key (a network meets
 #: one result from many states)
 _REALIZABLE: dict = {}
-
-
-def _realizable(key, state: State, test) -> bool:
-    if key not in _REALIZABLE:
-        if len(_REALIZABLE) > 200_000:
-            _REALIZABLE.clear()
-        _REALIZABLE[key] = test(state)
-    return _REALIZABLE[key]
 
 
 #: ground atoms of one clingo call of a large batch: about 0.05 s, and the call's

@@ -120,8 +120,7 @@ def _plan_doc(doc, source: str, where: str) -> PlanDoc:
                 grasps.append(gs)
     criteria = {k: doc[k] for k in ("N_c", "N_m", "realizability")
                 if isinstance(doc.get(k), (int, float)) and not isinstance(doc.get(k), bool)}
-    return PlanDoc(doc["operations"], states, grasps, criteria or None,
-                   steps if steps is not None else None)
+    return PlanDoc(doc["operations"], states, grasps, criteria or None, steps)
 
 
 def check_plan(task: KnotTask, operations: list[str], states: list[str] | None = None,

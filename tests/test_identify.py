@@ -147,8 +147,8 @@ def test_the_alexander_polynomial_is_knotinfo_s_for_every_table_knot():
     """knotasp's own Alexander polynomial of each KnotInfo PD code (read as a rope and
     closed again) is KnotInfo's, for all prime knots of up to 10 crossings."""
     import database_knotinfo
-    from knotasp.data.make_knot_table import parse_jones
-    theirs = {k["name"]: alexander_normal(parse_jones(k["alexander_polynomial"]))
+    from knotasp.invariants import parse_laurent
+    theirs = {k["name"]: alexander_normal(parse_laurent(k["alexander_polynomial"]))
               for k in database_knotinfo.link_list()
               if k.get("crossing_number", "").isdigit() and "_" in k["name"]}
     knots = [k for k in table()["knots"] if k["crossings"] >= 3]

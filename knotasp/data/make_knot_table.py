@@ -22,10 +22,6 @@ from knotasp.invariants import alexander_normal, parse_laurent
 MAX_CROSSINGS = 10
 
 
-#: KnotInfo's writing of a Laurent polynomial (knotasp.invariants.parse_laurent)
-parse_jones = parse_laurent
-
-
 def main() -> None:
     knots = []
     for k in database_knotinfo.link_list():
@@ -36,10 +32,10 @@ def main() -> None:
         knots.append({"name": k["name"], "crossings": int(n),
                       "amphicheiral": "amphicheiral" in symmetry,
                       "pd": k["pd_notation"],
-                      "jones": {str(e): c for e, c in sorted(parse_jones(
+                      "jones": {str(e): c for e, c in sorted(parse_laurent(
                           k["jones_polynomial"]).items())},
                       "alexander": {str(e): c for e, c in sorted(alexander_normal(
-                          parse_jones(k["alexander_polynomial"])).items())}})
+                          parse_laurent(k["alexander_polynomial"])).items())}})
     table = {"source": "KnotInfo (knotinfo.math.indiana.edu), through the "
                        f"database-knotinfo package {database_knotinfo.version()}",
              "max_crossings": MAX_CROSSINGS, "knots": knots}

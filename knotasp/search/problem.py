@@ -93,25 +93,23 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding,
     concluded."""
     if encoding.extra:
         return None
+    names = ["the initial state", *(f"via state {i}" for i in range(1, len(targets))),
+             "the goal"]
+    states = [initial, *targets]
+    legs = list(zip(states, names, states[1:], names[1:]))  # each target from the one before
     if {"left", "right"} <= set(fixed):
-        prev, prev_name = initial, "the initial state"
-        for i, s in enumerate(targets, start=1):
-            name = "the goal" if i == len(targets) else f"via state {i}"
+        for prev, prev_name, s, name in legs:
             why = knot_type_difference(prev, s)
             if why:
                 return (f"both ends are fixed, so only operations of types I to III apply, "
                         f"and they keep the knot type of the rope's closure; {prev_name} "
                         f"and {name} close to different knots ({why})")
-            prev, prev_name = s, name
     ops = ",".join(encoding.kinds)
-    prev, prev_name = initial, "the initial state"
-    for i, s in enumerate(targets, start=1):
-        name = "the goal" if i == len(targets) else f"via state {i}"
+    for prev, prev_name, s, name in legs:
         if s.n > prev.n and "crossing" not in encoding.kinds:
             return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only crossing "
                     f"operations add crossings, and ops={ops} has none")
         if s.n < prev.n and "raveling" not in encoding.kinds:
             return (f"{name} has {count(s.n, 'crossing')} and {prev_name} {prev.n}; only raveling "
                     f"operations remove crossings, and ops={ops} has none")
-        prev, prev_name = s, name
     return None
