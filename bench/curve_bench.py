@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from knotasp.curve import state_from_curve
+from knotasp.drawing.curve import state_from_curve
 
 
 def smooth_walk(n: int, seed: int = 1) -> np.ndarray:
@@ -58,8 +58,8 @@ def draw_table():
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from network_bench import random_state
 
-    from knotasp.layout import geometry
-    from knotasp.picture import draw_state, save
+    from knotasp.drawing.layout import geometry
+    from knotasp.drawing.picture import draw_state, save
     import io
     print("\n| state | layout + check s | picture (PNG) s |")
     print("|---|---|---|")

@@ -1,4 +1,4 @@
-"""What checking an extension's atoms and results costs (knotasp/extension_check.py).
+"""What checking an extension's atoms and results costs (knotasp/rules/extension_check.py).
 
 Lists a network with an extension file loaded twice in one process, side by side:
 with the checks (as knotasp runs) and with them switched off (the atoms read as for
@@ -14,10 +14,10 @@ from __future__ import annotations
 import argparse
 import time
 
-import knotasp.successors as successors
+import knotasp.rules.successors as successors
 from knotasp import load
-from knotasp.encoding import Encoding, parse_kinds
-from knotasp.networks import network
+from knotasp.rules.encoding import Encoding, parse_kinds
+from knotasp.search.networks import network
 
 
 class _Unchecked:

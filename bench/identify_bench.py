@@ -27,10 +27,10 @@ def main() -> None:
     from database_knotinfo import link_list
 
     import knotasp
-    from knotasp.formats import from_code
-    from knotasp.knot_names import _name, table
+    from knotasp.model.formats import from_code
+    from knotasp.model.knot_names import _name, table
     try:
-        from knotasp.knot_names import knotinfo_knots
+        from knotasp.model.knot_names import knotinfo_knots
         known = [*table()["knots"], *knotinfo_knots()]
     except ImportError:  # a version that names knots of the shipped table only
         known = table()["knots"]

@@ -32,10 +32,10 @@ sys.path.insert(0, str(ROOT))
 from network_bench import random_state  # noqa: E402
 
 from knotasp import load, parse  # noqa: E402
-from knotasp.encoding import KINDS, Encoding  # noqa: E402
+from knotasp.rules.encoding import KINDS, Encoding  # noqa: E402
 from knotasp.errors import NoPlanError  # noqa: E402
-from knotasp.networks import network  # noqa: E402
-from knotasp.planner import plan  # noqa: E402
+from knotasp.search.networks import network  # noqa: E402
+from knotasp.search.planner import plan  # noqa: E402
 
 ALL = Encoding(KINDS)
 RA = Encoding(("raveling", "arranging"))

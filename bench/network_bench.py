@@ -7,7 +7,7 @@ States: the paper's Fig. 2 state and random states of 6, 8, 10 and 12 crossings
 reproducible).  The baseline, run side by side in the same process, is the simple
 pure-Python reference implementation in tests/reference.py (breadth-first search,
 faces from networkx).  Times are wall-clock seconds of one run each, best of 3; the
-split (knotasp.successors.STATS) is that of the fastest run: ground (parsing and
+split (knotasp.rules.successors.STATS) is that of the fastest run: ground (parsing and
 grounding), solve, python (facts, reading the model, applying the edits) and
 network (the rest: identifying states, building the graph).
 """
@@ -25,11 +25,11 @@ sys.path.insert(0, str(ROOT / "tests"))
 import reference as ref  # noqa: E402
 
 from knotasp import parse  # noqa: E402
-from knotasp.encoding import Encoding  # noqa: E402
-from knotasp.knotfile import load  # noqa: E402
-from knotasp.networks import network  # noqa: E402
-from knotasp.state import State  # noqa: E402
-from knotasp.successors import STATS, successors  # noqa: E402
+from knotasp.rules.encoding import Encoding  # noqa: E402
+from knotasp.model.knotfile import load  # noqa: E402
+from knotasp.search.networks import network  # noqa: E402
+from knotasp.model.state import State  # noqa: E402
+from knotasp.rules.successors import STATS, successors  # noqa: E402
 
 ENC = Encoding(("raveling", "arranging"))
 

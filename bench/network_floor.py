@@ -23,8 +23,8 @@ sys.path.insert(0, str(ROOT / "tests"))
 import clingo  # noqa: E402
 from network_bench import ENC, random_state  # noqa: E402
 
-from knotasp.encoding import state_facts  # noqa: E402
-from knotasp.networks import network  # noqa: E402
+from knotasp.rules.encoding import state_facts  # noqa: E402
+from knotasp.search.networks import network  # noqa: E402
 from knotasp.resources import encoding_text  # noqa: E402
 
 OPS = [f"ops/{o}.lp" for o in ("ravel_i", "ravel_ii", "ravel_iv", "arrange_iii")]

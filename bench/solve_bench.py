@@ -37,9 +37,9 @@ sys.path.insert(0, str(ROOT))
 from network_bench import random_state  # noqa: E402
 
 from knotasp import load, parse  # noqa: E402
-from knotasp.encoding import KINDS, Encoding  # noqa: E402
-from knotasp.networks import network  # noqa: E402
-from knotasp.planner import plan  # noqa: E402
+from knotasp.rules.encoding import KINDS, Encoding  # noqa: E402
+from knotasp.search.networks import network  # noqa: E402
+from knotasp.search.planner import plan  # noqa: E402
 
 RA = Encoding(("raveling", "arranging"))
 STRAIGHT = parse("E_l-E_r")

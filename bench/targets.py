@@ -5,7 +5,7 @@ checkout side by side with a baseline checkout and with breadth-first search.
     python bench/targets.py --baseline /tmp/base [--limit 150]
 
 Each row runs a few lines of Python in a fresh process of each checkout (the same
-code for both: ``knotasp.planner.plan``, ``knotasp.networks.network``) and reports
+code for both: ``knotasp.search.planner.plan``, ``knotasp.search.networks.network``) and reports
 the wall-clock seconds and peak memory of the whole process (``/usr/bin/time``),
 start-up included, and the ratio this / baseline.  A baseline row past ``--limit``
 seconds is stopped and shown as "> limit".  The breadth-first baseline (BFS) is the
@@ -35,8 +35,8 @@ sys.path.insert(0, str(HERE.parent))
 PLAN = """
 import json, sys
 from knotasp import load, parse
-from knotasp.encoding import Encoding, KINDS
-from knotasp.planner import plan
+from knotasp.rules.encoding import Encoding, KINDS
+from knotasp.search.planner import plan
 sys.setrecursionlimit(10000)
 a = json.loads(sys.argv[1])
 ini = parse(a["initial"]) if a["initial"].startswith("E_l") else load(a["initial"]).initial
@@ -49,7 +49,7 @@ print(json.dumps({"N_t": r.horizon}))
 
 SOLVE = """
 import json, sys
-from knotasp.planner import solve
+from knotasp.search.planner import solve
 a = json.loads(sys.argv[1])
 r = solve(a["name"], rank_time=None)
 print(json.dumps({"N_t": r.horizon}))
@@ -58,9 +58,9 @@ print(json.dumps({"N_t": r.horizon}))
 NETWORK = """
 import json, sys
 from knotasp import load
-from knotasp.encoding import Encoding, KINDS
+from knotasp.rules.encoding import Encoding, KINDS
 try:
-    from knotasp.networks import network
+    from knotasp.search.networks import network
 except ImportError:  # the module's name before commit 6f9b4d7
     from knotasp.network import network
 a = json.loads(sys.argv[1])
@@ -75,8 +75,8 @@ BFS = """
 import json, sys
 import networkx as nx
 from knotasp import parse
-from knotasp.encoding import Encoding
-from knotasp.networks import network
+from knotasp.rules.encoding import Encoding
+from knotasp.search.networks import network
 a = json.loads(sys.argv[1])
 s, goal = parse(a["initial"]), parse(a["goal"])
 g = network(s, Encoding(tuple(a["ops"].split(","))), max_crossings=s.n)

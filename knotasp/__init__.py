@@ -23,14 +23,17 @@ import importlib
 #: where each public name lives; a name is imported when first used (PEP 562), so that
 #: ``import knotasp`` is cheap and the command line starts fast
 _LAZY = {
-    "describe": ".description", "explain": ".explanation",
     "KnotaspError": ".errors", "KnotaspInputError": ".errors", "NoPlanError": ".errors",
-    "KnotTask": ".knotfile", "load": ".knotfile", "loads": ".knotfile",
-    "parse_state": ".notation",
-    "faces": ".planarity", "infer_layers": ".planarity", "is_realizable": ".planarity",
-    "Grasp": ".manipulation", "Plan": ".manipulation", "Step": ".manipulation",
-    "PlanResult": ".planner", "network": ".planner", "plan": ".planner", "solve": ".planner",
-    "Passage": ".state", "State": ".state",
+    "Passage": ".model.state", "State": ".model.state",
+    "parse": ".model.notation", "parse_state": ".model.notation",
+    "faces": ".model.planarity", "infer_layers": ".model.planarity",
+    "is_realizable": ".model.planarity",
+    "describe": ".model.description",
+    "KnotTask": ".model.knotfile", "load": ".model.knotfile", "loads": ".model.knotfile",
+    "Grasp": ".manipulation.plans", "Plan": ".manipulation.plans", "Step": ".manipulation.plans",
+    "PlanResult": ".search.planner", "network": ".search.planner", "plan": ".search.planner",
+    "solve": ".search.planner",
+    "explain": ".explanation.optimality",
 }
 
 
@@ -48,35 +51,34 @@ def __dir__():
 
 def draw(what, **kw):
     """A matplotlib figure of a state (a :class:`State` or notation; keywords as
-    :func:`knotasp.picture.draw_state`: ``segments``, ``grasp``, ``fixed``) or of a
-    :class:`Plan` (a storyboard, :func:`knotasp.picture.draw_plan`: ``fixed``).
+    :func:`knotasp.drawing.picture.draw_state`: ``segments``, ``grasp``, ``fixed``) or of a
+    :class:`Plan` (a storyboard, :func:`knotasp.drawing.picture.draw_plan`: ``fixed``).
     Needs the ``draw`` extra."""
-    from .manipulation import Plan
-    from .picture import draw_plan, draw_state
+    from .manipulation.plans import Plan
+    from .drawing.picture import draw_plan, draw_state
     if isinstance(what, Plan):
         return draw_plan(what.states, what.steps, **kw)
-    return draw_state(parse(what) if isinstance(what, str) else what, **kw)
+    return draw_state(_parse(what) if isinstance(what, str) else what, **kw)
 
 
 def geometry(state):
-    """The rope of ``state`` as 3-D points (:class:`knotasp.layout.Geometry`): what
+    """The rope of ``state`` as 3-D points (:class:`knotasp.drawing.layout.Geometry`): what
     :func:`draw` draws, and what ``knotasp from-curve`` reads back as ``state``."""
-    from .layout import geometry as _geometry
-    return _geometry(parse(state) if isinstance(state, str) else state)
+    from .drawing.layout import geometry as _geometry
+    return _geometry(_parse(state) if isinstance(state, str) else state)
 
 
 def identify(state):
-    """The knot of ``state``'s closure (a :class:`knotasp.knot_names.Identification`:
+    """The knot of ``state``'s closure (a :class:`knotasp.model.knot_names.Identification`:
     ``knot``, ``candidates``, ``invariants``), as ``knotasp identify`` prints it."""
-    from .knot_names import identify as _identify
-    return _identify(parse(state) if isinstance(state, str) else state)
+    from .model.knot_names import identify as _identify
+    return _identify(_parse(state) if isinstance(state, str) else state)
 
 
-def parse(text: str):
-    """Parse notation and complete the layers by planarity (checked): a :class:`State`."""
-    from .notation import parse_state
-    from .planarity import infer_layers
-    return infer_layers(parse_state(text))
+
+def _parse(text: str):
+    from .model.notation import parse
+    return parse(text)
 
 
 #: the public API, documented in docs/api.md

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from .errors import KnotaspInputError
 
-_ROOT = Path(__file__).resolve().parent.parent
+_ROOT = Path(__file__).resolve().parent.parent  # the checkout, above knotasp/
 
 
 def _folder(package: str, fallback: str):

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from itertools import combinations, product
 
-from knotasp.planarity import faces, is_realizable
-from knotasp.state import Passage, State
+from knotasp.model.planarity import faces, is_realizable
+from knotasp.model.state import Passage, State
 
 
 def _delete(s: State, crossings) -> State:

@@ -8,8 +8,8 @@ knot sign -1, so the paper's overhand knot (all '+') is the LEFT-handed trefoil.
 
 import pytest
 
-from knotasp.knotfile import load
-from knotasp.planarity import KNOT_SIGN, end_faces, is_realizable
+from knotasp.model.knotfile import load
+from knotasp.model.planarity import KNOT_SIGN, end_faces, is_realizable
 from knotasp.resources import bundled_knots
 
 regina = pytest.importorskip("regina")

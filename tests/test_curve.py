@@ -14,8 +14,8 @@ from hypothesis import strategies as st
 np = pytest.importorskip("numpy")
 
 from knotasp import parse  # noqa: E402
-from knotasp.curve import state_from_curve  # noqa: E402
-from knotasp.planarity import KNOT_SIGN, is_realizable  # noqa: E402
+from knotasp.drawing.curve import state_from_curve  # noqa: E402
+from knotasp.model.planarity import KNOT_SIGN, is_realizable  # noqa: E402
 from test_bundled_knots import closure, reference  # noqa: E402
 
 

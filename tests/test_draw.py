@@ -14,8 +14,8 @@ pytest.importorskip("matplotlib")
 
 import knotasp  # noqa: E402
 from conftest import ROOT  # noqa: E402
-from knotasp.curve import state_from_curve  # noqa: E402
-from knotasp.layout import geometry  # noqa: E402
+from knotasp.drawing.curve import state_from_curve  # noqa: E402
+from knotasp.drawing.layout import geometry  # noqa: E402
 from knotasp.resources import bundled_knots  # noqa: E402
 from test_operations_properties import states  # noqa: E402
 
@@ -51,7 +51,7 @@ def test_tutte_s_layout_still_draws_a_state_as_itself(n, seed):
                                                                          "grid")
 
 
-@pytest.mark.skipif(not __import__("knotasp.orthogonal").orthogonal.available(),
+@pytest.mark.skipif(not __import__("knotasp.drawing.orthogonal").drawing.orthogonal.available(),
                     reason="spherogram is not installed")
 def test_the_orthogonal_layout_crosses_at_right_angles_the_same_way_every_run():
     """With spherogram every crossing is at a right angle, up to 16 crossings, and a
@@ -63,7 +63,7 @@ def test_the_orthogonal_layout_crosses_at_right_angles_the_same_way_every_run():
             g = round_trip(random_state(n, seed))
             assert g.method == "orthogonal" and g.min_angle > 89.9, (n, seed)
     code = ("import sys; sys.path.insert(0, 'bench'); from network_bench import "
-            "random_state; from knotasp.layout import geometry; "
+            "random_state; from knotasp.drawing.layout import geometry; "
             "print(geometry(random_state(12, 3)).points.round(9).tobytes().hex())")
     runs = {subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
                            text=True, check=True).stdout for _ in range(2)}

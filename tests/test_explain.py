@@ -41,9 +41,9 @@ def test_bad_explain_requests(cli):
 # -- explain --op: why an operation applies, or which precondition fails ----------------
 
 def _fig2_moves():
-    from knotasp.encoding import KINDS, Encoding
-    from knotasp.knotfile import load
-    from knotasp.successors import successors
+    from knotasp.rules.encoding import KINDS, Encoding
+    from knotasp.model.knotfile import load
+    from knotasp.rules.successors import successors
     from conftest import KNOTS
     return successors([load(KNOTS / "fig2.yaml").initial], Encoding(KINDS))[0]
 
@@ -197,8 +197,8 @@ def test_ground_prints_each_rule_and_its_true_instances(cli):
     assert all(r["rule"].startswith("ops/ravel_ii.lp:") for r in doc["rules"])
     # every op instance printed is an operation the successor rules give
     from knotasp import parse
-    from knotasp.encoding import KINDS, Encoding
-    from knotasp.successors import successors
+    from knotasp.rules.encoding import KINDS, Encoding
+    from knotasp.rules.successors import successors
     doc = cli("ground", "--state", state, "--format", "json").json()
     ops = {g.split(" :- ")[0] for r in doc["rules"] if r["text"].startswith("op(")
            for g in r["ground"]}
@@ -249,7 +249,7 @@ def test_every_operation_that_does_not_apply_gets_a_reason():
     overhand: it applies, or its answer names at least one failing precondition."""
     import itertools
     from knotasp import load
-    from knotasp.explain_op import explain_op
+    from knotasp.explanation.operation import explain_op
     for knot in ("fig2", "overhand"):
         s = load(knot).initial
         cs = range(1, s.n + 1)

@@ -1,4 +1,4 @@
-"""Knot codes of other tools (knotasp/formats.py), checked against regina, which reads
+"""Knot codes of other tools (knotasp/model/formats.py), checked against regina, which reads
 PD and signed Gauss codes with its own conventions."""
 
 import sys
@@ -11,10 +11,10 @@ import knotasp
 from conftest import ROOT
 import networkx as nx
 
-from knotasp.closure import closed_rope, closing_path, dual
-from knotasp.formats import from_code, pd_tuples, to_code
-from knotasp.knot_names import identify
-from knotasp.planarity import end_faces, is_realizable
+from knotasp.model.closure import closed_rope, closing_path, dual
+from knotasp.model.formats import from_code, pd_tuples, to_code
+from knotasp.model.knot_names import identify
+from knotasp.model.planarity import end_faces, is_realizable
 from test_bundled_knots import closure, reference
 from test_operations_properties import states
 

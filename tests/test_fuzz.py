@@ -64,7 +64,7 @@ def _apply(text: str, edits) -> str:
 @example(("paper", "E_l " + " ".join(f"C{i}+" for i in range(1, 13)) * 2 + " E_r"))
 @example(("paper", "E_l-C99999999999999999999+a-E_r"))
 def test_codes_parse_or_fail_cleanly(case):
-    from knotasp.formats import from_code, to_code
+    from knotasp.model.formats import from_code, to_code
     fmt, text = case
 
     def both(t):
@@ -106,7 +106,7 @@ PLAN = json.dumps({"operations": ["RO_IV(C3)", "RO_IV(C2)", "RO_I(C1)"],
 @example("[" * 3000 + "]" * 3000)
 def test_plans_parse_and_check_or_fail_cleanly(text):
     from knotasp import load
-    from knotasp.validate import check_plan, load_plans
+    from knotasp.check.validate import check_plan, load_plans
     task = load("overhand")
 
     def check(t):
@@ -122,7 +122,7 @@ def test_plans_parse_and_check_or_fail_cleanly(text):
 @example([(i * 1e-7, (i % 2) * 1e-7, i * 0.1) for i in range(15)]
          + [(1, 0.3, 0.5), (0.2, 1.1, 0.5), (-0.5, 0.4, 0.5), (0.7, -0.6, 0.5)], "csv")
 def test_curves_parse_or_fail_cleanly(tmp_path, points, fmt):
-    from knotasp.curve import read_points, state_from_curve
+    from knotasp.drawing.curve import read_points, state_from_curve
     f = tmp_path / f"c.{'csv' if fmt == 'csv' else 'json'}"
     if fmt == "csv":
         f.write_text("\n".join(",".join(map(str, p)) for p in points))
@@ -137,7 +137,7 @@ def test_curves_parse_or_fail_cleanly(tmp_path, points, fmt):
 
 @pytest.mark.parametrize("data", [b"", b"garbage", b"\x93NUMPY\x01\x00"])
 def test_broken_npy_files_fail_cleanly(tmp_path, data):
-    from knotasp.curve import read_points
+    from knotasp.drawing.curve import read_points
     f = tmp_path / "c.npy"
     f.write_bytes(data)
     with pytest.raises(KnotaspInputError):

@@ -12,13 +12,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from knotasp import load, loads, parse
-from knotasp.encoding import KINDS, Encoding
-from knotasp.networks import network
-from knotasp.planner import plan, solve
+from knotasp.rules.encoding import KINDS, Encoding
+from knotasp.search.networks import network
+from knotasp.search.planner import plan, solve
 from knotasp.resources import encoding_text
-from knotasp.state import Passage, State
-from knotasp.successors import grasp_sets, successors
-from knotasp.validate import check_plan
+from knotasp.model.state import Passage, State
+from knotasp.rules.successors import grasp_sets, successors
+from knotasp.check.validate import check_plan
 from test_operations_properties import states
 
 MOTIONS = [(m, d) for m in ("t_c", "t_p", "r_c", "r_p") for d in ("+", "-")]

@@ -11,10 +11,10 @@ from hypothesis import strategies as st
 
 import knotasp
 from conftest import ROOT
-from knotasp.formats import from_code, pd_tuples
-from knotasp.knot_names import identify, same_knot, table
-from knotasp.invariants import alexander, alexander_normal, jones
-from knotasp.planarity import end_faces
+from knotasp.model.formats import from_code, pd_tuples
+from knotasp.model.knot_names import identify, same_knot, table
+from knotasp.model.invariants import alexander, alexander_normal, jones
+from knotasp.model.planarity import end_faces
 from knotasp.resources import bundled_knots
 
 regina = pytest.importorskip("regina")
@@ -147,7 +147,7 @@ def test_the_alexander_polynomial_is_knotinfo_s_for_every_table_knot():
     """knotasp's own Alexander polynomial of each KnotInfo PD code (read as a rope and
     closed again) is KnotInfo's, for all prime knots of up to 10 crossings."""
     import database_knotinfo
-    from knotasp.invariants import parse_laurent
+    from knotasp.model.invariants import parse_laurent
     theirs = {k["name"]: alexander_normal(parse_laurent(k["alexander_polynomial"]))
               for k in database_knotinfo.link_list()
               if k.get("crossing_number", "").isdigit() and "_" in k["name"]}
@@ -172,7 +172,7 @@ def test_the_unknot_goal_is_every_state_of_at_most_2_crossings():
     unknot: here every state that the rules reach from the straight rope without
     passing 2 crossings (a closure above the rope could add crossings, but for
     these it does not make a knot)."""
-    from knotasp.knot_names import openings, unknot_diagrams
+    from knotasp.model.knot_names import openings, unknot_diagrams
     g = knotasp.network("straight", ops="all", max_crossings=2)
     reached = {d["state"].key() for _, d in g.nodes(data=True)}
     assert {s.key() for s in openings("unknot")} == reached

@@ -12,9 +12,9 @@ import pytest
 
 from knotasp import load, loads
 from knotasp.errors import KnotaspInputError
-from knotasp.formats import from_code
-from knotasp.knot_names import identify, names_meant, openings, parse_knot
-from knotasp.state import Passage, State
+from knotasp.model.formats import from_code
+from knotasp.model.knot_names import identify, names_meant, openings, parse_knot
+from knotasp.model.state import Passage, State
 
 regina = pytest.importorskip("regina")
 pytest.importorskip("database_knotinfo")
@@ -75,7 +75,7 @@ SAMPLE = ["3_1", "5_1", "6_2", "8_8", "8_16", "9_42", "10_132", "11n_37", "11a_1
 def test_scrambled_knotinfo_codes_are_named_right_or_listed(name, mirrored):
     """Never a wrong name: the knot's own name is the one given, or among those
     listed when the invariants cannot tell (or a knot past the tables may fit)."""
-    from knotasp.knot_names import mirror_name
+    from knotasp.model.knot_names import mirror_name
     rng = random.Random(f"{name}{mirrored}")
     link = _link(name)
     if mirrored:

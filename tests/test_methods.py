@@ -9,11 +9,11 @@ from hypothesis import strategies as st
 
 import reference as ref
 from knotasp import load
-from knotasp.encoding import KINDS, Encoding
+from knotasp.rules.encoding import KINDS, Encoding
 from knotasp.errors import NoPlanError
-from knotasp.planner import plan
-from knotasp.state import State
-from knotasp.validate import check_plan
+from knotasp.search.planner import plan
+from knotasp.model.state import State
+from knotasp.check.validate import check_plan
 from test_operations_properties import states
 
 KIND_SETS = [("raveling",), ("raveling", "arranging"), ("crossing",),
@@ -125,7 +125,7 @@ def test_the_explicit_search_grows_the_same_balls_on_every_run():
     """The side to grow is chosen by counted work (ground and shown atoms), not by
     measured time: two runs of one task expand as many states at every length, and
     give the same plan."""
-    from knotasp.encoding import KINDS, Encoding
+    from knotasp.rules.encoding import KINDS, Encoding
     task = (load("figure-eight").initial, load("overhand").initial)
     runs = [plan(*task, encoding=Encoding(KINDS), fixed=("left",), grasps=False,
                  method="explicit") for _ in range(2)]

@@ -6,10 +6,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from knotasp import parse
-from knotasp.encoding import KINDS, Encoding
+from knotasp.rules.encoding import KINDS, Encoding
 from test_operations_properties import states
-from knotasp.knotfile import load
-from knotasp.networks import find_state, network
+from knotasp.model.knotfile import load
+from knotasp.search.networks import find_state, network
 
 FIG2 = load("fig2").initial
 
@@ -97,7 +97,7 @@ def test_extension_encoding_adds_an_operation_type(cli):
     iv2 = [t for t in d["transitions"] if t["type"] == "IV2"]
     assert iv2 and all(op.startswith("RO_IV2(") for t in iv2 for op in t["operations"])
     assert len(d["transitions"]) > 32
-    from knotasp.planarity import is_realizable
+    from knotasp.model.planarity import is_realizable
     from knotasp import parse
     assert all(is_realizable(parse(s["notation"])) for s in d["states"])
 
@@ -122,7 +122,7 @@ def test_a_bounded_crossing_network_is_the_naive_one(s, fixed, bound):
     """The bounded network leaves out crossing operations at the bound and never
     applies a move past it; breadth-first search over every successor, filtered
     afterwards, gives the same states and transitions."""
-    from knotasp.successors import successors
+    from knotasp.rules.successors import successors
     if s.n > bound:
         return
     enc = Encoding(KINDS)
@@ -153,7 +153,7 @@ def test_the_streamed_network_output_is_the_whole_one(name):
     import json
 
     import knotasp
-    from knotasp.networks import to_json, to_text, write_json, write_text
+    from knotasp.search.networks import to_json, to_text, write_json, write_text
     g = knotasp.network(name, ops="raveling,arranging")
     out = io.StringIO()
     write_json(g, out)

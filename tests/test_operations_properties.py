@@ -10,10 +10,10 @@ from hypothesis import strategies as st
 
 import reference as ref
 from knotasp import parse
-from knotasp.encoding import KINDS, Encoding
-from knotasp.planarity import is_realizable
-from knotasp.state import State
-from knotasp.successors import successors
+from knotasp.rules.encoding import KINDS, Encoding
+from knotasp.model.planarity import is_realizable
+from knotasp.model.state import State
+from knotasp.rules.successors import successors
 
 ALL = Encoding(KINDS)
 RAVEL_ARRANGE = Encoding(("raveling", "arranging"))
@@ -140,7 +140,7 @@ def test_model_read_from_text_is_the_model_read_through_symbols(batch, fixed):
     through clingo's Symbol API; both readers give the same moves, in one batch."""
     from unittest import mock
 
-    import knotasp.successors as successors_module
+    import knotasp.rules.successors as successors_module
 
     def fields(result):
         return [[(m.name, m.type, m.kind, m.walk, m.term, m.region) for m in per]
@@ -165,7 +165,7 @@ def test_a_window_keeps_exactly_the_moves_within_it(s, fixed, window):
     has a crossing count within the window: the same terms, the same results; and
     so does the call without window.lp where ops_for says that every result of the
     files it loads lies within the window."""
-    from knotasp.bound import ops_for
+    from knotasp.rules.bound import ops_for
     lo, hi = window
     every = succ(s, ALL, fixed)
     want = sorted((m.term, m.key) for m in every if lo <= m.n <= hi)
@@ -183,9 +183,9 @@ def test_each_built_in_files_crossing_change_holds_for_every_walk():
     Every built-in operation file has a range."""
     import clingo
 
-    from knotasp.bound import builtin_changes
-    from knotasp.control import control, ground
-    from knotasp.encoding import _builtin_ops
+    from knotasp.rules.bound import builtin_changes
+    from knotasp.rules.control import control, ground
+    from knotasp.rules.encoding import _builtin_ops
     changes = builtin_changes()
     assert sorted(changes) == sorted(_builtin_ops())
 

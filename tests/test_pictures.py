@@ -9,10 +9,10 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from knotasp import load, solve  # noqa: E402
-from knotasp.encoding import Encoding  # noqa: E402
-from knotasp.layout import geometry  # noqa: E402
-from knotasp.networks import network  # noqa: E402
-from knotasp.picture import draw_network, draw_plan, draw_state  # noqa: E402
+from knotasp.rules.encoding import Encoding  # noqa: E402
+from knotasp.drawing.layout import geometry  # noqa: E402
+from knotasp.search.networks import network  # noqa: E402
+from knotasp.drawing.picture import draw_network, draw_plan, draw_state  # noqa: E402
 
 
 def test_a_fixture_sits_beside_its_own_end_not_on_the_other():

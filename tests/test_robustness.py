@@ -94,7 +94,7 @@ def test_a_failure_part_way_leaves_the_file_that_was_there(tmp_path, monkeypatch
     temporary file is left."""
     import matplotlib.figure
 
-    from knotasp.picture import draw_state, save
+    from knotasp.drawing.picture import draw_state, save
     from knotasp import parse
     out = tmp_path / "x.svg"
     out.write_text("the earlier picture")
@@ -242,7 +242,7 @@ def test_a_search_that_reaches_every_state_says_no_plan_at_any_length(tmp_path):
     task = loads("initial: E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r\ngoal: E_l-E_r\n"
                  "fixed: [left, right]\n")
     from knotasp import plan
-    from knotasp.encoding import KINDS, Encoding
+    from knotasp.rules.encoding import KINDS, Encoding
     with pytest.raises(NoPlanError) as e:
         plan(task.initial, task.goal, fixed=task.fixed, max_steps=50,
              encoding=Encoding(KINDS, (str(ROOT / "docs" / "examples" / "two_loops.lp"),)))
@@ -258,7 +258,7 @@ def test_gauss_codes_are_stable_under_a_round_trip():
     sys.path.insert(0, str(ROOT / "bench"))
     from network_bench import random_state
 
-    from knotasp.formats import from_code, to_code
+    from knotasp.model.formats import from_code, to_code
     for n in range(3, 9):
         for seed in range(8):
             s = random_state(n, seed)
@@ -429,12 +429,12 @@ def test_from_curve_does_not_test_planarity_of_a_curve_s_projection(cli, tmp_pat
                                                                     monkeypatch):
     """The projection of a curve in space is planar by construction: from-curve reads
     10^4 points without the planarity test that had taken most of its time."""
-    import knotasp.planarity
+    import knotasp.model.planarity
     out, state, _ = _drawn(cli, tmp_path)
 
     def refuse(*a, **k):
         raise AssertionError("planarity tested")
-    monkeypatch.setattr(knotasp.planarity, "is_realizable", refuse)
+    monkeypatch.setattr(knotasp.model.planarity, "is_realizable", refuse)
     import knotasp.cli
     monkeypatch.setattr(knotasp.cli, "is_realizable", refuse, raising=False)
     r = cli("from-curve", out, "--format", "json")

@@ -10,11 +10,11 @@ from hypothesis import strategies as st
 
 from conftest import KNOTS
 from knotasp import load, loads, parse
-from knotasp.encoding import Encoding
+from knotasp.rules.encoding import Encoding
 from knotasp.errors import NoPlanError
-from knotasp.networks import network
-from knotasp.planner import plan
-from knotasp.validate import check_plan
+from knotasp.search.networks import network
+from knotasp.search.planner import plan
+from knotasp.check.validate import check_plan
 from test_operations_properties import states
 
 STRAIGHT = parse("E_l-E_r")

@@ -3,7 +3,7 @@
 import pytest
 
 from knotasp import KnotaspInputError, parse, parse_state
-from knotasp.planarity import faces, infer_layers, is_realizable, layer_assignments
+from knotasp.model.planarity import faces, infer_layers, is_realizable, layer_assignments
 
 OVERHAND = "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r"
 FIG2 = "E_l-C1+-C2+-C3--C4--C5+-C1+-C2+-C5+-C4--C3--E_r"

@@ -9,8 +9,8 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 from knotasp import loads
-from knotasp.encoding import Encoding
-from knotasp.validate import check_plan
+from knotasp.rules.encoding import Encoding
+from knotasp.check.validate import check_plan
 from test_operations_properties import states
 
 # the goal is one AO_III away from the initial state, and the initial state one AO_III
@@ -142,8 +142,8 @@ def test_an_extension_gets_no_false_optimal(cli, tmp_path, where):
 def test_without_a_derived_bound_every_horizon_is_searched(cli, tmp_path, monkeypatch):
     """When the bound cannot be derived in time, the planner uses none, says so, and
     the plan is still the shortest."""
-    import knotasp.bound
-    monkeypatch.setattr(knotasp.bound, "DERIVE_TIME", 0.3)
+    import knotasp.rules.bound
+    monkeypatch.setattr(knotasp.rules.bound, "DERIVE_TIME", 0.3)
     ext = _write(tmp_path, "three.lp", PULL_THREE)
     # walks of up to 20 passages: the derivation takes far longer than 0.3 s
     r = cli("solve", "overhand", "--ops", "raveling", "--encoding", ext,
@@ -156,8 +156,8 @@ def test_without_a_derived_bound_every_horizon_is_searched(cli, tmp_path, monkey
 def test_the_built_in_bound_is_the_derived_one():
     """plan/bound.lp's built-in value is what clingo derives from the built-in rules
     over every walk of up to 4 crossings."""
-    from knotasp.bound import builtin_bound, change_bound, derive_bound
-    from knotasp.encoding import KINDS
+    from knotasp.rules.bound import builtin_bound, change_bound, derive_bound
+    from knotasp.rules.encoding import KINDS
     enc = Encoding(KINDS)
     builtin = builtin_bound()
     assert change_bound(enc, (), 8).passages == builtin
@@ -186,7 +186,7 @@ def test_pull_end_two_tells_the_two_ends_apart(cli, tmp_path):
     """Both ends of E_l-C1+a-C2+a-C2+b-C1+b-E_r meet C1 and C2: two operations, one at
     each end, each with the region and grasps of its own end."""
     from knotasp import parse
-    from knotasp.successors import grasp_sets, successors
+    from knotasp.rules.successors import grasp_sets, successors
     s = parse("E_l-C1+a-C2+a-C2+b-C1+b-E_r")
     enc = Encoding(("raveling",), ("pull_end_two.lp",))
     moves = [m for m in successors([s], enc, (), regions=True)[0] if m.type == "IV2"]
@@ -220,7 +220,7 @@ def test_network_transitions_say_when_the_target_is_flipped(cli, tmp_path):
     stored target, or, where the transition says "flipped", the stored target with
     every layer the other way.  Both happen."""
     from knotasp import parse
-    from knotasp.successors import successors
+    from knotasp.rules.successors import successors
     f = _write(tmp_path, "n.yaml", "initial: E_l-C1+b-C2+a-C1+a-C2+b-E_r\ngoal: E_l-E_r\n")
     r = cli("network", f, "--ops", "all", "--max-crossings", "3", "--format", "json")
     doc = r.json()
@@ -365,18 +365,18 @@ def test_after_the_search_only_the_replay_check_runs(monkeypatch):
     that names the steps (search/naming.py), however many plans it prints.  (The
     explicit search names its steps from the moves it followed, with no replay.)"""
     import knotasp
-    import knotasp.control
+    import knotasp.rules.control
     from knotasp import solve
     solve("overhand")  # the built-in bound, read once, is cached from here on
     made = []
-    real = knotasp.control.control
-    monkeypatch.setattr(knotasp.control, "control",
+    real = knotasp.rules.control.control
+    monkeypatch.setattr(knotasp.rules.control, "control",
                         lambda *a, **k: made.append(1) or real(*a, **k))
     import knotasp.search.horizon
-    import knotasp.successors
-    monkeypatch.setattr(knotasp.search.horizon, "control", knotasp.control.control)
-    monkeypatch.setattr(knotasp.successors, "control", knotasp.control.control)
-    from knotasp.planner import plan
+    import knotasp.rules.successors
+    monkeypatch.setattr(knotasp.search.horizon, "control", knotasp.rules.control.control)
+    monkeypatch.setattr(knotasp.rules.successors, "control", knotasp.rules.control.control)
+    from knotasp.search.planner import plan
     task = knotasp.load("overhand")
     result = plan(task.initial, task.goal, fixed=task.fixed, grasped=task.grasped, plans=3,
                   method="horizon")

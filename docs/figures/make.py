@@ -17,8 +17,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent / "bench"))
 
 import knotasp  # noqa: E402
-from knotasp.layout import geometry  # noqa: E402
-from knotasp.picture import draw_state, save  # noqa: E402
+from knotasp.drawing.layout import geometry  # noqa: E402
+from knotasp.drawing.picture import draw_state, save  # noqa: E402
 
 
 def figures():
@@ -61,7 +61,7 @@ def case_study():
 
 
 if __name__ == "__main__":
-    from knotasp.picture import draw_network, draw_plan
+    from knotasp.drawing.picture import draw_network, draw_plan
     data = {}
     for name, (state, kw, title) in figures().items():
         g = geometry(state)

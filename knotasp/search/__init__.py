@@ -1,12 +1,15 @@
-"""Finding plans with clingo, one module per job:
+"""The searches over the rules, the fifth floor; :mod:`.planner` is the front door
+(``plan``, ``solve``, ``network``), and the rest one module per job:
 
+* :mod:`.task`     -- what a search is given: the :class:`~.task.Task`, its
+  :class:`~.task.Limits` and the :class:`~.task.Method`;
 * :mod:`.problem`  -- a planning task as facts (initial state, targets, fixed ends,
   crossing bound, grasps, manipulator limit), and what the crossing counts alone rule
   out;
+* :mod:`.networks` -- the state transition network, breadth-first;
+* :mod:`.explicit` -- N_t proven by breadth-first search from both ends;
+* :mod:`.over_network` -- the grasps ranked over the shortest-path network;
 * :mod:`.parts`    -- the program parts a horizon grounds;
 * :mod:`.horizon`  -- iterative deepening over the horizon, then ranking by grasps;
-* :mod:`.readback` -- a model read back as states, operations and grasps;
 * :mod:`.naming`   -- the replay check that names each step of a found plan.
-
-:mod:`knotasp.planner` puts them together.
 """

@@ -17,16 +17,16 @@ import time
 
 import clingo
 
-from ..bound import ChangeBound
-from ..encoding import Encoding
-from ..control import control, ground, solve_interruptible
+from ..rules.bound import ChangeBound
+from ..rules.encoding import Encoding
+from ..rules.control import control, ground, solve_interruptible
 from ..errors import NoPlanError
-from ..manipulation import GraspModel
-from ..state import State
+from ..manipulation.plans import GraspModel
+from ..model.state import State
 from ..words import count
 from .parts import criteria_part, grasp_parts, horizon_parts
 from .problem import problem_facts
-from .readback import read_states
+from ..manipulation.readback import read_states
 
 #: clingo options of the planner: the domain heuristic of plan/horizon.lp
 SOLVER_OPTIONS = ("--heuristic=Domain",)

@@ -5,7 +5,7 @@ A plan's model gives the operation term done at each step (``do/2``) and the sta
 after it, but not the operation's printed name nor the other operations that make
 the same step: the search never grounds the ``name(t)`` parts, which would cost it
 time for every operation a step could hold.  So once a plan is found, the distinct
-states it passes through are given, in one batch, to :func:`knotasp.successors`,
+states it passes through are given, in one batch, to :func:`knotasp.rules.successors`,
 which applies the same rule files to known states (cheap: no step is unknown).
 For each step this
 
@@ -22,11 +22,11 @@ the steps can be (:func:`naming_encoding`).
 
 from __future__ import annotations
 
-from ..encoding import Encoding
+from ..rules.encoding import Encoding
 from ..errors import KnotaspError
-from ..manipulation import Plan, Step, with_grasps
-from ..state import State
-from ..successors import successors
+from ..manipulation.plans import Plan, Step, with_grasps
+from ..model.state import State
+from ..rules.successors import successors
 
 
 def name_steps(states: list[State], done: dict[int, str] | None, encoding: Encoding,

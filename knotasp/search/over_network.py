@@ -21,12 +21,12 @@ from dataclasses import dataclass
 
 import clingo
 
-from ..control import control, ground
-from ..bound import ops_for
-from ..encoding import Encoding, fixed_facts, state_facts
-from ..manipulation import GraspModel, Plan, Step
-from ..state import State
-from ..successors import Move, successors
+from ..rules.control import control, ground
+from ..rules.bound import ops_for
+from ..rules.encoding import Encoding, fixed_facts, state_facts
+from ..manipulation.plans import GraspModel, Plan, Step
+from ..model.state import State
+from ..rules.successors import Move, successors
 from .explicit import Layers
 from .horizon import ranked
 

@@ -3,8 +3,8 @@ and what the crossing counts alone rule out."""
 
 from __future__ import annotations
 
-from ..encoding import Encoding, fixed_facts, state_facts
-from ..state import State
+from ..rules.encoding import Encoding, fixed_facts, state_facts
+from ..model.state import State
 from ..words import count
 
 
@@ -70,8 +70,8 @@ def knot_type_difference(a: State, b: State) -> str | None:
     """Why the closures of ``a`` and ``b`` are different knots, by an invariant that
     differs (the Alexander polynomial, then the Jones polynomial while the closure is
     small); ``None`` if none tells them apart."""
-    from ..closure import closed_rope
-    from ..invariants import alexander, jones
+    from ..model.closure import closed_rope
+    from ..model.invariants import alexander, jones
     if alexander(a) != alexander(b):
         return "their Alexander polynomials differ"
     if max(closed_rope(s.renumbered()).n for s in (a, b)) <= JONES_CROSSINGS \

@@ -1,0 +1,242 @@
+"""Knot invariants of a rope's closure, computed from the state itself.
+
+The Jones polynomial by the Kauffman bracket state sum over the PD code of the
+closure (knotasp/model/formats.py): for X[i,j,k,l] the A-smoothing joins arcs i with j
+and k with l, the B-smoothing i with l and j with k; with d = -A^2 - A^-2,
+
+    <K> = sum over states of A^(#A - #B) d^(loops - 1),
+    V(t) = (-A^3)^(-writhe) <K>  at  A = t^(-1/4).
+
+2^n states: fine up to about 16 crossings.  A polynomial is a dict from exponent to
+coefficient (exponents of t are integers for knots).
+
+The Alexander polynomial from the Alexander matrix of the closure's diagram (Fox
+calculus on its Wirtinger presentation): the arcs run from one under-passage to the
+next; at a crossing with over arc k, incoming under arc i and outgoing under arc j, the
+row has 1 - t at k and, looking along the over arc, t at the under arc on its left and
+-1 at the one on its right (the outgoing one for knot sign +1, the incoming one for
+-1).  Delete one row and one column; the determinant, normalized so that
+Delta(t) = Delta(1/t) and Delta(1) = 1, is the polynomial (a fraction-free Bareiss
+elimination over the integer polynomials: n^3 products, for any n).
+"""
+
+from __future__ import annotations
+
+from itertools import product
+
+from .formats import closed, pd_tuples
+from .planarity import KNOT_SIGN
+from .state import State
+
+Poly = dict
+
+
+def multiply(p: Poly, q: Poly) -> Poly:
+    """The product of two polynomials."""
+    out: Poly = {}
+    for a, x in p.items():
+        for b, y in q.items():
+            out[a + b] = out.get(a + b, 0) + x * y
+    return {e: c for e, c in out.items() if c}
+
+
+def _loops(pd, state) -> int:
+    parent: dict = {}
+
+    def find(a):
+        while parent.setdefault(a, a) != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for (i, j, k, l), s in zip(pd, state):
+        pairs = ((i, j), (k, l)) if s == 0 else ((i, l), (j, k))
+        for a, b in pairs:
+            parent[find(a)] = find(b)
+    return len({find(a) for t in pd for a in t})
+
+
+def bracket(pd) -> Poly:
+    """The Kauffman bracket <K> as a polynomial in A."""
+    d = {2: -1, -2: -1}
+    powers = {0: {0: 1}}
+    total: Poly = {}
+    for state in product((0, 1), repeat=len(pd)):
+        loops = _loops(pd, state)
+        while loops - 1 not in powers:
+            powers[len(powers)] = multiply(powers[len(powers) - 1], d)
+        a = state.count(0) - state.count(1)
+        for e, c in powers[loops - 1].items():
+            total[e + a] = total.get(e + a, 0) + c
+    return {e: c for e, c in total.items() if c}
+
+
+def jones(state: State) -> Poly:
+    """The Jones polynomial of the closure of ``state`` (exponents of t)."""
+    state = closed(state.renumbered())
+    if state.n == 0:
+        return {0: 1}
+    pd = pd_tuples(state)
+    writhe = sum(KNOT_SIGN[p.sign] for p in state.passages) // 2
+    b = bracket(pd)
+    sign = -1 if writhe % 2 else 1  # (-A^3)^(-w) = (-1)^w A^(-3w)
+    v = {e - 3 * writhe: sign * c for e, c in b.items()}
+    if any(e % 4 for e in v):
+        raise ValueError("not a knot: the Jones polynomial has fractional powers of t")
+    return {-e // 4: c for e, c in v.items()}
+
+
+def mirror(p: Poly) -> Poly:
+    """The polynomial of the mirror image: t -> 1/t."""
+    return {-e: c for e, c in p.items()}
+
+
+def to_text(p: Poly) -> str:
+    """E.g. ``t^-4 + t^-3 + t^-1`` (highest power last), ``1`` for the unknot."""
+    terms = []
+    for e in sorted(p):
+        c = p[e]
+        mono = "" if e == 0 else ("t" if e == 1 else f"t^{e}")
+        coef = str(abs(c)) if (abs(c) != 1 or e == 0) else ""
+        body = coef + mono
+        terms.append(("- " if c < 0 else "+ ") + body)
+    text = " ".join(terms) or "0"
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+# ---- the Alexander polynomial --------------------------------------------------------
+
+def _p_mul(p: list, q: list) -> list:
+    out = [0] * (len(p) + len(q) - 1) if p and q else []
+    for a, x in enumerate(p):
+        if x:
+            for b, y in enumerate(q):
+                out[a + b] += x * y
+    return _trim(out)
+
+
+def _p_sub(p: list, q: list) -> list:
+    out = [0] * max(len(p), len(q))
+    for a, x in enumerate(p):
+        out[a] += x
+    for b, y in enumerate(q):
+        out[b] -= y
+    return _trim(out)
+
+
+def _p_div(p: list, q: list) -> list:
+    """``p / q`` for integer polynomials that divide exactly (dense, low degree first)."""
+    p = list(p)
+    if not p:
+        return []
+    out = [0] * (len(p) - len(q) + 1)
+    for a in range(len(out) - 1, -1, -1):
+        c, r = divmod(p[a + len(q) - 1], q[-1])
+        if r:
+            raise ArithmeticError("inexact polynomial division")
+        out[a] = c
+        for b, y in enumerate(q):
+            p[a + b] -= c * y
+    if any(p):
+        raise ArithmeticError("inexact polynomial division")
+    return _trim(out)
+
+
+def _trim(p: list) -> list:
+    while p and p[-1] == 0:
+        p.pop()
+    return p
+
+
+def _determinant(m: list) -> list:
+    """The determinant of a square matrix of integer polynomials (Bareiss)."""
+    m = [row[:] for row in m]
+    n = len(m)
+    if n == 0:
+        return [1]
+    sign, prev = 1, [1]
+    for k in range(n - 1):
+        if not m[k][k]:
+            swap = next((i for i in range(k + 1, n) if m[i][k]), None)
+            if swap is None:
+                return []
+            m[k], m[swap] = m[swap], m[k]
+            sign = -sign
+        for i in range(k + 1, n):
+            for j in range(k + 1, n):
+                m[i][j] = _p_div(_p_sub(_p_mul(m[i][j], m[k][k]), _p_mul(m[i][k], m[k][j])),
+                                 prev)
+        prev = m[k][k]
+    det = m[n - 1][n - 1]
+    return [sign * c for c in det]
+
+
+def alexander(state: State) -> Poly:
+    """The Alexander polynomial of the closure of ``state``, symmetric (exponents
+    -d..d) with Delta(1) = 1: ``{-1: 1, 0: -1, 1: 1}`` for the trefoil."""
+    state = closed(state.renumbered())
+    if state.n == 0:
+        return {0: 1}
+    m = len(state.passages)
+    parent = list(range(m + 1))   # edges 1..m: edge e runs from position e to e+1
+
+    def find(a):
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    crossings = []
+    for c, (p1, p2) in sorted(state.positions().items()):
+        over, under = (p1, p2) if state.passages[p1 - 1].layer == "a" else (p2, p1)
+        o_in, o_out = (over - 1) or m, over
+        u_in, u_out = (under - 1) or m, under
+        parent[find(o_in)] = find(o_out)   # the over arc goes on through the crossing
+        crossings.append((o_in, u_in, u_out, KNOT_SIGN[state.passages[p1 - 1].sign]))
+    arcs = sorted({find(e) for e in range(1, m + 1)})
+    index = {a: i for i, a in enumerate(arcs)}
+    n = len(crossings)
+    matrix = [[[] for _ in range(n)] for _ in range(n)]
+    for row, (o, i, j, eps) in enumerate(crossings):
+        left, right = (j, i) if eps > 0 else (i, j)
+        for arc, entry in ((o, [1, -1]), (left, [0, 1]), (right, [-1])):
+            col = index[find(arc)]
+            matrix[row][col] = _trim([x + y for x, y in _zip_pad(matrix[row][col], entry)])
+    det = _determinant([r[:-1] for r in matrix[:-1]])
+    return alexander_normal(dict(enumerate(det)))
+
+
+def _zip_pad(p: list, q: list):
+    size = max(len(p), len(q))
+    return zip(p + [0] * (size - len(p)), q + [0] * (size - len(q)))
+
+
+def alexander_normal(p: Poly) -> Poly:
+    """An Alexander polynomial given up to units +-t^k (e.g. KnotInfo's 1 - t + t^2),
+    made symmetric with Delta(1) = 1: ``{-1: 1, 0: -1, 1: 1}``."""
+    p = {e: c for e, c in p.items() if c}
+    low, high = min(p), max(p)
+    sign = -1 if sum(p.values()) < 0 else 1
+    if sum(p.values()) * sign != 1 or (high - low) % 2:
+        raise ValueError("not the Alexander polynomial of a knot")
+    shift = low + (high - low) // 2
+    return {e - shift: sign * c for e, c in p.items()}
+
+
+def parse_laurent(text: str) -> Poly:
+    """KnotInfo's writing of a Laurent polynomial in t, e.g. ``t^(-2)-t^(-1)+ 1-t+ t^2``
+    (its Jones and Alexander polynomials), as ``{exponent: coefficient}``."""
+    import re
+    out: dict = {}
+    for sign, coef, power in re.findall(r"([+-]?)\s*(\d*)\*?(t(?:\^\(?-?\d+\)?)?)?",
+                                        text.replace(" ", "")):
+        if not coef and not power:
+            continue
+        c = int(coef) if coef else 1
+        if power:
+            m = re.fullmatch(r"t(?:\^\(?(-?\d+)\)?)?", power)
+            e = int(m.group(1)) if m.group(1) else 1
+        else:
+            e = 0
+        out[e] = out.get(e, 0) + (-c if sign == "-" else c)
+    return {e: c for e, c in out.items() if c}

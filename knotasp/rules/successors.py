@@ -1,0 +1,574 @@
+"""Successor states by clingo: every applicable operation and its effect.
+
+A batch of states is given as facts (``crossing/5``, ``len/2``), with the program
+parts ``state(t)``, ``step(t)`` and ``name(t)`` grounded once per state, and solved
+once; the single model lists, per state, each operation (``op/4``) and its effect as
+an edit of the walk (``del/3``, ``swap/3``, ``ins/6``, ``new_sign/4``).  Python
+applies the edit as written, renumbers the result and names the operation; it
+decides nothing about which operations apply.
+"""
+
+from __future__ import annotations
+
+import gc
+import re
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from functools import cached_property, lru_cache
+
+import clingo
+
+from .control import control, ground
+from .encoding import Encoding, fixed_facts, state_facts
+from ..errors import KnotaspInputError
+from ..model.state import State, passage, walk_key
+
+
+#: the label of a move found without names (``successors(names=False)``)
+UNNAMED = object()
+
+
+@dataclass(frozen=True)
+class Move:
+    """One applicable operation: its printed name, type, kind and result.
+
+    The result is kept as the edited walk, ``(crossing, sign, layer)`` triples in
+    the source's numbering (new crossings numbered after the source's);
+    :attr:`key` identifies it, :attr:`code` renumbers it and :attr:`target` builds
+    the :class:`State`, each only when asked (a network asks for the target of new
+    states only)."""
+
+    type: str
+    kind: str
+    walk: tuple[tuple[int, str, str], ...]
+    term: str  # the operation as the encoding knows it (unique within a state)
+    #: the crossing region, ``(role, segment name)`` pairs (only with ``regions=True``)
+    region: tuple[tuple[str, str], ...] = ()
+    #: the rank of its type where several operations make one step (types.lp)
+    rank: int = 0
+    #: the label to print (label/3 of the name(t) part, or the term) and the numbers
+    #: given to new crossings in the walk; :attr:`name` is made from them when asked
+    label: object = None
+    new_ids: tuple = ()
+
+    @cached_property
+    def name(self) -> str:
+        """The printed name, e.g. ``RO_II(C4,C5)``; new crossings by their numbers in
+        the target."""
+        if self.label is UNNAMED:
+            raise ValueError("this move was found with successors(names=False)")
+        new_number = {}
+        if self.new_ids:
+            renum = _numbering(self.walk)
+            new_number = {x: renum[i] for x, i in self.new_ids}
+        return operation_name(self.label if self.label is not None else self.term,
+                              new_number)
+
+    @cached_property
+    def target(self) -> State:
+        """The result renumbered by first appearance, in the orientation reached."""
+        return walk_state(self.walk)
+
+    @property
+    def code(self) -> tuple[tuple[int, str, str], ...]:
+        """:attr:`target`'s walk as ``(crossing, sign, layer)`` triples."""
+        return self.target.passages
+
+    @cached_property
+    def key(self) -> tuple:
+        """The target's :meth:`State.key`."""
+        return walk_key(self.walk)
+
+    @property
+    def n(self) -> int:
+        """Crossings of the target."""
+        return len(self.walk) // 2
+
+
+def walk_state(walk) -> State:
+    """The state of a walk of ``(crossing, sign, layer)`` triples, renumbered by
+    first appearance."""
+    num = _numbering(walk)
+    return State(tuple([passage(num[c], g, layer) for c, g, layer in walk]))
+
+
+def _numbering(walk) -> dict[int, int]:
+    """Crossing -> its number by first appearance in ``walk`` (as
+    :meth:`State.numbering`, on ``(crossing, sign, layer)`` triples)."""
+    num: dict[int, int] = {}
+    for c, _, _ in walk:
+        if c not in num:
+            num[c] = len(num) + 1
+    return num
+
+
+@dataclass
+class _Edit:
+    """What the model says of one operation of one state."""
+
+    #: the operation term and its label, as Symbols or (flat terms) as text
+    term: clingo.Symbol | str | None = None
+    type: str = ""
+    kind: str = ""
+    label: clingo.Symbol | str | None = None
+    dels: set = field(default_factory=set)
+    swaps: list = field(default_factory=list)
+    ins: list = field(default_factory=list)
+    signs: dict = field(default_factory=dict)
+    region: list = field(default_factory=list)
+
+
+#: seconds spent, summed over calls: "ground" (parsing and grounding), "solve", "python";
+#: and the ground atoms and shown atoms of all calls ("atoms", "shown": measures of
+#: the work that do not depend on the machine)
+STATS = {"ground": 0.0, "solve": 0.0, "python": 0.0, "calls": 0, "atoms": 0, "shown": 0}
+
+
+def _control(encoding: Encoding, facts: list[str], steps: list[int],
+             parts=("state", "step", "name"), window: bool = False) -> clingo.Control:
+    ctl = control()
+    encoding.add_to(ctl, grasps="options" in parts, window=window)
+    ctl.add("base", [], "\n".join(facts))
+    # the built-in rules on a batch sized by CallSizer ground in some milliseconds:
+    # here, and only here, grounding is not handed to the interruptible thread, whose
+    # hand-over would cost more than 2 % of a network made of many such calls
+    ground(ctl, [("base", [])] + [(part, [clingo.Number(t)]) for t in steps
+                                  for part in parts], interruptible=bool(encoding.extra))
+    return ctl
+
+
+def _apply(passages: tuple, e: _Edit, top: int) -> tuple[list, dict]:
+    """The walk after edit ``e``, as ``(crossing, sign, layer)`` triples, with the
+    numbers given to new crossings (from ``top`` + 1 on)."""
+    ps = list(passages)
+    for k in sorted(e.swaps):  # swap positions k and k+1 (1-based)
+        ps[k - 1], ps[k] = ps[k], ps[k - 1]
+    if e.dels:
+        dels = e.dels
+        ps = [p for p in ps if p[0] not in dels]
+    ids: dict[str, int] = {}
+    if e.ins:
+        for x in sorted({x for _, _, x, _ in e.ins}):  # new crossings, as text: new(1)
+            ids[x] = top + len(ids) + 1
+        # by_seg[k]: the passages inserted into segment k (after position k), by rank
+        by_seg: dict[int, list] = {}
+        for k, r, x, layer in e.ins:
+            by_seg.setdefault(k, []).append((r, (ids[x], e.signs[x], layer)))
+        walk = [p for _, p in sorted(by_seg.get(0, []), key=lambda a: a[0])]
+        for i, p in enumerate(ps, start=1):
+            walk.append(p)
+            walk.extend(q for _, q in sorted(by_seg.get(i, []), key=lambda a: a[0]))
+        ps = walk
+    return ps, ids
+
+
+def named_region(state: State, region) -> tuple[tuple[str, str], ...]:
+    """A crossing region's ``(role, segment number)`` pairs as ``(role, segment
+    name)`` pairs of ``state``, in walk order."""
+    m = len(state.passages)
+    for role, k in region:
+        if not 0 <= k <= m:  # only an extension's rule can show this (region/4)
+            raise KnotaspInputError(
+                f"region(t,O,{role},{k}) on {state.notation()}: segment K must be 0 to {m}",
+                kind="bad-extension", token="region")
+    return tuple((role, state.segment_name(k))
+                 for role, k in sorted(region, key=lambda r: (r[1], r[0])))
+
+
+def operation_name(sym: clingo.Symbol | str, new_number: dict[str, int]) -> str:
+    """``ro_ii(4,5)`` -> ``RO_II(C4,C5)``.
+
+    Number arguments are crossings of the source state; ``new(I)`` arguments are new
+    crossings, named by their numbers in the target (``new_number``), in that order.
+    A term may also be given as its text when its arguments are flat (numbers,
+    constants, strings without commas or parentheses, ``new(I)``), as the model reader
+    keeps it."""
+    if isinstance(sym, str):
+        return _text_name(sym) if not new_number else _text_new_name(sym, new_number)
+    if not new_number:
+        return _plain_name(sym)
+    return _name(sym, new_number)
+
+
+@lru_cache(maxsize=1 << 16)
+def _plain_name(sym: clingo.Symbol) -> str:
+    """The name of an operation that adds no crossing (the same in every state)."""
+    return _name(sym, {})
+
+
+@lru_cache(maxsize=1 << 16)
+def _text_name(text: str) -> str:
+    """:func:`_name` of a term given as text with flat arguments (``ro_ii(4,5)``)."""
+    i = text.find("(")
+    if i < 0:
+        return text.upper()
+    args = [f"C{a}" if a.lstrip("-").isdigit() else a for a in text[i + 1:-1].split(",")]
+    return f"{text[:i].upper()}({','.join(args)})"
+
+
+def _text_new_name(text: str, new_number: dict[str, int]) -> str:
+    """:func:`_name` of a term given as text with flat or ``new(I)`` arguments."""
+    i = text.find("(")
+    if i < 0:
+        return text.upper()
+    args, new = [], []
+    for a in text[i + 1:-1].split(","):
+        if a.startswith("new("):
+            new.append(new_number[a])
+        else:
+            args.append(f"C{a}" if a.lstrip("-").isdigit() else a)
+    args += [f"C{n}" for n in sorted(new)]
+    return f"{text[:i].upper()}({','.join(args)})"
+
+
+def _name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
+    args = []
+    new = []
+    for a in sym.arguments:
+        if a.type == clingo.SymbolType.Number:
+            args.append(f"C{a.number}")
+        elif a.type == clingo.SymbolType.Function and a.name == "new":
+            new.append(new_number[str(a)])
+        else:
+            args.append(str(a))
+    args += [f"C{n}" for n in sorted(new)]
+    return sym.name.upper() + (f"({','.join(args)})" if args else "")
+
+
+# -- reading the model ------------------------------------------------------------
+# A large network's model has hundreds of thousands of shown atoms.  Walking each
+# through clingo's Symbol API costs several calls into the C library per atom, so an
+# atom is read from its text, ``name(t,O,...)``, when its operation term O has flat
+# arguments and no strings (every built-in raveling and arranging operation); any
+# other atom is read through the Symbol API.  Both give the same record.
+
+def _edit(edits: list[dict], t: int, key: str) -> "_Edit":
+    e = edits[t].get(key)
+    if e is None:
+        e = edits[t][key] = _Edit()
+    return e
+
+
+#: ``name(t,O,rest)`` where O is a constant or has flat arguments (numbers, constants,
+#: strings without commas, quotes or parentheses, e.g. ``co_i(3,"+",a)``)
+_ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\((?:[^()"]|"[^"(),\\]*")*\))?),(.*)\)$')
+#: a label that can be named from its text: arguments that are numbers, constants,
+#: strings without commas, quotes or parentheses, or new(I)
+_LABEL = re.compile(r'\w+(?:\((?:[^()"]|new\(\d+\)|"[^"(),\\]*")*\))?$')
+
+
+def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
+    """Record the atom written ``text``; False if it needs the Symbol API."""
+    m = _ATOM.match(text)
+    if m is None:
+        return False
+    name, t, key, rest = m.groups()
+    try:
+        if name == "op":
+            ty, kind = rest.split(",")
+            if ty[0] != '"':
+                return False
+            e = _edit(edits, int(t), key)
+            e.type, e.kind, e.term = ty[1:-1], kind, key
+        elif name == "label":
+            e = _edit(edits, int(t), key)
+            e.label = rest if _LABEL.match(rest) else sym.arguments[2]
+        elif name == "del":
+            _edit(edits, int(t), key).dels.add(int(rest))
+        elif name == "swap":
+            _edit(edits, int(t), key).swaps.append(int(rest))
+        elif name == "ins":
+            kk, r, x, layer = rest.split(",")
+            _edit(edits, int(t), key).ins.append((int(kk), int(r), x, layer))
+        elif name == "new_sign":
+            x, g = rest.rsplit(",", 1)
+            _edit(edits, int(t), key).signs[x] = g[1:-1]
+        elif name == "region":
+            role, kk = rest.split(",")
+            _edit(edits, int(t), key).region.append((role, int(kk)))
+        else:
+            return False
+    except ValueError:
+        return False
+    return True
+
+
+def _read_symbol(sym: clingo.Symbol, edits: list[dict]) -> None:
+    """Record one shown atom through the Symbol API (any term)."""
+    args = sym.arguments
+    if len(args) < 2 or args[0].type != clingo.SymbolType.Number:
+        return
+    e = _edit(edits, args[0].number, str(args[1]))
+    name = sym.name
+    if name == "op":
+        e.type, e.kind, e.term = args[2].string, args[3].name, args[1]
+    elif name == "label":
+        e.label = args[2]
+    elif name == "del":
+        e.dels.add(args[2].number)
+    elif name == "swap":
+        e.swaps.append(args[2].number)
+    elif name == "ins":
+        e.ins.append((args[2].number, args[3].number, str(args[4]), args[5].name))
+    elif name == "new_sign":
+        e.signs[str(args[2])] = args[3].string
+    elif name == "region":
+        e.region.append((args[2].name, args[3].number))
+
+
+def type_ranks(ctl: clingo.Control) -> dict:
+    """The rank of each operation type (types.lp: ``type_rank/2``), and under ``None``
+    the rank of every other type (``unranked/1``)."""
+    ranks: dict = {a.symbol.arguments[0].string: a.symbol.arguments[1].number
+                   for a in ctl.symbolic_atoms.by_signature("type_rank", 2)}
+    ranks[None] = max((a.symbol.arguments[0].number
+                       for a in ctl.symbolic_atoms.by_signature("unranked", 1)), default=0)
+    return ranks
+
+
+def successors(states: list[State], encoding: Encoding, fixed=(),
+               regions: bool = False, window=None, names: bool = True) -> list[list[Move]]:
+    """For each state, every applicable operation with its renumbered target; with
+    ``regions``, also each operation's crossing region (program part region(t)).
+
+    ``window``, if given, holds one ``(fewest, most)`` crossing count per state: the
+    operations whose result has a count outside it are left out of the model
+    (``window.lp``: a bounded search asks for no more; the rules still match them).  With
+    ``names=False`` the ``name(t)`` parts are not grounded, and the moves have no
+    :attr:`Move.name` (a search that only needs the states)."""
+    t0 = time.perf_counter()
+    facts = fixed_facts(fixed)
+    for t, s in enumerate(states):
+        state_facts(t, s, facts)
+    if window is not None:
+        facts.extend(f"window({t},{lo},{hi if hi is not None else 1 << 30})."
+                     for t, (lo, hi) in enumerate(window))
+    t1 = time.perf_counter()
+    parts = ("state", "step") + (("name",) if names else ()) + (("region",) if regions else ())
+    ctl = _control(encoding, facts, list(range(len(states))), parts, window is not None)
+    t2 = time.perf_counter()
+    edits: list[dict] = [dict() for _ in states]
+    ranks = type_ranks(ctl)
+    with ctl.solve(yield_=True) as handle:
+        model = next(iter(handle), None)
+        t3 = time.perf_counter()
+        if model is None:
+            raise KnotaspInputError("the rules have no model for these states: an "
+                                    "extension file may hold a constraint that fails",
+                                    kind="bad-encoding", source=", ".join(encoding.extra)
+                                    or None)
+        shown = model.symbols(shown=True)
+        checked = _Checker(encoding, states) if encoding.extra else None
+        for sym in shown:
+            text = str(sym)
+            if checked is not None and checked.wants(text):
+                checked.atom(sym)
+                _read_symbol(sym, edits)
+            elif not _read_text(text, edits, sym):
+                _read_symbol(sym, edits)
+    result = []
+    for t, (s, per) in enumerate(zip(states, edits)):
+        moves = []
+        top = max((p.crossing for p in s.passages), default=0)
+        for key, e in per.items():
+            if not e.type:
+                continue  # effect atoms of an operation that is not applicable
+            mine = checked is not None and checked.mine(e.term)
+            if mine:
+                checked.signs(t, e)
+            walk, new_ids = _apply(s.passages, e, top)
+            if mine:
+                checked.result(t, e, walk)
+            region = named_region(s, e.region) if e.region else ()
+            moves.append(Move(e.type, e.kind, tuple(walk), key, region,
+                              ranks.get(e.type, ranks[None]),
+                              (e.label or e.term) if names else UNNAMED,
+                              tuple(new_ids.items())))
+        moves.sort(key=lambda m: m.term)
+        result.append(moves)
+    t4 = time.perf_counter()
+    STATS["ground"] += t2 - t1
+    STATS["solve"] += t3 - t2
+    STATS["python"] += (t1 - t0) + (t4 - t3)
+    STATS["calls"] += 1
+    STATS["atoms"] += len(ctl.symbolic_atoms)
+    STATS["shown"] += len(shown)
+    return result
+
+
+
+class _Checker:
+    """The checks of an extension's atoms and results (knotasp/rules/extension_check.py),
+    for one successors() call: each fault is bad input naming the rule."""
+
+    def __init__(self, encoding: Encoding, states: list[State]):
+        from . import extension_check
+        self.ec = extension_check
+        self.states = states
+        self.files = [f for f in encoding.files()
+                      if f[2] is not None or f[0].startswith("extensions/")]
+        self.shape = [(len(s.passages), {p.crossing for p in s.passages}) for s in states]
+        # the operations the extension's rules can show atoms of: by the functor of
+        # their operation term, or (a rule whose term is a variable) of every one
+        self.functors: dict = {}
+        for name, text, path in self.files:
+            for pred, functor, _ in self.ec.rules(name, text, path):
+                self.functors.setdefault(pred, set()).add(functor)
+        effects = set().union(*(self.functors.get(p, set())
+                                for p in ("op", "del", "swap", "ins", "new_sign")))
+        self.every = None in effects
+        self.effects = effects
+
+    def wants(self, text: str) -> bool:
+        """Whether the shown atom written ``text`` is one the extension's rules may
+        derive (the built-in operations' atoms are proven well formed)."""
+        i = text.find("(")
+        functors = self.functors.get(text[:i])
+        if not functors:
+            return False
+        if None in functors:
+            return True
+        rest = text[text.find(",", i) + 1:]
+        j = min((k for k in (rest.find("("), rest.find(",")) if k >= 0), default=len(rest))
+        return rest[:j] in functors
+
+    def mine(self, term) -> bool:
+        """Whether the result of the operation ``term`` is to be checked."""
+        if self.every:
+            return True
+        t = str(term)
+        return t.split("(", 1)[0] in self.effects
+
+    def _raise(self, fault, t: int, term) -> None:
+        functor = term.name if isinstance(term, clingo.Symbol) and \
+            term.type == clingo.SymbolType.Function else str(term).split("(")[0]
+        raise self.ec.fault_error(self.files, fault, functor, str(term),
+                                  self.states[t].notation()) from None
+
+    def atom(self, sym: clingo.Symbol) -> None:
+        args = sym.arguments
+        if len(args) < 2 or args[0].type != clingo.SymbolType.Number \
+                or not 0 <= args[0].number < len(self.states):
+            return
+        t = args[0].number
+        try:
+            self.ec.check_atom(sym, *self.shape[t])
+        except self.ec.ExtensionFault as fault:
+            self._raise(fault, t, args[1])
+
+    def signs(self, t: int, e: "_Edit") -> None:
+        """Before the edit is applied: every new crossing is given a type."""
+        missing = sorted({x for _, _, x, _ in e.ins if x not in e.signs})
+        if missing:
+            self._raise(self.ec.ExtensionFault(
+                "ins", f"the new crossing {missing[0]} has no new_sign"), t, e.term)
+
+    def result(self, t: int, e: "_Edit", walk) -> None:
+        """After it: the result is a state, and a real rope."""
+        why = self.ec.check_result(walk)
+        if why is not None:
+            self._raise(self.ec.ExtensionFault("ins" if e.ins else "del", why), t, e.term)
+        key = walk_key(walk)
+        if key not in _REALIZABLE:
+            from ..model.planarity import is_realizable
+            if len(_REALIZABLE) > 200_000:
+                _REALIZABLE.clear()
+            _REALIZABLE[key] = is_realizable(walk_state(walk))
+        if not _REALIZABLE[key]:
+            self._raise(self.ec.ExtensionFault(
+                "op", f"the result {walk_state(walk).notation()} is not a real rope (its "
+                      "rotation system is not planar)"), t, e.term)
+
+
+#: planarity of the results of extension operations, by walk key (a network meets
+#: one result from many states)
+_REALIZABLE: dict = {}
+
+
+#: ground atoms of one clingo call of a large batch: about 0.05 s, and the call's
+#: memory (under 100 MB) is freed before the next one; a call costs 3 to 6 ms besides
+CALL_ATOMS = 100_000
+
+
+class CallSizer:
+    """How many states to give one clingo call, so that each call grounds about
+    ``atoms`` atoms: learnt per encoding from the calls so far (ground atoms per
+    state); an encoding not seen yet gets ``first`` states.  The sizes depend on the
+    rules and the states only, not on the machine."""
+
+    def __init__(self, atoms: int = CALL_ATOMS, first: int = 8, most: int = 2000):
+        self.atoms, self.first, self.most = atoms, first, most
+        self._seen: dict = {}  # encoding -> [states, atoms]
+
+    def per_state(self, encoding: Encoding) -> float | None:
+        """Ground atoms per state of ``encoding`` so far (``None``: not seen)."""
+        n, atoms = self._seen.get(encoding, (0, 0))
+        return atoms / n if n else None
+
+    def size(self, encoding: Encoding) -> int:
+        """States for the next call with ``encoding``."""
+        per = self.per_state(encoding)
+        if per is None:
+            return self.first
+        return max(1, min(self.most, int(self.atoms / max(per, 1.0))))
+
+    def successors(self, states: list[State], encoding: Encoding, fixed=(), **options
+                   ) -> list[list[Move]]:
+        """:func:`successors` of ``states`` (one call), its atoms recorded."""
+        before = STATS["atoms"]
+        out = successors(states, encoding, fixed, **options)
+        seen = self._seen.setdefault(encoding, [0, 0])
+        seen[0] += len(states)
+        seen[1] += STATS["atoms"] - before
+        return out
+
+
+def _grasps_of(s: clingo.Symbol) -> frozenset:
+    """A grasp set term, ``one(K,M,D)`` or ``two(K1,M1,D1,K2,M2,D2)``, as a set of
+    ``(segment number, motion term, direction)``."""
+    a = s.arguments
+    return frozenset((a[i].number, a[i + 1].name, a[i + 2].string)
+                     for i in range(0, len(a), 3))
+
+
+def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
+               ) -> list[list[tuple[int, frozenset]] | None]:
+    """For each ``(state, operation term)``, the grasp sets that perform the
+    operation (grasp/options.lp, program part options(t)): ``(realizability in
+    percent, grasps)`` pairs, or ``None`` when its type has no realizability entries
+    (not graded).  One clingo call for all."""
+    facts = fixed_facts(fixed)
+    for t, (s, term) in enumerate(items):
+        state_facts(t, s, facts)
+        facts.append(f"chosen({t},{term}).")
+    ctl = _control(encoding, facts, list(range(len(items))), ("state", "step", "region", "options"))
+    out: list = [[] for _ in items]
+    graded = set()
+    with ctl.solve(yield_=True) as handle:
+        model = next(iter(handle), None)
+        for sym in model.symbols(atoms=True) if model else ():
+            if sym.name == "option" and len(sym.arguments) == 3:
+                t, opt, v = sym.arguments
+                out[t.number].append((v.number, _grasps_of(opt)))
+            elif sym.name == "graded" and len(sym.arguments) == 1:
+                graded.add(sym.arguments[0].number)
+    return [sorted(o, key=lambda x: (-x[0], sorted(x[1]))) if t in graded else None
+            for t, o in enumerate(out)]
+
+
+@contextmanager
+def no_cyclic_gc():
+    """Pause Python's cyclic garbage collector while successors are read in bulk.  A
+    network or an explicit search allocates hundreds of thousands of small tuples
+    (walks and keys) and no reference cycles, so reference counting frees
+    everything, and the collector's passes only cost time: about a sixth of the
+    whole on a 7500-state network, and a full pass over a long-lived process's
+    objects can stall a search for a second."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
