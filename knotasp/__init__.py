@@ -54,8 +54,8 @@ def draw(what, **kw):
     :func:`knotasp.drawing.picture.draw_state`: ``segments``, ``grasp``, ``fixed``) or of a
     :class:`Plan` (a storyboard, :func:`knotasp.drawing.picture.draw_plan`: ``fixed``).
     Needs the ``draw`` extra."""
-    from .manipulation.plans import Plan
     from .drawing.picture import draw_plan, draw_state
+    from .manipulation.plans import Plan
     if isinstance(what, Plan):
         return draw_plan(what.states, what.steps, **kw)
     return draw_state(_parse(what) if isinstance(what, str) else what, **kw)

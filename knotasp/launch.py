@@ -12,7 +12,7 @@ import sys
 
 def main() -> int:
     try:
-        from .cli.main import main as run
+        from .cli import main as run
     except KeyboardInterrupt:
         sys.stderr.write("knotasp: interrupted\n")
         return 130

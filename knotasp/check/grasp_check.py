@@ -15,13 +15,20 @@ import re
 
 import clingo
 
+from ..manipulation.plans import (
+    MOTION_NAMES,
+    GraspModel,
+    Plan,
+    Step,
+    motion_name,
+    with_grasps,
+)
+from ..model.state import State
 from ..rules.control import control, ground
 from ..rules.encoding import Encoding
-from ..manipulation.plans import MOTION_NAMES, GraspModel, Plan, Step, motion_name, with_grasps
+from ..rules.successors import grasp_sets
 from ..search.parts import criteria_part, grasp_parts, horizon_parts
 from ..search.problem import grasped_segments, problem_facts
-from ..model.state import State
-from ..rules.successors import grasp_sets
 from ..words import count
 
 _MOTION = re.compile(r"([TR]_[cp])([+-])")

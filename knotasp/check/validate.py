@@ -15,16 +15,16 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
-from ..rules.encoding import Encoding
-from ..model.opname import label_key, op_key
 from ..errors import KnotaspInputError, reading
-from .grasp_check import GraspError, check_grasps
 from ..model.knotfile import KnotTask
 from ..model.notation import parse_state
+from ..model.opname import label_key, op_key
 from ..model.planarity import infer_layers
 from ..model.state import State
+from ..rules.encoding import Encoding
 from ..rules.successors import successors
 from ..words import count
+from .grasp_check import GraspError, check_grasps
 
 
 @dataclass

@@ -32,10 +32,10 @@ from dataclasses import dataclass
 
 import networkx as nx
 
-from .curve import numpy_module
 from ..errors import KnotaspError
 from ..model.planarity import embedding, faces
 from ..model.state import State
+from .curve import numpy_module
 
 #: corner-cutting rounds applied to the rope (each doubles the points)
 SMOOTHING = 3

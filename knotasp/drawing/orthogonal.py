@@ -18,9 +18,9 @@ layout.
 from __future__ import annotations
 
 from ..model.closure import closed_rope
-from .curve import numpy_module
 from ..model.formats import pd_tuples
 from ..model.state import State
+from .curve import numpy_module
 
 #: half the length of the straight piece drawn through a crossing (spherogram's grid
 #: step is 10)

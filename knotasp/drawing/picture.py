@@ -6,9 +6,9 @@ from __future__ import annotations
 import os
 
 from ..errors import KnotaspInputError
+from ..model.state import State
 from ..output import atomic_write
 from .layout import Geometry, geometry
-from ..model.state import State
 
 ROPE = "#1f2a44"
 HIGHLIGHT = "#d95f02"

@@ -26,12 +26,19 @@ import re
 import clingo
 from clingo import ast
 
-from ..rules.control import check_includes, control, ground
-from ..rules.encoding import KINDS, Encoding, fixed_facts, state_facts
 from ..errors import KnotaspInputError
 from ..model.opname import label_key, op_key
-from ..rules.relax import atom_of, ground_literal, rewrite, unnamed, variables, witnesses
 from ..model.state import State
+from ..rules.control import check_includes, control, ground
+from ..rules.encoding import KINDS, Encoding, fixed_facts, state_facts
+from ..rules.relax import (
+    atom_of,
+    ground_literal,
+    rewrite,
+    unnamed,
+    variables,
+    witnesses,
+)
 from ..rules.successors import successors
 
 _NAME = re.compile(r"^\s*([A-Za-z][A-Za-z0-9_]*)\s*(?:\((.*)\))?\s*$")

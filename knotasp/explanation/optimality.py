@@ -159,10 +159,10 @@ def explain(task, *, op: str | None = None, why_optimal: bool = False,
 
     ``ops``, ``encodings``, ``manipulators`` and ``method`` are as in
     :func:`knotasp.solve`."""
-    from ..rules.encoding import Encoding, parse_kinds
     from ..errors import KnotaspInputError
-    from ..search.planner import as_task, solve
     from ..model.state import State
+    from ..rules.encoding import Encoding, parse_kinds
+    from ..search.planner import as_task, solve
     if sum((op is not None, bool(why_optimal), compare is not None)) != 1:
         raise KnotaspInputError("explain takes op=, why_optimal=True or compare=(i, j) "
                                 "(one of them)", kind="usage")

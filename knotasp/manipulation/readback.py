@@ -4,8 +4,8 @@ shown atoms are those of plan/show.lp."""
 
 from __future__ import annotations
 
-from .plans import GraspModel
 from ..model.state import Passage, State
+from .plans import GraspModel
 
 
 def read_states(symbols, horizon: int, grasps: GraspModel | None = None

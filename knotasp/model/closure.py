@@ -29,7 +29,6 @@ from .planarity import PAPER_TYPE, end_faces, faces
 from .state import State
 
 
-
 def dual(state: State) -> tuple[nx.MultiGraph, int, int]:
     """The dual graph of the diagram: a node per face (indices into
     :func:`~knotasp.model.planarity.faces`), an edge per segment between two different faces

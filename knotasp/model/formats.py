@@ -43,9 +43,9 @@ from __future__ import annotations
 import ast
 import re
 
-from .closure import closed_rope
 from .. import limits
 from ..errors import KnotaspInputError, reading
+from .closure import closed_rope
 from .planarity import KNOT_SIGN, PAPER_TYPE, is_realizable
 from .state import Passage, State
 

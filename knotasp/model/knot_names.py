@@ -30,10 +30,17 @@ from functools import lru_cache
 
 from .. import limits
 from ..errors import KnotaspInputError
-from .invariants import (alexander, alexander_normal, jones, mirror, multiply, parse_laurent,
-                         to_text)
-from .state import State
 from ..words import count
+from .invariants import (
+    alexander,
+    alexander_normal,
+    jones,
+    mirror,
+    multiply,
+    parse_laurent,
+    to_text,
+)
+from .state import State
 
 #: the most crossings of a closure whose Jones polynomial is computed (2^n states)
 MAX_CROSSINGS = limits.IDENTIFY_CROSSINGS
@@ -328,6 +335,7 @@ def unknot_diagrams(max_crossings: int = UNKNOT_CROSSINGS) -> list[State]:
     knot has a smaller diagram than 3 crossings); one whose ends lie apart may not:
     the arc that closes it adds crossings."""
     from itertools import product
+
     from .planarity import is_realizable
     out: dict = {}
     for n in range(max_crossings + 1):

@@ -29,6 +29,7 @@ from ..errors import KnotaspInputError, reading
 from .notation import parse_state
 from .planarity import infer_layers
 from .state import State
+from .task import Task
 
 KEYS = ("name", "description", "source", "knot", "initial", "goal", "via", "fixed",
         "grasped", "manipulators")
@@ -58,6 +59,13 @@ class KnotTask:
     #: what the file states that does not hold, e.g. a ``knot:`` that the initial
     #: state's closure is not (the CLI prints these as warnings)
     warnings: list[str] = field(default_factory=list)
+
+    @property
+    def task(self) -> Task:
+        """What a search is given: the states and what holds the rope (the goal is
+        the alternatives of :attr:`goals` when the file names a knot type)."""
+        return Task(self.initial, tuple(self.goals) or self.goal, self.via, self.fixed,
+                    self.grasped)
 
 
 def _err(msg, kind, source, node=None, token=None):

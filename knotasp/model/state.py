@@ -14,6 +14,7 @@ orientation it was given.
 
 from __future__ import annotations
 
+import importlib
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from typing import NamedTuple
@@ -21,6 +22,16 @@ from typing import NamedTuple
 SIGNS = ("+", "-")
 LAYERS = ("a", "b")
 FLIP = {"a": "b", "b": "a", None: None, "": ""}
+
+
+def _upstairs(module: str, name: str):
+    """The one way up from this floor (docs/architecture.md).  A state's codes
+    (:meth:`State.from_code`, :meth:`State.to_code`) and its picture in a notebook
+    (:meth:`State._repr_svg_`) are conveniences on the class a user holds, but the work
+    is done by modules that build on this one (``model.formats``, ``drawing.picture``);
+    they are imported by name when first used, so that no import goes up and no
+    import circle forms.  tests/test_layout.py allows these three calls and no other."""
+    return getattr(importlib.import_module(module), name)
 
 
 def code_key(code: tuple) -> tuple:
@@ -169,21 +180,18 @@ class State:
     def from_code(cls, code: str, format: str, cut: int | None = None) -> "State":
         """The state of a knot code (``"paper"``, ``"ext-gauss"``, ``"gauss"``,
         ``"pd"``, ``"dt"``; docs/formats.md)."""
-        from .formats import from_code
-        return from_code(code, format, cut)
+        return _upstairs("knotasp.model.formats", "from_code")(code, format, cut)
 
     def to_code(self, format: str) -> str:
         """This state as a knot code (docs/formats.md)."""
-        from .formats import to_code
-        return to_code(self, format)
+        return _upstairs("knotasp.model.formats", "to_code")(self, format)
 
     def _repr_svg_(self):
         """Its drawing, in a notebook (None without matplotlib: text only)."""
         if not self.has_layers():
             return None
         try:
-            from ..drawing.picture import svg
-            return svg(self)
+            return _upstairs("knotasp.drawing.picture", "svg")(self)
         except Exception:  # no drawing extra, or a state too large to draw
             return None
 

@@ -16,9 +16,9 @@ from functools import lru_cache
 
 import clingo
 
+from ..resources import encoding_text
 from .control import control, ground, solve_interruptible
 from .encoding import Encoding, fixed_facts
-from ..resources import encoding_text
 
 #: seconds allowed for deriving the bound of extension files
 DERIVE_TIME = 2.0

@@ -85,7 +85,7 @@ class _Grounder:
     grounds millions of atoms would otherwise hold the program for as long (clingo's
     calls run without Python's lock, so the wait is the only cost, some microseconds).
     The grounding that was interrupted is left to end in the background; the program
-    ends at once (:func:`knotasp.cli.main`)."""
+    ends at once (:func:`knotasp.cli.program.main`)."""
 
     def __init__(self):
         import queue

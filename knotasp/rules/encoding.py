@@ -15,10 +15,10 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from .control import add_files
 from ..errors import KnotaspInputError
-from ..resources import encoding_text, encodings_dir
 from ..model.state import State
+from ..resources import encoding_text, encodings_dir
+from .control import add_files
 
 KINDS = ("raveling", "arranging", "crossing")
 #: the planning files, in load order (encodings/plan/)

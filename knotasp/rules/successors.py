@@ -19,11 +19,10 @@ from functools import cached_property, lru_cache
 
 import clingo
 
-from .control import control, ground
-from .encoding import Encoding, fixed_facts, state_facts
 from ..errors import KnotaspInputError
 from ..model.state import State, passage, walk_key
-
+from .control import control, ground
+from .encoding import Encoding, fixed_facts, state_facts
 
 #: the label of a move found without names (``successors(names=False)``)
 UNNAMED = object()

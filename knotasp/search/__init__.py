@@ -1,8 +1,9 @@
 """The searches over the rules, the fifth floor; :mod:`.planner` is the front door
 (``plan``, ``solve``, ``network``), and the rest one module per job:
 
-* :mod:`.task`     -- what a search is given: the :class:`~.task.Task`, its
-  :class:`~.task.Limits` and the :class:`~.task.Method`;
+* :mod:`.options`  -- what bounds a search and how it goes: its
+  :class:`~.options.Limits` and its :class:`~.options.Method` (the task itself is
+  :class:`knotasp.model.task.Task`);
 * :mod:`.problem`  -- a planning task as facts (initial state, targets, fixed ends,
   crossing bound, grasps, manipulator limit), and what the crossing counts alone rule
   out;

@@ -35,10 +35,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+from ..model.state import State
 from ..rules.bound import ops_for
 from ..rules.encoding import KINDS, Encoding
-from ..model.state import State
 from ..rules.successors import STATS, CallSizer, no_cyclic_gc
+from .options import STATE_LIMIT
 
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
 INVERSE = {"raveling": "crossing", "crossing": "raveling", "arranging": "arranging"}
@@ -50,9 +51,6 @@ def inverse(encoding: Encoding) -> Encoding:
     undo = {INVERSE[k] for k in encoding.kinds}
     return Encoding(tuple(k for k in KINDS if k in undo))
 
-#: default most states the explicit search may hold before it gives up (the horizon
-#: search takes over)
-STATE_LIMIT = 300_000
 
 
 class TooLarge(Exception):

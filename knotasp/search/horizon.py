@@ -17,38 +17,39 @@ import time
 
 import clingo
 
-from ..rules.bound import ChangeBound
-from ..rules.encoding import Encoding
-from ..rules.control import control, ground, solve_interruptible
 from ..errors import NoPlanError
 from ..manipulation.plans import GraspModel
-from ..model.state import State
-from ..words import count
-from .parts import criteria_part, grasp_parts, horizon_parts
-from .problem import problem_facts
 from ..manipulation.readback import read_states
+from ..model.task import Task
+from ..rules.bound import ChangeBound
+from ..rules.control import control, ground, solve_interruptible
+from ..rules.encoding import Encoding
+from ..words import count
+from .options import Limits
+from .parts import criteria_part, grasp_parts, horizon_parts
+from .problem import grasped_segments, problem_facts
 
 #: clingo options of the planner: the domain heuristic of plan/horizon.lp
 SOLVER_OPTIONS = ("--heuristic=Domain",)
 
 
-def search(initial: State, targets: list[State], encoding: Encoding, fixed, max_steps: int,
-            max_crossings: int, mode: str, progress, *, grasp: bool, plans: int = 1,
-            grasped=(), manipulators: int | None = None, min_horizon: int = 0,
-            rank_time: float | None = None, deadline: float | None = None,
-            bound: ChangeBound):
-    """Iterative deepening, then ranking.
+def search(task: Task, encoding: Encoding, limits: Limits, mode: str, progress, *,
+           grasp: bool, plans: int = 1, min_horizon: int = 0, deadline: float | None = None,
+           bound: ChangeBound):
+    """Iterative deepening over the horizon, up to ``limits.max_steps``, then ranking.
 
     Horizons are tried 0, 1, 2, ... over the crossing states alone until one has a
     plan; from then on every horizon also grounds the grasps and criteria, and its
     plans are taken best first (clingo optimization, each found plan then excluded)
     until ``plans`` are found or the horizon has no more.  Ranking stops at
-    ``deadline`` (a :func:`time.perf_counter` time), else ``rank_time`` seconds after
-    it starts, over all horizons: a horizon is not grounded past it, and the last
+    ``deadline`` (a :func:`time.perf_counter` time), else ``limits.rank_time`` seconds
+    after it starts, over all horizons: a horizon is not grounded past it, and the last
     entry of the log then has ``"stopped": True``.  Returns the found plans as
     ``(states, done, grasps, cost)`` and the log of horizons."""
-    goals = targets[-1] if isinstance(targets[-1], list) else [targets[-1]]
-    facts = problem_facts(initial, targets, fixed, max_crossings, grasped, manipulators)
+    initial, goals = task.initial, task.goals
+    max_steps, manipulators, rank_time = limits.max_steps, limits.manipulators, limits.rank_time
+    facts = problem_facts(initial, task.targets(), task.fixed, limits.max_crossings,
+                          grasped_segments(initial.renumbered(), task.grasped), manipulators)
     facts += bound.facts()
     log: list[dict] = []
     start = time.perf_counter()

@@ -22,10 +22,10 @@ the steps can be (:func:`naming_encoding`).
 
 from __future__ import annotations
 
-from ..rules.encoding import Encoding
 from ..errors import KnotaspError
 from ..manipulation.plans import Plan, Step, with_grasps
 from ..model.state import State
+from ..rules.encoding import Encoding
 from ..rules.successors import successors
 
 

@@ -15,10 +15,10 @@ from json.encoder import encode_basestring_ascii
 
 import networkx as nx
 
-from ..rules.bound import ops_for
-from ..rules.encoding import Encoding
 from ..errors import KnotaspInputError
 from ..model.state import State
+from ..rules.bound import ops_for
+from ..rules.encoding import Encoding
 from ..rules.successors import CallSizer, no_cyclic_gc
 from ..words import count
 

@@ -21,14 +21,17 @@ from dataclasses import dataclass
 
 import clingo
 
-from ..rules.control import control, ground
-from ..rules.bound import ops_for
-from ..rules.encoding import Encoding, fixed_facts, state_facts
 from ..manipulation.plans import GraspModel, Plan, Step
 from ..model.state import State
+from ..model.task import Task
+from ..rules.bound import ops_for
+from ..rules.control import control, ground
+from ..rules.encoding import Encoding, fixed_facts, state_facts
 from ..rules.successors import Move, successors
 from .explicit import Layers
 from .horizon import ranked
+from .options import Limits
+from .problem import grasped_segments
 
 #: clingo options for ranking over a known network: core-guided optimization
 #: (unsatisfiable cores) proves the best plan of a small network far sooner than the
@@ -125,17 +128,17 @@ def network_facts(net: Network, fixed, max_crossings: int, grasped=(),
     return facts
 
 
-def rank(net: Network, encoding: Encoding, fixed, max_crossings: int, *, plans: int,
-         grasped=(), manipulators: int | None = None, deadline: float | None = None,
-         tick=None) -> tuple[list, bool, dict]:
-    """Up to ``plans`` plans through ``net``, best first by plan/criteria.lp, as
-    ``(Plan, GraspModel, cost)``; whether the deadline stopped the ranking; and the
-    seconds spent grounding and solving."""
+def rank(net: Network, encoding: Encoding, task: Task, limits: Limits, *, plans: int,
+         deadline: float | None = None, tick=None) -> tuple[list, bool, dict]:
+    """Up to ``plans`` plans of ``task`` through ``net``, best first by
+    plan/criteria.lp, as ``(Plan, GraspModel, cost)``; whether the deadline stopped the
+    ranking; and the seconds spent grounding and solving."""
     t0 = time.perf_counter()
     ctl = control(SOLVER_OPTIONS)
     encoding.add_to(ctl, plan="network")
-    ctl.add("base", [], "\n".join(network_facts(net, fixed, max_crossings, grasped,
-                                                manipulators)))
+    grasped = grasped_segments(task.initial.renumbered(), task.grasped)
+    ctl.add("base", [], "\n".join(network_facts(net, task.fixed, limits.max_crossings,
+                                                grasped, limits.manipulators)))
     n = clingo.Number
     parts = [("base", []), ("criteria", [n(net.N_t)])]
     for i, (_, t) in enumerate(net.nodes):

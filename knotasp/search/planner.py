@@ -10,31 +10,25 @@ replay check that names the steps.
 from __future__ import annotations
 
 import functools
+import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
+from ..errors import KnotaspInputError, NoPlanError
+from ..manipulation.plans import Plan, with_grasps
+from ..model.knotfile import KnotTask, load
+from ..model.state import State
+from ..model.task import Task
 from ..rules.bound import ChangeBound, change_bound
 from ..rules.encoding import KINDS, Encoding, parse_kinds
-from ..errors import NoPlanError
-from ..model.knotfile import KnotTask, load
-from ..errors import KnotaspInputError
-from ..manipulation.plans import Plan, with_grasps
-from .explicit import (STATE_LIMIT, Exhausted, TooLarge, fewest_transitions, inverse,
-                              join)
-from .horizon import search
-from .over_network import oriented, rank, simplest_plan
-from .naming import name_all, name_steps
-from .problem import default_max_crossings, grasped_segments, impossible_reason
-from ..model.state import State
 from ..rules.successors import no_cyclic_gc
 from ..words import count
-
-#: default largest horizon (``--max-steps``)
-MAX_STEPS = 20
-
-#: default seconds for ranking plans by their grasps (``--rank-time``): past it, the
-#: best plan found so far is given, marked as not proven optimal
-RANK_TIME = 60.0
+from .explicit import Exhausted, TooLarge, fewest_transitions, inverse, join
+from .horizon import search
+from .naming import name_all, name_steps
+from .options import MAX_STEPS, RANK_TIME, Limits, Method
+from .over_network import oriented, rank, simplest_plan
+from .problem import default_max_crossings, impossible_reason
 
 
 @dataclass
@@ -96,181 +90,158 @@ def _rule_located(fn):
     """A fault of an extension's atoms found while ranking (where the encoding is not
     at hand) is given the file and line of the rule that shows such atoms."""
     @functools.wraps(fn)
-    def located(initial, goal, **kw):
+    def located(task, encoding, *args, **kw):
         try:
-            return fn(initial, goal, **kw)
+            return fn(task, encoding, *args, **kw)
         except KnotaspInputError as e:
-            enc = kw.get("encoding")
-            if e.kind == "bad-extension" and e.source is None and enc is not None:
+            if e.kind == "bad-extension" and e.source is None:
                 from ..rules.extension_check import locate
-                files = [f for f in enc.files() if f[2] is not None
+                files = [f for f in encoding.files() if f[2] is not None
                          or f[0].startswith("extensions/")]
                 e.source, e.line = locate(files, e.token or "op", None)
             raise
     return located
 
 
-@_rule_located
-def plan(initial: State, goal: State, *, via=(), encoding: Encoding | None = None,
-         fixed=(), grasped=(), manipulators: int | None = None, plans: int = 1,
-         grasps: bool = True, rank_time: float | None = RANK_TIME,
-         max_steps: int = MAX_STEPS, max_crossings: int | None = None,
-         mode: str = "multishot", direction: str = "auto", method: str = "auto",
-         state_limit: int = STATE_LIMIT,
-         progress: Callable[[str], None] | None = None) -> PlanResult:
-    """The ``plans`` best plans from ``initial`` through ``via`` to ``goal``.
+#: the keywords of :func:`plan` that stand for a field of its objects
+_TASK_KEYS = ("via", "fixed", "grasped")
+_LIMIT_KEYS = ("max_steps", "max_crossings", "manipulators", "rank_time")
+_METHOD_KEYS = ("direction", "mode", "state_limit")
+
+
+def plan(task: Task | State, goal=None, *, encoding: Encoding | None = None,
+         limits: Limits | None = None, method: Method | str = "auto", plans: int = 1,
+         grasps: bool = True, progress: Callable[[str | None, float], None] | None = None,
+         **fields) -> PlanResult:
+    """The ``plans`` best plans of ``task`` (a :class:`~knotasp.model.task.Task`),
+    within ``limits`` (:class:`~knotasp.search.options.Limits`), N_t proven by
+    ``method`` (a :class:`~knotasp.search.options.Method` or its name, ``"auto"``,
+    ``"explicit"`` or ``"horizon"``).
+
+    ``plan(initial, goal, via=..., fixed=..., max_steps=..., ...)`` is the same with
+    the objects' fields as keywords: ``via``, ``fixed`` and ``grasped`` of the task;
+    ``max_steps``, ``max_crossings``, ``manipulators`` and ``rank_time`` of the
+    limits; ``direction``, ``mode`` and ``state_limit`` of the method.
 
     Plans are ranked by the criteria of ``encodings/plan/criteria.lp``: fewest
     transitions N_t, then fewest grasp changes N_c, then best realizability, then
-    fewest manipulators at once, under the hard limit ``manipulators``.  ``grasped``
-    lists the knot file's initial grasps (ends or segment names).  With
+    fewest manipulators at once, under the hard limit ``limits.manipulators``.  With
     ``grasps=False`` only the crossing states are planned (one plan, fewest N_t).
-    Ranking stops after ``rank_time`` seconds (``None``: no limit); the plan found by
-    then is given with ``proven=False``.
+    Ranking stops after ``limits.rank_time`` seconds; the plan found by then is given
+    with ``proven=False``.
 
-    ``method="auto"`` tries the explicit search first (breadth-first over the states
-    from both ends, :mod:`knotasp.search.explicit`) and takes the horizon search when
-    the explicit search would hold more than ``state_limit`` states; ``"explicit"`` and ``"horizon"`` force one (for
-    comparison).
-
-    ``direction="auto"`` plans backwards when :func:`backwards` says so, else forwards;
-    ``"forward"`` always plans forwards (for comparison).  A plan found backwards is
-    then graded forwards along its own states.
-
-    Raises :class:`NoPlanError` when none exists within ``max_steps`` (or none can
-    exist at all).  ``progress(message, seconds)`` is called before each horizon with
-    what is being proved, and about every 0.2 s while clingo searches with
+    Raises :class:`NoPlanError` when none exists within ``limits.max_steps`` (or none
+    can exist at all).  ``progress(message, seconds)`` is called before each horizon
+    with what is being proved, and about every 0.2 s while clingo searches with
     ``message=None`` (the same task, more time gone by)."""
-    encoding = encoding or Encoding(KINDS)
-    goals = list(goal) if isinstance(goal, (list, tuple)) else [goal]
-    # alternative goals (by knot type): the one of most crossings stands for them
-    # where one state is needed (the default crossing bound)
-    goal = goals[0] if len(goals) == 1 else max(goals, key=lambda g: g.n)
-    targets = [*via, goal]
+    task, limits, method = _objects(task, goal, limits, method, fields)
+    return plan_task(task, encoding or Encoding(KINDS), limits, method, plans=plans,
+                     grasps=grasps, progress=progress)
+
+
+def _objects(task, goal, limits, method, fields) -> tuple[Task, Limits, Method]:
+    """The task, limits and method of :func:`plan`'s arguments."""
+    unknown = set(fields) - {*_TASK_KEYS, *_LIMIT_KEYS, *_METHOD_KEYS}
+    if unknown:
+        raise TypeError(f"plan() got an unexpected keyword argument {min(unknown)!r}")
+    given = {k: fields[k] for k in _TASK_KEYS if k in fields}
+    if isinstance(task, Task):
+        if goal is not None or given:
+            raise TypeError("plan(task) takes the goal, via, fixed and grasped of its Task")
+    else:
+        if goal is None:
+            raise TypeError("plan(initial, goal) needs a goal")
+        task = Task(task, goal, **given)
+    if limits is None:
+        limits = Limits(**{k: fields[k] for k in _LIMIT_KEYS if k in fields})
+    elif any(k in fields for k in _LIMIT_KEYS):
+        raise TypeError("plan() takes limits=Limits(...) or its fields as keywords, not both")
+    if isinstance(method, str):
+        method = Method(method, **{k: fields[k] for k in _METHOD_KEYS if k in fields})
+    elif any(k in fields for k in _METHOD_KEYS):
+        raise TypeError("plan() takes method=Method(...) or its fields as keywords, not both")
+    return task, limits, method
+
+
+@_rule_located
+def plan_task(task: Task, encoding: Encoding, limits: Limits, method: Method, *,
+              plans: int = 1, grasps: bool = True, progress=None) -> PlanResult:
+    """:func:`plan`, given its objects: the direction is chosen and the stages of
+    :mod:`knotasp.search` are put together."""
     # impossible when it is so for every goal (one of each crossing count)
-    reasons = [impossible_reason(initial, [*via, g], encoding, fixed)
-               for g in {g.n: g for g in goals}.values()]
+    reasons = [impossible_reason(task.initial, [*task.via, g], encoding, task.fixed)
+               for g in {g.n: g for g in task.goals}.values()]
     why = reasons[0] if all(reasons) else None
     if why:
         raise NoPlanError(f"impossible goal: {why}", kind="impossible-goal")
-    if max_crossings is None:
-        max_crossings = default_max_crossings(initial, targets)
-    bound = change_bound(encoding, fixed, 2 * max_crossings)
-    grasp_facts = dict(grasped=grasped_segments(initial.renumbered(), grasped),
-                       manipulators=manipulators, rank_time=rank_time, bound=bound)
-    if method not in ("auto", "explicit", "horizon"):
-        raise KnotaspInputError(f"unknown method {method!r}: expected auto, explicit or "
-                                "horizon", kind="usage")
-    if method != "horizon":
-        legs = [*via, goals] if len(goals) > 1 else targets
+    if limits.max_crossings is None:
+        limits = replace(limits, max_crossings=default_max_crossings(
+            task.initial, task.targets(alternatives=False)))
+    bound = change_bound(encoding, task.fixed, 2 * limits.max_crossings)
+    if method.name != "horizon":
         with no_cyclic_gc():  # bulk reading of moves: no reference cycles to collect
-            found = _explicit(initial, legs, encoding, fixed, max_steps, max_crossings,
-                              bound, grasps, plans, grasp_facts, mode, progress,
-                              state_limit if method == "auto" else None)
+            found = _explicit(task, encoding, limits, method, bound, plans, grasps, progress)
         if found is not None:
             return found
-    if len(goals) > 1:   # alternative goals (goal.lp's alternative/2), planned forwards
-        targets = [*via, goals]
-    elif direction == "auto" and backwards(encoding):
-        # the paper's way: ravel the goal down to the initial state, then reverse
-        found, log = search(goal, [*reversed(via), initial], inverse(encoding), fixed,
-                             max_steps, max_crossings, mode, progress, grasp=False,
-                             bound=bound)
-        states = found[0][0][::-1]
-        if states[0] != initial.renumbered() and states[0].flipped() == initial.renumbered():
-            states = [s.flipped() for s in states]  # keep the user's orientation
-        if not grasps:
-            p = name_steps(states, None, encoding, fixed)
-            return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
-                              direction="backward", max_crossings=max_crossings,
-                              grasps_requested=False, bound=bound)
-        # grade it forwards: the same states, as via states, at their own horizon
-        found, log2 = search(initial, states[1:] or states, encoding, fixed, len(states) - 1,
-                              max_crossings, mode, progress, grasp=True, plans=plans,
-                              min_horizon=len(states) - 1, **grasp_facts)
-        ranked = name_all(found, encoding, fixed)
-        return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log + log2,
-                          direction="backward", max_crossings=max_crossings, bound=bound)
-    found, log = search(initial, targets, encoding, fixed, max_steps, max_crossings, mode,
-                         progress, grasp=grasps, plans=plans, **grasp_facts)
+    if len(task.goals) == 1 and method.direction == "auto" and backwards(encoding):
+        return _backward(task, encoding, limits, method, bound, plans, grasps, progress)
+    # forwards; alternative goals (goal.lp's alternative/2) are always planned forwards
+    found, log = search(task, encoding, limits, method.mode, progress, grasp=grasps,
+                        plans=plans, bound=bound)
+    common = dict(optimal=True, log=log, max_crossings=limits.max_crossings, bound=bound)
     if not grasps:
         states, done, _, _ = found[0]
-        p = name_steps(states, done, encoding, fixed)
-        return PlanResult([p], optimal=True, horizon=p.N_t, log=log,
-                          max_crossings=max_crossings, grasps_requested=False, bound=bound)
-    ranked = name_all(found, encoding, fixed)
-    return PlanResult(ranked, optimal=True, horizon=ranked[0].N_t, log=log,
-                      max_crossings=max_crossings, bound=bound)
+        p = name_steps(states, done, encoding, task.fixed)
+        return PlanResult([p], horizon=p.N_t, grasps_requested=False, **common)
+    ranked = name_all(found, encoding, task.fixed)
+    return PlanResult(ranked, horizon=ranked[0].N_t, **common)
 
 
-def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound, grasps,
-              plans, grasp_facts, mode, progress, state_limit):
-    """Plan by the explicit search; ``None`` when it would hold more than
-    ``state_limit`` states (``None``: no limit) or when the plans of N_t transitions
-    all break the manipulator limit (the horizon search then goes on from N_t).
+def _backward(task: Task, encoding, limits: Limits, method: Method, bound, plans, grasps,
+              progress) -> PlanResult:
+    """The paper's way to knot: ravel the goal down to the initial state, reverse the
+    plan, then grade it forwards along its own states."""
+    back = Task(task.goal, task.initial, tuple(reversed(task.via)), task.fixed)
+    found, log = search(back, inverse(encoding), replace(limits, manipulators=None),
+                        method.mode, progress, grasp=False, bound=bound)
+    states = found[0][0][::-1]
+    initial = task.initial.renumbered()
+    if states[0] != initial and states[0].flipped() == initial:
+        states = [s.flipped() for s in states]  # keep the user's orientation
+    common = dict(optimal=True, direction="backward", max_crossings=limits.max_crossings,
+                  bound=bound)
+    if not grasps:
+        p = name_steps(states, None, encoding, task.fixed)
+        return PlanResult([p], horizon=p.N_t, log=log, grasps_requested=False, **common)
+    # grade it forwards: the same states, as via states, at their own horizon
+    along = replace(task, goal=states[-1], via=tuple(states[1:-1])) if len(states) > 1 \
+        else replace(task, goal=states[0], via=())
+    found, log2 = search(along, encoding, replace(limits, max_steps=len(states) - 1),
+                         method.mode, progress, grasp=True, plans=plans,
+                         min_horizon=len(states) - 1, bound=bound)
+    ranked = name_all(found, encoding, task.fixed)
+    return PlanResult(ranked, horizon=ranked[0].N_t, log=log + log2, **common)
 
-    With via states, each leg (initial -> via 1 -> ... -> goal) is searched on its
-    own: a plan meets each target first at the end of its leg, so the fewest
-    transitions are the sum of the legs' and the shortest plans are the shortest
-    legs one after the other; their networks are joined at the via states."""
-    import time
-    step = None if bound.passages is None else -(-bound.passages // 2)
+
+def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans, grasps,
+              progress) -> PlanResult | None:
+    """Plan by the explicit search; ``None`` when it would hold more than the
+    method's state limit or when the plans of N_t transitions all break the
+    manipulator limit (the horizon search then goes on from N_t)."""
     start = time.perf_counter()
-    tell = None
-    if progress:
-        told = [None]
-
-        def tell(length, _seconds):  # a new message per length, else the same again
-            what = None
-            if length != told[0]:
-                told[0] = length
-                what = (f"proving whether a plan of {count(length, 'transition')} exists "
-                        "(explicit search)")
-            progress(what, time.perf_counter() - start)
-    layers = None
     try:
-        prev = initial
-        for target in targets:
-            left = max_steps - (layers.N_t if layers else 0)
-            n_targets = [t.n for t in target] if isinstance(target, list) else [target.n]
-            leg = fewest_transitions(prev, target, encoding, fixed,
-                                     max_crossings=max_crossings, step=step,
-                                     shortest=min(bound.fewest_steps(prev.n, n)
-                                                  for n in set(n_targets)),
-                                     max_steps=left,
-                                     limit=state_limit if state_limit is not None else 1 << 62,
-                                     progress=tell)
-            if leg is None:
-                layers = None
-                break
-            layers = leg if layers is None else join(layers, leg)
-            prev = target if not isinstance(target, list) else \
-                layers.states[layers.layers[-1][0]]
+        layers = _legs(task, encoding, limits, method, bound, _explicit_progress(progress,
+                                                                                 start))
     except TooLarge:
         return None
-    except Exhausted as e:
-        where = ("from the initial state" if e.end == "initial"
-                 else "backwards from the goal")
-        raise NoPlanError(
-            f"no plan at any length through states of at most "
-            f"{count(max_crossings, 'crossing')}: every state reachable {where} "
-            f"({count(e.states, 'state')}) was searched, and none is on a plan"
-            + (f"; a bound above max_crossings={max_crossings} may give one"
-               if "crossing" in encoding.kinds or encoding.extra else ""),
-            kind="unreachable", horizon=None) from None
-    if layers is None:
-        raise NoPlanError(f"no plan within {count(max_steps, 'step')} (max_steps="
-                          f"{max_steps}); every horizon up to {max_steps} was searched",
-                          kind="horizon-exhausted", horizon=max_steps)
-    net = oriented(layers, initial, encoding, fixed, regions=not grasps)
+    net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps)
     log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
             "result": "plan" if leg["plan"] else "none", "method": "explicit",
             "expanded": leg["expanded"]} for leg in layers.stats.get("lengths", [])]
-    common = dict(optimal=True, horizon=layers.N_t, max_crossings=max_crossings,
+    common = dict(optimal=True, horizon=layers.N_t, max_crossings=limits.max_crossings,
                   bound=bound, method="explicit")
     if not grasps:
         return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
-    rank_time = grasp_facts["rank_time"]
     tick = None
     if progress:
         progress(f"ranking the plans of {count(layers.N_t, 'transition')} by their grasps",
@@ -278,10 +249,9 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
 
         def tick():
             progress(None, time.perf_counter() - start)
-    deadline = None if rank_time is None else time.perf_counter() + rank_time
-    found, stopped, times = rank(
-        net, encoding, fixed, max_crossings, plans=plans, grasped=grasp_facts["grasped"],
-        manipulators=grasp_facts["manipulators"], deadline=deadline, tick=tick)
+    deadline = None if limits.rank_time is None else time.perf_counter() + limits.rank_time
+    found, stopped, times = rank(net, encoding, task, limits, plans=plans,
+                                 deadline=deadline, tick=tick)
     log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],
                 "result": f"{len(found)} ranked" + (" (time limit)" if stopped else ""),
                 "stopped": stopped})
@@ -293,15 +263,69 @@ def _explicit(initial, targets, encoding, fixed, max_steps, max_crossings, bound
     if len(out) < plans and not stopped:
         # more plans than N_t has: the horizon search goes on from N_t + 1
         try:
-            more, log2 = search(initial, targets, encoding, fixed, max_steps, max_crossings,
-                                mode, progress, grasp=True, plans=plans - len(out),
-                                min_horizon=layers.N_t + 1, deadline=deadline,
-                                **grasp_facts)
-            out += name_all(more, encoding, fixed)
+            more, log2 = search(task, encoding, limits, method.mode, progress, grasp=True,
+                                plans=plans - len(out), min_horizon=layers.N_t + 1,
+                                deadline=deadline, bound=bound)
+            out += name_all(more, encoding, task.fixed)
             log += log2
         except NoPlanError:
             pass
     return PlanResult(out, log=log, **common)
+
+
+def _explicit_progress(progress, start: float):
+    """The explicit search's progress: a new message per length, else the same again."""
+    if not progress:
+        return None
+    told = [None]
+
+    def tell(length, _seconds):
+        what = None
+        if length != told[0]:
+            told[0] = length
+            what = (f"proving whether a plan of {count(length, 'transition')} exists "
+                    "(explicit search)")
+        progress(what, time.perf_counter() - start)
+    return tell
+
+
+def _legs(task: Task, encoding, limits: Limits, method: Method, bound, tell):
+    """The shortest-path network of the whole task by the explicit search.
+
+    With via states, each leg (initial -> via 1 -> ... -> goal) is searched on its
+    own: a plan meets each target first at the end of its leg, so the fewest
+    transitions are the sum of the legs' and the shortest plans are the shortest
+    legs one after the other; their networks are joined at the via states."""
+    step = None if bound.passages is None else -(-bound.passages // 2)
+    limit = method.limit if method.limit is not None else 1 << 62
+    layers, prev = None, task.initial
+    try:
+        for target in task.targets():
+            n_targets = [t.n for t in target] if isinstance(target, list) else [target.n]
+            leg = fewest_transitions(
+                prev, target, encoding, task.fixed, max_crossings=limits.max_crossings,
+                step=step, shortest=min(bound.fewest_steps(prev.n, n) for n in set(n_targets)),
+                max_steps=limits.max_steps - (layers.N_t if layers else 0), limit=limit,
+                progress=tell)
+            if leg is None:
+                raise NoPlanError(f"no plan within {count(limits.max_steps, 'step')} "
+                                  f"(max_steps={limits.max_steps}); every horizon up to "
+                                  f"{limits.max_steps} was searched",
+                                  kind="horizon-exhausted", horizon=limits.max_steps)
+            layers = leg if layers is None else join(layers, leg)
+            prev = target if not isinstance(target, list) else \
+                layers.states[layers.layers[-1][0]]
+    except Exhausted as e:
+        where = ("from the initial state" if e.end == "initial"
+                 else "backwards from the goal")
+        raise NoPlanError(
+            f"no plan at any length through states of at most "
+            f"{count(limits.max_crossings, 'crossing')}: every state reachable {where} "
+            f"({count(e.states, 'state')}) was searched, and none is on a plan"
+            + (f"; a bound above max_crossings={limits.max_crossings} may give one"
+               if "crossing" in encoding.kinds or encoding.extra else ""),
+            kind="unreachable", horizon=None) from None
+    return layers
 
 
 def backwards(encoding: Encoding) -> bool:
@@ -347,17 +371,14 @@ def network(task, ops="raveling", *, start: str = "initial", encodings=(),
 def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
           plans: int = 1, max_steps: int = MAX_STEPS, max_crossings: int | None = None,
           rank_time: float | None = RANK_TIME, method: str = "auto") -> PlanResult:
-    """Plan a knot file's task (a :class:`~knotasp.model.knotfile.KnotTask` or a file/bundled
-    name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of kinds):
-    the ``plans`` best plans, with at most ``manipulators`` (default: the file's).
-    ``method`` is how N_t is proven (``"auto"``, ``"explicit"``, ``"horizon"``, see
-    :func:`plan`)."""
+    """Plan a knot file's task (a :class:`~knotasp.model.knotfile.KnotTask` or a
+    file/bundled name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of
+    kinds): the ``plans`` best plans, with at most ``manipulators`` (default: the
+    file's).  ``method`` is how N_t is proven (``"auto"``, ``"explicit"``,
+    ``"horizon"``, see :func:`plan`)."""
     task = as_task(task)
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
-    if manipulators is None:
-        manipulators = task.manipulators
-    return plan(task.initial, task.goals or task.goal, via=task.via,
-                encoding=Encoding(kinds, tuple(encodings)),
-                fixed=task.fixed, grasped=task.grasped, manipulators=manipulators,
-                plans=plans, max_steps=max_steps, max_crossings=max_crossings,
-                rank_time=rank_time, method=method)
+    limits = Limits(max_steps, max_crossings,
+                    task.manipulators if manipulators is None else manipulators, rank_time)
+    return plan_task(task.task, Encoding(kinds, tuple(encodings)), limits, Method(method),
+                     plans=plans)

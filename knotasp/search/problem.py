@@ -3,8 +3,8 @@ and what the crossing counts alone rule out."""
 
 from __future__ import annotations
 
-from ..rules.encoding import Encoding, fixed_facts, state_facts
 from ..model.state import State
+from ..rules.encoding import Encoding, fixed_facts, state_facts
 from ..words import count
 
 

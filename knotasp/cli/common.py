@@ -1,0 +1,129 @@
+"""What every command shares: the checked numbers of the command line, the state a
+command is given, knot files with their warnings, output paths, and JSON out."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+from .. import limits
+from ..errors import KnotaspInputError
+from ..model.knotfile import load as _load_task
+from ..model.notation import parse_state
+from ..model.planarity import infer_layers
+from ..rules.encoding import Encoding, parse_kinds
+
+
+def number(kind, lo, hi, what: str | None = None):
+    """An argparse type: a whole number (``kind=int``) or a finite number of seconds
+    (``kind=float``) from ``lo`` to ``hi``; anything else is a usage error (exit 2)
+    that says what was expected, never a value wrapped by clingo's 32-bit integers."""
+
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"expected {'a whole number' if kind is int else 'a number'}, got "
+                f"{text!r}") from None
+        if kind is float and not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(
+                f"expected {lo:g} to {hi:g}{' (' + what + ')' if what else ''}, got {text}")
+        return value
+
+    parse.__name__ = "number"
+    return parse
+
+
+#: the command line's numbers, each checked at the boundary
+STEPS = number(int, 0, limits.MAX_STEPS)
+CROSSINGS = number(int, 0, limits.MAX_CROSSINGS)
+MANIPULATORS = number(int, 0, limits.MAX_MANIPULATORS, "more means no limit: leave it out")
+PLAN_NUMBER = number(int, 1, limits.MAX_PLANS)
+SECONDS = number(float, 0, limits.MAX_SECONDS)
+
+#: the suffixes of the pictures knotasp writes
+PICTURES = (".svg", ".png", ".pdf")
+
+
+def emit_json(obj) -> None:
+    sys.stdout.write(json.dumps(obj, indent=2) + "\n")
+
+
+def add_format(sp, choices=("text", "json")) -> None:
+    sp.add_argument("--format", choices=choices, default="text",
+                    help="output format (default: text)")
+
+
+def add_state_options(sp) -> None:
+    """The arguments of :func:`given_state`."""
+    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--state", help="a state in paper notation, e.g. 'E_l-C1+a-C1+b-E_r'")
+    sp.add_argument("--code", nargs=2, metavar=("FORMAT", "CODE"),
+                    help="a knot code (docs/formats.md), e.g. --code pd "
+                         "'X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]'")
+
+
+def add_ops_options(sp, default: str) -> None:
+    """``--ops`` and ``--encoding``: the rules a command uses (:func:`encoding`)."""
+    sp.add_argument("--ops", default=default,
+                    help="operation kinds: a comma list of raveling, arranging, crossing, "
+                         f"or all (default: {default})")
+    sp.add_argument("--encoding", action="append", metavar="FILE.lp",
+                    help="load more ASP rules beside the built-in ones (repeatable); an "
+                         "operation type defined there is used under its own name")
+
+
+def add_dpi_option(sp) -> None:
+    from ..drawing.picture import DPI
+    sp.add_argument("--dpi", type=number(int, 10, 1200), default=DPI, metavar="DPI",
+                    help=f"resolution of a PNG picture, dots per inch (10 to 1200, "
+                         f"default: {DPI})")
+
+
+def encoding(args) -> Encoding:
+    """The encoding of ``--ops`` and ``--encoding``."""
+    return Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
+
+
+def load(path):
+    """A knot file for a command; what it states that does not hold is a warning on
+    stderr (e.g. a ``knot:`` that its closure is not)."""
+    task = _load_task(path)
+    for w in task.warnings:
+        print(f"knotasp: warning: {w}", file=sys.stderr)
+    return task
+
+
+def given_state(args, command: str):
+    """The state a command is given: a knot FILE, --state NOTATION or --code FORMAT
+    CODE, exactly one of them.  Returns ``(state, task, layers_inferred)``; ``task``
+    is the knot file's, or None."""
+    given = [x is not None for x in (args.file, args.state, getattr(args, "code", None))]
+    if sum(given) != 1:
+        raise KnotaspInputError(f"{command} takes a knot FILE, --state NOTATION or --code "
+                                "FORMAT CODE (one of them)", kind="usage")
+    if args.file is not None:
+        task = load(args.file)
+        return task.initial, task, False
+    if args.state is not None:
+        raw = parse_state(args.state, source="--state")
+        return infer_layers(raw, source="--state"), None, not raw.has_layers()
+    from ..model.formats import from_code
+    return from_code(args.code[1], args.code[0]), None, False
+
+
+def output_path(out: str, option: str, suffixes=PICTURES) -> str:
+    """Check an output path before the work starts: its suffix is one of ``suffixes``
+    and a file can be written there (bad input otherwise)."""
+    from ..output import check_writable
+    if not out.lower().endswith(tuple(suffixes)):
+        kinds = ", ".join(suffixes[:-1]) + (" or " if len(suffixes) > 1 else "") + suffixes[-1]
+        raise KnotaspInputError(f"{option} {out}: expected a {kinds} file", kind="usage",
+                                token=out)
+    check_writable(out, option)
+    return out

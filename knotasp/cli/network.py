@@ -1,0 +1,71 @@
+"""The ``network`` command: the state transition network from a knot file's state."""
+
+from __future__ import annotations
+
+import sys
+
+from ..errors import KnotaspInputError
+from ..rules.encoding import parse_kinds
+from ..search.networks import network, to_dot, to_graphml, write_json, write_text
+from ..words import count
+from . import progress
+from .common import (CROSSINGS, add_dpi_option, add_format, add_ops_options, encoding, load,
+                     output_path)
+
+
+def add_network(sub) -> None:
+    sp = sub.add_parser("network", help="generate a state transition network",
+                        description="Generate the state transition network reachable from "
+                                    "a knot file's initial (or goal) state (paper Fig. 6).")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--from", dest="start", choices=("initial", "goal"), default="initial",
+                    help="the state to start from (default: initial)")
+    add_ops_options(sp, "raveling")
+    sp.add_argument("--max-crossings", type=CROSSINGS, metavar="N",
+                    help="keep states of at most N crossings (required with crossing "
+                         "operations)")
+    sp.add_argument("--draw", metavar="OUT", help="also draw the network (paper Fig. 6) to "
+                                                "OUT.svg, .png or .pdf: states in rows by "
+                                                "crossings, each drawn up to 40 states")
+    add_dpi_option(sp)
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    add_format(sp, ("text", "json", "dot", "graphml"))
+    sp.set_defaults(func=cmd_network)
+
+
+def cmd_network(args) -> int:
+    if args.draw:
+        output_path(args.draw, "--draw")
+    task = load(args.file)
+    parse_kinds(args.ops)  # a bad --ops is reported first
+    start = task.initial if args.start == "initial" else task.goal
+    if args.max_crossings is not None and args.max_crossings < start.n:
+        raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
+                                f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
+    enc = encoding(args)
+    g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
+                progress=progress.reporter(
+                    not args.quiet, lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
+    progress.clear(args)
+    if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
+        _draw(g, task, args)
+    if args.format == "json":
+        write_json(g, sys.stdout)
+    elif args.format == "dot":
+        print(to_dot(g))
+    elif args.format == "graphml":
+        print(to_graphml(g))
+    else:
+        write_text(g, sys.stdout)
+    return 0
+
+
+def _draw(g, task, args) -> None:
+    from ..drawing.picture import DENSE_NETWORK, draw_network, save
+    if g.number_of_nodes() > DENSE_NETWORK:
+        print(f"knotasp: warning: a network of {count(g.number_of_nodes(), 'state')} and "
+              f"{count(g.number_of_edges(), 'transition')} is drawn by state numbers "
+              "and is dense to read; --max-crossings or fewer --ops give a smaller one",
+              file=sys.stderr)
+    save(draw_network(g, title=f"{task.name}: {args.ops} network from the "
+                               f"{args.start} state"), args.draw, dpi=args.dpi)

@@ -1,0 +1,134 @@
+"""The ``solve`` command: the best plans of a knot file's task, printed or as JSON."""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import replace
+
+from ..errors import KnotaspInputError, NoPlanError, cli_spelling
+from ..rules.encoding import Encoding
+from ..search.options import MAX_STEPS, RANK_TIME, Limits, Method
+from ..search.planner import plan
+from ..search.problem import default_max_crossings
+from . import progress
+from .common import (CROSSINGS, MANIPULATORS, PLAN_NUMBER, SECONDS, STEPS, add_dpi_option,
+                     add_format, add_ops_options, emit_json, encoding, load, output_path)
+from .render import plan_text
+
+
+def add_solve(sub) -> None:
+    sp = sub.add_parser("solve", help="plan from the initial state to the goal",
+                        description="Find a plan with the fewest transitions N_t from a knot "
+                                    "file's initial state, through its via states, to its "
+                                    "goal, and rank the plans by their grasps; N_t is "
+                                    "proven by breadth-first search over the states "
+                                    "the rules in encodings/ give (or clingo's horizon "
+                                    "search), the ranking by clingo's optimization.  Exit status 1 when there is no plan.")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    add_ops_options(sp, "all")
+    _add_limits(sp)
+    sp.add_argument("--goal-knot", metavar="KNOT",
+                    help="plan to any opening of this knot's table diagram instead of the "
+                         "file's goal: e.g. '3_1 left', '4_1', '5_2 mirror', '3_1 any'")
+    sp.add_argument("--draw", metavar="OUT", help="also write plan 1 as a storyboard (one "
+                                                "panel per state, paper Fig. 7) to OUT.svg, "
+                                                ".png or .pdf (the draw extra)")
+    add_dpi_option(sp)
+    sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
+                    help="how N_t is proven: explicit (breadth-first over the states from "
+                         "both ends, then grasps ranked over the shortest-path network), "
+                         "horizon (iterative deepening in clingo), or auto: explicit "
+                         "(leg by leg between via states) unless it grows too large "
+                         "(default: auto; docs/planning.md)")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    sp.add_argument("-v", "--verbose", action="store_true",
+                    help="also say which encodings folder and files the plan was made with")
+    add_format(sp)
+    sp.set_defaults(func=cmd_solve)
+
+
+def _add_limits(sp) -> None:
+    """The options of :class:`~knotasp.search.options.Limits`, and ``--plans``."""
+    sp.add_argument("--max-steps", type=STEPS, default=MAX_STEPS, metavar="H",
+                    help=f"largest number of transitions to try (default: {MAX_STEPS})")
+    sp.add_argument("--max-crossings", type=CROSSINGS, metavar="N",
+                    help="no state of the plan has more than N crossings (default: the "
+                         "most crossings among the initial, via and goal states)")
+    sp.add_argument("--manipulators", type=MANIPULATORS, metavar="N",
+                    help="available manipulators: no plan needs more at once (default: "
+                         "the file's 'manipulators', else no limit)")
+    sp.add_argument("--plans", type=PLAN_NUMBER, default=1, metavar="K",
+                    help="print the K best plans, ranked as in paper Table 2 (default: 1)")
+    sp.add_argument("--rank-time", type=SECONDS, default=RANK_TIME, metavar="SEC",
+                    help="seconds for ranking plans by their grasps; past it the best "
+                         "plan found is printed, marked as not proven (default: "
+                         f"{RANK_TIME:g}; 0: no limit)")
+
+
+def _check_bounds(args, task) -> None:
+    """What the numbers' own ranges (checked by argparse) do not say: the crossing
+    bound is below no state of the task."""
+    most = default_max_crossings(task.initial, [*task.via, task.goal])
+    if args.max_crossings is not None and args.max_crossings < most:
+        raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the {most} "
+                                "crossings of a state of the task", kind="usage")
+
+
+def encodings_used(enc: Encoding) -> dict:
+    """The encodings folder and the files a plan is made with, for --verbose and JSON."""
+    from ..resources import encodings_location
+    return {"folder": encodings_location(),
+            "files": [name for name, _, _ in enc.files(plan=True, grasps=True)]}
+
+
+def cmd_solve(args) -> int:
+    if args.draw:
+        output_path(args.draw, "--draw")
+    task = load(args.file)
+    _check_bounds(args, task)
+    enc = encoding(args)
+    limits = Limits(args.max_steps, args.max_crossings,
+                    args.manipulators if args.manipulators is not None else task.manipulators,
+                    args.rank_time or None)
+    try:
+        planned = task.task
+        if args.goal_knot:
+            from ..model.knot_names import openings
+            task.goal_knot = args.goal_knot
+            planned = replace(planned, goal=tuple(openings(args.goal_knot)))
+        result = plan(planned, encoding=enc, limits=limits, method=Method(args.method),
+                      plans=args.plans, progress=progress.search_progress(not args.quiet))
+    except NoPlanError as e:
+        progress.clear(args)
+        if args.format == "json":
+            emit_json({"file": task.path, "plans": [], "optimal": False,
+                       "reason": e.kind, "message": cli_spelling(e.message),
+                       "max_steps": args.max_steps})
+        print(f"knotasp: no plan: {cli_spelling(e.message)}", file=sys.stderr)
+        return 1
+    progress.clear(args)
+    if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
+        from ..drawing.picture import draw_plan, save
+        best = result.plans[0]
+        save(draw_plan(best.states, best.steps, fixed=task.fixed,
+                       title=f"{task.name}, plan 1"), args.draw, dpi=args.dpi)
+    _print_result(args, task, enc, limits, result)
+    return 0
+
+
+def _print_result(args, task, enc: Encoding, limits: Limits, result) -> None:
+    if args.format == "json":
+        emit_json({"file": task.path, **result.to_json(), "ops": list(enc.kinds),
+                   "encodings": encodings_used(enc), "goal_knot": task.goal_knot,
+                   "max_crossings": result.max_crossings,
+                   "manipulators": limits.manipulators, "fixed": task.fixed})
+        return
+    # the crossing bound restricts the search only if some operation adds crossings
+    bounded = "crossing" in enc.kinds or bool(enc.extra)
+    print(plan_text(task, result, ",".join(enc.kinds),
+                    replace(limits, max_crossings=result.max_crossings if bounded else None),
+                    args.plans))
+    if args.verbose:
+        used = encodings_used(enc)
+        print(f"encodings: {used['folder']}")
+        print(f"  files: {', '.join(used['files'])}")

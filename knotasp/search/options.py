@@ -1,0 +1,63 @@
+"""What bounds a search and how it goes: the :class:`Limits` a user sets and the
+:class:`Method` that proves N_t (docs/planning.md).  A search is given a
+:class:`~knotasp.model.task.Task`, its limits and its method, and passes them down
+whole."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import KnotaspInputError
+
+#: default largest horizon (``--max-steps``)
+MAX_STEPS = 20
+
+#: default seconds for ranking plans by their grasps (``--rank-time``): past it, the
+#: best plan found so far is given, marked as not proven optimal
+RANK_TIME = 60.0
+
+#: the explicit search gives way to the horizon search past this many states
+#: (``method="auto"``)
+STATE_LIMIT = 300_000
+
+#: how N_t may be proven
+METHODS = ("auto", "explicit", "horizon")
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The bounds of a search: at most ``max_steps`` transitions, no state of more
+    than ``max_crossings`` crossings (None: the most of the task's own states), at
+    most ``manipulators`` at once (None: no limit), and ``rank_time`` seconds for
+    ranking plans by their grasps (None: no limit)."""
+
+    max_steps: int = MAX_STEPS
+    max_crossings: int | None = None
+    manipulators: int | None = None
+    rank_time: float | None = RANK_TIME
+
+
+@dataclass(frozen=True)
+class Method:
+    """How N_t is proven: ``name`` ``"explicit"`` (breadth-first over the states from
+    both ends), ``"horizon"`` (iterative deepening in clingo) or ``"auto"`` (explicit
+    unless it would hold more than ``state_limit`` states).  ``direction="auto"``
+    plans knotting backwards from the goal, as the paper does (``"forward"``: always
+    forwards); ``mode`` is how the horizon search grounds, ``"multishot"`` (one
+    Control, horizon by horizon) or ``"oneshot"`` (a new Control per horizon).  The
+    choices other than ``name`` are there to compare the ways (tests, bench/)."""
+
+    name: str = "auto"
+    direction: str = "auto"
+    mode: str = "multishot"
+    state_limit: int = STATE_LIMIT
+
+    def __post_init__(self):
+        if self.name not in METHODS:
+            raise KnotaspInputError(f"unknown method {self.name!r}: expected auto, explicit "
+                                    "or horizon", kind="usage")
+
+    @property
+    def limit(self) -> int | None:
+        """The explicit search's state limit: None when it is forced."""
+        return self.state_limit if self.name == "auto" else None
