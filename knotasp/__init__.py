@@ -30,6 +30,7 @@ _LAZY = {
     "is_realizable": ".model.planarity",
     "describe": ".model.description",
     "KnotTask": ".model.knotfile", "load": ".model.knotfile", "loads": ".model.knotfile",
+    "Task": ".model.task", "Limits": ".search.options", "Method": ".search.options",
     "Grasp": ".manipulation.plans", "Plan": ".manipulation.plans", "Step": ".manipulation.plans",
     "PlanResult": ".search.planner", "network": ".search.planner", "plan": ".search.planner",
     "solve": ".search.planner",
@@ -82,8 +83,8 @@ def _parse(text: str):
 
 
 #: the public API, documented in docs/api.md
-__all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "NoPlanError", "Passage",
-           "Plan", "PlanResult", "State", "Step", "describe", "draw", "explain", "faces", "geometry",
+__all__ = ["Grasp", "KnotTask", "KnotaspError", "KnotaspInputError", "Limits", "Method",
+           "NoPlanError", "Passage", "Plan", "PlanResult", "State", "Step", "Task", "describe", "draw", "explain", "faces", "geometry",
            "identify", "infer_layers",
            "is_realizable", "load", "loads", "network", "parse", "parse_state", "plan",
            "solve"]

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from ..check.validate import check_plan, load_plans
 from ..errors import KnotaspInputError
 from ..words import count
 from .common import (MANIPULATORS, PLAN_NUMBER, add_format, add_ops_options, emit_json,
@@ -29,6 +28,7 @@ def add_check_plan(sub) -> None:
 
 
 def cmd_check_plan(args) -> int:
+    from ..check.validate import check_plan, load_plans
     task = load(args.file)
     try:
         with open(args.plan, encoding="utf-8") as f:

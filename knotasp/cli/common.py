@@ -79,7 +79,7 @@ def add_ops_options(sp, default: str) -> None:
 
 
 def add_dpi_option(sp) -> None:
-    from ..drawing.picture import DPI
+    from ..drawing import DPI
     sp.add_argument("--dpi", type=number(int, 10, 1200), default=DPI, metavar="DPI",
                     help=f"resolution of a PNG picture, dots per inch (10 to 1200, "
                          f"default: {DPI})")

@@ -6,7 +6,6 @@ import sys
 
 from ..errors import KnotaspInputError
 from ..rules.encoding import parse_kinds
-from ..search.networks import network, to_dot, to_graphml, write_json, write_text
 from ..words import count
 from . import progress
 from .common import (CROSSINGS, add_dpi_option, add_format, add_ops_options, encoding, load,
@@ -34,6 +33,7 @@ def add_network(sub) -> None:
 
 
 def cmd_network(args) -> int:
+    from ..search.networks import network, to_dot, to_graphml, write_json, write_text
     if args.draw:
         output_path(args.draw, "--draw")
     task = load(args.file)

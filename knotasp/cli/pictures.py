@@ -9,7 +9,6 @@ import math
 import sys
 from pathlib import Path
 
-from ..check.validate import load_plans
 from ..errors import KnotaspInputError
 from ..model.notation import parse_state
 from ..model.planarity import infer_layers
@@ -123,6 +122,7 @@ def _read_plan_file(path: str) -> str:
 
 
 def cmd_draw_plan(args) -> int:
+    from ..check.validate import load_plans
     from ..drawing.picture import draw_plan, save
     output_path(args.output, "-o")
     task = load(args.file)

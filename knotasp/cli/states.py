@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import sys
 
-from ..model.description import describe, render_text
-from ..resources import bundled_knots
 from ..words import count
 from .common import add_format, add_state_options, emit_json, given_state, load, number
 
@@ -22,6 +20,7 @@ def add_show(sub) -> None:
 
 
 def cmd_show(args) -> int:
+    from ..model.description import describe, render_text
     state, task, inferred = given_state(args, "show")
     if task is None:
         d = describe(state)
@@ -186,6 +185,7 @@ def add_knots(sub) -> None:
 
 
 def cmd_knots(args) -> int:
+    from ..resources import bundled_knots
     rows = []
     for name in bundled_knots():
         t = load(name)

@@ -8,6 +8,7 @@ import os
 from ..errors import KnotaspInputError
 from ..model.state import State
 from ..output import atomic_write
+from . import DPI
 from .layout import Geometry, geometry
 
 ROPE = "#1f2a44"
@@ -157,10 +158,6 @@ class _LabelPlacer:
                 best, score = q, s
         self.taken.append(best)
         return tuple(best)
-
-
-#: the resolution of a PNG picture, dots per inch, unless asked for another
-DPI = 100
 
 
 def save(fig, out, fmt: str | None = None, dpi: int = DPI) -> None:
