@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def run(cwd: Path, argv: list[str]) -> tuple[float, float, bytes]:
-    """One whole process: wall seconds, peak MiB, stdout."""
+    """One whole process: wall seconds, peak MiB, stdout (a failure stops the bench)."""
     env = {**os.environ, "PYTHONPATH": str(cwd)}
     with tempfile.TemporaryFile() as out:
         t0 = time.perf_counter()
@@ -36,6 +36,8 @@ def run(cwd: Path, argv: list[str]) -> tuple[float, float, bytes]:
         _, status, usage = os.wait4(p.pid, 0)
         wall = time.perf_counter() - t0
         p.returncode = os.waitstatus_to_exitcode(status)
+        if p.returncode != 0:
+            sys.exit(f"knotasp {' '.join(argv)} exited with {p.returncode} in {cwd}")
         out.seek(0)
         return wall, usage.ru_maxrss / 1024, out.read()
 
@@ -49,9 +51,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("baseline", help="the commit to compare with")
     ap.add_argument("-n", type=int, default=15, help="paired runs (default 15)")
-    ap.add_argument("argv", nargs=argparse.REMAINDER, help="-- then knotasp's arguments")
-    a = ap.parse_args()
-    argv = a.argv[1:] if a.argv[:1] == ["--"] else a.argv
+    ap.add_argument("argv", nargs="*", metavar="-- ARG", help="knotasp's arguments, after --")
+    own, argv = (sys.argv[1:], []) if "--" not in sys.argv else (
+        sys.argv[1:sys.argv.index("--")], sys.argv[sys.argv.index("--") + 1:])
+    a = ap.parse_args(own)
+    if not argv:
+        ap.error("give knotasp's arguments after --")
     with tempfile.TemporaryDirectory() as tmp:
         base = Path(tmp) / "base"
         subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-q", str(base),

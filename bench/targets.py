@@ -35,8 +35,14 @@ sys.path.insert(0, str(HERE.parent))
 PLAN = """
 import json, sys
 from knotasp import load, parse
-from knotasp.rules.encoding import Encoding, KINDS
-from knotasp.search.planner import plan
+try:
+    from knotasp.rules.encoding import Encoding, KINDS
+except ImportError:  # a baseline from before the stage packages
+    from knotasp.encoding import Encoding, KINDS
+try:
+    from knotasp.search.planner import plan
+except ImportError:  # a baseline from before the stage packages
+    from knotasp.planner import plan
 sys.setrecursionlimit(10000)
 a = json.loads(sys.argv[1])
 ini = parse(a["initial"]) if a["initial"].startswith("E_l") else load(a["initial"]).initial
@@ -49,7 +55,10 @@ print(json.dumps({"N_t": r.horizon}))
 
 SOLVE = """
 import json, sys
-from knotasp.search.planner import solve
+try:
+    from knotasp.search.planner import solve
+except ImportError:  # a baseline from before the stage packages
+    from knotasp.planner import solve
 a = json.loads(sys.argv[1])
 r = solve(a["name"], rank_time=None)
 print(json.dumps({"N_t": r.horizon}))
@@ -58,11 +67,17 @@ print(json.dumps({"N_t": r.horizon}))
 NETWORK = """
 import json, sys
 from knotasp import load
-from knotasp.rules.encoding import Encoding, KINDS
+try:
+    from knotasp.rules.encoding import Encoding, KINDS
+except ImportError:  # a baseline from before the stage packages
+    from knotasp.encoding import Encoding, KINDS
 try:
     from knotasp.search.networks import network
-except ImportError:  # the module's name before commit 6f9b4d7
-    from knotasp.network import network
+except ImportError:  # before the stage packages, and before commit 6f9b4d7
+    try:
+        from knotasp.networks import network
+    except ImportError:
+        from knotasp.network import network
 a = json.loads(sys.argv[1])
 t = load(a["name"])
 kinds = KINDS if a["ops"] == "all" else tuple(a["ops"].split(","))
@@ -75,8 +90,14 @@ BFS = """
 import json, sys
 import networkx as nx
 from knotasp import parse
-from knotasp.rules.encoding import Encoding
-from knotasp.search.networks import network
+try:
+    from knotasp.rules.encoding import Encoding
+except ImportError:  # a baseline from before the stage packages
+    from knotasp.encoding import Encoding
+try:
+    from knotasp.search.networks import network
+except ImportError:  # a baseline from before the stage packages
+    from knotasp.networks import network
 a = json.loads(sys.argv[1])
 s, goal = parse(a["initial"]), parse(a["goal"])
 g = network(s, Encoding(tuple(a["ops"].split(","))), max_crossings=s.n)
