@@ -17,7 +17,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "knotasp"
 #: import its own floor's modules and any floor below
 FLOORS = [
     {"errors", "limits", "words", "output", "resources"},   # the ground floor
-    {"model"}, {"drawing"}, {"rules"}, {"manipulation"}, {"search"}, {"check"},
+    {"model"}, {"drawing"}, {"rules"}, {"manipulation"}, {"sim"}, {"search"}, {"check"},
     {"explanation"}, {"cli"},
     {"__init__", "__main__", "launch"},                      # the API and the program
 ]

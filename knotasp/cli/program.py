@@ -16,14 +16,14 @@ import sys
 
 from .. import __version__
 from ..errors import KnotaspError, KnotaspInputError
-from . import check, explain, network, pictures, solve, states
+from . import check, explain, network, pictures, simulate, solve, states
 from .common import emit_json
 
 #: the commands, in the order ``knotasp --help`` lists them
 COMMANDS = (states.add_show, states.add_convert, explain.add_explain, explain.add_ground,
             states.add_identify, pictures.add_draw, pictures.add_draw_plan,
             pictures.add_from_curve, network.add_network, solve.add_solve,
-            check.add_check_plan, states.add_knots)
+            check.add_check_plan, simulate.add_simulate, states.add_knots)
 
 
 class _Version(argparse.Action):

@@ -245,6 +245,14 @@ def state_from_curve(points, source: str | None = None, direction=(0, 0, 1)) -> 
     consecutive points one above the other in the view (a vertical step), are no
     segment of the projection: they are passed over, and the heights on either side
     are kept."""
+    return read_curve(points, source, direction)[0]
+
+
+def read_curve(points, source: str | None = None, direction=(0, 0, 1)
+               ) -> tuple[State, list[float]]:
+    """:func:`state_from_curve`, and where each passage of the state lies on the
+    curve, in walk order: the index of the point it follows plus the fraction of the
+    way to the next point (passage k of the state is at position k of the list)."""
     np = numpy_module()
     src = source or "<curve>"
     p = np.asarray(points, dtype=float)
@@ -331,7 +339,8 @@ def state_from_curve(points, source: str | None = None, direction=(0, 0, 1)) -> 
         o, u = d[over], d[under]
         knot_sign = 1 if o[0] * u[1] - o[1] * u[0] > 0 else -1
         sign = next(g for g, k in KNOT_SIGN.items() if k == knot_sign)
-        passages.append((si + ti_, n, sign, "a" if i_above else "b"))
-        passages.append((sj + tj_, n, sign, "b" if i_above else "a"))
+        passages.append((int(keep[si]) + ti_, n, sign, "a" if i_above else "b"))
+        passages.append((int(keep[sj]) + tj_, n, sign, "b" if i_above else "a"))
     passages.sort()
-    return State(tuple(Passage(c + 1, g, layer) for _, c, g, layer in passages)).renumbered()
+    state = State(tuple(Passage(c + 1, g, layer) for _, c, g, layer in passages))
+    return state.renumbered(), [float(where) for where, _, _, _ in passages]

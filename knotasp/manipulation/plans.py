@@ -45,6 +45,12 @@ class Grasp:
         return {"segment": self.segment, "motion": self.motion,
                 "realizability": self.realizability, "new": self.new}
 
+    @classmethod
+    def from_json(cls, d: dict) -> "Grasp":
+        """The grasp :meth:`to_json` wrote."""
+        return cls(d["segment"], d.get("motion"), d.get("realizability"),
+                   bool(d.get("new", False)))
+
 
 @dataclass(frozen=True)
 class Step:
@@ -87,6 +93,14 @@ class Step:
                 "region": [{"role": r, "segment": g} for r, g in self.region],
                 "grasps": [g.to_json() for g in self.grasps],
                 "N_m": self.N_m, "realizability": self.realizability}
+
+    @classmethod
+    def from_json(cls, d: dict) -> "Step":
+        """The step :meth:`to_json` wrote (``solve --format json``'s steps)."""
+        return cls(d["operation"], d.get("type", ""), d.get("kind", ""),
+                   tuple(d.get("alternatives", ())),
+                   tuple((r["role"], r["segment"]) for r in d.get("region", ())),
+                   tuple(Grasp.from_json(g) for g in d.get("grasps", ())))
 
 
 @dataclass

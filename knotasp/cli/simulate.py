@@ -1,0 +1,118 @@
+"""The ``simulate`` command: a plan executed on a physical rope (the sim extra)."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from ..errors import KnotaspInputError
+from ..words import count
+from . import progress
+from .common import (PLAN_NUMBER, add_format, emit_json, load, number, output_path)
+
+
+def add_simulate(sub) -> None:
+    sp = sub.add_parser("simulate", help="execute a plan on a physical rope and check each step",
+                        description="Execute a plan on a physical rope (MuJoCo's cable: "
+                                    "bending, twisting and self-contact, on a table) and "
+                                    "read the rope's shape back after each step: the step "
+                                    "is reached when the rope's crossing state is the "
+                                    "plan's next state.  Without PLAN.json, the plan solve "
+                                    "finds.  Exit status 0 when every step is reached, 1 "
+                                    "when one is not (the run stops there), 2 for bad "
+                                    "input.  Needs the sim extra (pip install "
+                                    "'knotasp[sim]'); docs/simulation.md.")
+    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    sp.add_argument("plan_file", metavar="PLAN.json", nargs="?",
+                    help="the plan (solve --format json); default: the plan solve finds")
+    sp.add_argument("--plan", type=PLAN_NUMBER, default=1, metavar="N",
+                    help="which plan of the file (default: 1)")
+    sp.add_argument("-o", "--output", metavar="RUN.json",
+                    help="write the run: per step the planned and reached states, each "
+                         "hand's grasp point and trajectory (the waypoints), the largest "
+                         "tension and the rope's curve")
+    sp.add_argument("--seed", type=number(int, 0, 2 ** 31 - 1), default=0, metavar="S",
+                    help="perturb the initial rope by this seed (0: as drawn; default: 0)")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    add_format(sp)
+    sp.set_defaults(func=cmd_simulate)
+
+
+def _plan_of(args, task):
+    """The states and steps to execute: the plan file's N-th plan, checked against the
+    task, or the plan solve finds."""
+    from ..manipulation.plans import Step
+    from ..model.notation import parse
+    if args.plan_file is None:
+        from ..search.planner import solve
+        best = solve(task).plans[0]
+        return best.states, best.steps
+    from ..check.validate import check_plan, load_plans
+    from .pictures import _read_plan_file
+    plans = load_plans(_read_plan_file(args.plan_file), args.plan_file)
+    if not 1 <= args.plan <= len(plans):
+        raise KnotaspInputError(f"--plan {args.plan}: the file holds "
+                                f"{count(len(plans), 'plan')}", kind="usage",
+                                source=args.plan_file)
+    doc = plans[args.plan - 1]
+    if doc.states is None or doc.steps is None or any(
+            not isinstance(st, dict) or not st.get("grasps") or "region" not in st
+            for st in doc.steps):
+        raise KnotaspInputError('a plan to simulate needs its "states" and each step\'s '
+                                '"region" and "grasps", as knotasp solve --format json '
+                                "writes them", kind="bad-plan", source=args.plan_file)
+    verdict = check_plan(task, doc.operations, doc.states, source=args.plan_file,
+                         grasps=doc.grasps)
+    if not verdict.valid:
+        raise KnotaspInputError(f"the plan is not a plan of {task.name}: {verdict.message}",
+                                kind="bad-plan", source=args.plan_file)
+    return ([parse(s, source=args.plan_file) for s in doc.states],
+            [Step.from_json(st) for st in doc.steps])
+
+
+def cmd_simulate(args) -> int:
+    from ..sim import available
+    if not available():
+        raise KnotaspInputError("simulate needs the sim extra: pip install 'knotasp[sim]'",
+                                kind="missing-extra")
+    from ..sim.run import simulate
+    if args.output:
+        output_path(args.output, "-o", (".json",))
+    task = load(args.file)
+    states, steps = _plan_of(args, task)
+    tell = progress.reporter(not args.quiet,
+                             lambda i, n, op: f"step {i + 1} of {n}: {op}")
+    run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell)
+    progress.clear(args)
+    doc = {"file": task.path, **run.to_json()}
+    if args.output:
+        from ..output import atomic_write
+        with atomic_write(args.output) as f:
+            f.write(json.dumps(doc) + "\n")
+    if args.format == "json":
+        emit_json(doc)
+    else:
+        _print_run(task, run, len(steps))
+    return 0 if run.reached and len(run.steps) == len(steps) else 1
+
+
+def _print_run(task, run, planned: int) -> None:
+    print(f"{task.name} ({task.path}): {count(planned, 'step')} on a rope of "
+          f"{_rope_length(run):.2f} m")
+    print(f"  S1  {run.initial.notation()}  (the rope as drawn, settled)")
+    for s in run.steps:
+        grasps = ", ".join(f"{h.motion or 'hold'} of {h.segment}" for h in s.hands)
+        print(f"        {s.operation}: {grasps}   (max tension {s.tension:.2f} N)")
+        if s.ok:
+            print(f"  S{s.index + 1}  {s.reached.notation()}  reached")
+        else:
+            print(f"  S{s.index + 1}  {s.planned.notation()}  NOT reached: {s.reason}")
+    done = sum(s.ok for s in run.steps)
+    print(f"{done} of {count(planned, 'step')} reached" if done < planned
+          else "every step reached")
+    sys.stdout.flush()
+
+
+def _rope_length(run) -> float:
+    from ..sim.shape import Shape
+    return Shape.of(run.initial_curve).length

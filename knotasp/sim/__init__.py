@@ -1,0 +1,18 @@
+"""A physical rope that executes plans, the floor above the plans: a discrete elastic
+rod on MuJoCo's cable (:mod:`.rope`), hands that grasp it and move by the plan's unit
+motions (:mod:`.motion`), and each step checked by reading the rope's shape back as a
+crossing state (:mod:`.run`).  Needs the ``sim`` extra (docs/simulation.md).
+"""
+
+#: the MuJoCo release the rope is written for: its ``<composite type="cable">`` with the
+#: ``mujoco.elasticity.cable`` plugin (MuJoCo 4 rejects ``<composite>``)
+MUJOCO_VERSION = "3.17.0"
+
+
+def available() -> bool:
+    """Whether the sim extra is installed."""
+    try:
+        import mujoco  # noqa: F401
+    except ImportError:
+        return False
+    return True

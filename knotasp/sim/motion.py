@@ -1,0 +1,274 @@
+"""From a step's grasps and unit motions to each hand's trajectory in space.
+
+Every hand takes its segment at the middle of the segment's arc length on the
+physical rope.  A hand that holds (``hold L_x``) stays where it took the rope.  A
+moving hand follows the rule of its operation type and its role in the operation's
+crossing region, computed from the rope's current shape (:class:`~.shape.Shape`); the
+rules are listed in docs/simulation.md.  The frame of a grasp point: ``t`` the rope's
+tangent in the table's plane (from E_l towards E_r), ``z`` up, ``n = z x t``.  Signs
+as in docs/criteria.md: ``T_c+`` along ``t``; ``T_p+`` towards the other part of the
+crossing region; a rotation ``+`` is a left-handed turn about its axis (a right-handed
+turn by a negative angle).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..model.state import State
+from .shape import Shape
+
+#: the speed of a hand (m/s)
+SPEED = 0.15
+#: how far past its target a hand carries a strand (m)
+MARGIN = 0.03
+#: how much of the loop (RO_I) or the tail (RO_IV) a pull takes out, in its length
+PULL = 1.0
+
+
+@dataclass
+class HandPath:
+    """One hand during one step: where it takes the rope and the poses it goes
+    through, ``(time, position, quaternion)`` from the start of the step."""
+
+    segment: str
+    motion: str | None
+    #: arc length of the grasp point, and the point itself
+    s: float
+    point: np.ndarray
+    poses: list[tuple[float, np.ndarray, np.ndarray]] = field(default_factory=list)
+
+    @property
+    def duration(self) -> float:
+        return self.poses[-1][0] if self.poses else 0.0
+
+    def pose(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """The pose at time ``t``: positions interpolated, rotations slerped."""
+        times = [p[0] for p in self.poses]
+        if t <= times[0]:
+            return self.poses[0][1], self.poses[0][2]
+        if t >= times[-1]:
+            return self.poses[-1][1], self.poses[-1][2]
+        k = int(np.searchsorted(times, t)) - 1
+        (t0, p0, q0), (t1, p1, q1) = self.poses[k], self.poses[k + 1]
+        u = (t - t0) / (t1 - t0) if t1 > t0 else 1.0
+        return p0 + u * (p1 - p0), slerp(q0, q1, u)
+
+    def to_json(self) -> dict:
+        return {"segment": self.segment, "motion": self.motion, "arc_length": round(self.s, 5),
+                "grasp_point": [round(float(x), 5) for x in self.point],
+                "poses": [{"t": round(t, 4), "position": [round(float(x), 5) for x in p],
+                           "quaternion": [round(float(x), 6) for x in q]}
+                          for t, p, q in self.poses]}
+
+
+# -- rotations ------------------------------------------------------------------------
+def axis_angle(axis, angle: float) -> np.ndarray:
+    a = np.asarray(axis, dtype=float)
+    a = a / np.linalg.norm(a)
+    return np.r_[np.cos(angle / 2), np.sin(angle / 2) * a]
+
+
+def qmul(a, b) -> np.ndarray:
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+
+
+def rotate(q, v) -> np.ndarray:
+    """The vector ``v`` turned by the unit quaternion ``q``."""
+    qv = np.r_[0.0, v]
+    return qmul(qmul(q, qv), q * np.array([1, -1, -1, -1]))[1:]
+
+
+def slerp(q0, q1, u: float) -> np.ndarray:
+    d = float(np.dot(q0, q1))
+    if d < 0:
+        q1, d = -q1, -d
+    if d > 0.9995:
+        q = q0 + u * (q1 - q0)
+        return q / np.linalg.norm(q)
+    th = np.arccos(d)
+    return (np.sin((1 - u) * th) * q0 + np.sin(u * th) * q1) / np.sin(th)
+
+
+def turn(sign: str) -> float:
+    """The angle of a half turn ``+`` (left-handed: negative) or ``-``."""
+    return -np.pi if sign == "+" else np.pi
+
+
+# -- the rules ------------------------------------------------------------------------
+@dataclass
+class Context:
+    """What a rule sees: the rope now, the planned states and the step."""
+
+    shape: Shape
+    before: State
+    after: State
+    step: object
+    radius: float
+
+    def role(self, segment: str) -> str | None:
+        return next((r for r, g in self.step.region if g == segment), None)
+
+    def index(self, segment: str) -> int:
+        return self.before.segments().index(segment)
+
+    def interval(self, segment: str) -> tuple[float, float]:
+        return self.shape.segment(self.index(segment))
+
+    def crossings(self) -> list[int]:
+        """The crossings of the operation (those named in its printed name)."""
+        import re
+        return [int(c) for c in re.findall(r"C(\d+)", self.step.operation)]
+
+    def centre(self, segment: str) -> np.ndarray:
+        lo, hi = self.interval(segment)
+        return self.shape.at((lo + hi) / 2)
+
+    def others(self, segment: str) -> list[str]:
+        return [g for _, g in self.step.region if g != segment]
+
+
+def grasp_point(ctx: Context, segment: str) -> float:
+    """The documented rule: the middle of the segment's arc length."""
+    lo, hi = ctx.interval(segment)
+    return (lo + hi) / 2
+
+
+def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
+    """The trajectory of one hand: the rule of its unit motion, with the distances and
+    targets of its operation type and role (docs/simulation.md, "Motion rules")."""
+    s = grasp_point(ctx, segment)
+    p0 = ctx.shape.at(s)
+    hp = HandPath(segment, motion, s, p0, [(0.0, p0, q0)])
+    if motion is None:
+        return hp
+    kind, sign = motion[:3], motion[3]
+    t, z = ctx.shape.tangent(s), np.array([0.0, 0.0, 1.0])
+    lift = np.array([0.0, 0.0, 3 * ctx.radius])
+    role = ctx.role(segment) or ""
+    if kind == "T_c":
+        way = t if sign == "+" else -t
+        _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
+    elif kind == "T_p":
+        target = _other_part(ctx, segment, p0)
+        toward = target - p0
+        toward[2] = 0.0
+        dist = float(np.linalg.norm(toward))
+        toward = toward / dist if dist > 0 else np.cross(z, t)
+        if sign == "+":   # towards the other part and across it, to as far beyond
+            end = p0 + (2 * dist + MARGIN) * toward
+        else:             # away from it
+            end = p0 - (dist + MARGIN) * toward
+        high = lift * (2 if _over(ctx, segment) else 0.5)
+        _go(hp, [p0 + high, end + high, end], q0)
+    elif kind == "R_c":
+        # a full turn of torsion, towards the region's side of the hand, while the hand
+        # draws back along the axis as much as a pull would: a twist alone runs off a
+        # free end
+        away = _away_from_region(ctx, segment, s, t)
+        angle = 2 * turn(sign) * (1 if np.dot(away, t) > 0 else -1)
+        d = _pull_distance(ctx, segment)
+        q1 = qmul(axis_angle(t, angle), q0)
+        _go(hp, [p0 + lift], q0)
+        _turn(hp, p0 + lift, q0, q1, seconds=2.0, towards=p0 + lift + d * away, turns=16)
+    elif kind == "R_p":
+        axis = _other_part(ctx, segment, p0) - p0
+        axis[2] = 0.0
+        if np.linalg.norm(axis) == 0:
+            axis = np.cross(z, t)
+        lo, hi = ctx.interval(segment)
+        up = p0 + np.array([0.0, 0.0, max(0.25 * (hi - lo), 3 * ctx.radius)])
+        q1 = qmul(axis_angle(axis, turn(sign)), q0)
+        _go(hp, [up], q0)
+        _turn(hp, up, q0, q1)
+        _go(hp, [p0 + lift], q1)
+    return hp
+
+
+def _go(hp: HandPath, points, q) -> None:
+    t, p = hp.poses[-1][0], hp.poses[-1][1]
+    for x in points:
+        t += max(float(np.linalg.norm(x - p)) / SPEED, 0.05)
+        hp.poses.append((t, np.asarray(x, dtype=float), q))
+        p = x
+
+
+def _turn(hp: HandPath, at, q0, q1, seconds: float = 1.0, towards=None, turns: int = 8
+          ) -> None:
+    """Turn from ``q0`` to ``q1`` (the shorter way, so at most a half turn per
+    piece: ``turns`` pieces), moving from ``at`` to ``towards`` meanwhile."""
+    t = hp.poses[-1][0]
+    at = np.asarray(at, dtype=float)
+    end = at if towards is None else np.asarray(towards, dtype=float)
+    # the rotation q1 q0^-1 as an axis and an angle, cut into pieces
+    rel = qmul(q1, q0 * np.array([1, -1, -1, -1]))
+    angle = 2 * np.arctan2(np.linalg.norm(rel[1:]), rel[0])
+    axis = rel[1:] / (np.linalg.norm(rel[1:]) or 1.0)
+    for k in range(1, turns + 1):
+        u = k / turns
+        hp.poses.append((t + seconds * u, at + u * (end - at),
+                         qmul(axis_angle(axis, u * angle), q0)))
+
+
+def _away_from_region(ctx: Context, segment: str, s: float, t) -> np.ndarray:
+    """The tangent direction that leads away from the operation's region."""
+    lo = min(ctx.interval(g)[0] for _, g in ctx.step.region)
+    hi = max(ctx.interval(g)[1] for _, g in ctx.step.region)
+    a, b = ctx.interval(segment)
+    return t if (a + b) / 2 - lo >= hi - (a + b) / 2 else -t
+
+
+def _over(ctx: Context, segment: str) -> bool:
+    """Whether the segment passes above at its crossings (it is carried over)."""
+    k = ctx.index(segment)
+    ps = ctx.before.passages
+    layers = [ps[i].layer for i in (k - 1, k) if 0 <= i < len(ps)]
+    return "a" in layers
+
+
+#: for a side of a bigon (RO_II), the side it moves across
+ACROSS = {"upper": "lower", "lower": "upper"}
+
+
+def _other_part(ctx: Context, segment: str, p0) -> np.ndarray:
+    """What ``T_p`` moves towards and what ``R_p`` turns about: for a side of a bigon,
+    the other side's middle; for a strand of a triangle (AO_III), the crossing of the
+    other two; otherwise the operation's crossing nearest the grasp."""
+    role = ctx.role(segment)
+    by_role = {r: g for r, g in ctx.step.region}
+    if role in ACROSS and ACROSS[role] in by_role:
+        return ctx.centre(by_role[ACROSS[role]])
+    if ctx.step.type == "III":
+        return _opposite_crossing(ctx, segment, p0)
+    xs = [ctx.shape.crossing(ctx.before, c) for c in ctx.crossings()]
+    if not xs:
+        return np.mean([ctx.centre(g) for g in ctx.others(segment)], axis=0)
+    return min(xs, key=lambda x: float(np.linalg.norm((x - p0)[:2])))
+
+
+def _opposite_crossing(ctx: Context, segment: str, p0) -> np.ndarray:
+    """The crossing of a triangle (AO_III) that ``segment`` does not pass."""
+    k = ctx.index(segment)
+    ps = ctx.before.passages
+    mine = {ps[i].crossing for i in (k - 1, k) if 0 <= i < len(ps)}
+    rest = [c for c in ctx.crossings() if c not in mine]
+    xs = [ctx.shape.crossing(ctx.before, c) for c in rest or ctx.crossings()]
+    return min(xs, key=lambda x: float(np.linalg.norm((x - p0)[:2])))
+
+
+def _pull_distance(ctx: Context, segment: str) -> float:
+    """How far a pull along the axis goes: as much rope as the operation must take out
+    of its region (RO_I's loop, RO_IV's tail, RO_II's lower side), times
+    :data:`PULL`, and a margin."""
+    by_role = {r: g for r, g in ctx.step.region}
+    inner = next((by_role[r] for r in ("loop", "tail", "lower", "upper") if r in by_role),
+                 None)
+    if inner is None:
+        return 0.1 + MARGIN
+    a, b = ctx.interval(inner)
+    return (b - a) * PULL + MARGIN

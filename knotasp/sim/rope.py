@@ -1,0 +1,238 @@
+"""The physical rope: MuJoCo's cable, a discrete elastic rod with bending and twisting
+stiffness, lying on a table with gravity, friction and self-contact, held by fixtures
+and by hands.
+
+The rope is built from a state's drawing (:func:`knotasp.drawing.layout.geometry`):
+the curve is scaled to metres (:attr:`RopeParameters.scale`), resampled into bodies of
+about :attr:`RopeParameters.segment` metres, and laid just above the table, the under
+strand of each crossing on the table and the over strand raised by a diameter, so that
+it settles with every crossing as drawn.  A fixed end is held by the world: ``E_l`` is
+the cable's first body, built without a joint, and ``E_r`` is welded to the world.  A
+hand is a mocap body; grasping welds it to the rope's body nearest the grasp point
+(MuJoCo's ``weld`` equality, added and compiled in place with ``MjSpec.recompile``, so
+the rope keeps its state), and letting go removes the weld.
+
+Contact: every capsule collides with the table and with every capsule of the rope but
+its two neighbours (MuJoCo filters a body's contact with its parent), so a strand
+cannot be pushed through another.  The cable plugin's stiffness is in pascal: Young's
+modulus for bending, the shear modulus for twisting (docs/simulation.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import KnotaspError
+
+
+class SimulationFault(KnotaspError):
+    """The simulation itself failed (positions that are not finite, or a rope that
+    passed through itself): not a result about the plan, but a fault of the model,
+    named by the step."""
+
+
+@dataclass(frozen=True)
+class RopeParameters:
+    """The rope model's parameters, in SI units (docs/simulation.md)."""
+
+    #: metres per unit of the drawing (a drawing fits a box of 1 x 1)
+    scale: float = 0.2
+    #: the rope's radius (m)
+    radius: float = 0.003
+    #: the length of one body of the cable (m), about
+    segment: float = 0.02
+    #: Young's modulus (Pa): bending stiffness E * pi r^4 / 4
+    bend: float = 1e6
+    #: shear modulus (Pa): twisting stiffness G * pi r^4 / 2
+    twist: float = 2e6
+    #: the rope's density (kg/m^3)
+    density: float = 1100.0
+    #: damping of every joint of the cable (N m s / rad)
+    damping: float = 0.002
+    #: sliding friction of the rope on the table and on itself
+    friction: float = 0.6
+    #: the time step of the integrator (s)
+    timestep: float = 0.002
+
+    @property
+    def bending_stiffness(self) -> float:
+        """EI (N m^2)."""
+        return self.bend * np.pi * self.radius ** 4 / 4
+
+    @property
+    def twisting_stiffness(self) -> float:
+        """GJ (N m^2)."""
+        return self.twist * np.pi * self.radius ** 4 / 2
+
+
+def laid_out(points, params: RopeParameters):
+    """The drawing's curve as the rope's vertices in metres: resampled every
+    ``params.segment`` of arc length, its heights mapped from the drawing's -1 (under)
+    .. 1 (over) to one radius .. three radii above the table."""
+    p = np.asarray(points, dtype=float)
+    xy = p[:, :2] * params.scale
+    arc = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(xy, axis=0), axis=1))]
+    n = max(8, int(round(arc[-1] / params.segment)) + 1)
+    s = np.linspace(0.0, arc[-1], n)
+    out = np.column_stack([np.interp(s, arc, xy[:, 0]), np.interp(s, arc, xy[:, 1]),
+                           np.interp(s, arc, p[:, 2])])
+    out[:, :2] -= out[:, :2].mean(axis=0)
+    out[:, 2] = params.radius * (2.05 + 1.05 * np.clip(out[:, 2], -1.0, 1.0))
+    return out
+
+
+def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
+    """The MJCF of the table, the cable through ``vertices``, its fixtures and
+    ``hands`` mocap bodies (their welds are added when they grasp)."""
+    verts = " ".join(f"{x:.6f}" for x in np.asarray(vertices).ravel())
+    r = params.radius
+    hand_bodies = "\n".join(
+        f'    <body name="hand{k}" mocap="true" pos="0 0 -1">'
+        f'<geom type="sphere" size="{2.5 * r:g}" contype="0" conaffinity="0" '
+        f'rgba=".1 .4 .9 .6"/></body>' for k in range(hands))
+    fix_right = ('<weld name="fixed_right" body1="rB_last"/>' if "right" in fixed else "")
+    return f"""<mujoco model="knotasp rope">
+  <extension><plugin plugin="mujoco.elasticity.cable"/></extension>
+  <compiler autolimits="true"/>
+  <option timestep="{params.timestep:g}" integrator="implicitfast" gravity="0 0 -9.81"
+          jacobian="dense"/>
+  <size memory="64M"/>
+  <worldbody>
+    <geom name="table" type="plane" size="5 5 .1" friction="{params.friction:g} .005 .0001"
+          rgba=".92 .92 .9 1"/>
+    <composite prefix="r" type="cable" vertex="{verts}"
+               initial="{'none' if 'left' in fixed else 'free'}">
+      <plugin plugin="mujoco.elasticity.cable">
+        <config key="twist" value="{params.twist:g}"/>
+        <config key="bend" value="{params.bend:g}"/>
+        <config key="vmax" value="0"/>
+      </plugin>
+      <joint kind="main" damping="{params.damping:g}" armature="1e-6"/>
+      <geom type="capsule" size="{r:g}" density="{params.density:g}" condim="3"
+            friction="{params.friction:g} .005 .0001" rgba=".8 .25 .1 1"/>
+    </composite>
+{hand_bodies}
+  </worldbody>
+  <equality>{fix_right}</equality>
+</mujoco>"""
+
+
+class Rope:
+    """A rope in MuJoCo: built from a drawing, stepped, grasped and read back."""
+
+    def __init__(self, points, fixed=(), hands: int = 2,
+                 params: RopeParameters = RopeParameters()):
+        import mujoco
+        self.mujoco = mujoco
+        self.params = params
+        self.fixed = tuple(fixed)
+        self.vertices = laid_out(points, params)
+        self.spec = mujoco.MjSpec.from_string(mjcf(self.vertices, self.fixed, hands, params))
+        self.model = self.spec.compile()
+        self.data = mujoco.MjData(self.model)
+        names = [self.model.body(i).name for i in range(self.model.nbody)]
+        self.bodies = [i for i, name in enumerate(names) if name.startswith("rB")]
+        self.hands = [self.model.body(f"hand{k}").mocapid[0] for k in range(hands)]
+        #: the body each hand holds (None: free)
+        self.held: list[int | None] = [None] * hands
+        self.seglen = np.linalg.norm(np.diff(self.vertices, axis=0), axis=1)
+        self.tension = 0.0
+        mujoco.mj_forward(self.model, self.data)
+
+    # -- reading the rope -----------------------------------------------------------
+    def curve(self) -> np.ndarray:
+        """The rope's centre line, from E_l to E_r: every body's origin and the far
+        end of the last capsule."""
+        d, last = self.data, self.bodies[-1]
+        tip = d.xpos[last] + d.xmat[last].reshape(3, 3)[:, 0] * self.seglen[-1]
+        return np.vstack([d.xpos[self.bodies], tip])
+
+    def arc_lengths(self) -> np.ndarray:
+        """The arc length at every point of :meth:`curve`."""
+        c = self.curve()
+        return np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(c, axis=0), axis=1))]
+
+    def check_finite(self, where: str) -> None:
+        if not np.isfinite(self.data.qpos).all() or not np.isfinite(self.data.qvel).all():
+            raise SimulationFault(f"{where}: the simulation blew up (positions that are "
+                                  "not finite)")
+
+    # -- time -----------------------------------------------------------------------
+    def step(self, n: int = 1) -> None:
+        m, d = self.model, self.data
+        for _ in range(n):
+            self.mujoco.mj_step(m, d)
+        self.tension = max(self.tension, self.hand_force())
+
+    def settle(self, seconds: float = 1.0, speed: float = 2e-3, where: str = "settling"
+               ) -> None:
+        """Step until the rope is still (every body slower than ``speed`` m/s, checked
+        every 0.05 s) or ``seconds`` have gone by."""
+        every = max(1, int(round(0.05 / self.params.timestep)))
+        for _ in range(max(1, int(seconds / (every * self.params.timestep)))):
+            self.step(every)
+            self.check_finite(where)
+            v = self.data.cvel[self.bodies][:, 3:]
+            if float(np.abs(v).max()) < speed:
+                return
+
+    # -- hands ----------------------------------------------------------------------
+    def body_at(self, s: float) -> int:
+        """The index (0 = first) of the body nearest arc length ``s``."""
+        return int(np.argmin(np.abs(self.arc_lengths()[:-1] - s)))
+
+    def grasp(self, hand: int, body: int) -> None:
+        """Hand ``hand`` takes body ``body`` (an index along the rope) where it is."""
+        if self.held[hand] is not None:
+            self.release(hand)
+        b = self.bodies[body]
+        mid = self.hands[hand]
+        self.data.mocap_pos[mid] = self.data.xpos[b]
+        self.data.mocap_quat[mid] = self.data.xquat[b]
+        self.spec.add_equality(name=f"grip{hand}", type=self.mujoco.mjtEq.mjEQ_WELD,
+                               objtype=self.mujoco.mjtObj.mjOBJ_BODY,
+                               name1=f"hand{hand}", name2=self.model.body(b).name)
+        self.held[hand] = body
+        self._recompile()
+
+    def release(self, hand: int) -> None:
+        if self.held[hand] is None:
+            return
+        self.spec.delete(self.spec.equality(f"grip{hand}"))
+        self.held[hand] = None
+        self._recompile()
+
+    def _recompile(self) -> None:
+        self.model, self.data = self.spec.recompile(self.model, self.data)
+        # each grip holds its body exactly where the hand is: the hand was put at the
+        # body's pose, so the relative pose is the identity
+        for k, body in enumerate(self.held):
+            if body is None:
+                continue
+            i = self.mujoco.mj_name2id(self.model, self.mujoco.mjtObj.mjOBJ_EQUALITY,
+                                       f"grip{k}")
+            self.model.eq_data[i][:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
+        self.mujoco.mj_forward(self.model, self.data)
+
+    def hand_pose(self, hand: int) -> tuple[np.ndarray, np.ndarray]:
+        mid = self.hands[hand]
+        return self.data.mocap_pos[mid].copy(), self.data.mocap_quat[mid].copy()
+
+    def set_hand(self, hand: int, pos, quat=None) -> None:
+        mid = self.hands[hand]
+        self.data.mocap_pos[mid] = pos
+        if quat is not None:
+            self.data.mocap_quat[mid] = quat
+
+    def hand_force(self) -> float:
+        """The largest force (N) a hand's grip or a fixture exerts on the rope now."""
+        d, m = self.data, self.model
+        if not m.neq:
+            return 0.0
+        eq = np.flatnonzero(d.efc_type[:d.nefc] == self.mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+        if not len(eq):
+            return 0.0
+        f = d.efc_force[eq]
+        return float(max(np.linalg.norm(f[i:i + 3]) for i in range(0, len(f), 6)))

@@ -1,0 +1,177 @@
+"""A plan executed on the physical rope, step by step, each step checked by reading
+the rope's shape back.
+
+The rope is built from the drawing of the plan's first state and let settle; its
+reading must be that state.  At each step the hands take the step's grasps, follow
+their trajectories (:mod:`.motion`), let go, and the rope settles; the step is
+reached when the reading equals the plan's next state up to renumbering and flip.  A
+step that is not reached ends the run there: a physical failure is a result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..drawing.layout import geometry
+from ..errors import KnotaspInputError
+from ..model.state import State
+from .motion import Context, HandPath, path
+from .rope import Rope, RopeParameters, SimulationFault
+from .shape import Shape
+
+#: seconds the rope may take to come to rest after a step, and at the start
+SETTLE = 2.5
+#: how often a frame of the rope is kept for a movie (s)
+FRAME = 0.1
+
+
+@dataclass
+class StepRecord:
+    """One step as the rope did it."""
+
+    index: int
+    operation: str
+    planned: State
+    reached: State | None
+    ok: bool
+    hands: list[HandPath]
+    #: the largest force (N) a hand or a fixture exerted during the step
+    tension: float
+    #: the rope's centre line after the step (m)
+    curve: np.ndarray
+    #: why the step was not reached, in words
+    reason: str | None = None
+
+    def to_json(self) -> dict:
+        return {"step": self.index, "operation": self.operation,
+                "planned": self.planned.notation(),
+                "reached": self.reached.notation() if self.reached else None,
+                "ok": self.ok, "reason": self.reason,
+                "hands": [h.to_json() for h in self.hands],
+                "max_tension": round(self.tension, 4),
+                "curve": [[round(float(x), 5) for x in p] for p in self.curve]}
+
+
+@dataclass
+class Run:
+    """A simulated plan: the initial rope and each step tried."""
+
+    initial: State
+    initial_curve: np.ndarray
+    steps: list[StepRecord] = field(default_factory=list)
+    params: RopeParameters = RopeParameters()
+    seed: int = 0
+    #: (time, operation, curve, hand positions) every :data:`FRAME` seconds
+    frames: list = field(default_factory=list)
+
+    @property
+    def reached(self) -> bool:
+        return all(s.ok for s in self.steps)
+
+    def to_json(self) -> dict:
+        p = self.params
+        return {"reached": self.reached, "seed": self.seed,
+                "rope": {"length": round(float(Shape.of(self.initial_curve).length), 4),
+                         "radius": p.radius, "bend": p.bend, "twist": p.twist,
+                         "density": p.density, "friction": p.friction,
+                         "timestep": p.timestep, "scale": p.scale},
+                "initial": self.initial.notation(),
+                "initial_curve": [[round(float(x), 5) for x in q] for q in self.initial_curve],
+                "steps": [s.to_json() for s in self.steps]}
+
+
+def simulate(states: list[State], steps: list, fixed=(), *,
+             params: RopeParameters = RopeParameters(), seed: int = 0,
+             progress=None, frames: bool = False) -> Run:
+    """Execute the plan ``states``/``steps`` (:class:`~knotasp.manipulation.plans.Step`
+    with their grasps) on a rope with ``fixed`` ends.  ``progress(i, n, what)`` is
+    called before each step."""
+    if any(not s.grasps for s in steps):
+        raise KnotaspInputError("a plan to simulate needs the grasps of every step, as "
+                                "knotasp solve --format json writes them", kind="bad-plan")
+    hands = max([len(s.grasps) for s in steps] or [1])
+    points = np.asarray(geometry(states[0]).points, dtype=float)
+    if seed:
+        points = points + np.random.default_rng(seed).normal(0.0, 2e-3, points.shape) \
+            * np.array([1.0, 1.0, 0.0])
+    rope = Rope(points, fixed=fixed, hands=hands, params=params)
+    rope.settle(SETTLE, where="the initial rope")
+    run = Run(states[0], rope.curve(), params=params, seed=seed)
+    keep = _recorder(rope, run, "start") if frames else None
+    shape = _read(rope, "the initial rope")
+    if not shape.state.same_as(states[0]):
+        raise SimulationFault(f"the initial rope settled as {shape.state.notation()}, not as "
+                              f"drawn ({states[0].notation()})")
+    for i, step in enumerate(steps):
+        if progress:
+            progress(i, len(steps), step.operation)
+        record = _do_step(rope, shape, states[i], states[i + 1], step, i + 1, keep)
+        run.steps.append(record)
+        if not record.ok:
+            break
+        shape = _read(rope, f"step {i + 1}")
+    return run
+
+
+def _read(rope: Rope, where: str) -> Shape:
+    rope.check_finite(where)
+    return Shape.of(rope.curve())
+
+
+def _recorder(rope: Rope, run: Run, label: str):
+    def keep(operation: str) -> None:
+        hands = [rope.data.mocap_pos[m].copy() for k, m in enumerate(rope.hands)
+                 if rope.held[k] is not None]
+        run.frames.append((float(rope.data.time), operation, rope.curve(), hands))
+    keep(label)
+    return keep
+
+
+def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index: int,
+             keep) -> StepRecord:
+    ctx = Context(shape, before, after, step, rope.params.radius)
+    rope.tension = 0.0
+    paths = []
+    for k, g in enumerate(step.grasps):
+        s = _grasp_s(ctx, g.segment)
+        body = rope.body_at(s)
+        rope.grasp(k, body)
+        q0 = rope.data.xquat[rope.bodies[body]].copy()
+        paths.append(path(ctx, g.segment, g.motion, q0))
+    where = f"step {index} ({step.operation})"
+    duration = max(p.duration for p in paths)
+    dt = rope.params.timestep
+    every = max(1, int(round(FRAME / dt)))
+    for n in range(int(np.ceil(duration / dt)) + 1):
+        t = n * dt
+        for k, p in enumerate(paths):
+            pos, quat = p.pose(t)
+            rope.set_hand(k, pos, quat)
+        rope.step()
+        if n % 50 == 0:
+            rope.check_finite(where)
+        if keep and n % every == 0:
+            keep(step.operation)
+    for k in range(len(paths)):
+        rope.release(k)
+    rope.settle(SETTLE, where=where)
+    if keep:
+        keep(step.operation)
+    rope.check_finite(where)
+    curve = rope.curve()
+    try:
+        reached = Shape.of(curve).state
+    except KnotaspInputError as e:  # a reading that is not a state: not reached
+        return StepRecord(index, step.operation, after, None, False, paths, rope.tension,
+                          curve, f"the rope's shape could not be read: {e.message}")
+    ok = reached.same_as(after)
+    reason = None if ok else (f"the rope reached {reached.notation()} instead")
+    return StepRecord(index, step.operation, after, reached, ok, paths, rope.tension, curve,
+                      reason)
+
+
+def _grasp_s(ctx: Context, segment: str) -> float:
+    from .motion import grasp_point
+    return grasp_point(ctx, segment)
