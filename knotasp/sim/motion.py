@@ -25,7 +25,7 @@ SPEED = 0.15
 #: how far past its target a hand carries a strand (m)
 MARGIN = 0.03
 #: how much of the loop (RO_I) or the tail (RO_IV) a pull takes out, in its length
-PULL = 1.0
+PULL = 2.0
 
 
 @dataclass
@@ -133,9 +133,21 @@ class Context:
         return [g for _, g in self.step.region if g != segment]
 
 
+#: how near its bigon's crossing a neighbour of a bigon's side is taken (m)
+NEAR = 0.03
+
+
 def grasp_point(ctx: Context, segment: str) -> float:
-    """The documented rule: the middle of the segment's arc length."""
+    """Where a hand takes a segment (arc length): the middle of the segment, except a
+    neighbour of a bigon's side (RO_II's ``*_before`` and ``*_after``), which is taken
+    :data:`NEAR` from the bigon's crossing (or at its middle, when that is nearer), so
+    that pulling it pulls the side."""
     lo, hi = ctx.interval(segment)
+    role = ctx.role(segment) or ""
+    if role.endswith("_before"):
+        return max((lo + hi) / 2, hi - NEAR)
+    if role.endswith("_after"):
+        return min((lo + hi) / 2, lo + NEAR)
     return (lo + hi) / 2
 
 
@@ -150,7 +162,6 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
     kind, sign = motion[:3], motion[3]
     t, z = ctx.shape.tangent(s), np.array([0.0, 0.0, 1.0])
     lift = np.array([0.0, 0.0, 3 * ctx.radius])
-    role = ctx.role(segment) or ""
     if kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)

@@ -55,6 +55,8 @@ class RopeParameters:
     friction: float = 0.6
     #: the time step of the integrator (s)
     timestep: float = 0.002
+    #: the rope's pieces collide with each other (off only to show what it prevents)
+    self_contact: bool = True
 
     @property
     def bending_stiffness(self) -> float:
@@ -93,6 +95,10 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
         f'<geom type="sphere" size="{2.5 * r:g}" contype="0" conaffinity="0" '
         f'rgba=".1 .4 .9 .6"/></body>' for k in range(hands))
     fix_right = ('<weld name="fixed_right" body1="rB_last"/>' if "right" in fixed else "")
+    # without self-contact the rope's pieces touch the table only: a contact needs one
+    # side's contype to meet the other's conaffinity
+    table_bits, rope_bits = (("", "") if params.self_contact else
+                             ('contype="1" conaffinity="2"', 'contype="2" conaffinity="1"'))
     return f"""<mujoco model="knotasp rope">
   <extension><plugin plugin="mujoco.elasticity.cable"/></extension>
   <compiler autolimits="true"/>
@@ -101,7 +107,7 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
   <size memory="64M"/>
   <worldbody>
     <geom name="table" type="plane" size="5 5 .1" friction="{params.friction:g} .005 .0001"
-          rgba=".92 .92 .9 1"/>
+          rgba=".92 .92 .9 1" {table_bits}/>
     <composite prefix="r" type="cable" vertex="{verts}"
                initial="{'none' if 'left' in fixed else 'free'}">
       <plugin plugin="mujoco.elasticity.cable">
@@ -111,7 +117,7 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
       </plugin>
       <joint kind="main" damping="{params.damping:g}" armature="1e-6"/>
       <geom type="capsule" size="{r:g}" density="{params.density:g}" condim="3"
-            friction="{params.friction:g} .005 .0001" rgba=".8 .25 .1 1"/>
+            friction="{params.friction:g} .005 .0001" rgba=".8 .25 .1 1" {rope_bits}/>
     </composite>
 {hand_bodies}
   </worldbody>

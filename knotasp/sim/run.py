@@ -47,7 +47,7 @@ class StepRecord:
     def to_json(self) -> dict:
         return {"step": self.index, "operation": self.operation,
                 "planned": self.planned.notation(),
-                "reached": self.reached.notation() if self.reached else None,
+                "reached": self.reached.notation() if self.reached is not None else None,
                 "ok": self.ok, "reason": self.reason,
                 "hands": [h.to_json() for h in self.hands],
                 "max_tension": round(self.tension, 4),

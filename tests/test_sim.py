@@ -1,0 +1,121 @@
+"""The physical rope (knotasp simulate, docs/simulation.md): plans executed on MuJoCo's
+cable and every step read back from the rope's shape."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+import knotasp
+
+mujoco = pytest.importorskip("mujoco")
+
+from knotasp.drawing.layout import geometry  # noqa: E402
+from knotasp.sim.rope import Rope, RopeParameters  # noqa: E402
+from knotasp.sim.run import simulate  # noqa: E402
+from knotasp.sim.shape import Shape  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+LOOP = "E_l-C1+a-C1+b-E_r"
+
+
+def _loop_plans():
+    r = knotasp.plan(knotasp.parse(LOOP), knotasp.parse("E_l-E_r"), plans=5,
+                     method="horizon")
+    return {str(p.steps[0].grasps[0]): p for p in r.plans}
+
+
+def test_the_mujoco_release_is_the_pinned_one():
+    from knotasp.sim import MUJOCO_VERSION
+    assert mujoco.__version__ == MUJOCO_VERSION
+
+
+def test_a_rope_settles_as_drawn():
+    """The rope built from a state's drawing reads back, once settled, as that state."""
+    for s in (knotasp.parse(LOOP), knotasp.load("fig2").initial):
+        rope = Rope(geometry(s).points, hands=1)
+        rope.settle(2.0)
+        assert Shape.of(rope.curve()).state.same_as(s)
+
+
+def test_a_loop_pulled_open_reads_back_straight():
+    """RO_I by Table 2's T_c+ of the segment after: the loop is pulled out, and the
+    rope's shape reads back as the straight rope."""
+    p = _loop_plans()["T_c+ of L_{1b,r}"]
+    run = simulate(p.states, p.steps)
+    (step,) = run.steps
+    assert step.ok and step.reached.notation() == "E_l-E_r"
+    assert step.tension > 0 and step.hands[0].poses[-1][0] > 0
+
+
+def test_turning_a_loop_against_its_helix_undoes_it_and_with_it_does_not():
+    """The paper's R_p- of the loop (realizability 1) undoes a + loop on the physical
+    rope; the same turn the other way (R_p+, realizability 0) does not."""
+    p = _loop_plans()["R_p- of L_{1a,1b}"]
+    assert simulate(p.states, p.steps).steps[0].ok
+    g = p.steps[0].grasps[0]
+    wrong = replace(p.steps[0], grasps=(replace(g, motion="R_p+"),))
+    step = simulate(p.states, [wrong]).steps[0]
+    assert not step.ok and step.reached is not None and step.reached.n >= 1
+
+
+def _lift_under_strand(params: RopeParameters):
+    """Lift the under strand of the overhand's first crossing by eight radii and read
+    the rope while the hand still holds it."""
+    s = knotasp.load("overhand").initial
+    rope = Rope(geometry(s).points, hands=1, params=params)
+    rope.settle(2.0)
+    shape = Shape.of(rope.curve())
+    k = next(i for i, q in enumerate(shape.state.passages) if q.crossing == 1 and q.layer == "b")
+    rope.grasp(0, rope.body_at(shape.passages[k]))
+    start, quat = rope.hand_pose(0)
+    n = int(1.0 / params.timestep)
+    for i in range(1, n + 1):
+        rope.set_hand(0, start + [0, 0, 8 * params.radius * i / n], quat)
+        rope.step()
+    rope.step(int(0.3 / params.timestep))
+    return s, Shape.of(rope.curve()).state
+
+
+def test_a_strand_cannot_be_pushed_through_another():
+    """With self-contact (the default) the under strand carries the over strand up with
+    it: the crossing state is unchanged.  Without it, the same motion passes one strand
+    through the other, and the reading shows it."""
+    s, held = _lift_under_strand(RopeParameters())
+    assert held.same_as(s)
+    s, through = _lift_under_strand(RopeParameters(self_contact=False))
+    assert not through.same_as(s)
+
+
+def test_simulate_writes_waypoints_of_the_documented_schema(cli, tmp_path):
+    jsonschema = pytest.importorskip("jsonschema")
+    task = tmp_path / "loop.yaml"
+    task.write_text(f"initial: {LOOP}\ngoal: E_l-E_r\n", encoding="utf-8")
+    out = tmp_path / "run.json"
+    r = cli("simulate", str(task), "-o", str(out), "-q")
+    assert r.code == 0, r.err
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    schema = json.loads((ROOT / "docs" / "waypoints.schema.json").read_text(encoding="utf-8"))
+    jsonschema.validate(doc, schema)
+    assert doc["reached"] and doc["steps"][-1]["reached"] == "E_l-E_r"
+    assert "every step reached" in r.out
+    # the same run again: deterministic
+    r2 = cli("simulate", str(task), "--format", "json", "-q")
+    assert json.loads(r2.out)["steps"] == doc["steps"]
+
+
+def test_a_plan_of_another_file_is_bad_input(cli, tmp_path):
+    task = tmp_path / "loop.yaml"
+    task.write_text(f"initial: {LOOP}\ngoal: E_l-E_r\n", encoding="utf-8")
+    plan = tmp_path / "plan.json"
+    r = cli("solve", "fig2", "--format", "json")
+    plan.write_text(r.out, encoding="utf-8")
+    r = cli("simulate", str(task), str(plan), "-q")
+    assert r.code == 2 and "not a plan of loop" in r.err and "Traceback" not in r.err
+    plan.write_text(json.dumps({"operations": ["RO_I(C1)"], "states": [LOOP, "E_l-E_r"]}),
+                    encoding="utf-8")
+    r = cli("simulate", str(task), str(plan), "-q")
+    assert r.code == 2 and '"region" and "grasps"' in r.err
