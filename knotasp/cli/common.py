@@ -7,6 +7,7 @@ import argparse
 import json
 import math
 import sys
+from pathlib import Path
 
 from .. import limits
 from ..errors import KnotaspInputError
@@ -127,3 +128,15 @@ def output_path(out: str, option: str, suffixes=PICTURES) -> str:
                                 token=out)
     check_writable(out, option)
     return out
+
+
+def read_plan_file(path: str) -> str:
+    """A plan file's text (a missing or unreadable file is bad input)."""
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise KnotaspInputError(f"no such file: {path}", kind="missing-file",
+                                source=path) from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise KnotaspInputError(f"cannot read the plan: {e}", kind="bad-plan",
+                                source=path) from None

@@ -7,23 +7,13 @@ import argparse
 import json
 import math
 import sys
-from pathlib import Path
 
 from ..errors import KnotaspInputError
 from ..model.notation import parse_state
 from ..model.planarity import infer_layers
 from ..words import count
-from .common import (
-    PICTURES,
-    PLAN_NUMBER,
-    add_dpi_option,
-    add_format,
-    add_state_options,
-    emit_json,
-    given_state,
-    load,
-    output_path,
-)
+from .common import (PICTURES, PLAN_NUMBER, add_dpi_option, add_format, add_state_options,
+                     emit_json, given_state, load, output_path, read_plan_file)
 
 
 # -- draw ---------------------------------------------------------------------------------
@@ -110,23 +100,12 @@ def add_draw_plan(sub) -> None:
     sp.set_defaults(func=cmd_draw_plan, format="text")
 
 
-def _read_plan_file(path: str) -> str:
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise KnotaspInputError(f"no such file: {path}", kind="missing-file",
-                                source=path) from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise KnotaspInputError(f"cannot read the plan: {e}", kind="bad-plan",
-                                source=path) from None
-
-
 def cmd_draw_plan(args) -> int:
     from ..check.validate import load_plans
     from ..drawing.picture import draw_plan, save
     output_path(args.output, "-o")
     task = load(args.file)
-    plans = load_plans(_read_plan_file(args.plan_file), args.plan_file)  # as check-plan's
+    plans = load_plans(read_plan_file(args.plan_file), args.plan_file)  # as check-plan's
     if not 1 <= args.plan <= len(plans):
         raise KnotaspInputError(f"--plan {args.plan}: the file holds "
                                 f"{count(len(plans), 'plan')}", kind="usage",

@@ -8,7 +8,8 @@ import sys
 from ..errors import KnotaspInputError
 from ..words import count
 from . import progress
-from .common import (PLAN_NUMBER, add_format, emit_json, load, number, output_path)
+from .common import (PLAN_NUMBER, add_format, emit_json, load, number, output_path,
+                     read_plan_file)
 
 
 def add_simulate(sub) -> None:
@@ -48,8 +49,7 @@ def _plan_of(args, task):
         best = solve(task).plans[0]
         return best.states, best.steps
     from ..check.validate import check_plan, load_plans
-    from .pictures import _read_plan_file
-    plans = load_plans(_read_plan_file(args.plan_file), args.plan_file)
+    plans = load_plans(read_plan_file(args.plan_file), args.plan_file)
     if not 1 <= args.plan <= len(plans):
         raise KnotaspInputError(f"--plan {args.plan}: the file holds "
                                 f"{count(len(plans), 'plan')}", kind="usage",
