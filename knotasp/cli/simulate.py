@@ -32,6 +32,10 @@ def add_simulate(sub) -> None:
                     help="write the run: per step the planned and reached states, each "
                          "hand's grasp point and trajectory (the waypoints), the largest "
                          "tension and the rope's curve")
+    sp.add_argument("--movie", metavar="OUT",
+                    help="also write a movie of the rope through the plan, OUT.gif (or "
+                         ".mp4, with ffmpeg): the hands, the fixtures and each step's "
+                         "operation on every frame")
     sp.add_argument("--seed", type=number(int, 0, 2 ** 31 - 1), default=0, metavar="S",
                     help="perturb the initial rope by this seed (0: as drawn; default: 0)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
@@ -78,12 +82,18 @@ def cmd_simulate(args) -> int:
     from ..sim.run import simulate
     if args.output:
         output_path(args.output, "-o", (".json",))
+    if args.movie:
+        output_path(args.movie, "--movie", (".gif", ".mp4"))
     task = load(args.file)
     states, steps = _plan_of(args, task)
     tell = progress.reporter(not args.quiet,
                              lambda i, n, op: f"step {i + 1} of {n}: {op}")
-    run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell)
+    run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell,
+                   frames=bool(args.movie))
     progress.clear(args)
+    if args.movie:
+        from ..sim.movie import movie
+        movie(run, args.movie, task.fixed)
     doc = {"file": task.path, **run.to_json()}
     if args.output:
         from ..output import atomic_write

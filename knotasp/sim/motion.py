@@ -26,6 +26,8 @@ SPEED = 0.15
 MARGIN = 0.03
 #: how much of the loop (RO_I) or the tail (RO_IV) a pull takes out, in its length
 PULL = 2.0
+#: how far across the other part ``T_p+`` carries a strand, in their distance
+ACROSS_FACTOR = 2.0
 
 
 @dataclass
@@ -55,6 +57,13 @@ class HandPath:
         (t0, p0, q0), (t1, p1, q1) = self.poses[k], self.poses[k + 1]
         u = (t - t0) / (t1 - t0) if t1 > t0 else 1.0
         return p0 + u * (p1 - p0), slerp(q0, q1, u)
+
+    def cut(self, t: float) -> None:
+        """End the trajectory at time ``t`` (the hand stopped there)."""
+        if t >= self.duration:
+            return
+        pos, quat = self.pose(t)
+        self.poses = [p for p in self.poses if p[0] < t] + [(t, pos, quat)]
 
     def to_json(self) -> dict:
         return {"segment": self.segment, "motion": self.motion, "arc_length": round(self.s, 5),
@@ -162,7 +171,9 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
     kind, sign = motion[:3], motion[3]
     t, z = ctx.shape.tangent(s), np.array([0.0, 0.0, 1.0])
     lift = np.array([0.0, 0.0, 3 * ctx.radius])
-    if kind == "T_c":
+    if kind == "T_c" and ctx.role(segment) == "tail":
+        _retrace(ctx, hp, segment, s, q0)
+    elif kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
     elif kind == "T_p":
@@ -172,10 +183,10 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
         dist = float(np.linalg.norm(toward))
         toward = toward / dist if dist > 0 else np.cross(z, t)
         if sign == "+":   # towards the other part and across it, to as far beyond
-            end = p0 + (2 * dist + MARGIN) * toward
+            end = p0 + (ACROSS_FACTOR * dist + MARGIN) * toward
         else:             # away from it
             end = p0 - (dist + MARGIN) * toward
-        high = lift * (2 if _over(ctx, segment) else 0.5)
+        high = lift * 2 if _over(ctx, segment) else 0 * lift   # an under strand slides
         _go(hp, [p0 + high, end + high, end], q0)
     elif kind == "R_c":
         # a full turn of torsion, towards the region's side of the hand, while the hand
@@ -199,6 +210,30 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
         _turn(hp, up, q0, q1)
         _go(hp, [p0 + lift], q1)
     return hp
+
+
+def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
+    """RO_IV's tail drawn back out of its crossing: the hand goes back along the rope's
+    own path, beside it (4 radii to the side, so that the tail folds into a hairpin and
+    makes no new crossing), to :data:`MARGIN` past the crossing; it slides on the table
+    when the tail passes under there, and is carried over it when the tail passes
+    above."""
+    lo, hi = ctx.interval(segment)
+    at_right = hi >= ctx.shape.length - 1e-9
+    cross = lo if at_right else hi            # the tail's own crossing
+    back = -1.0 if at_right else 1.0          # along the rope, towards the crossing
+    end = cross + back * MARGIN
+    over = _over(ctx, segment)
+    n_pts = 12
+    pts = []
+    for k in range(1, n_pts + 1):
+        u = s + (end - s) * k / n_pts
+        tan = ctx.shape.tangent(u)
+        side = np.cross(np.array([0.0, 0.0, 1.0]), tan) * 4 * ctx.radius
+        x = ctx.shape.at(u) + side
+        x[2] = (7 if over else 1) * ctx.radius
+        pts.append(x)
+    _go(hp, pts, q0)
 
 
 def _go(hp: HandPath, points, q) -> None:

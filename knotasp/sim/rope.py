@@ -51,8 +51,11 @@ class RopeParameters:
     density: float = 1100.0
     #: damping of every joint of the cable (N m s / rad)
     damping: float = 0.002
-    #: sliding friction of the rope on the table and on itself
-    friction: float = 0.6
+    #: sliding friction of the rope on the table
+    friction: float = 0.8
+    #: sliding friction of the rope on itself (MuJoCo takes the larger of two geoms'
+    #: coefficients, so the table's is at least this)
+    self_friction: float = 0.2
     #: the time step of the integrator (s)
     timestep: float = 0.002
     #: the rope's pieces collide with each other (off only to show what it prevents)
@@ -117,7 +120,7 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
       </plugin>
       <joint kind="main" damping="{params.damping:g}" armature="1e-6"/>
       <geom type="capsule" size="{r:g}" density="{params.density:g}" condim="3"
-            friction="{params.friction:g} .005 .0001" rgba=".8 .25 .1 1" {rope_bits}/>
+            friction="{params.self_friction:g} .005 .0001" rgba=".8 .25 .1 1" {rope_bits}/>
     </composite>
 {hand_bodies}
   </worldbody>

@@ -25,6 +25,9 @@ from .shape import Shape
 SETTLE = 2.5
 #: how often a frame of the rope is kept for a movie (s)
 FRAME = 0.1
+#: how often the rope is read while the hands move (s): they stop once it reads as the
+#: step's target, as a robot watching the rope would
+LOOK = 0.05
 
 
 @dataclass
@@ -144,16 +147,21 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
     duration = max(p.duration for p in paths)
     dt = rope.params.timestep
     every = max(1, int(round(FRAME / dt)))
+    look = max(1, int(round(LOOK / dt)))
     for n in range(int(np.ceil(duration / dt)) + 1):
         t = n * dt
         for k, p in enumerate(paths):
             pos, quat = p.pose(t)
             rope.set_hand(k, pos, quat)
         rope.step()
-        if n % 50 == 0:
-            rope.check_finite(where)
         if keep and n % every == 0:
             keep(step.operation)
+        if n % look == 0 and n:
+            rope.check_finite(where)
+            if _reads_as(rope, after):  # the hands stop once the rope shows the target
+                for p in paths:
+                    p.cut(t)
+                break
     for k in range(len(paths)):
         rope.release(k)
     rope.settle(SETTLE, where=where)
@@ -170,6 +178,14 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
     reason = None if ok else (f"the rope reached {reached.notation()} instead")
     return StepRecord(index, step.operation, after, reached, ok, paths, rope.tension, curve,
                       reason)
+
+
+def _reads_as(rope: Rope, state: State) -> bool:
+    """Whether the rope, as it is now, reads as ``state``."""
+    try:
+        return Shape.of(rope.curve()).state.same_as(state)
+    except KnotaspInputError:
+        return False
 
 
 def _grasp_s(ctx: Context, segment: str) -> float:

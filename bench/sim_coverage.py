@@ -1,0 +1,152 @@
+"""Benchmark: how many plans a physical rope follows (knotasp simulate, docs/simulation.md).
+
+    python bench/sim_coverage.py                  # every group, Markdown tables
+    python bench/sim_coverage.py --group case --seeds 4
+    python bench/sim_coverage.py --group random --random 50
+
+Groups:
+
+* ``case``: the paper's case study (fig2), plans 1, 2 and 3 of Table 2, each run with
+  the rope as drawn (seed 0) and perturbed by seeds 1 .. S-1;
+* ``untying``: every bundled knot file whose goal is the straight rope, plan 1;
+* ``tying``: the overhand and the figure-eight tied from the straight rope (crossing
+  operations), plan 1;
+* ``random``: N random states of 3 to 6 crossings (seeded), each raveled to the
+  straight rope with raveling operations, both ends free and, for every other one, the
+  left end fixed.
+
+A run counts as followed when every step is reached.  A step that is not reached is
+put in words by what the rope read back as: nothing changed (the motion did not carry
+the strand across, or the rope slid back), more crossings than planned (the rope made a
+new crossing), fewer (the motion went past the step, or undid more than the
+operation), another state of as many crossings, or a shape that could not be read.
+The seconds are the simulation's, per run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import knotasp  # noqa: E402
+from knotasp.errors import KnotaspError  # noqa: E402
+from knotasp.resources import bundled_knots  # noqa: E402
+from knotasp.sim.run import simulate  # noqa: E402
+
+
+def reason(run, states) -> str:
+    """Why a run stopped, in words (docs/simulation.md, "Coverage")."""
+    s = next(s for s in run.steps if not s.ok)
+    before = states[s.index - 1]
+    if s.reached is None:
+        return "the rope's shape could not be read"
+    if s.reached.same_as(before):
+        return "nothing changed: the strand was not carried across, or slid back"
+    if s.reached.n > s.planned.n:
+        return "more crossings than planned: the rope made a new crossing"
+    if s.reached.n < s.planned.n:
+        return "fewer crossings than planned: the motion went past the step"
+    return "another state of as many crossings"
+
+
+def trial(states, steps, fixed, seed: int) -> tuple[bool, str | None, float, int]:
+    t0 = time.perf_counter()
+    try:
+        run = simulate(states, steps, fixed, seed=seed)
+    except KnotaspError as e:
+        return False, f"simulation fault: {e}", time.perf_counter() - t0, 0
+    done = sum(s.ok for s in run.steps)
+    ok = run.reached and len(run.steps) == len(steps)
+    return ok, None if ok else reason(run, states), time.perf_counter() - t0, done
+
+
+def table(title: str, rows: list[tuple]) -> None:
+    print(f"\n### {title}\n")
+    print("| task | plan | seed | steps reached | followed | seconds | why not |")
+    print("|---|---|---|---|---|---|---|")
+    for name, plan, seed, n, (ok, why, secs, done) in rows:
+        print(f"| {name} | {plan} | {seed} | {done} of {n} | {'yes' if ok else 'no'} | "
+              f"{secs:.1f} | {why or ''} |")
+    followed = sum(r[4][0] for r in rows)
+    print(f"\n{followed} of {len(rows)} followed.")
+    why = Counter(r[4][1] for r in rows if not r[4][0])
+    for w, k in why.most_common():
+        print(f"- {k} x {w}")
+    sys.stdout.flush()
+
+
+def case(seeds: int) -> None:
+    t = knotasp.load("fig2")
+    plans = knotasp.solve(t, plans=3).plans
+    rows = [("fig2", i, seed, p.N_t, trial(p.states, p.steps, t.fixed, seed))
+            for i, p in enumerate(plans, 1) for seed in range(seeds)]
+    table("The case study (fig2), plans 1 to 3 of Table 2", rows)
+
+
+def untying() -> None:
+    rows = []
+    for name in bundled_knots():
+        t = knotasp.load(name)
+        if t.goal.n or not t.initial.n:
+            continue
+        p = knotasp.solve(t).plans[0]
+        rows.append((name, 1, 0, p.N_t, trial(p.states, p.steps, t.fixed, 0)))
+    table("Every bundled untying task, plan 1", rows)
+
+
+def tying() -> None:
+    rows = []
+    for name, goal in (("tie-overhand", None), ("figure-eight", "figure-eight")):
+        t = knotasp.load(name)
+        if goal:  # the figure-eight tied: its goal state from the straight rope
+            r = knotasp.plan(knotasp.parse("E_l-E_r"), t.initial, fixed=t.fixed,
+                             manipulators=t.manipulators, encoding=None)
+            p, fixed = r.plans[0], t.fixed
+            name = "tie figure-eight"
+        else:
+            p, fixed = knotasp.solve(t).plans[0], t.fixed
+        rows.append((name, 1, 0, p.N_t, trial(p.states, p.steps, fixed, 0)))
+    table("Tying from the straight rope (crossing operations), plan 1", rows)
+
+
+def random_group(n: int) -> None:
+    from network_bench import random_state
+    from knotasp.rules.encoding import Encoding
+    rows = []
+    for k in range(n):
+        crossings = 3 + k % 4
+        s = random_state(crossings, 1000 + k)
+        fixed = ("left",) if k % 2 else ()
+        r = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",)),
+                         fixed=fixed, rank_time=10)
+        p = r.plans[0]
+        rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, 0,
+                     p.N_t, trial(p.states, p.steps, fixed, 0)))
+    table(f"{n} random raveling plans of 3 to 6 crossings", rows)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--group", choices=("case", "untying", "tying", "random", "all"),
+                    default="all")
+    ap.add_argument("--seeds", type=int, default=4, help="seeds per case-study plan")
+    ap.add_argument("--random", type=int, default=50, help="random plans")
+    a = ap.parse_args()
+    if a.group in ("case", "all"):
+        case(a.seeds)
+    if a.group in ("untying", "all"):
+        untying()
+    if a.group in ("tying", "all"):
+        tying()
+    if a.group in ("random", "all"):
+        random_group(a.random)
+
+
+if __name__ == "__main__":
+    main()

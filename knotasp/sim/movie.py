@@ -1,0 +1,135 @@
+"""Pictures of a simulated rope: a storyboard of the rope after each step, and a movie
+of the whole run (matplotlib's animation; a GIF needs no codec).
+
+The rope is seen from above, the table's plane.  It is drawn as a tube of short pieces
+in order of height, each with a pale rim, so that the higher strand at a crossing is
+drawn over the lower one and the lower is seen to pass under it.  The hands are blue
+discs, a fixed end a black square, and each frame names the step's operation.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+#: the rope's colour, its rim's, and the hands'
+ROPE, RIM, HAND = "#c0401a", "#fbf7f0", "#1f5fbf"
+
+
+def _wrapped(notation: str, width: int = 44) -> str:
+    """A state's notation broken after a passage where it is too long for a panel."""
+    lines, line = [], ""
+    for token in notation.split("-"):
+        if line and len(line) + len(token) + 1 > width:
+            lines.append(line + "-")
+            line = token
+        else:
+            line = f"{line}-{token}" if line else token
+    return "\n".join(lines + [line])
+
+
+def _bounds(curves) -> tuple[float, float, float, float]:
+    pts = np.vstack([c[:, :2] for c in curves])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = 0.08 * float(max(hi - lo)) + 0.01
+    return lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad
+
+
+def _runs(mask):
+    """The runs of consecutive True values of ``mask``, as (start, stop) pairs."""
+    edges = np.flatnonzero(np.diff(np.r_[0, mask.astype(int), 0]))
+    return list(zip(edges[::2], edges[1::2]))
+
+
+def draw_rope(ax, curve, fixed=(), hands=(), title: str | None = None, width: float = 5.0,
+              radius: float | None = None):
+    """The rope ``curve`` (N x 3, metres) on ``ax``, seen from above: the whole rope,
+    then the pieces raised above the rope lying on the table (the over strands) again
+    on top, each with a pale rim."""
+    c = np.asarray(curve, dtype=float)
+    r = radius if radius is not None else float(np.percentile(c[:, 2], 20))
+    kw = dict(solid_capstyle="round", solid_joinstyle="round")
+    ax.plot(c[:, 0], c[:, 1], color=RIM, lw=width + 3.5, zorder=2, **kw)
+    ax.plot(c[:, 0], c[:, 1], color=ROPE, lw=width, zorder=3, **kw)
+    raised = c[:, 2] > 1.8 * r
+    for a, b in _runs(raised):
+        a, b = max(a - 1, 0), min(b + 1, len(c))
+        ax.plot(c[a:b, 0], c[a:b, 1], color=RIM, lw=width + 3.5, zorder=4, **kw)
+        ax.plot(c[a:b, 0], c[a:b, 1], color=ROPE, lw=width, zorder=5, **kw)
+    for name, p in (("left", c[0]), ("right", c[-1])):
+        if name in fixed:
+            ax.plot(p[0], p[1], "s", color="black", ms=9, zorder=7)
+        ax.annotate("E_l" if name == "left" else "E_r", (p[0], p[1]), textcoords="offset points",
+                    xytext=(6, 6), fontsize=8, zorder=7)
+    for h in hands:
+        ax.plot(h[0], h[1], "o", color=HAND, ms=10, alpha=0.8, zorder=8)
+    if title:
+        ax.set_title(title, fontsize=9)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def storyboard(run, fixed=(), title: str | None = None):
+    """A figure: the settled rope at the start and after each step, with the step's
+    operation, whether it was reached and the state read back."""
+    import matplotlib.pyplot as plt
+    curves = [run.initial_curve] + [s.curve for s in run.steps]
+    n = len(curves)
+    cols = min(n, 4)
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols, 3.8 * rows), squeeze=False)
+    for ax in axes.ravel()[n:]:
+        ax.axis("off")
+    for k, (ax, c) in enumerate(zip(axes.ravel(), curves)):
+        if k == 0:
+            label = f"S1, as drawn and settled\n{_wrapped(run.initial.notation())}"
+        else:
+            s = run.steps[k - 1]
+            got = s.reached.notation() if s.reached is not None else "unreadable"
+            label = (f"S{k + 1} after {s.operation}: {'reached' if s.ok else 'NOT reached'}"
+                     f"\n{_wrapped(got)}")
+        draw_rope(ax, c, fixed, radius=run.params.radius)
+        ax.set_title(label, fontsize=7)
+        x0, x1, y0, y1 = _bounds([c])
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def movie(run, out: str, fixed=(), fps: int = 10, dpi: int = 80) -> None:
+    """The run's frames (``simulate(..., frames=True)``) as a GIF or MP4 at ``out``."""
+    import matplotlib.pyplot as plt
+    from matplotlib import animation
+    frames = run.frames
+    fig, ax = plt.subplots(figsize=(5, 5))
+    # one scale for the whole movie, the view following the rope
+    half = max(max(b[1] - b[0], b[3] - b[2]) for b in (_bounds([f[2]]) for f in frames)) / 2
+
+    def draw(i):
+        t, op, curve, hands = frames[i]
+        ax.clear()
+        draw_rope(ax, curve, fixed, hands, title=f"{op}   t = {t:.1f} s",
+                  radius=run.params.radius)
+        x0, x1, y0, y1 = _bounds([curve])
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        ax.set_xlim(cx - half, cx + half)
+        ax.set_ylim(cy - half, cy + half)
+    anim = animation.FuncAnimation(fig, draw, frames=len(frames), interval=1000 / fps)
+    writer = (animation.PillowWriter(fps=fps) if out.lower().endswith(".gif")
+              else animation.FFMpegWriter(fps=fps))
+    # written beside ``out`` and renamed once complete: never a partial movie
+    target = Path(out)
+    tmp = target.with_name(f".{target.name}.part{target.suffix}")
+    try:
+        anim.save(str(tmp), writer=writer, dpi=dpi)
+        os.replace(tmp, target)
+    finally:
+        plt.close(fig)
+        if tmp.exists():
+            tmp.unlink()
