@@ -6,8 +6,11 @@
 
 Groups:
 
-* ``case``: the paper's case study (fig2), plans 1, 2 and 3 of Table 2, each run with
-  the rope as drawn (seed 0) and perturbed by seeds 1 .. S-1;
+* ``case``: the paper's case study, raveling the overhand knot with the left end fixed
+  and three manipulators (section 6): plans 1, 2 and 3 of its Table 2, found among the
+  plans knotasp ranks by their grasps, each run with the rope as drawn (seed 0) and
+  perturbed by seeds 1 .. S-1;
+* ``fig2``: the paper's Fig. 2 state raveled, knotasp's three best plans, the same way;
 * ``untying``: every bundled knot file whose goal is the straight rope, plan 1;
 * ``tying``: the overhand and the figure-eight tied from the straight rope (crossing
   operations), plan 1;
@@ -81,12 +84,30 @@ def table(title: str, rows: list[tuple]) -> None:
     sys.stdout.flush()
 
 
+#: the paper's Table 2: each plan's grasped segment and unit motion, step by step
+TABLE_2 = (("T_c- of L_{3b,r}", "T_c- of L_{2a,r}", "T_c+ of L_{1b,r}"),
+           ("T_c- of L_{2a,3b}", "T_c- of L_{2a,r}", "T_c+ of L_{1b,r}"),
+           ("T_c- of L_{3b,r}", "T_c- of L_{1b,2a}", "T_c+ of L_{1b,r}"))
+
+
 def case(seeds: int) -> None:
+    t = knotasp.load("overhand")
+    ranked = knotasp.solve(t, plans=20, manipulators=3).plans
+    rows = []
+    for i, want in enumerate(TABLE_2, 1):
+        p = next(p for p in ranked
+                 if tuple(" + ".join(map(str, s.grasps)) for s in p.steps) == want)
+        rows += [("overhand", f"Table 2, {i}", seed, p.N_t,
+                  trial(p.states, p.steps, t.fixed, seed)) for seed in range(seeds)]
+    table("The paper's case study: the overhand raveled, plans 1 to 3 of Table 2", rows)
+
+
+def fig2(seeds: int) -> None:
     t = knotasp.load("fig2")
     plans = knotasp.solve(t, plans=3).plans
     rows = [("fig2", i, seed, p.N_t, trial(p.states, p.steps, t.fixed, seed))
             for i, p in enumerate(plans, 1) for seed in range(seeds)]
-    table("The case study (fig2), plans 1 to 3 of Table 2", rows)
+    table("The Fig. 2 state raveled, knotasp's plans 1 to 3", rows)
 
 
 def untying() -> None:
@@ -133,13 +154,15 @@ def random_group(n: int) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--group", choices=("case", "untying", "tying", "random", "all"),
+    ap.add_argument("--group", choices=("case", "fig2", "untying", "tying", "random", "all"),
                     default="all")
     ap.add_argument("--seeds", type=int, default=4, help="seeds per case-study plan")
     ap.add_argument("--random", type=int, default=50, help="random plans")
     a = ap.parse_args()
     if a.group in ("case", "all"):
         case(a.seeds)
+    if a.group in ("fig2", "all"):
+        fig2(a.seeds)
     if a.group in ("untying", "all"):
         untying()
     if a.group in ("tying", "all"):

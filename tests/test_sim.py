@@ -22,9 +22,9 @@ ROOT = Path(__file__).resolve().parent.parent
 LOOP = "E_l-C1+a-C1+b-E_r"
 
 
-def _loop_plans():
+def _loop_plans(fixed=()):
     r = knotasp.plan(knotasp.parse(LOOP), knotasp.parse("E_l-E_r"), plans=5,
-                     method="horizon")
+                     method="horizon", fixed=fixed)
     return {str(p.steps[0].grasps[0]): p for p in r.plans}
 
 
@@ -42,10 +42,10 @@ def test_a_rope_settles_as_drawn():
 
 
 def test_a_loop_pulled_open_reads_back_straight():
-    """RO_I by Table 2's T_c+ of the segment after: the loop is pulled out, and the
-    rope's shape reads back as the straight rope."""
-    p = _loop_plans()["T_c+ of L_{1b,r}"]
-    run = simulate(p.states, p.steps)
+    """RO_I by Table 2's T_c+ of the segment after, the left end held by a fixture: the
+    loop is pulled out, and the rope's shape reads back as the straight rope."""
+    p = _loop_plans(("left",))["T_c+ of L_{1b,r}"]
+    run = simulate(p.states, p.steps, ("left",))
     (step,) = run.steps
     assert step.ok and step.reached.notation() == "E_l-E_r"
     assert step.tension > 0 and step.hands[0].poses[-1][0] > 0
@@ -119,3 +119,59 @@ def test_a_plan_of_another_file_is_bad_input(cli, tmp_path):
                     encoding="utf-8")
     r = cli("simulate", str(task), str(plan), "-q")
     assert r.code == 2 and '"region" and "grasps"' in r.err
+
+
+def test_a_movie_and_a_storyboard_of_a_run(cli, tmp_path):
+    """--movie writes a GIF of the run, frame by frame, and nothing beside it; the
+    storyboard draws the settled rope at the start and after each step."""
+    from PIL import Image
+    task = tmp_path / "loop.yaml"
+    task.write_text(f"initial: {LOOP}\ngoal: E_l-E_r\n", encoding="utf-8")
+    out = tmp_path / "run.gif"
+    r = cli("simulate", str(task), "--movie", str(out), "-q")
+    assert r.code == 0, r.err
+    with Image.open(out) as im:
+        assert im.format == "GIF" and im.n_frames > 5
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["loop.yaml", "run.gif"]
+    r = cli("simulate", str(task), "--movie", str(tmp_path / "run.avi"), "-q")
+    assert r.code == 2 and "expected a .gif or .mp4 file" in r.err
+    from knotasp.sim.movie import storyboard
+    p = _loop_plans()["R_p- of L_{1a,1b}"]
+    fig = storyboard(simulate(p.states, p.steps))
+    assert len([a for a in fig.axes if a.lines]) == 2
+
+
+def _table_2_plan(i: int):
+    """Plan i of the paper's Table 2 (the overhand raveled, left end fixed, three
+    manipulators), found among the plans knotasp ranks by their grasps."""
+    rows = (("T_c- of L_{3b,r}", "T_c- of L_{2a,r}", "T_c+ of L_{1b,r}"),
+            ("T_c- of L_{2a,3b}", "T_c- of L_{2a,r}", "T_c+ of L_{1b,r}"),
+            ("T_c- of L_{3b,r}", "T_c- of L_{1b,2a}", "T_c+ of L_{1b,r}"))
+    ranked = knotasp.solve("overhand", plans=12, manipulators=3).plans
+    return next(p for p in ranked
+                if tuple(" + ".join(map(str, s.grasps)) for s in p.steps) == rows[i - 1])
+
+
+@pytest.mark.slow
+def test_the_case_study_on_the_physical_rope():
+    """The paper's case study (section 6): every plan of Table 2 takes the rope through
+    both RO_IV steps, and plan 3 is followed to the straight rope.  (Plans 1 and 2 end
+    with T_c+ of L_{1b,r}, which pulls the last loop into a tight kink that stays:
+    docs/simulation.md, "Coverage".)"""
+    fixed = knotasp.load("overhand").fixed
+    for i in (1, 2, 3):
+        p = _table_2_plan(i)
+        run = simulate(p.states, p.steps, fixed)
+        assert [s.ok for s in run.steps[:2]] == [True, True], i
+        if i == 3:
+            assert run.reached and run.steps[-1].reached.notation() == "E_l-E_r"
+
+
+@pytest.mark.slow
+def test_the_fig2_state_is_raveled_on_the_physical_rope():
+    """knotasp's two best plans for the Fig. 2 state (RO_II, RO_II, RO_I) are followed
+    to the straight rope, as drawn and perturbed."""
+    for p in knotasp.solve("fig2", plans=2).plans:
+        for seed in (0, 1):
+            run = simulate(p.states, p.steps, seed=seed)
+            assert run.reached and len(run.steps) == 3, (p.operations, seed)

@@ -26,6 +26,8 @@ SPEED = 0.15
 MARGIN = 0.03
 #: how much of the loop (RO_I) or the tail (RO_IV) a pull takes out, in its length
 PULL = 2.0
+#: how far past its crossing RO_IV's tail is drawn back, in the tail's length
+TAIL = 1.0
 #: how far across the other part ``T_p+`` carries a strand, in their distance
 ACROSS_FACTOR = 2.0
 
@@ -214,15 +216,17 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
 
 def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
     """RO_IV's tail drawn back out of its crossing: the hand goes back along the rope's
-    own path, beside it (4 radii to the side, so that the tail folds into a hairpin and
-    makes no new crossing), to :data:`MARGIN` past the crossing; it slides on the table
-    when the tail passes under there, and is carried over it when the tail passes
-    above."""
+    own path, beside it (4 radii to the side, so that the tail folds into a hairpin),
+    past the crossing by :data:`TAIL` times the tail's length and :data:`MARGIN`; it
+    slides on the table when the tail passes under there, and is carried over it when
+    the tail passes above."""
     lo, hi = ctx.interval(segment)
     at_right = hi >= ctx.shape.length - 1e-9
     cross = lo if at_right else hi            # the tail's own crossing
     back = -1.0 if at_right else 1.0          # along the rope, towards the crossing
-    end = cross + back * MARGIN
+    # past the crossing by the tail's own length: the fold the tail makes is then drawn
+    # out from under (or over) the strand it crossed
+    end = cross + back * ((hi - lo) * TAIL + MARGIN)
     over = _over(ctx, segment)
     n_pts = 12
     pts = []
