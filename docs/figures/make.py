@@ -60,6 +60,19 @@ def case_study():
     return task, best, network, plan_record, network_record
 
 
+def simulated():
+    """The case study's plan 2, as knotasp ranks it, executed on the physical rope (the
+    sim extra): the settled rope at the start and after each step."""
+    from knotasp.sim.movie import storyboard
+    from knotasp.sim.run import simulate
+    task = knotasp.load("overhand")
+    plan = knotasp.solve(task, plans=2, manipulators=3).plans[1]
+    run = simulate(plan.states, plan.steps, task.fixed)
+    fig = storyboard(run, task.fixed, title="the case study, plan 2, on the physical rope: "
+                                            "knotasp simulate (MuJoCo's cable)")
+    fig.savefig(HERE / "simulated.png", dpi=100)
+
+
 if __name__ == "__main__":
     from knotasp.drawing.picture import draw_network, draw_plan
     data = {}
@@ -76,3 +89,4 @@ if __name__ == "__main__":
     data["storyboard"] = plan_record
     data["network"] = network_record
     (HERE / "figures.json").write_text(json.dumps(data, indent=1) + "\n")
+    simulated()

@@ -132,9 +132,12 @@ class Context:
         return self.shape.segment(self.index(segment))
 
     def crossings(self) -> list[int]:
-        """The crossings of the operation (those named in its printed name)."""
+        """The crossings of the operation that the rope has now (those named in its
+        printed name; a crossing operation names the crossing it makes)."""
         import re
-        return [int(c) for c in re.findall(r"C(\d+)", self.step.operation)]
+        present = {p.crossing for p in self.before.passages}
+        return [c for c in map(int, re.findall(r"C(\d+)", self.step.operation))
+                if c in present]
 
     def centre(self, segment: str) -> np.ndarray:
         lo, hi = self.interval(segment)
@@ -296,8 +299,11 @@ def _other_part(ctx: Context, segment: str, p0) -> np.ndarray:
     if ctx.step.type == "III":
         return _opposite_crossing(ctx, segment, p0)
     xs = [ctx.shape.crossing(ctx.before, c) for c in ctx.crossings()]
-    if not xs:
+    if not xs and ctx.others(segment):
         return np.mean([ctx.centre(g) for g in ctx.others(segment)], axis=0)
+    if not xs:  # a segment alone (CO_I's twisted segment): to its side, in the plane
+        s = grasp_point(ctx, segment)
+        return p0 + np.cross([0.0, 0.0, 1.0], ctx.shape.tangent(s)) * MARGIN
     return min(xs, key=lambda x: float(np.linalg.norm((x - p0)[:2])))
 
 
