@@ -58,15 +58,39 @@ def reason(run, states) -> str:
     return "another state of as many crossings"
 
 
+#: per operation type and unit motion of the step's moving hands: [reached, tried]
+TALLY: dict = {}
+
+
 def trial(states, steps, fixed, seed: int) -> tuple[bool, str | None, float, int]:
     t0 = time.perf_counter()
     try:
         run = simulate(states, steps, fixed, seed=seed)
     except KnotaspError as e:
         return False, f"simulation fault: {e}", time.perf_counter() - t0, 0
+    for s, planned in zip(run.steps, steps):
+        key = (planned.operation.split("(")[0],
+               " + ".join(f"{g.motion} ({planned_role(planned, g.segment)})"
+                          for g in planned.moving))
+        TALLY.setdefault(key, [0, 0])
+        TALLY[key][0] += s.ok
+        TALLY[key][1] += 1
     done = sum(s.ok for s in run.steps)
     ok = run.reached and len(run.steps) == len(steps)
     return ok, None if ok else reason(run, states), time.perf_counter() - t0, done
+
+
+def planned_role(step, segment: str) -> str:
+    return next((r for r, g in step.region if g == segment), "outside")
+
+
+def tally() -> None:
+    """Every step tried, by operation type and the moving hands' motions and roles."""
+    print("\n### Steps tried, by operation and motion\n")
+    print("| operation | motion (role) | reached | tried |")
+    print("|---|---|---|---|")
+    for (op, how), (ok, n) in sorted(TALLY.items(), key=lambda kv: (-kv[1][1], kv[0])):
+        print(f"| {op} | {how} | {ok} | {n} |")
 
 
 def table(title: str, rows: list[tuple]) -> None:
@@ -169,6 +193,7 @@ def main() -> None:
         tying()
     if a.group in ("random", "all"):
         random_group(a.random)
+    tally()
 
 
 if __name__ == "__main__":
