@@ -175,3 +175,16 @@ def test_the_fig2_state_is_raveled_on_the_physical_rope():
         for seed in (0, 1):
             run = simulate(p.states, p.steps, seed=seed)
             assert run.reached and len(run.steps) == 3, (p.operations, seed)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("direction", ["+", "-"])
+def test_the_fig10_loop(direction):
+    """The paper's Fig. 10: a clamped rope, its ends brought nearer and one end twisted,
+    makes a loop of one crossing whose type is the twist's direction.  The twist needed
+    is past Greenhill's critical twist of a straight clamped rod."""
+    from knotasp.sim.twist import twisted_loop
+    r = twisted_loop(direction)
+    assert r.state is not None and r.state.n == 1
+    assert {p.sign for p in r.state.passages} == {direction}
+    assert r.twist > r.greenhill

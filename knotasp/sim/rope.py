@@ -60,6 +60,10 @@ class RopeParameters:
     timestep: float = 0.002
     #: the rope's pieces collide with each other (off only to show what it prevents)
     self_contact: bool = True
+    #: gravity (m/s^2); 0 for a rope in free space
+    gravity: float = 9.81
+    #: the time constant of a hand's grip (s, MuJoCo's solref): smaller holds stiffer
+    grip_time: float = 0.02
 
     @property
     def bending_stiffness(self) -> float:
@@ -105,7 +109,7 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
     return f"""<mujoco model="knotasp rope">
   <extension><plugin plugin="mujoco.elasticity.cable"/></extension>
   <compiler autolimits="true"/>
-  <option timestep="{params.timestep:g}" integrator="implicitfast" gravity="0 0 -9.81"
+  <option timestep="{params.timestep:g}" integrator="implicitfast" gravity="0 0 {-params.gravity:g}"
           jacobian="dense"/>
   <size memory="64M"/>
   <worldbody>
@@ -223,6 +227,7 @@ class Rope:
             i = self.mujoco.mj_name2id(self.model, self.mujoco.mjtObj.mjOBJ_EQUALITY,
                                        f"grip{k}")
             self.model.eq_data[i][:10] = [0, 0, 0, 0, 0, 0, 1, 0, 0, 0]
+            self.model.eq_solref[i] = [self.params.grip_time, 1.0]
         self.mujoco.mj_forward(self.model, self.data)
 
     def hand_pose(self, hand: int) -> tuple[np.ndarray, np.ndarray]:

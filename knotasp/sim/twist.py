@@ -1,0 +1,81 @@
+"""The paper's Fig. 10 on the physical rope: a rope whose end axes are aligned, one
+end twisted and moved towards the other along the axis, makes a loop of one crossing,
+its type given by the direction of the twist.
+
+The rope is straight and free of gravity, its left end clamped and its right end held
+by a hand that grips stiffly (so that it passes its torque on).  The hand first moves
+towards the left end by ``slack`` of the rope's length, then turns about the axis in
+steps; the rope is read along the smallest principal axis of its shape (the plane the
+loop opens in) after each, and the twist at which the reading first has a crossing is
+the result.  It is compared with Greenhill's critical twist of a clamped rod, the twist
+at which a straight rod buckles: ``2.86 pi EI / GJ`` (a twisting moment of
+``2.86 pi EI / L``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..drawing.curve import state_from_curve
+from ..errors import KnotaspInputError
+from ..model.state import State
+from .motion import axis_angle, qmul, turn
+from .rope import Rope, RopeParameters
+
+
+@dataclass
+class TwistedLoop:
+    """Where the loop appeared."""
+
+    #: the state read back (None: no loop within the twist tried)
+    state: State | None
+    #: the hand's twist when it appeared (rad)
+    twist: float
+    #: Greenhill's critical twist of a clamped rod of these stiffnesses (rad)
+    greenhill: float
+    #: the rope's centre line then (m)
+    curve: np.ndarray
+
+
+def greenhill(params: RopeParameters) -> float:
+    """Greenhill's critical twist of a clamped rod, ``2.86 pi EI / GJ`` (rad)."""
+    return 2.86 * np.pi * params.bending_stiffness / params.twisting_stiffness
+
+
+def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.6,
+                 turns: float = 3.0, params: RopeParameters | None = None) -> TwistedLoop:
+    """Twist a clamped rope ``direction`` (``+``: left-handed, as the crossing type) with
+    its ends ``slack`` of its length nearer than straight, until a loop appears or
+    ``turns`` full turns have been given."""
+    params = params or RopeParameters(scale=length, timestep=0.001, damping=0.001,
+                                      gravity=0.0, grip_time=0.002)
+    n = max(8, int(round(length / params.segment)) + 1)
+    s = np.linspace(0.0, 1.0, n)
+    # a small bow in the plane, so that the rope knows which way to bend first
+    points = np.column_stack([s, 5e-3 * np.sin(np.pi * s), np.zeros(n)])
+    rope = Rope(points, fixed=("left",), hands=1, params=params)
+    rope.grasp(0, len(rope.bodies) - 1)
+    start, q0 = rope.hand_pose(0)
+    axis = np.array([1.0, 0.0, 0.0])
+    near = start - axis * slack * length
+    for k in range(1, 101):
+        rope.set_hand(0, start + (near - start) * k / 100, q0)
+        rope.step(20)
+    sense = turn(direction) / np.pi        # -1 for a left-handed turn
+    phi, dphi = 0.0, 0.05
+    while phi < turns * 2 * np.pi:
+        phi += dphi
+        rope.set_hand(0, near, qmul(axis_angle(axis, sense * phi), q0))
+        rope.step(int(round(0.1 / params.timestep)))
+        rope.check_finite("twisting the rope")
+        curve = rope.curve()
+        view = np.linalg.svd(curve - curve.mean(axis=0))[2][2]
+        try:
+            state = state_from_curve(curve, direction=tuple(view))
+        except KnotaspInputError:
+            continue
+        if state.n:
+            return TwistedLoop(state, phi, greenhill(params), curve)
+    return TwistedLoop(None, phi, greenhill(params), rope.curve())
