@@ -188,3 +188,17 @@ def test_the_fig10_loop(direction):
     assert r.state is not None and r.state.n == 1
     assert {p.sign for p in r.state.passages} == {direction}
     assert r.twist > r.greenhill
+
+
+def test_a_step_that_changes_the_knot_type_says_so():
+    """A type I-III step cannot change the knot type of the rope's closure; when the
+    rope reads as another knot after one, the reason says that a strand passed through
+    another or an end slipped through a loop.  After a type IV step it does not."""
+    from knotasp.manipulation.plans import Step
+    from knotasp.sim.run import why_not
+    loop, trefoil = knotasp.parse(LOOP), knotasp.load("overhand").initial
+    why = why_not(loop, trefoil, Step("RO_II(C1,C2)", "II", "raveling"))
+    assert "another knot" in why and "passed through" in why
+    assert "another knot" not in why_not(loop, trefoil, Step("RO_IV(C1)", "IV", "raveling"))
+    assert "another knot" not in why_not(loop, knotasp.parse("E_l-E_r"),
+                                          Step("RO_I(C1)", "I", "raveling"))

@@ -240,3 +240,20 @@ def parse_laurent(text: str) -> Poly:
             e = 0
         out[e] = out.get(e, 0) + (-c if sign == "-" else c)
     return {e: c for e, c in out.items() if c}
+
+
+#: the most crossings of a closure whose Jones polynomial is compared (2^n states)
+JONES_CROSSINGS = 12
+
+
+def knot_type_difference(a: State, b: State) -> str | None:
+    """Why the closures of ``a`` and ``b`` are different knots, by an invariant that
+    differs (the Alexander polynomial, then the Jones polynomial while the closure is
+    small); ``None`` if none tells them apart."""
+    from .closure import closed_rope
+    if alexander(a) != alexander(b):
+        return "their Alexander polynomials differ"
+    if max(closed_rope(s.renumbered()).n for s in (a, b)) <= JONES_CROSSINGS \
+            and jones(a) != jones(b):
+        return "their Jones polynomials differ"
+    return None

@@ -62,24 +62,6 @@ def grasped_segments(state: State, grasped) -> list[int]:
     return out
 
 
-#: the most crossings of a closure whose Jones polynomial is compared (2^n states)
-JONES_CROSSINGS = 12
-
-
-def knot_type_difference(a: State, b: State) -> str | None:
-    """Why the closures of ``a`` and ``b`` are different knots, by an invariant that
-    differs (the Alexander polynomial, then the Jones polynomial while the closure is
-    small); ``None`` if none tells them apart."""
-    from ..model.closure import closed_rope
-    from ..model.invariants import alexander, jones
-    if alexander(a) != alexander(b):
-        return "their Alexander polynomials differ"
-    if max(closed_rope(s.renumbered()).n for s in (a, b)) <= JONES_CROSSINGS \
-            and jones(a) != jones(b):
-        return "their Jones polynomials differ"
-    return None
-
-
 def impossible_reason(initial: State, targets: list[State], encoding: Encoding,
                       fixed=()) -> str | None:
     """Why no plan can exist, from the crossing counts and the knot type; ``None``
@@ -99,6 +81,7 @@ def impossible_reason(initial: State, targets: list[State], encoding: Encoding,
     legs = list(zip(states, names, states[1:], names[1:]))  # each target from the one before
     if {"left", "right"} <= set(fixed):
         for prev, prev_name, s, name in legs:
+            from ..model.invariants import knot_type_difference
             why = knot_type_difference(prev, s)
             if why:
                 return (f"both ends are fixed, so only operations of types I to III apply, "

@@ -175,9 +175,23 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
         return StepRecord(index, step.operation, after, None, False, paths, rope.tension,
                           curve, f"the rope's shape could not be read: {e.message}")
     ok = reached.same_as(after)
-    reason = None if ok else (f"the rope reached {reached.notation()} instead")
+    reason = None if ok else why_not(before, reached, step)
     return StepRecord(index, step.operation, after, reached, ok, paths, rope.tension, curve,
                       reason)
+
+
+def why_not(before: State, reached: State, step) -> str:
+    """What a step that was not reached did.  A type I-III step keeps the knot type of
+    the rope's closure, whatever its motion does to the diagram, unless a strand passed
+    through another or an end slipped through a loop: that is said."""
+    from ..model.invariants import knot_type_difference
+    why = f"the rope reached {reached.notation()} instead"
+    if step.type in ("I", "II", "III"):
+        differ = knot_type_difference(before, reached)
+        if differ:
+            why += (f", whose closure is another knot ({differ}): a strand passed through "
+                    "another, or an end slipped through a loop")
+    return why
 
 
 def _reads_as(rope: Rope, state: State) -> bool:
