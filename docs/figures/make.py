@@ -73,6 +73,29 @@ def simulated():
     fig.savefig(HERE / "simulated.png", dpi=100)
 
 
+def twisted():
+    """The paper's Fig. 10 on the physical rope: the loop a twisted rope makes, seen
+    along the axis the loop opens about, in both twist directions."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+    from knotasp.sim.movie import draw_rope
+    from knotasp.sim.twist import twisted_loop
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3.6))
+    for ax, direction in zip(axes, "+-"):
+        r = twisted_loop(direction, beyond=2.0)
+        c = r.curve - r.curve.mean(axis=0)
+        basis = np.linalg.svd(c)[2]                    # the rope's own plane, seen from
+        if np.cross(basis[0], basis[1]) @ basis[2] < 0:  # its normal, right-handed
+            basis[2] = -basis[2]
+        draw_rope(ax, c @ basis.T + [0, 0, 0.01], fixed=("left",))
+        ax.set_title(f"twisted {'left' if direction == '+' else 'right'}-handed: the loop "
+                     f"{r.state.notation()}\nappears at {r.twist:.1f} rad (Greenhill: "
+                     f"{r.greenhill:.2f} rad); 2 rad more", fontsize=8)
+    fig.suptitle("the paper's Fig. 10 on the physical rope: knotasp.sim.twist", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(HERE / "twisted.png", dpi=100)
+
+
 if __name__ == "__main__":
     from knotasp.drawing.picture import draw_network, draw_plan
     data = {}
@@ -90,3 +113,4 @@ if __name__ == "__main__":
     data["network"] = network_record
     (HERE / "figures.json").write_text(json.dumps(data, indent=1) + "\n")
     simulated()
+    twisted()

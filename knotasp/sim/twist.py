@@ -45,10 +45,13 @@ def greenhill(params: RopeParameters) -> float:
 
 
 def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.6,
-                 turns: float = 3.0, params: RopeParameters | None = None) -> TwistedLoop:
+                 turns: float = 3.0, params: RopeParameters | None = None,
+                 beyond: float = 0.0) -> TwistedLoop:
     """Twist a clamped rope ``direction`` (``+``: left-handed, as the crossing type) with
     its ends ``slack`` of its length nearer than straight, until a loop appears or
-    ``turns`` full turns have been given."""
+    ``turns`` full turns have been given.  With ``beyond``, the hand goes on twisting by
+    that many radians after the loop appeared, so that it opens (for a picture); the
+    curve is then the rope's at the end."""
     params = params or RopeParameters(scale=length, timestep=0.001, damping=0.001,
                                       gravity=0.0, grip_time=0.002)
     n = max(8, int(round(length / params.segment)) + 1)
@@ -77,5 +80,9 @@ def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.
         except KnotaspInputError:
             continue
         if state.n:
-            return TwistedLoop(state, phi, greenhill(params), curve)
+            for k in range(1, int(round(beyond / dphi)) + 1):
+                rope.set_hand(0, near, qmul(axis_angle(axis, sense * (phi + k * dphi)), q0))
+                rope.step(int(round(0.1 / params.timestep)))
+            rope.check_finite("twisting the rope")
+            return TwistedLoop(state, phi, greenhill(params), rope.curve())
     return TwistedLoop(None, phi, greenhill(params), rope.curve())
