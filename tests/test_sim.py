@@ -202,3 +202,10 @@ def test_a_step_that_changes_the_knot_type_says_so():
     assert "another knot" not in why_not(loop, trefoil, Step("RO_IV(C1)", "IV", "raveling"))
     assert "another knot" not in why_not(loop, knotasp.parse("E_l-E_r"),
                                           Step("RO_I(C1)", "I", "raveling"))
+
+
+def test_simulate_without_the_sim_extra_says_how_to_install_it(cli, monkeypatch):
+    import knotasp.sim
+    monkeypatch.setattr(knotasp.sim, "available", lambda: False)
+    r = cli("simulate", "kink")
+    assert r.code == 2 and "pip install 'knotasp[sim]'" in r.err and "Traceback" not in r.err
