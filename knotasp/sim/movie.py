@@ -1,9 +1,9 @@
 """Pictures of a simulated rope: a storyboard of the rope after each step, and a movie
 of the whole run (matplotlib's animation; a GIF needs no codec).
 
-The rope is seen from above, the table's plane.  It is drawn as a tube of short pieces
-in order of height, each with a pale rim, so that the higher strand at a crossing is
-drawn over the lower one and the lower is seen to pass under it.  The hands are blue
+The rope is seen from above, the table's plane.  It is drawn as a tube with a pale rim,
+and at each crossing of its projection the higher strand's piece is drawn again on top,
+so that the lower strand is seen to pass under it.  The hands are blue
 discs, a fixed end a black square, and each frame names the step's operation.
 """
 
@@ -37,25 +37,32 @@ def _bounds(curves) -> tuple[float, float, float, float]:
     return lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad
 
 
-def _runs(mask):
-    """The runs of consecutive True values of ``mask``, as (start, stop) pairs."""
-    edges = np.flatnonzero(np.diff(np.r_[0, mask.astype(int), 0]))
-    return list(zip(edges[::2], edges[1::2]))
+def _over_pieces(c) -> list[tuple[int, int]]:
+    """The pieces of the rope that pass over another strand where the projection
+    crosses itself, as index ranges of ``c``: the strand higher there."""
+    from ..drawing.curve import plane_crossings
+    i, ti, j, tj = plane_crossings(c)
+    out = []
+    for a, ta, b, tb in zip(i.tolist(), ti.tolist(), j.tolist(), tj.tolist()):
+        za = c[a, 2] + ta * (c[a + 1, 2] - c[a, 2])
+        zb = c[b, 2] + tb * (c[b + 1, 2] - c[b, 2])
+        k = a if za > zb else b
+        out.append((max(k - 1, 0), min(k + 3, len(c))))
+    return out
 
 
 def draw_rope(ax, curve, fixed=(), hands=(), title: str | None = None, width: float = 5.0,
               radius: float | None = None):
     """The rope ``curve`` (N x 3, metres) on ``ax``, seen from above: the whole rope,
-    then the pieces raised above the rope lying on the table (the over strands) again
-    on top, each with a pale rim."""
+    then, at each crossing of its projection, the piece of the higher strand again on
+    top, each with a pale rim, so that the lower strand is seen to pass under it.
+    (``radius`` is accepted for the callers' sake; the crossings are found, not
+    guessed from heights.)"""
     c = np.asarray(curve, dtype=float)
-    r = radius if radius is not None else float(np.percentile(c[:, 2], 20))
     kw = dict(solid_capstyle="round", solid_joinstyle="round")
     ax.plot(c[:, 0], c[:, 1], color=RIM, lw=width + 3.5, zorder=2, **kw)
     ax.plot(c[:, 0], c[:, 1], color=ROPE, lw=width, zorder=3, **kw)
-    raised = c[:, 2] > 1.8 * r
-    for a, b in _runs(raised):
-        a, b = max(a - 1, 0), min(b + 1, len(c))
+    for a, b in _over_pieces(c):
         ax.plot(c[a:b, 0], c[a:b, 1], color=RIM, lw=width + 3.5, zorder=4, **kw)
         ax.plot(c[a:b, 0], c[a:b, 1], color=ROPE, lw=width, zorder=5, **kw)
     for name, p in (("left", c[0]), ("right", c[-1])):
