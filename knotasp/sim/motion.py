@@ -122,8 +122,18 @@ class Context:
     step: object
     radius: float
 
+    @property
+    def by_role(self) -> dict[str, str]:
+        """The operation's region: each role's segment."""
+        return {r: g for r, g in self.step.region}
+
     def role(self, segment: str) -> str | None:
         return next((r for r, g in self.step.region if g == segment), None)
+
+    def ends(self, segment: str) -> list:
+        """The passages of the state at the segment's two ends (one for an end segment)."""
+        k, ps = self.index(segment), self.before.passages
+        return [ps[i] for i in (k - 1, k) if 0 <= i < len(ps)]
 
     def index(self, segment: str) -> int:
         return self.before.segments().index(segment)
@@ -191,7 +201,7 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
             end = p0 + (ACROSS_FACTOR * dist + MARGIN) * toward
         else:             # away from it
             end = p0 - (dist + MARGIN) * toward
-        high = lift * 2 if _over(ctx, segment) else 0 * lift   # an under strand slides
+        high = 2 * lift if _over(ctx, segment) else np.zeros(3)   # an under strand slides
         _go(hp, [p0 + high, end + high, end], q0)
     elif kind == "R_c":
         # a full turn of torsion, towards the region's side of the hand, while the hand
@@ -278,10 +288,7 @@ def _away_from_region(ctx: Context, segment: str, s: float, t) -> np.ndarray:
 
 def _over(ctx: Context, segment: str) -> bool:
     """Whether the segment passes above at its crossings (it is carried over)."""
-    k = ctx.index(segment)
-    ps = ctx.before.passages
-    layers = [ps[i].layer for i in (k - 1, k) if 0 <= i < len(ps)]
-    return "a" in layers
+    return any(p.layer == "a" for p in ctx.ends(segment))
 
 
 #: for a side of a bigon (RO_II), the side it moves across
@@ -292,8 +299,7 @@ def _other_part(ctx: Context, segment: str, p0) -> np.ndarray:
     """What ``T_p`` moves towards and what ``R_p`` turns about: for a side of a bigon,
     the other side's middle; for a strand of a triangle (AO_III), the crossing of the
     other two; otherwise the operation's crossing nearest the grasp."""
-    role = ctx.role(segment)
-    by_role = {r: g for r, g in ctx.step.region}
+    role, by_role = ctx.role(segment), ctx.by_role
     if role in ACROSS and ACROSS[role] in by_role:
         return ctx.centre(by_role[ACROSS[role]])
     if ctx.step.type == "III":
@@ -304,24 +310,26 @@ def _other_part(ctx: Context, segment: str, p0) -> np.ndarray:
     if not xs:  # a segment alone (CO_I's twisted segment): to its side, in the plane
         s = grasp_point(ctx, segment)
         return p0 + np.cross([0.0, 0.0, 1.0], ctx.shape.tangent(s)) * MARGIN
-    return min(xs, key=lambda x: float(np.linalg.norm((x - p0)[:2])))
+    return _nearest(xs, p0)
+
+
+def _nearest(points, p0) -> np.ndarray:
+    """The point of ``points`` nearest ``p0`` in the table's plane."""
+    return min(points, key=lambda x: float(np.linalg.norm((x - p0)[:2])))
 
 
 def _opposite_crossing(ctx: Context, segment: str, p0) -> np.ndarray:
     """The crossing of a triangle (AO_III) that ``segment`` does not pass."""
-    k = ctx.index(segment)
-    ps = ctx.before.passages
-    mine = {ps[i].crossing for i in (k - 1, k) if 0 <= i < len(ps)}
+    mine = {p.crossing for p in ctx.ends(segment)}
     rest = [c for c in ctx.crossings() if c not in mine]
-    xs = [ctx.shape.crossing(ctx.before, c) for c in rest or ctx.crossings()]
-    return min(xs, key=lambda x: float(np.linalg.norm((x - p0)[:2])))
+    return _nearest([ctx.shape.crossing(ctx.before, c) for c in rest or ctx.crossings()], p0)
 
 
 def _pull_distance(ctx: Context, segment: str) -> float:
     """How far a pull along the axis goes: as much rope as the operation must take out
     of its region (RO_I's loop, RO_IV's tail, RO_II's lower side), times
     :data:`PULL`, and a margin."""
-    by_role = {r: g for r, g in ctx.step.region}
+    by_role = ctx.by_role
     inner = next((by_role[r] for r in ("loop", "tail", "lower", "upper") if r in by_role),
                  None)
     if inner is None:

@@ -17,7 +17,7 @@ import numpy as np
 from ..drawing.layout import geometry
 from ..errors import KnotaspInputError
 from ..model.state import State
-from .motion import Context, HandPath, path
+from .motion import Context, HandPath, grasp_point, path
 from .rope import Rope, RopeParameters, SimulationFault
 from .shape import Shape
 
@@ -46,6 +46,8 @@ class StepRecord:
     curve: np.ndarray
     #: why the step was not reached, in words
     reason: str | None = None
+    #: the rope's reading after the step (None: not readable)
+    shape: Shape | None = None
 
     def to_json(self) -> dict:
         return {"step": self.index, "operation": self.operation,
@@ -103,7 +105,7 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     rope.settle(SETTLE, where="the initial rope")
     run = Run(states[0], rope.curve(), params=params, seed=seed)
     keep = _recorder(rope, run, "start") if frames else None
-    shape = _read(rope, "the initial rope")
+    shape = Shape.of(run.initial_curve)  # settle has checked that it is finite
     if not shape.state.same_as(states[0]):
         raise SimulationFault(f"the initial rope settled as {shape.state.notation()}, not as "
                               f"drawn ({states[0].notation()})")
@@ -114,13 +116,8 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         run.steps.append(record)
         if not record.ok:
             break
-        shape = _read(rope, f"step {i + 1}")
+        shape = record.shape
     return run
-
-
-def _read(rope: Rope, where: str) -> Shape:
-    rope.check_finite(where)
-    return Shape.of(rope.curve())
 
 
 def _recorder(rope: Rope, run: Run, label: str):
@@ -138,8 +135,7 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
     rope.tension = 0.0
     paths = []
     for k, g in enumerate(step.grasps):
-        s = _grasp_s(ctx, g.segment)
-        body = rope.body_at(s)
+        body = rope.body_at(grasp_point(ctx, g.segment))
         rope.grasp(k, body)
         q0 = rope.data.xquat[rope.bodies[body]].copy()
         paths.append(path(ctx, g.segment, g.motion, q0))
@@ -167,17 +163,16 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
     rope.settle(SETTLE, where=where)
     if keep:
         keep(step.operation)
-    rope.check_finite(where)
     curve = rope.curve()
     try:
-        reached = Shape.of(curve).state
+        reading = Shape.of(curve)
     except KnotaspInputError as e:  # a reading that is not a state: not reached
         return StepRecord(index, step.operation, after, None, False, paths, rope.tension,
                           curve, f"the rope's shape could not be read: {e.message}")
-    ok = reached.same_as(after)
-    reason = None if ok else why_not(before, reached, step)
-    return StepRecord(index, step.operation, after, reached, ok, paths, rope.tension, curve,
-                      reason)
+    ok = reading.state.same_as(after)
+    reason = None if ok else why_not(before, reading.state, step)
+    return StepRecord(index, step.operation, after, reading.state, ok, paths, rope.tension,
+                      curve, reason, reading)
 
 
 def why_not(before: State, reached: State, step) -> str:
@@ -200,8 +195,3 @@ def _reads_as(rope: Rope, state: State) -> bool:
         return Shape.of(rope.curve()).state.same_as(state)
     except KnotaspInputError:
         return False
-
-
-def _grasp_s(ctx: Context, segment: str) -> float:
-    from .motion import grasp_point
-    return grasp_point(ctx, segment)
