@@ -37,6 +37,55 @@ def test_extended_gauss_round_trip_is_exact(n, seed):
 
 
 @SETTINGS
+@given(st.integers(0, 12), st.integers(1, 10 ** 6))
+def test_twisted_round_trip_is_exact(n, seed):
+    s = random_state(n, seed).renumbered()
+    assert from_code(to_code(s, "twisted"), "twisted").passages == s.passages
+
+
+def _twisted_from_curve(points):
+    """TWISTED's array of a 3-D polyline by its own definition: the projected
+    intersections of non-adjacent pieces in order along the rope, over where higher,
+    and the sign of (over x under) seen from above."""
+    import numpy as np
+    pts = np.asarray(points, dtype=float)
+    events = []  # (position along the rope, crossing id, height, direction)
+    for i in range(len(pts) - 1):
+        for j in range(i + 2, len(pts) - 1):
+            a, b, c, d = pts[i, :2], pts[i + 1, :2], pts[j, :2], pts[j + 1, :2]
+            m = np.array([b - a, c - d]).T
+            if abs(np.linalg.det(m)) < 1e-12:
+                continue
+            t, u = np.linalg.solve(m, c - a)
+            if 0 <= t < 1 and 0 <= u < 1:
+                k = len(events) // 2
+                for idx, w in ((i, t), (j, u)):
+                    z = pts[idx, 2] + w * (pts[idx + 1, 2] - pts[idx, 2])
+                    events.append((idx + w, k, z, pts[idx + 1, :2] - pts[idx, :2]))
+    events.sort(key=lambda e: e[0])
+    cols = {}
+    for col, e in enumerate(events):
+        cols.setdefault(e[1], []).append(col)
+    rows = [list(range(len(events))), [0] * len(events), [0] * len(events), [0] * len(events)]
+    for c1, c2 in cols.values():
+        hi, lo = (c1, c2) if events[c1][2] > events[c2][2] else (c2, c1)
+        o, u = events[hi][3], events[lo][3]
+        sign = 1 if o[0] * u[1] - o[1] * u[0] > 0 else -1
+        rows[1][c1], rows[1][c2] = c2, c1
+        rows[2][hi], rows[2][lo] = 1, -1
+        rows[3][c1] = rows[3][c2] = sign
+    return rows
+
+
+@pytest.mark.parametrize("name", ["overhand", "figure-eight", "fig2"])
+def test_twisted_array_is_the_one_twisted_reads_off_the_rope(name):
+    from knotasp.drawing.layout import geometry
+    from knotasp.model.formats import twisted_array
+    s = knotasp.load(name).initial.renumbered()
+    assert twisted_array(s) == _twisted_from_curve(geometry(s).points)
+
+
+@SETTINGS
 @given(states(max_ops=3))
 def test_closed_codes_are_the_closure_regina_reads(s):
     s = s.renumbered()
@@ -102,6 +151,15 @@ def test_convert_on_the_command_line(cli):
     (("pd", "X[1,2,3]"), "4 arcs"),
     (("pd", "X[1,5,2,4] X[3,1,4,6] X[5,3,6,7]"), "each met twice"),
     (("pd", "hello"), "expected a PD code"),
+    (("twisted", "[[0,1],[1,0]"), "nested list"),
+    (("twisted", "[[0,1],[1,0],[1,-1]]"), "4 rows"),
+    (("twisted", "[[0,1],[1,0],[1,-1],[1]]"), "sign row has 1 entries"),
+    (("twisted", "[[0,1],[1,0],[1,1],[1,1]]"), "column 0: over/under"),
+    (("twisted", "[[0,1],[1,0],[1,-1],[1,-1]]"), "column 0: the sign"),
+    (("twisted", "[[0,1],[0,1],[1,-1],[1,1]]"), "column 0: its corresponding"),
+    (("twisted", "[[1,0],[1,0],[1,-1],[1,1]]"), "numbers its columns"),
+    (("twisted", "[[0,1],[1,0],[1.5,-1],[1,1]]"), "whole numbers"),
+    (("twisted", "[[0,1,2,3],[2,3,0,1],[1,1,-1,-1],[1,1,1,1]]"), "not planar"),
 ])
 def test_bad_codes_are_bad_input(cli, args, message):
     fmt, code = args

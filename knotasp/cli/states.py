@@ -72,8 +72,10 @@ def add_convert(sub) -> None:
                                     "codes of other knot tools: ext-gauss (pyknotid, an "
                                     "open rope, exact), gauss (regina's signed Gauss code "
                                     "of the closure), pd (KnotInfo's PD code of the "
-                                    "closure) and dt (the Dowker-Thistlethwaite code).  A closed code is cut open in one arc "
-                                    "(--cut).  The mappings: docs/formats.md.")
+                                    "closure), dt (the Dowker-Thistlethwaite code) and "
+                                    "twisted (the 4 x 2n rope topology array of TWISTED's "
+                                    "rope-knot environments, an open rope, exact).  A "
+                                    "closed code is cut open in one arc (--cut).  The mappings: docs/formats.md.")
     sp.add_argument("code", help="the code, e.g. '1+c,2-c,3+c,1-c,2+c,3-c'")
     sp.add_argument("--from", dest="source", required=True, choices=FORMATS,
                     help="the code's format")

@@ -22,6 +22,13 @@ paper's notation (README, "Sign convention": the paper's type ``+`` is knot sign
   code gives the even partner, negative where the even passage is over.  It does not
   give the crossings' types, so reading it finds a planar assignment (up to the
   mirror image).
+* ``twisted``: the rope topology of TWISTED's rope-knot environments (softgym's
+  ``RopeTopology``), a 4 x 2n array of integers, written as a nested list
+  ``[[0,1],[1,0],[1,-1],[-1,-1]]``.  Column k is the rope's k-th passage (from 0,
+  along the rope); its rows are the passage's number k (TWISTED's segment number), the
+  column of the other passage of the same crossing, ``1`` over or ``-1`` under, and the
+  crossing's sign, the sign of o x u seen from above (the knot sign: ``+`` type
+  ``-``).  An open rope, like ``ext-gauss``: the round trip is exact.
 
 **Closing a rope.**  ``gauss``, ``pd`` and ``dt`` describe the closed knot.  knotasp
 closes the rope by an arc from E_r back to E_l through the face in which both ends
@@ -49,7 +56,7 @@ from .closure import closed_rope
 from .planarity import KNOT_SIGN, PAPER_TYPE, is_realizable
 from .state import Passage, State
 
-FORMATS = ("paper", "ext-gauss", "gauss", "pd", "dt")
+FORMATS = ("paper", "ext-gauss", "gauss", "pd", "dt", "twisted")
 #: the most crossings a DT code may have to be read (its crossing types are found by
 #: trying every assignment for a planar one)
 DT_MAX = 10
@@ -99,6 +106,69 @@ def from_ext_gauss(text: str) -> State:
         passages.append(Passage(int(c), PAPER_TYPE[1 if hand == "c" else -1],
                                 "a" if over == "+" else "b"))
     return _check(passages, "ext-gauss")
+
+
+# -- TWISTED's rope topology (softgym RopeTopology) ------------------------------------------
+#: the rows of a TWISTED array
+TWISTED_ROWS = ("segment number", "corresponding", "over/under", "sign")
+
+
+def twisted_array(state: State) -> list[list[int]]:
+    """The 4 x 2n array of TWISTED's rope topology (module description)."""
+    pos = state.positions()
+    other = {}
+    for p1, p2 in pos.values():
+        other[p1 - 1], other[p2 - 1] = p2 - 1, p1 - 1
+    ps = state.passages
+    return [list(range(len(ps))), [other[k] for k in range(len(ps))],
+            [1 if p.layer == "a" else -1 for p in ps], [KNOT_SIGN[p.sign] for p in ps]]
+
+
+def to_twisted(state: State) -> str:
+    return "[" + ",".join("[" + ",".join(map(str, row)) + "]"
+                          for row in twisted_array(state)) + "]"
+
+
+def from_twisted(text: str) -> State:
+    text = text.strip()
+    example = "[[0,1],[1,0],[1,-1],[-1,-1]]"
+    try:
+        rows = ast.literal_eval(text) if text else None
+        rows = [list(r) for r in rows]
+    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        raise _bad(f"expected TWISTED's 4 x 2n array as a nested list, such as {example}",
+                   text[:40]) from None
+    if len(rows) != 4:
+        raise _bad(f"a TWISTED array has 4 rows ({', '.join(TWISTED_ROWS)}), not "
+                   f"{len(rows)}", text[:40])
+    m = len(rows[0])
+    for name, row in zip(TWISTED_ROWS, rows):
+        if len(row) != m:
+            raise _bad(f"the rows of a TWISTED array have one length; its {name} row has "
+                       f"{len(row)} entries, not {m}", str(row)[:40])
+        bad = next((x for x in row if type(x) is not int), None)
+        if bad is not None:
+            raise _bad(f"the entries of a TWISTED array are whole numbers, not {bad!r}",
+                       str(bad)[:20])
+    number, partner, over, sign = rows
+    if m % 2 or number != list(range(m)):
+        raise _bad(f"the first row of a TWISTED array numbers its columns 0 to 2n-1 in "
+                   f"order, got {number[:8]}", str(number)[:40])
+    for k in range(m):
+        j = partner[k]
+        where = f"column {k}"
+        if not 0 <= j < m or j == k or partner[j] != k:
+            raise _bad(f"{where}: its corresponding passage must be another column whose "
+                       f"own corresponding passage is {k}, got {j}", str(j))
+        if over[k] not in (1, -1) or over[j] != -over[k]:
+            raise _bad(f"{where}: over/under is 1 or -1, the opposite of its corresponding "
+                       f"column {j}'s", str(over[k]))
+        if sign[k] not in (1, -1) or sign[j] != sign[k]:
+            raise _bad(f"{where}: the sign is 1 or -1, the same as its corresponding "
+                       f"column {j}'s", str(sign[k]))
+    passages = [Passage(min(k, partner[k]) + 1, PAPER_TYPE[sign[k]],
+                        "a" if over[k] == 1 else "b") for k in range(m)]
+    return _check(passages, "twisted")
 
 
 # -- closing and opening --------------------------------------------------------------------
@@ -332,6 +402,8 @@ def _from_code(text: str, fmt: str, cut: int | None) -> State:
         return from_pd(text, cut)
     if fmt == "dt":
         return from_dt(text, cut or 0)
+    if fmt == "twisted":
+        return from_twisted(text)
     raise KnotaspInputError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}",
                             kind="usage", token=fmt)
 
@@ -352,5 +424,7 @@ def to_code(state: State, fmt: str) -> str:
         return to_pd(state)
     if fmt == "dt":
         return to_dt(state)
+    if fmt == "twisted":
+        return to_twisted(state)
     raise KnotaspInputError(f"unknown format {fmt!r}: expected one of {', '.join(FORMATS)}",
                             kind="usage", token=fmt)
