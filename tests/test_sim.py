@@ -64,7 +64,8 @@ def test_turning_a_loop_against_its_helix_undoes_it_and_with_it_does_not():
 
 def _lift_under_strand(params: RopeParameters):
     """Lift the under strand of the overhand's first crossing by eight radii and read
-    the rope while the hand still holds it."""
+    the rope while the hand still holds it; with the readings every 0.05 s on the
+    way."""
     s = knotasp.load("overhand").initial
     rope = Rope(geometry(s).points, hands=1, params=params)
     rope.settle(2.0)
@@ -73,21 +74,40 @@ def _lift_under_strand(params: RopeParameters):
     rope.grasp(0, rope.body_at(shape.passages[k]))
     start, quat = rope.hand_pose(0)
     n = int(1.0 / params.timestep)
+    look = int(0.05 / params.timestep)
+    readings = [shape]
     for i in range(1, n + 1):
         rope.set_hand(0, start + [0, 0, 8 * params.radius * i / n], quat)
         rope.step()
+        if i % look == 0:
+            readings.append(Shape.of(rope.curve()))
     rope.step(int(0.3 / params.timestep))
-    return s, Shape.of(rope.curve()).state
+    readings.append(Shape.of(rope.curve()))
+    return s, readings
+
+
+def _through(readings):
+    from knotasp.sim.shape import passed_through
+    return [passed_through(a, b) for a, b in zip(readings, readings[1:])
+            if passed_through(a, b) is not None]
 
 
 def test_a_strand_cannot_be_pushed_through_another():
     """With self-contact (the default) the under strand carries the over strand up with
-    it: the crossing state is unchanged.  Without it, the same motion passes one strand
-    through the other, and the reading shows it."""
-    s, held = _lift_under_strand(RopeParameters())
-    assert held.same_as(s)
-    s, through = _lift_under_strand(RopeParameters(self_contact=False))
-    assert not through.same_as(s)
+    it: the crossing state is unchanged, and no reading on the way shows a crossing
+    change.  Without it, the same motion passes one strand through the other: the
+    reading shows it, and the pass-through is caught between two readings, at the
+    crossing whose under strand the hand lifted."""
+    s, readings = _lift_under_strand(RopeParameters())
+    assert readings[-1].state.same_as(s) and not _through(readings)
+    s, readings = _lift_under_strand(RopeParameters(self_contact=False))
+    assert not readings[-1].state.same_as(s)
+    caught = _through(readings)
+    assert len(caught) == 1
+    over, under = caught[0]
+    start = readings[0]
+    k = next(i for i, q in enumerate(start.state.passages) if q.crossing == 1)
+    assert min(abs(over - start.passages[k]), abs(under - start.passages[k])) < 0.02
 
 
 def test_simulate_writes_waypoints_of_the_documented_schema(cli, tmp_path):
@@ -190,18 +210,19 @@ def test_the_fig10_loop(direction):
     assert r.twist > r.greenhill
 
 
-def test_a_step_that_changes_the_knot_type_says_so():
-    """A type I-III step cannot change the knot type of the rope's closure; when the
-    rope reads as another knot after one, the reason says that a strand passed through
-    another or an end slipped through a loop.  After a type IV step it does not."""
+def test_a_step_that_changes_the_knot_type_is_a_simulation_fault():
+    """A type I-III step cannot change the knot type of the rope's closure; a rope that
+    reads as another knot after one is a simulation fault: a strand passed through
+    another or an end slipped through a loop.  After a type IV step it is not."""
     from knotasp.manipulation.plans import Step
-    from knotasp.sim.run import why_not
+    from knotasp.sim.run import knot_type_fault
     loop, trefoil = knotasp.parse(LOOP), knotasp.load("overhand").initial
-    why = why_not(loop, trefoil, Step("RO_II(C1,C2)", "II", "raveling"))
-    assert "another knot" in why and "passed through" in why
-    assert "another knot" not in why_not(loop, trefoil, Step("RO_IV(C1)", "IV", "raveling"))
-    assert "another knot" not in why_not(loop, knotasp.parse("E_l-E_r"),
-                                          Step("RO_I(C1)", "I", "raveling"))
+    why = knot_type_fault(loop, trefoil, Step("RO_II(C1,C2)", "II", "raveling"))
+    assert why.startswith("simulation fault") and "another knot" in why
+    assert "passed through" in why
+    assert knot_type_fault(loop, trefoil, Step("RO_IV(C1)", "IV", "raveling")) is None
+    assert knot_type_fault(loop, knotasp.parse("E_l-E_r"),
+                           Step("RO_I(C1)", "I", "raveling")) is None
 
 
 def test_simulate_without_the_sim_extra_says_how_to_install_it(cli, monkeypatch):

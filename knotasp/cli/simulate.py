@@ -120,6 +120,9 @@ def _print_run(task, run, planned: int) -> None:
     done = sum(s.ok for s in run.steps)
     print(f"{done} of {count(planned, 'step')} reached" if done < planned
           else "every step reached")
+    if run.fault:
+        print("the run stopped at a simulation fault: the physical rope did what no rope "
+              "can, so its result is not a result about the plan")
     sys.stdout.flush()
 
 

@@ -19,7 +19,7 @@ from ..errors import KnotaspInputError
 from ..model.state import State
 from .motion import Context, HandPath, grasp_point, path
 from .rope import Rope, RopeParameters, SimulationFault
-from .shape import Shape
+from .shape import Shape, passed_through
 
 #: seconds the rope may take to come to rest after a step, and at the start
 SETTLE = 2.5
@@ -48,12 +48,15 @@ class StepRecord:
     reason: str | None = None
     #: the rope's reading after the step (None: not readable)
     shape: Shape | None = None
+    #: a simulation fault seen during the step, in words: the rope passed through
+    #: itself, or its closure changed knot at a type I-III step (None: none)
+    fault: str | None = None
 
     def to_json(self) -> dict:
         return {"step": self.index, "operation": self.operation,
                 "planned": self.planned.notation(),
                 "reached": self.reached.notation() if self.reached is not None else None,
-                "ok": self.ok, "reason": self.reason,
+                "ok": self.ok, "reason": self.reason, "fault": self.fault,
                 "hands": [h.to_json() for h in self.hands],
                 "max_tension": round(self.tension, 4),
                 "curve": [[round(float(x), 5) for x in p] for p in self.curve]}
@@ -75,9 +78,14 @@ class Run:
     def reached(self) -> bool:
         return all(s.ok for s in self.steps)
 
+    @property
+    def fault(self) -> str | None:
+        """The run's simulation fault, if a step had one (the run stops there)."""
+        return next((s.fault for s in self.steps if s.fault), None)
+
     def to_json(self) -> dict:
         p = self.params
-        return {"reached": self.reached, "seed": self.seed,
+        return {"reached": self.reached, "fault": self.fault, "seed": self.seed,
                 "rope": {"length": round(float(Shape.of(self.initial_curve).length), 4),
                          "radius": p.radius, "bend": p.bend, "twist": p.twist,
                          "density": p.density, "friction": p.friction,
@@ -144,6 +152,7 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
     dt = rope.params.timestep
     every = max(1, int(round(FRAME / dt)))
     look = max(1, int(round(LOOK / dt)))
+    last, fault = shape, None  # the latest reading, to catch a pass-through
     for n in range(int(np.ceil(duration / dt)) + 1):
         t = n * dt
         for k, p in enumerate(paths):
@@ -154,13 +163,19 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
             keep(step.operation)
         if n % look == 0 and n:
             rope.check_finite(where)
-            if _reads_as(rope, after):  # the hands stop once the rope shows the target
-                for p in paths:
+            now = _reading(rope.curve())
+            if now is None:
+                continue
+            fault = _pass_through(last, now)
+            last = now
+            if fault or now.state.same_as(after):  # the hands stop once the rope
+                for p in paths:                     # shows the target, or a fault
                     p.cut(t)
                 break
     for k in range(len(paths)):
         rope.release(k)
-    rope.settle(SETTLE, where=where)
+    if not fault:
+        rope.settle(SETTLE, where=where)
     if keep:
         keep(step.operation)
     curve = rope.curve()
@@ -168,30 +183,43 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
         reading = Shape.of(curve)
     except KnotaspInputError as e:  # a reading that is not a state: not reached
         return StepRecord(index, step.operation, after, None, False, paths, rope.tension,
-                          curve, f"the rope's shape could not be read: {e.message}")
-    ok = reading.state.same_as(after)
-    reason = None if ok else why_not(before, reading.state, step)
+                          curve, f"the rope's shape could not be read: {e.message}",
+                          fault=fault)
+    fault = fault or _pass_through(last, reading) or knot_type_fault(before, reading.state,
+                                                                     step)
+    ok = reading.state.same_as(after) and not fault
+    reason = None if ok else fault or f"the rope reached {reading.state.notation()} instead"
     return StepRecord(index, step.operation, after, reading.state, ok, paths, rope.tension,
-                      curve, reason, reading)
+                      curve, reason, reading, fault)
 
 
-def why_not(before: State, reached: State, step) -> str:
-    """What a step that was not reached did.  A type I-III step keeps the knot type of
-    the rope's closure, whatever its motion does to the diagram, unless a strand passed
-    through another or an end slipped through a loop: that is said."""
+def _pass_through(last: Shape, now: Shape) -> str | None:
+    through = passed_through(last, now)
+    if through is None:
+        return None
+    over, under = through
+    return (f"simulation fault: the rope passed through itself (the pieces {over:.3f} m "
+            f"and {under:.3f} m along it swapped over and under)")
+
+
+def knot_type_fault(before: State, reached: State, step) -> str | None:
+    """The fault of a type I-III step whose rope's closure became another knot: those
+    operations keep the knot type, whatever the motion does to the diagram, so a
+    strand passed through another or an end slipped through a loop."""
     from ..model.invariants import knot_type_difference
-    why = f"the rope reached {reached.notation()} instead"
-    if step.type in ("I", "II", "III"):
-        differ = knot_type_difference(before, reached)
-        if differ:
-            why += (f", whose closure is another knot ({differ}): a strand passed through "
-                    "another, or an end slipped through a loop")
-    return why
+    if step.type not in ("I", "II", "III"):
+        return None
+    differ = knot_type_difference(before, reached)
+    if not differ:
+        return None
+    return (f"simulation fault: the rope reached {reached.notation()}, whose closure is "
+            f"another knot ({differ}), at a type {step.type} step: a strand passed "
+            "through another, or an end slipped through a loop")
 
 
-def _reads_as(rope: Rope, state: State) -> bool:
-    """Whether the rope, as it is now, reads as ``state``."""
+def _reading(curve) -> Shape | None:
+    """The rope's reading, or None where it reads as no state."""
     try:
-        return Shape.of(rope.curve()).state.same_as(state)
+        return Shape.of(curve)
     except KnotaspInputError:
-        return False
+        return None

@@ -61,3 +61,29 @@ class Shape:
         x = (self.at(self.passages[i]) + self.at(self.passages[j])) / 2
         x[2] = 0.0
         return x
+
+    def crossings(self) -> list[tuple[float, float, str]]:
+        """Each crossing as the arc lengths of its over and its under passage, and its
+        type."""
+        where: dict = {}
+        for s_k, p in zip(self.passages, self.state.passages):
+            where.setdefault(p.crossing, {"type": p.sign})[p.layer] = float(s_k)
+        return [(w["a"], w["b"], w["type"]) for w in where.values()]
+
+
+#: how far (m) along the rope a crossing's passages may move between two readings and
+#: still be the same pieces of rope
+SAME_PIECE = 0.02
+
+
+def passed_through(before: Shape, after: Shape, tol: float = SAME_PIECE):
+    """A crossing of ``before`` whose two pieces of rope still cross in ``after``, but
+    the other way over and so of the other type: a crossing change, which only a rope
+    passing through itself makes between two close readings.  (Turning the pieces over
+    together, as R_p does, also swaps over and under, but keeps the type.)  The arc
+    lengths (over, under) of that crossing before, or ``None``."""
+    for over, under, kind in before.crossings():
+        for o, u, k in after.crossings():
+            if abs(o - under) < tol and abs(u - over) < tol and k != kind:
+                return over, under
+    return None
