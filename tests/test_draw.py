@@ -110,13 +110,13 @@ def test_a_state_shows_its_picture_in_a_notebook():
 
 def test_plans_and_networks_draw(cli, tmp_path):
     sb = tmp_path / "plan.png"
-    r = cli("solve", "overhand", "-q", "--draw", sb)
+    r = cli("solve", "overhand", "-q", "--draw", sb, "--rope", "drawn")
     assert r.code == 0 and sb.read_bytes().startswith(b"\x89PNG")
     doc = tmp_path / "plan.json"
     doc.write_text(cli("solve", "fig2-via", "--ops", "raveling", "--plans", "2",
                        "--format", "json").out)
     out = tmp_path / "plan2.svg"
-    r = cli("draw-plan", "fig2-via", doc, "-o", out, "--plan", "2")
+    r = cli("draw-plan", "fig2-via", doc, "-o", out, "--plan", "2", "--rope", "drawn")
     assert r.code == 0 and out.read_bytes().startswith(b"<?xml")
     r = cli("draw-plan", "fig2-via", doc, "-o", out, "--plan", "3")
     assert r.code == 2 and "holds 2 plans" in r.err
@@ -129,6 +129,31 @@ def test_plans_and_networks_draw(cli, tmp_path):
     assert r.code == 0 and big.stat().st_size > 1000
     r = cli("solve", "overhand", "--draw", tmp_path / "x.txt")
     assert r.code == 2 and ".svg, .png or .pdf" in r.err
+
+
+def test_a_storyboard_keeps_the_rope_in_place():
+    """Each state of a plan is drawn as close as it can lie to the one before: the
+    fixed end stays exactly where it was, the ends move less than when every state is
+    laid out on its own, and every drawing still reads back as its state."""
+    import numpy as np
+    from knotasp.drawing.align import in_place
+    from knotasp.drawing.curve import state_from_curve
+    from knotasp.drawing.layout import geometry
+    for name in ("overhand", "figure-eight", "fig2"):
+        task = knotasp.load(name)
+        best = knotasp.solve(task).plans[0]
+        kept = in_place(best.states, task.fixed)
+        alone = [geometry(s) for s in best.states]
+        for g, s in zip(kept, best.states):
+            assert state_from_curve(g.points).same_as(s)
+        if "left" in task.fixed:
+            assert all(np.allclose(g.points[0, :2], kept[0].points[0, :2]) for g in kept)
+
+        def jumps(gs):
+            size = np.ptp(gs[0].points[:, :2], axis=0).max()
+            return sum(np.linalg.norm(a.points[k, :2] - b.points[k, :2]) / size
+                       for a, b in zip(gs, gs[1:]) for k in (0, -1))
+        assert jumps(kept) < jumps(alone), name
 
 
 def test_plans_draw_themselves():

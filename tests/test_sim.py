@@ -230,3 +230,31 @@ def test_simulate_without_the_sim_extra_says_how_to_install_it(cli, monkeypatch)
     monkeypatch.setattr(knotasp.sim, "available", lambda: False)
     r = cli("simulate", "kink")
     assert r.code == 2 and "pip install 'knotasp[sim]'" in r.err and "Traceback" not in r.err
+
+
+def test_a_storyboard_of_the_simulated_rope_from_the_command_line(cli, tmp_path):
+    """draw-plan draws the simulated rope with the sim extra (--rope auto); where the
+    rope stops short of the plan, the states it did not reach follow, drawn."""
+    two = "E_l-C1+a-C1+b-C2+a-C2+b-E_r"
+    task = tmp_path / "two.yaml"
+    task.write_text(f"initial: {two}\ngoal: E_l-E_r\n", encoding="utf-8")
+    r = cli("solve", str(task), "--method", "horizon", "--plans", "8", "--format", "json")
+    doc = json.loads(r.out)
+    plan = next(p for p in doc["plans"]
+                if p["steps"][0]["grasps"][0]["motion"] == "T_c-")
+    plan["steps"][0]["grasps"][0]["motion"] = "T_p-"  # a sideways move, not a pull
+    doc["plans"] = [plan]
+    (tmp_path / "plan.json").write_text(json.dumps(doc), encoding="utf-8")
+    from knotasp.sim.movie import storyboard
+    from knotasp.manipulation.plans import Step
+    from knotasp.model.notation import parse
+    states = [parse(x) for x in plan["states"]]
+    run = simulate(states, [Step.from_json(st) for st in plan["steps"]])
+    fig = storyboard(run, planned=states)
+    titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+    assert len(run.steps) == 1 and not run.steps[0].ok
+    assert len(titles) == len(states) == 3
+    assert "NOT reached" in titles[1] and "as planned: not simulated" in titles[2]
+    out = tmp_path / "sb.png"
+    r = cli("draw-plan", str(task), str(tmp_path / "plan.json"), "-o", str(out), "-q")
+    assert r.code == 0 and out.read_bytes().startswith(b"\x89PNG"), r.err

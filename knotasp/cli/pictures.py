@@ -12,6 +12,7 @@ from ..errors import KnotaspInputError
 from ..model.notation import parse_state
 from ..model.planarity import infer_layers
 from ..words import count
+from . import progress
 from .common import (PICTURES, PLAN_NUMBER, add_dpi_option, add_format, add_state_options,
                      emit_json, given_state, load, output_path, read_plan_file)
 
@@ -96,13 +97,49 @@ def add_draw_plan(sub) -> None:
                     help="write OUT.svg, OUT.png or OUT.pdf")
     sp.add_argument("--plan", type=PLAN_NUMBER, default=1, metavar="N",
                     help="which plan of the file (default: 1)")
+    add_rope_option(sp)
     add_dpi_option(sp)
+    sp.add_argument("-q", "--quiet", action="store_true",
+                    help="no progress indication while the rope is simulated")
     sp.set_defaults(func=cmd_draw_plan, format="text")
+
+
+def add_rope_option(sp) -> None:
+    sp.add_argument("--rope", choices=("auto", "simulated", "drawn"), default="auto",
+                    help="what the storyboard shows: the rope as simulated step by step "
+                         "(the sim extra; the plan needs its grasps), or each state drawn "
+                         "as close as it can lie to the one before; auto: simulated when "
+                         "the sim extra is installed and the plan has its grasps")
+
+
+def storyboard(args, task, states, steps, title: str):
+    """The storyboard of a plan as ``--rope`` asks: the simulated rope, or the states
+    drawn in place."""
+    from ..drawing.picture import draw_plan
+    from ..sim import available
+    has_grasps = all(getattr(st, "grasps", None) for st in steps)
+    rope = args.rope
+    if rope == "simulated" and not available():
+        raise KnotaspInputError("--rope simulated needs the sim extra: pip install "
+                                "'knotasp[sim]'", kind="missing-extra")
+    if rope == "simulated" and not has_grasps:
+        raise KnotaspInputError("--rope simulated needs the grasps of every step, as "
+                                "knotasp solve --format json writes them", kind="bad-plan")
+    if rope == "drawn" or not (available() and has_grasps):
+        return draw_plan(states, steps, fixed=task.fixed, title=title)
+    from ..sim.movie import storyboard as simulated
+    from ..sim.run import simulate
+    tell = progress.reporter(not getattr(args, "quiet", False),
+                             lambda i, n, op: f"simulating step {i + 1} of {n}: {op}")
+    run = simulate(states, steps, task.fixed, progress=tell)
+    progress.clear(args)
+    return simulated(run, task.fixed, title=f"{title}, the simulated rope", planned=states)
 
 
 def cmd_draw_plan(args) -> int:
     from ..check.validate import load_plans
-    from ..drawing.picture import draw_plan, save
+    from ..drawing.picture import save
+    from ..manipulation.plans import Step
     output_path(args.output, "-o")
     task = load(args.file)
     plans = load_plans(read_plan_file(args.plan_file), args.plan_file)  # as check-plan's
@@ -119,7 +156,9 @@ def cmd_draw_plan(args) -> int:
               for x in p.states]
     steps = [{**(st if isinstance(st, dict) else {}), "operation": o}
              for st, o in zip(p.steps or [{}] * len(p.operations), p.operations)]
-    save(draw_plan(states, steps, fixed=task.fixed, title=f"{task.name}, plan {args.plan}"),
+    if all(isinstance(st, dict) and st.get("grasps") and "region" in st for st in steps):
+        steps = [Step.from_json(st) for st in steps]
+    save(storyboard(args, task, states, steps, f"{task.name}, plan {args.plan}"),
          args.output, dpi=args.dpi)
     return 0
 

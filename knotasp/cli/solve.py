@@ -13,6 +13,7 @@ from ..search.problem import default_max_crossings
 from . import progress
 from .common import (CROSSINGS, MANIPULATORS, PLAN_NUMBER, SECONDS, STEPS, add_dpi_option,
                      add_format, add_ops_options, emit_json, encoding, load, output_path)
+from .pictures import add_rope_option
 from .render import plan_text
 
 
@@ -33,6 +34,7 @@ def add_solve(sub) -> None:
     sp.add_argument("--draw", metavar="OUT", help="also write plan 1 as a storyboard (one "
                                                 "panel per state, paper Fig. 7) to OUT.svg, "
                                                 ".png or .pdf (the draw extra)")
+    add_rope_option(sp)
     add_dpi_option(sp)
     sp.add_argument("--method", choices=("auto", "explicit", "horizon"), default="auto",
                     help="how N_t is proven: explicit (breadth-first over the states from "
@@ -108,10 +110,11 @@ def cmd_solve(args) -> int:
         return 1
     progress.clear(args)
     if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
-        from ..drawing.picture import draw_plan, save
+        from ..drawing.picture import save
+        from .pictures import storyboard
         best = result.plans[0]
-        save(draw_plan(best.states, best.steps, fixed=task.fixed,
-                       title=f"{task.name}, plan 1"), args.draw, dpi=args.dpi)
+        save(storyboard(args, task, best.states, best.steps, f"{task.name}, plan 1"),
+             args.draw, dpi=args.dpi)
     _print_result(args, task, enc, limits, result)
     return 0
 

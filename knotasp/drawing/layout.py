@@ -189,6 +189,17 @@ def _chaikin(np, pts, keep, rounds):
 def geometry(state: State, smoothing: int = SMOOTHING, layout: str = "auto") -> Geometry:
     """The rope of ``state`` as a curve (see the module's description); ``layout=
     "tutte"`` skips the orthogonal layout (for comparison)."""
+    for g in drawings(state, smoothing, layout):
+        return g
+    raise KnotaspError(f"internal error: the drawing of {state} does not read back "
+                       "as the state")
+
+
+def drawings(state: State, smoothing: int = SMOOTHING, layout: str = "auto"):
+    """The drawings of ``state`` that read back as it, best first: spherogram's
+    orthogonal layout seen from each side that keeps the state (with the ``draw``
+    extra, unless ``layout="tutte"``), then the first of Tutte's layouts that reads
+    back."""
     state = state.renumbered()
     from . import orthogonal
     got = orthogonal.polyline(state) if layout == "auto" else None
@@ -202,7 +213,7 @@ def geometry(state: State, smoothing: int = SMOOTHING, layout: str = "auto") -> 
                         {c: (x, up * y) for c, (x, y) in crossing_at.items()})
             if g is not None:
                 g.method = "orthogonal"
-                return g
+                yield g
     for method in ("tutte+", "tutte", "grid"):
         pos = _positions(state, method.rstrip("+"))
         if method.endswith("+"):
@@ -215,9 +226,8 @@ def geometry(state: State, smoothing: int = SMOOTHING, layout: str = "auto") -> 
             g = _curve(state, pos, smoothing, straight, widen)
             if g is not None:
                 g.method = method
-                return g
-    raise KnotaspError(f"internal error: the drawing of {state} does not read back "
-                       "as the state")
+                yield g
+                return
 
 
 def _open_crossings(state: State, pos: dict) -> dict:

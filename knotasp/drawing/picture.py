@@ -236,8 +236,13 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
     state, the operation of each step over the next panel, and in each panel the
     segments grasped for the step that follows, with their unit motions (a new grasp
     and a grasp carried over in two colours).  ``steps`` are :class:`Step` objects or
-    the steps of the JSON of ``knotasp solve``."""
+    the steps of the JSON of ``knotasp solve``.  Each state is drawn as close as it can
+    lie to the one before (:mod:`.align`), and every panel shows the same part of the
+    table, so that the ends and the fixture stay in place and what moved is seen."""
+    import numpy as np
+    from .align import in_place
     plt = _plt()
+    geoms = in_place(states, fixed)
     n = len(states)
     cols = min(columns, n)
     rows = -(-n // cols)
@@ -247,7 +252,7 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
     for i, s in enumerate(states):
         ax = axes.flat[i]
         grasps = _grasps_of(steps[i]) if i < len(steps) else []
-        g = geometry(s)
+        g = geoms[i]
         draw_state(g, ax=ax, fixed=fixed, labels=True)
         for segment, motion, new in grasps:
             colour = NEW_GRASP if new else KEPT_GRASP
@@ -267,6 +272,12 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
             head += "\n" + ", ".join((f"{m} of {sg}" if m else f"hold {sg}")
                                      + (" (new)" if new else "") for sg, m, new in grasps)
         ax.set_title(head, fontsize=8)
+    xy = np.vstack([np.asarray(g.points)[:, :2] for g in geoms])
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    pad = 0.08 * float(max(hi - lo) or 1.0)
+    for ax in axes.flat[:n]:  # one view of the table for every panel
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
     kinds = {new for step in steps for _, _, new in _grasps_of(step)}
     if kinds:  # a legend for the two colours, below the panels
         handles = [plt.Line2D([], [], color=NEW_GRASP, lw=5, alpha=0.75,

@@ -79,17 +79,22 @@ def draw_rope(ax, curve, fixed=(), hands=(), title: str | None = None, width: fl
     ax.set_yticks([])
 
 
-def storyboard(run, fixed=(), title: str | None = None):
+def storyboard(run, fixed=(), title: str | None = None, planned=None):
     """A figure: the settled rope at the start and after each step, with the step's
-    operation, whether it was reached and the state read back."""
+    operation, whether it was reached and the state read back, every panel showing the
+    same part of the table, so that what moved is seen.  Where the run stopped before
+    the plan's end, the states it did not reach follow as drawings (``planned``: the
+    plan's states), each laid as close as it can to the rope before it."""
     import matplotlib.pyplot as plt
     curves = [run.initial_curve] + [s.curve for s in run.steps]
-    n = len(curves)
+    rest = list(planned[len(curves):]) if planned is not None else []
+    n = len(curves) + len(rest)
     cols = min(n, 4)
     rows = -(-n // cols)
     fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols, 3.8 * rows), squeeze=False)
     for ax in axes.ravel()[n:]:
         ax.axis("off")
+    view = _bounds(curves)
     for k, (ax, c) in enumerate(zip(axes.ravel(), curves)):
         if k == 0:
             label = f"S1, as drawn and settled\n{_wrapped(run.initial.notation())}"
@@ -100,13 +105,31 @@ def storyboard(run, fixed=(), title: str | None = None):
                      f"\n{_wrapped(got)}")
         draw_rope(ax, c, fixed, radius=run.params.radius)
         ax.set_title(label, fontsize=7)
-        x0, x1, y0, y1 = _bounds([c])
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
+        ax.set_xlim(*view[:2])
+        ax.set_ylim(*view[2:])
+    if rest:
+        _draw_rest(axes.ravel()[len(curves):n], rest, curves[-1], fixed, len(curves), view)
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def _draw_rest(axes, states, curve, fixed, first: int, view) -> None:
+    """The plan's states the rope did not reach, drawn in place after the rope
+    ``curve`` (:mod:`knotasp.drawing.align`)."""
+    from ..drawing.align import near
+    from ..drawing.layout import Geometry
+    from ..drawing.picture import draw_state
+    previous = Geometry(None, np.asarray(curve), {}, {}, 0.0)  # only its points count
+    for k, (ax, s) in enumerate(zip(axes, states)):
+        g = near(s, previous, fixed)
+        draw_state(g, ax=ax, fixed=fixed, labels=False)
+        ax.set_title(f"S{first + k + 1}, as planned: not simulated\n{_wrapped(s.notation())}",
+                     fontsize=7)
+        ax.set_xlim(*view[:2])
+        ax.set_ylim(*view[2:])
+        previous = g
 
 
 def movie(run, out: str, fixed=(), fps: int = 10, dpi: int = 80) -> None:
