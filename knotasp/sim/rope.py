@@ -46,7 +46,7 @@ class RopeParameters:
     #: Young's modulus (Pa): bending stiffness E * pi r^4 / 4
     bend: float = 1e6
     #: shear modulus (Pa): twisting stiffness G * pi r^4 / 2
-    twist: float = 2e6
+    twist: float = 4e5
     #: the rope's density (kg/m^3)
     density: float = 1100.0
     #: damping of every joint of the cable (N m s / rad)

@@ -45,7 +45,7 @@ def greenhill(params: RopeParameters) -> float:
 
 
 def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.6,
-                 turns: float = 3.0, params: RopeParameters | None = None,
+                 turns: float = 5.0, params: RopeParameters | None = None,
                  beyond: float = 0.0) -> TwistedLoop:
     """Twist a clamped rope ``direction`` (``+``: left-handed, as the crossing type) with
     its ends ``slack`` of its length nearer than straight, until a loop appears or
