@@ -174,17 +174,15 @@ def _table_2_plan(i: int):
 
 @pytest.mark.slow
 def test_the_case_study_on_the_physical_rope():
-    """The paper's case study (section 6): every plan of Table 2 takes the rope through
-    both RO_IV steps, and plan 3 is followed to the straight rope.  (Plans 1 and 2 end
-    with T_c+ of L_{1b,r}, which pulls the last loop into a tight kink that stays:
-    docs/simulation.md, "Coverage".)"""
+    """The paper's case study (section 6): plans 1, 2 and 3 of Table 2, with the rope
+    as drawn, each followed to the straight rope with every step reached
+    (docs/simulation.md, "Coverage")."""
     fixed = knotasp.load("overhand").fixed
     for i in (1, 2, 3):
         p = _table_2_plan(i)
         run = simulate(p.states, p.steps, fixed)
-        assert [s.ok for s in run.steps[:2]] == [True, True], i
-        if i == 3:
-            assert run.reached and run.steps[-1].reached.notation() == "E_l-E_r"
+        assert run.reached and len(run.steps) == 3, (i, [s.reason for s in run.steps])
+        assert run.steps[-1].reached.notation() == "E_l-E_r"
 
 
 @pytest.mark.slow
@@ -195,6 +193,18 @@ def test_the_fig2_state_is_raveled_on_the_physical_rope():
         for seed in (0, 1):
             run = simulate(p.states, p.steps, seed=seed)
             assert run.reached and len(run.steps) == 3, (p.operations, seed)
+
+
+@pytest.mark.slow
+def test_the_first_crossing_of_the_overhand_is_laid_on_the_physical_rope():
+    """Tying the overhand from the straight rope (the left end fixed): its first step,
+    CO_IV, lays the tail across the rope, and the loop reads back with the planned
+    crossing.  (Its second step pulls that loop out: docs/simulation.md, "Coverage".)"""
+    t = knotasp.load("tie-overhand")
+    p = knotasp.solve(t).plans[0]
+    run = simulate(p.states[:2], p.steps[:1], t.fixed)
+    assert run.steps[0].ok and run.steps[0].reached.same_as(p.states[1])
+    assert Shape.of(run.initial_curve).length > 0.5   # as long as the knot it ties
 
 
 @pytest.mark.slow

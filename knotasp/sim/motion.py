@@ -1,7 +1,7 @@
 """From a step's grasps and unit motions to each hand's trajectory in space.
 
 Every hand takes its segment at the middle of the segment's arc length on the
-physical rope.  A hand that holds (``hold L_x``) stays where it took the rope.  A
+physical rope, but for two roles (:func:`grasp_point`).  A hand that holds (``hold L_x``) stays where it took the rope.  A
 moving hand follows the rule of its operation type and its role in the operation's
 crossing region, computed from the rope's current shape (:class:`~.shape.Shape`); the
 rules are listed in docs/simulation.md.  The frame of a grasp point: ``t`` the rope's
@@ -30,6 +30,12 @@ PULL = 2.0
 TAIL = 1.0
 #: how far across the other part ``T_p+`` carries a strand, in their distance
 ACROSS_FACTOR = 2.0
+#: how high ``T_p`` carries a strand that passes over, in the rope's radius
+CARRY = 12
+#: how high a crossing operation carries the tail, and how far past the crossed
+#: segment it lays it down (m): the rope hanging from the hand is then in the air
+#: while the hand crosses, and comes down across the segment
+LAY = 0.08
 
 
 @dataclass
@@ -159,15 +165,22 @@ class Context:
 
 #: how near its bigon's crossing a neighbour of a bigon's side is taken (m)
 NEAR = 0.03
+#: how near its end a crossing operation's tail is taken (m)
+TIP = 0.05
 
 
 def grasp_point(ctx: Context, segment: str) -> float:
     """Where a hand takes a segment (arc length): the middle of the segment, except a
     neighbour of a bigon's side (RO_II's ``*_before`` and ``*_after``), which is taken
     :data:`NEAR` from the bigon's crossing (or at its middle, when that is nearer), so
-    that pulling it pulls the side."""
+    that pulling it pulls the side, and a crossing operation's tail, taken :data:`TIP`
+    from its end (or a third of the way), so that the hand leads it."""
     lo, hi = ctx.interval(segment)
     role = ctx.role(segment) or ""
+    if ctx.step.kind == "crossing" and ctx.by_role.get("tail") == segment:
+        # a tail to be carried across: taken near its end, so that the hand leads it
+        tip = min(TIP, (hi - lo) / 3)
+        return hi - tip if hi >= ctx.shape.length - 1e-9 else lo + tip
     if role.endswith("_before"):
         return max((lo + hi) / 2, hi - NEAR)
     if role.endswith("_after"):
@@ -188,6 +201,9 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
     lift = np.array([0.0, 0.0, 3 * ctx.radius])
     if kind == "T_c" and ctx.role(segment) == "tail":
         _retrace(ctx, hp, segment, s, q0)
+    elif kind == "T_p" and ctx.step.kind == "crossing" and \
+            ctx.by_role.get("tail") == segment and "crossed" in ctx.by_role:
+        _cross_with_tail(ctx, hp, segment, s, q0)
     elif kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
@@ -201,7 +217,8 @@ def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
             end = p0 + (ACROSS_FACTOR * dist + MARGIN) * toward
         else:             # away from it
             end = p0 - (dist + MARGIN) * toward
-        high = 2 * lift if _over(ctx, segment) else np.zeros(3)   # an under strand slides
+        high = (np.array([0.0, 0.0, CARRY * ctx.radius]) if _over(ctx, segment)
+                else np.zeros(3))                                 # an under strand slides
         _go(hp, [p0 + high, end + high, end], q0)
     elif kind == "R_c":
         # a full turn of torsion, towards the region's side of the hand, while the hand
@@ -251,6 +268,50 @@ def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
         x[2] = (7 if over else 1) * ctx.radius
         pts.append(x)
     _go(hp, pts, q0)
+
+
+def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
+    """CO_IV: the tail, taken near its end, carried across the crossed segment, so
+    that the rope the hand draws after it comes down across that segment: high above
+    it when the tail is to pass over, at the table when under.  The hand crosses at
+    the crossed segment's middle (on a rope of no crossing, half the rope back from
+    the grasp), from the side it is on; on a rope of no crossing either side will
+    do, and the side is the one that gives the new crossing its planned type with the
+    tail passing over."""
+    from ..model.planarity import KNOT_SIGN
+    c = int(ctx.step.operation.split("(C")[1].split(")")[0].split(",")[0])
+    at = [k for k, p in enumerate(ctx.after.passages) if p.crossing == c]
+    at_right = ctx.index(segment) == len(ctx.before.passages)
+    tail_k = at[1] if at_right else at[0]
+    planned = ctx.after.passages[tail_k]
+    sigma = KNOT_SIGN[planned.sign]
+    crossed = ctx.by_role["crossed"]
+    if crossed == segment:  # the straight rope: half of it back from the grasp
+        x_s = s - ctx.shape.length / 2 if at_right else s + ctx.shape.length / 2
+    else:
+        lo, hi = ctx.interval(crossed)
+        x_s = (lo + hi) / 2
+    x = ctx.shape.at(x_s)
+    x[2] = 0.0
+    u = ctx.shape.tangent(x_s)
+    n = np.cross([0.0, 0.0, 1.0], u)
+    p0 = hp.point
+    # the rope the hand lays across the segment runs against the hand's motion towards
+    # E_r when the tail is E_r's (it is the rope behind the hand, laid down from the
+    # far side back), with it when E_l's: the crossing's sign is that of (o x u) . z
+    trail = -1.0 if at_right else 1.0
+    if ctx.before.n == 0:
+        over, v = True, sigma * trail * n
+    else:
+        side = 1.0 if float(np.dot(p0 - x, n)) > 0 else -1.0
+        v = -side * n   # from the hand's side across to the other
+        # over when (trail v x u) . z has the planned sign; else the tail passes under
+        over = float(np.sign(np.dot(np.cross(trail * v, u), [0.0, 0.0, 1.0]))) == sigma
+    width = max(0.03, 0.5 * float(np.linalg.norm((p0 - x)[:2])))
+    height = np.array([0.0, 0.0, LAY if over else ctx.radius])
+    a = x - width * v + height
+    b = x + LAY * v + height
+    _go(hp, [p0 + height, a, b, b - height + np.array([0.0, 0.0, ctx.radius])], q0)
 
 
 def _go(hp: HandPath, points, q) -> None:

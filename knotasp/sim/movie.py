@@ -94,7 +94,8 @@ def storyboard(run, fixed=(), title: str | None = None, planned=None):
     fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols, 3.8 * rows), squeeze=False)
     for ax in axes.ravel()[n:]:
         ax.axis("off")
-    view = _bounds(curves)
+    drawn = _in_place(rest, curves[-1], fixed)
+    view = _bounds(curves + [np.asarray(g.points) * [1.0, 1.0, 0.0] for g in drawn])
     for k, (ax, c) in enumerate(zip(axes.ravel(), curves)):
         if k == 0:
             label = f"S1, as drawn and settled\n{_wrapped(run.initial.notation())}"
@@ -107,29 +108,35 @@ def storyboard(run, fixed=(), title: str | None = None, planned=None):
         ax.set_title(label, fontsize=7)
         ax.set_xlim(*view[:2])
         ax.set_ylim(*view[2:])
-    if rest:
-        _draw_rest(axes.ravel()[len(curves):n], rest, curves[-1], fixed, len(curves), view)
+    for k, (ax, g) in enumerate(zip(axes.ravel()[len(curves):n], drawn)):
+        _draw_planned(ax, g, fixed, len(curves) + k + 1, view)
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     return fig
 
 
-def _draw_rest(axes, states, curve, fixed, first: int, view) -> None:
-    """The plan's states the rope did not reach, drawn in place after the rope
-    ``curve`` (:mod:`knotasp.drawing.align`)."""
+def _in_place(states, curve, fixed) -> list:
+    """The drawings of the plan's states the rope did not reach, each laid as close as
+    it can to the one before, the first to the rope ``curve``
+    (:mod:`knotasp.drawing.align`)."""
     from ..drawing.align import near
     from ..drawing.layout import Geometry
-    from ..drawing.picture import draw_state
     previous = Geometry(None, np.asarray(curve), {}, {}, 0.0)  # only its points count
-    for k, (ax, s) in enumerate(zip(axes, states)):
-        g = near(s, previous, fixed)
-        draw_state(g, ax=ax, fixed=fixed, labels=False)
-        ax.set_title(f"S{first + k + 1}, as planned: not simulated\n{_wrapped(s.notation())}",
-                     fontsize=7)
-        ax.set_xlim(*view[:2])
-        ax.set_ylim(*view[2:])
-        previous = g
+    out = []
+    for s in states:
+        previous = near(s, previous, fixed)
+        out.append(previous)
+    return out
+
+
+def _draw_planned(ax, g, fixed, number: int, view) -> None:
+    from ..drawing.picture import draw_state
+    draw_state(g, ax=ax, fixed=fixed, labels=False)
+    ax.set_title(f"S{number}, as planned: not simulated\n{_wrapped(g.state.notation())}",
+                 fontsize=7)
+    ax.set_xlim(*view[:2])
+    ax.set_ylim(*view[2:])
 
 
 def movie(run, out: str, fixed=(), fps: int = 10, dpi: int = 80) -> None:

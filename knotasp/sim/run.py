@@ -105,7 +105,7 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         raise KnotaspInputError("a plan to simulate needs the grasps of every step, as "
                                 "knotasp solve --format json writes them", kind="bad-plan")
     hands = max([len(s.grasps) for s in steps] or [1])
-    points = np.asarray(geometry(states[0]).points, dtype=float)
+    points = initial_points(states)
     if seed:
         points = points + np.random.default_rng(seed).normal(0.0, 2e-3, points.shape) \
             * np.array([1.0, 1.0, 0.0])
@@ -126,6 +126,21 @@ def simulate(states: list[State], steps: list, fixed=(), *,
             break
         shape = record.shape
     return run
+
+
+def initial_points(states: list[State]) -> np.ndarray:
+    """The drawing of the plan's first state, made as long as the longest drawing of
+    the plan's states: a rope that is to be tied must have the length of the knot it
+    ties (the drawing scaled in the table's plane, which keeps its state)."""
+    def length(p) -> float:
+        return float(np.sum(np.linalg.norm(np.diff(p[:, :2], axis=0), axis=1)))
+    points = np.asarray(geometry(states[0]).points, dtype=float)
+    longest = max(length(np.asarray(geometry(s).points, dtype=float)) for s in states)
+    factor = longest / (length(points) or 1.0)
+    if factor > 1.0:
+        points = points.copy()
+        points[:, :2] *= factor
+    return points
 
 
 def _recorder(rope: Rope, run: Run, label: str):
@@ -168,8 +183,11 @@ def _do_step(rope: Rope, shape: Shape, before: State, after: State, step, index:
                 continue
             fault = _pass_through(last, now)
             last = now
-            if fault or now.state.same_as(after):  # the hands stop once the rope
-                for p in paths:                     # shows the target, or a fault
+            # the hands stop once the rope shows the target (a crossing operation's
+            # hand goes on to lay the rope down: held up, it may show the crossing
+            # before it lies), or at a fault
+            if fault or (now.state.same_as(after) and step.kind != "crossing"):
+                for p in paths:
                     p.cut(t)
                 break
     for k in range(len(paths)):
