@@ -161,3 +161,23 @@ def test_the_streamed_network_output_is_the_whole_one(name):
     out = io.StringIO()
     write_text(g, out)
     assert out.getvalue() == to_text(g) + "\n"
+
+
+def test_the_states_one_operation_away(cli):
+    import knotasp
+    """--depth 1 keeps the states one operation makes; --state starts from any state.
+    Each transition of the depth-1 network leaves the start, and the deeper network
+    holds it."""
+    import json
+    fig2 = knotasp.load("fig2").initial.notation()
+    one = json.loads(cli("network", "--state", fig2, "--depth", "1", "--format", "json").out)
+    assert {t["source"] for t in one["transitions"]} == {1}
+    ops = {o for t in one["transitions"] for o in t["operations"]}
+    assert "RO_IV(C3)" in ops and "RO_II(C4,C5)" in ops
+    full = knotasp.network("fig2")
+    first = {n for n in full.successors(0)}
+    assert len(one["states"]) == len(first) + 1
+    r = cli("network", "--state", fig2, "--ops", "all")
+    assert r.code == 2 and "--depth K" in r.err
+    r = cli("network", "fig2", "--state", fig2)
+    assert r.code == 2 and "one of them" in r.err

@@ -8,21 +8,25 @@ from ..errors import KnotaspInputError
 from ..rules.encoding import parse_kinds
 from ..words import count
 from . import progress
-from .common import (CROSSINGS, add_dpi_option, add_format, add_ops_options, encoding, load,
-                     output_path)
+from .common import (CROSSINGS, add_dpi_option, add_format, add_ops_options, add_state_options,
+                     encoding, given_state, number, output_path)
 
 
 def add_network(sub) -> None:
     sp = sub.add_parser("network", help="generate a state transition network",
                         description="Generate the state transition network reachable from "
-                                    "a knot file's initial (or goal) state (paper Fig. 6).")
-    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+                                    "a knot file's initial (or goal) state, or from --state "
+                                    "or --code (paper Fig. 6).")
+    add_state_options(sp)
     sp.add_argument("--from", dest="start", choices=("initial", "goal"), default="initial",
-                    help="the state to start from (default: initial)")
+                    help="the knot file's state to start from (default: initial)")
     add_ops_options(sp, "raveling")
     sp.add_argument("--max-crossings", type=CROSSINGS, metavar="N",
-                    help="keep states of at most N crossings (required with crossing "
-                         "operations)")
+                    help="keep states of at most N crossings (crossing operations need "
+                         "it, or --depth)")
+    sp.add_argument("--depth", type=number(int, 1, 10 ** 6), metavar="K",
+                    help="keep states at most K operations away from the start (1: the "
+                         "states one operation makes)")
     sp.add_argument("--draw", metavar="OUT", help="also draw the network (paper Fig. 6) to "
                                                 "OUT.svg, .png or .pdf: states in rows by "
                                                 "crossings, each drawn up to 40 states")
@@ -36,14 +40,15 @@ def cmd_network(args) -> int:
     from ..search.networks import network, to_dot, to_graphml, write_json, write_text
     if args.draw:
         output_path(args.draw, "--draw")
-    task = load(args.file)
+    state, task, _ = given_state(args, "network")
     parse_kinds(args.ops)  # a bad --ops is reported first
-    start = task.initial if args.start == "initial" else task.goal
+    start = state if task is None or args.start == "initial" else task.goal
+    fixed = task.fixed if task is not None else ()
     if args.max_crossings is not None and args.max_crossings < start.n:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
                                 f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
     enc = encoding(args)
-    g = network(start, enc, fixed=task.fixed, max_crossings=args.max_crossings,
+    g = network(start, enc, fixed=fixed, max_crossings=args.max_crossings, depth=args.depth,
                 progress=progress.reporter(
                     not args.quiet, lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
     progress.clear(args)
@@ -67,5 +72,6 @@ def _draw(g, task, args) -> None:
               f"{count(g.number_of_edges(), 'transition')} is drawn by state numbers "
               "and is dense to read; --max-crossings or fewer --ops give a smaller one",
               file=sys.stderr)
-    save(draw_network(g, title=f"{task.name}: {args.ops} network from the "
-                               f"{args.start} state"), args.draw, dpi=args.dpi)
+    where = f"{task.name}: " if task is not None else ""
+    save(draw_network(g, title=f"{where}{args.ops} network from the {args.start} state"),
+         args.draw, dpi=args.dpi)

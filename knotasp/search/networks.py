@@ -28,6 +28,7 @@ BATCH = 2000
 
 
 def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | None = None,
+            depth: int | None = None,
             progress: Callable[[int, int], None] | None = None) -> nx.MultiDiGraph:
     """The network of states reachable from ``start``.
 
@@ -36,19 +37,20 @@ def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | 
     ``operations`` (names in the source's numbering) and ``flipped``: for each
     operation, whether its result is the stored state ``v`` turned over (the same
     state, every layer the other way), as happens when ``v`` was first reached in the
-    other orientation.  With crossing operations,
-    ``max_crossings`` bounds the states kept.
+    other orientation.  With crossing operations, ``max_crossings`` or ``depth`` (the
+    most operations from ``start``) bounds the states kept.
     """
-    if "crossing" in encoding.kinds and max_crossings is None:
+    if "crossing" in encoding.kinds and max_crossings is None and depth is None:
         raise KnotaspInputError("crossing operations make the network infinite: give "
-                                "--max-crossings N", kind="usage")
+                                "--max-crossings N or --depth K", kind="usage")
     with no_cyclic_gc():
-        return _breadth_first(start, encoding, fixed, max_crossings, progress)
+        return _breadth_first(start, encoding, fixed, max_crossings, progress, depth)
 
 
 
 
-def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiDiGraph:
+def _breadth_first(start, encoding, fixed, max_crossings, progress, depth=None
+                   ) -> nx.MultiDiGraph:
     ids: dict[tuple, int] = {start.key(): 0}
     states = [start]
     # first[v]: the first layer of state v as stored (its orientation)
@@ -62,7 +64,9 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress) -> nx.MultiD
     names: dict[str, str] = {}
     frontier = [0]
     sizer = CallSizer()
-    while frontier:
+    level = 0
+    while frontier and (depth is None or level < depth):
+        level += 1
         nxt = []
         # with a crossing bound, a state at the bound needs no crossing operation, and
         # no operation whose result is past the bound is read back (the rules still
