@@ -18,7 +18,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "knotasp"
 FLOORS = [
     {"errors", "limits", "words", "output", "resources"},   # the ground floor
     {"model"}, {"drawing"}, {"rules"}, {"manipulation"}, {"sim"}, {"search"}, {"check"},
-    {"explanation"}, {"cli"},
+    {"explanation"}, {"cli"}, {"serve"},
     {"__init__", "__main__", "launch"},                      # the API and the program
 ]
 

@@ -51,7 +51,9 @@ class _Parser(argparse.ArgumentParser):
 _ARGV: list[str] | None = None
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(extra=()) -> argparse.ArgumentParser:
+    """The parser of every command, and of ``extra`` ones: the commands of the floors
+    above the command line (``knotasp serve``), which the program's entry point adds."""
     p = _Parser(
         prog="knotasp",
         description="Plan rope manipulation, knotting and unknotting, over qualitative "
@@ -60,7 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="show the version and the encodings folder read, and exit")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for add in COMMANDS:
+    for add in (*COMMANDS, *extra):
         add(sub)
     return p
 
@@ -88,9 +90,9 @@ def _quiet_stdout() -> None:
         os.dup2(devnull, sys.stdout.fileno())
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, extra=()) -> int:
     global _ARGV
-    parser = build_parser()
+    parser = build_parser(extra)
     _ARGV = argv
     args = _parse(parser, argv)
     as_json = getattr(args, "format", "text") == "json"

@@ -1,0 +1,55 @@
+"""A classroom server of this machine's own, for the tests and the figures script:
+``knotasp serve`` started on a free port, and stopped when done."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def serving(*args: str, wait: float = 120.0):
+    """``knotasp serve`` with ``args`` on a free port of 127.0.0.1: yields its URL once it
+    answers, and stops it after."""
+    port = free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "knotasp", "serve", "--port", str(port),
+                             *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    url = f"http://127.0.0.1:{port}/"
+    try:
+        end = time.monotonic() + wait  # a loaded machine starts it slowly
+        while True:
+            try:
+                urllib.request.urlopen(url + "api/rules", timeout=5)
+                break
+            except OSError:
+                if proc.poll() is not None:
+                    raise RuntimeError(proc.stderr.read().decode()) from None
+                if time.monotonic() > end:
+                    raise RuntimeError(f"knotasp serve did not answer within {wait:.0f} s") \
+                        from None
+                time.sleep(0.2)
+        yield url
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+
+
+#: how Chromium is started headless on a closed network (no background connections)
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync"]

@@ -1,0 +1,140 @@
+"""The classroom (knotasp serve, docs/classroom.md): its JSON API answers as the command
+line's --format json does, bad input is a 400 with the command line's message, and the
+page works in a real headless Chromium."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("fastapi")
+from fastapi.testclient import TestClient  # noqa: E402
+
+from knotasp.serve.app import create_app  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+FIG2 = "E_l-C1+a-C2+b-C3-b-C4-a-C5+a-C1+b-C2+a-C5+b-C4-b-C3-a-E_r"
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory):
+    rules = tmp_path_factory.mktemp("rules")
+    (rules / "nothing.lp").write_text("% no rule\n", encoding="utf-8")
+    with TestClient(create_app(str(rules), workers=1)) as c:
+        yield c
+
+
+def _cli_json(cli, *args):
+    r = cli(*args, "--format", "json")
+    return json.loads(r.out)
+
+
+def test_the_api_answers_as_the_command_line(client, cli):
+    for path, args in (("show", ("show", "fig2")), ("identify", ("identify", "fig2"))):
+        r = client.get(f"/api/{path}", params={"knot": "fig2"})
+        assert r.status_code == 200 and r.json() == _cli_json(cli, *args)
+    r = client.get("/api/next", params={"state": FIG2, "ops": "raveling"})
+    assert r.json() == _cli_json(cli, "network", "--state", FIG2, "--depth", "1", "-q")
+    r = client.get("/api/explain", params={"state": FIG2, "op": "RO_IV(C3)"})
+    assert r.json() == _cli_json(cli, "explain", "--state", FIG2, "--op", "RO_IV(C3)")
+    assert r.json()["applies"] is True
+    svg = client.get("/api/draw", params={"knot": "kink"}).json()["svg"]
+    assert svg.lstrip().startswith("<?xml") and "<svg" in svg
+    assert "openapi" in client.get("/api/openapi.json").json()
+
+
+@pytest.mark.parametrize("params, message", [
+    ({"path": "show", "state": "E_l-C1+a-E_r"}, "met once"),
+    ({"path": "show", "state": "E_l-C1+a-C1+a-E_r"}, "two 'a' layers"),
+    ({"path": "show", "code": "X[1,2,3]", "code_format": "pd"}, "4 arcs"),
+    ({"path": "show", "code": "X[1,2,3]"}, "code_format"),
+    ({"path": "show"}, "give a state"),
+    ({"path": "show", "knot": "../etc/passwd"}, "not a path"),
+    ({"path": "show", "knot": "no-such-knot"}, "no bundled knot of that name"),
+    ({"path": "explain", "knot": "fig2", "op": "RO_IV(3)"}, "written C3"),
+    ({"path": "next", "knot": "fig2", "ops": "frobnicate"}, "frobnicate"),
+    ({"path": "next", "knot": "fig2", "rules": "../x.lp"}, "no rule file"),
+    ({"path": "show", "state": "E_l-" + "C1+a-" * 2000 + "E_r"}, "more than the"),
+])
+def test_bad_input_is_a_400_with_the_command_lines_message(client, params, message):
+    path = params.pop("path")
+    r = client.get(f"/api/{path}", params=params)
+    assert r.status_code == 400, r.text
+    err = r.json()["error"]
+    assert message in err["message"] and "Traceback" not in r.text
+
+
+def test_rules_come_from_the_servers_directory_only(client):
+    assert client.get("/api/rules").json()["files"] == ["nothing.lp"]
+    r = client.get("/api/next", params={"knot": "kink", "rules": "nothing.lp"})
+    assert r.status_code == 200
+
+
+# -- the page in a real browser -------------------------------------------------------
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.fixture(scope="module")
+def server():
+    from knotasp.serve.local import serving
+    with serving() as url:
+        yield url
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if CHROMIUM is None:
+        pytest.skip("no Chromium on this machine (Debian: apt-get install chromium)")
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        from knotasp.serve.local import CHROMIUM_ARGS
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+@pytest.mark.parametrize("size", [(1280, 800), (1024, 768)])
+def test_the_tutorial_in_a_browser(server, browser, size, tmp_path):
+    """Fig. 2 from the bundled knots, its drawing; RO_IV(C3) applied by a click and the
+    new drawing; why it applies; undo back to Fig. 2."""
+    page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+    page.set_default_timeout(60_000)
+    page.goto(server)
+    page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
+    page.select_option("#knot-select", "fig2")
+    page.click("#show-button")
+    page.wait_for_selector("#drawing svg")
+    assert page.inner_text("#notation") == FIG2
+    assert "unknot" in page.inner_text("#facts")
+    first = page.inner_html("#drawing")
+    page.screenshot(path=str(tmp_path / "fig2.png"))
+    page.click("button[data-op='RO_IV(C3)']")
+    page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
+    after = page.inner_text("#notation")
+    assert after != FIG2 and after.count("C") == 8  # four crossings
+    assert page.inner_html("#drawing") != first
+    page.click("button[aria-label='why RO_II(C3,C4) applies']")
+    page.wait_for_function("document.getElementById('why').textContent.includes('applies')")
+    assert "ops/ravel_ii.lp" in page.inner_text("#why")
+    page.fill("#why-input", "RO_I(C1)")
+    page.press("#why-input", "Enter")  # the keyboard works as the button does
+    page.wait_for_function("document.getElementById('why').textContent.includes('RO_I(C1)')")
+    assert "does not apply" in page.inner_text("#why")
+    page.click("#undo-button")
+    page.wait_for_function(f"document.getElementById('notation').textContent == '{FIG2}'")
+    assert page.is_disabled("#undo-button")
+    page.close()
+
+
+def test_bad_input_in_the_page_is_a_message(server, browser):
+    page = browser.new_page()
+    page.set_default_timeout(60_000)
+    page.goto(server)
+    page.fill("#state-input", "E_l-C1+a-E_r")
+    page.press("#state-input", "Enter")
+    page.wait_for_function("document.getElementById('message').textContent.length > 0")
+    assert "met once" in page.inner_text("#message")
+    page.close()
