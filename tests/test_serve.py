@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import sys
 from pathlib import Path
 
 import pytest
@@ -16,6 +17,7 @@ from fastapi.testclient import TestClient  # noqa: E402
 from knotasp.serve.app import create_app  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "bench"))
 FIG2 = "E_l-C1+a-C2+b-C3-b-C4-a-C5+a-C1+b-C2+a-C5+b-C4-b-C3-a-E_r"
 
 
@@ -65,6 +67,48 @@ def test_bad_input_is_a_400_with_the_command_lines_message(client, params, messa
     assert r.status_code == 400, r.text
     err = r.json()["error"]
     assert message in err["message"] and "Traceback" not in r.text
+
+
+def _events(text: str) -> list[tuple[str, dict]]:
+    out = []
+    for block in text.strip().split("\n\n"):
+        kind = next(x[7:] for x in block.splitlines() if x.startswith("event: "))
+        data = next(x[6:] for x in block.splitlines() if x.startswith("data: "))
+        out.append((kind, json.loads(data)))
+    return out
+
+
+def test_a_plan_streams_its_progress_then_the_solve_answer(client, cli, tmp_path):
+    overhand = "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r"
+    r = client.get("/api/solve", params={"state": overhand, "fixed": "left",
+                                         "grasped": "right", "manipulators": 3})
+    events = _events(r.text)
+    assert [k for k, _ in events[:-1]] == ["progress"] * (len(events) - 1) and events[:-1]
+    kind, doc = events[-1]
+    assert kind == "result" and doc["storyboard"].lstrip().startswith("<?xml")
+    want = _cli_json(cli, "solve", "overhand", "--plans", "3")
+    assert [p["operations"] for p in doc["plans"]] == [p["operations"] for p in want["plans"]]
+    assert [[g["segment"] for st in p["steps"] for g in st["grasps"]] for p in doc["plans"]] \
+        == [[g["segment"] for st in p["steps"] for g in st["grasps"]] for p in want["plans"]]
+    why = client.get("/api/why-optimal", params={"state": overhand, "fixed": "left",
+                                                 "grasped": "right", "manipulators": 3})
+    assert why.json()["separated_by"] == "realizability"
+    bad = _events(client.get("/api/solve", params={"state": overhand,
+                                                   "goal": "E_l-C1+a-E_r"}).text)
+    assert bad[-1][0] == "error" and "met once" in bad[-1][1]["error"]["message"]
+    assert client.get("/api/solve", params={"state": overhand,
+                                            "fixed": "middle"}).status_code == 400
+
+
+def test_a_proof_past_the_time_limit_is_stopped(tmp_path):
+    """One proof may not hold a solver longer than the server's limit: it is killed and
+    the page told why."""
+    from network_bench import random_state
+    big = random_state(14, 7).notation()
+    with TestClient(create_app(workers=1, solve_seconds=1.0)) as c:
+        events = _events(c.get("/api/solve", params={"state": big}).text)
+    assert events[-1][0] == "error"
+    assert events[-1][1]["error"]["kind"] == "time-limit"
 
 
 def test_rules_come_from_the_servers_directory_only(client):
@@ -126,6 +170,47 @@ def test_the_tutorial_in_a_browser(server, browser, size, tmp_path):
     page.click("#undo-button")
     page.wait_for_function(f"document.getElementById('notation').textContent == '{FIG2}'")
     assert page.is_disabled("#undo-button")
+    page.close()
+
+
+def test_the_network_and_a_plan_in_a_browser(server, browser):
+    """The network of Fig. 2 drawn in rows, a node clicked opens its state; the overhand
+    planned with its fixture, its grasped end and 3 manipulators shows the paper's
+    Table 2 plan 1 first, its storyboard, and why it is optimal."""
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.set_default_timeout(90_000)
+    page.goto(server)
+    page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
+    page.select_option("#knot-select", "fig2")
+    page.click("#show-button")
+    page.wait_for_selector("#drawing svg")
+    page.click("#tab-network")
+    page.click("#network-button")
+    page.wait_for_selector("#network g.node")
+    assert page.inner_text("#network-summary").startswith("14 states")
+    node = page.locator("#network g.node").nth(3)
+    target = node.get_attribute("data-state")
+    node.click()
+    page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
+    assert page.is_visible("#page-state") and page.inner_text("#notation") == target
+    page.select_option("#knot-select", "overhand")
+    page.click("#show-button")
+    page.wait_for_function("document.getElementById('notation').textContent"
+                           ".startsWith('E_l-C1+a-C2+b-C3+a')")
+    page.click("#tab-plan")
+    page.check("#fixed-left")
+    page.check("#grasped-right")
+    page.fill("#manipulators", "3")
+    page.click("#plan-button")
+    page.wait_for_selector("#plan-result:not([hidden])")
+    first = page.inner_text("#plan-table tr:nth-child(2)")
+    steps = [x for x in first.split() if x.startswith("L_")]
+    assert steps == ["L_{3b,r}", "L_{2a,r}", "L_{1b,r}"], first  # Table 2, plan 1
+    assert "T_c-" in first and "T_c+" in first
+    assert page.locator("#storyboard svg").count() == 1
+    page.wait_for_function("document.getElementById('why-optimal').textContent"
+                           ".includes('separated by')")
+    assert "proven optimal" in page.inner_text("#plan-progress")
     page.close()
 
 

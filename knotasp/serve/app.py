@@ -11,12 +11,19 @@ directory the server was started with, never uploaded text: clingo runs any
 
 from __future__ import annotations
 
+import asyncio
 import json
+import os
+import sys
+import tempfile
+import time
 from contextlib import asynccontextmanager
 from pathlib import Path
 
+import yaml
+
 from fastapi import FastAPI, Query, Request
-from fastapi.responses import FileResponse, JSONResponse
+from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 
 from .runner import Answer, Runner
@@ -82,14 +89,41 @@ def _answer(a: Answer) -> JSONResponse:
                   400 if a.status == 2 else 500)
 
 
-def create_app(rules_dir: str | None = None, workers: int = 2) -> FastAPI:
-    """The application; ``rules_dir`` holds the extension rules a request may name."""
+#: the ends of a rope, as a knot file names them
+ENDS = ("left", "right")
+
+
+def plan_task(state: str, goal: str | None, fixed: list[str] | None,
+              grasped: list[str] | None, manipulators: int | None) -> str:
+    """A knot file for a plan the page asks for, as YAML text (the command line checks
+    it as it checks any knot file)."""
+    for name, ends in (("fixed", fixed), ("grasped", grasped)):
+        bad = [e for e in ends or [] if e not in ENDS]
+        if bad:
+            raise BadRequest(f"{name} ends are left or right, not {bad[0]!r}")
+    doc = {"name": "classroom", "initial": _bounded("state", state),
+           "goal": _bounded("goal", goal) or "E_l-E_r", "fixed": list(fixed or []),
+           "grasped": list(grasped or [])}
+    if manipulators is not None:
+        doc["manipulators"] = manipulators
+    return yaml.safe_dump(doc, sort_keys=False)
+
+
+def _event(kind: str, data) -> bytes:
+    return f"event: {kind}\ndata: {json.dumps(data)}\n\n".encode()
+
+
+def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
+               solve_seconds: float = 120.0) -> FastAPI:
+    """The application; ``rules_dir`` holds the extension rules a request may name; at
+    most ``solves`` plans are proven at once, each for at most ``solve_seconds``."""
     rules = Path(rules_dir).resolve() if rules_dir else None
     runner: dict = {}
 
     @asynccontextmanager
     async def lifespan(app):
         runner["run"] = Runner(workers)
+        runner["solves"] = asyncio.Semaphore(solves)
         yield
         runner["run"].close()
 
@@ -169,6 +203,34 @@ def create_app(rules_dir: str | None = None, workers: int = 2) -> FastAPI:
                                   "--depth", "1", "--ops", _bounded("ops", ops),
                                   *encoding_args(rules), "-q", "--format", "json"]))
 
+    @app.get("/api/network", summary="the state transition network from the state "
+                                     "(knotasp network)")
+    async def network(state: str | None = State["state"], code: str | None = State["code"],
+                      code_format: str | None = State["code_format"],
+                      knot: str | None = State["knot"], ops: str = "raveling",
+                      max_crossings: int | None = Query(None, ge=0, le=40),
+                      depth: int | None = Query(None, ge=1, le=40),
+                      rules: list[str] | None = Query(None)):
+        argv = ["network", *state_args(state, code, code_format, knot), "--ops",
+                _bounded("ops", ops), *encoding_args(rules), "-q", "--format", "json"]
+        if max_crossings is not None:
+            argv += ["--max-crossings", str(max_crossings)]
+        if depth is not None:
+            argv += ["--depth", str(depth)]
+        return _answer(await run(argv))
+
+    @app.get("/api/draw.svg", summary="the drawing as an SVG image, for an <img> "
+                                      "(knotasp draw -o OUT.svg)")
+    async def draw_image(state: str | None = State["state"],
+                         code: str | None = State["code"],
+                         code_format: str | None = State["code_format"],
+                         knot: str | None = State["knot"], segments: bool = False):
+        argv = ["draw", *state_args(state, code, code_format, knot)]
+        a = await run(argv + (["--segments"] if segments else []), ".svg")
+        if a.status == 0 and a.file is not None:
+            return Response(a.file, media_type="image/svg+xml")
+        return _answer(a)
+
     @app.get("/api/explain", summary="whether an operation applies, and why "
                                      "(knotasp explain --op)")
     async def explain(op: str, state: str | None = State["state"],
@@ -188,6 +250,116 @@ def create_app(rules_dir: str | None = None, workers: int = 2) -> FastAPI:
         return _answer(await run(["ground", *state_args(state, code, code_format, knot),
                                   "--ops", _bounded("ops", ops), *encoding_args(rules),
                                   "--format", "json"]))
+
+    def solve_argv(path: str, goal_knot, ops, plans, rules_) -> list[str]:
+        argv = [path, "--ops", _bounded("ops", ops), "--plans", str(plans),
+                *encoding_args(rules_)]
+        if goal_knot:
+            argv += ["--goal-knot", _bounded("goal_knot", goal_knot)]
+        return argv
+
+    Plan = dict(state=Query(..., description="the initial state, in the paper's notation"),
+                goal=Query(None, description="the goal state (default: the straight rope)"),
+                goal_knot=Query(None, description="or any opening of this knot, e.g. 3_1 left"),
+                fixed=Query(None, description="ends held by a fixture: left, right"),
+                grasped=Query(None, description="ends grasped at the start: left, right"),
+                manipulators=Query(None, ge=1, le=10))
+
+    @app.get("/api/solve", summary="a plan, proven and ranked, streamed as server-sent "
+                                   "events: progress lines, then the result (knotasp solve)")
+    async def solve(request: Request, state: str = Plan["state"],
+                    goal: str | None = Plan["goal"], goal_knot: str | None = Plan["goal_knot"],
+                    fixed: list[str] | None = Plan["fixed"],
+                    grasped: list[str] | None = Plan["grasped"],
+                    manipulators: int | None = Plan["manipulators"], ops: str = "all",
+                    plans: int = Query(3, ge=1, le=20), rules: list[str] | None = Query(None)):
+        text = plan_task(state, goal, fixed, grasped, manipulators)
+        folder = tempfile.mkdtemp(prefix="knotasp-plan-")
+        path = os.path.join(folder, "classroom.yaml")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        board = os.path.join(folder, "storyboard.svg")
+        argv = ["solve", *solve_argv(path, goal_knot, ops, plans, rules), "--draw", board,
+                "--rope", "drawn", "--format", "json"]
+        return StreamingResponse(_stream(argv, folder, path, board),
+                                 media_type="text/event-stream",
+                                 headers={"Cache-Control": "no-cache"})
+
+    async def _stream(argv, folder, path, board):
+        """The proof's progress, then its answer; the proof is stopped when the page
+        goes away (closes the stream: cancel) or past the time limit."""
+        t0 = time.monotonic()
+        proc = None
+        try:
+            if runner["solves"].locked():
+                yield _event("progress", {"line": "waiting for a free solver",
+                                          "seconds": 0})
+            async with runner["solves"]:
+                proc = await asyncio.create_subprocess_exec(
+                    sys.executable, "-m", "knotasp", *argv, stdout=asyncio.subprocess.PIPE,
+                    stderr=asyncio.subprocess.PIPE,
+                    env={**os.environ, "KNOTASP_PROGRESS": "lines"})
+                out = asyncio.ensure_future(proc.stdout.read())
+                err_lines = []
+                while True:
+                    left = solve_seconds - (time.monotonic() - t0)
+                    if left <= 0:
+                        proc.kill()
+                        yield _event("error", {"error": {
+                            "kind": "time-limit",
+                            "message": f"the plan took more than {solve_seconds:.0f} s, "
+                                       "this server's limit for one proof"}})
+                        return
+                    try:
+                        raw = await asyncio.wait_for(proc.stderr.readline(), min(left, 1.0))
+                    except asyncio.TimeoutError:
+                        continue
+                    if not raw:
+                        break
+                    line = raw.decode("utf-8", "replace").rstrip()
+                    if line.startswith("progress: "):
+                        yield _event("progress", {"line": line[len("progress: "):],
+                                                  "seconds": round(time.monotonic() - t0, 1)})
+                    else:
+                        err_lines.append(line)
+                status = await proc.wait()
+                text = (await out).decode("utf-8", "replace")
+            a = Answer(status, text.replace(path, "the plan"),
+                       "\n".join(err_lines).replace(path, "the plan"))
+            response = _answer(a)
+            doc = json.loads(response.body)
+            if response.status_code != 200:
+                yield _event("error", doc)
+                return
+            if os.path.exists(board):
+                with open(board, encoding="utf-8") as f:
+                    doc["storyboard"] = f.read()
+            doc["seconds"] = round(time.monotonic() - t0, 2)
+            yield _event("result", doc)
+        finally:
+            if proc is not None and proc.returncode is None:
+                proc.kill()
+                await proc.wait()
+            for name in os.listdir(folder):
+                os.unlink(os.path.join(folder, name))
+            os.rmdir(folder)
+
+    @app.get("/api/why-optimal", summary="why the best plan is optimal "
+                                         "(knotasp explain --why-optimal)")
+    async def why_optimal(state: str = Plan["state"], goal: str | None = Plan["goal"],
+                          fixed: list[str] | None = Plan["fixed"],
+                          grasped: list[str] | None = Plan["grasped"],
+                          manipulators: int | None = Plan["manipulators"], ops: str = "all",
+                          rules: list[str] | None = Query(None)):
+        text = plan_task(state, goal, fixed, grasped, manipulators)
+        with tempfile.TemporaryDirectory(prefix="knotasp-plan-") as folder:
+            path = os.path.join(folder, "classroom.yaml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(text)
+            a = await run(["explain", path, "--why-optimal", "--ops", _bounded("ops", ops),
+                           *encoding_args(rules), "--format", "json"])
+        return _answer(Answer(a.status, a.out.replace(path, "the plan"),
+                              a.err.replace(path, "the plan")))
 
     @app.get("/api/rules", summary="the extension rule files this server may use")
     async def rule_files():

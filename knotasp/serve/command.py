@@ -34,6 +34,10 @@ def add_serve(sub) -> None:
                          "name; rules are never uploaded")
     sp.add_argument("--workers", type=number(int, 1, 64), default=2, metavar="N",
                     help="commands run at once, each in its own process (default: 2)")
+    sp.add_argument("--solves", type=number(int, 1, 64), default=2, metavar="N",
+                    help="plans proven at once; the others wait (default: 2)")
+    sp.add_argument("--solve-time", type=number(float, 1, 3600), default=120.0,
+                    metavar="SEC", help="the longest one proof may take (default: 120)")
     sp.set_defaults(func=cmd_serve, format="text")
 
 
@@ -59,6 +63,6 @@ def cmd_serve(args) -> int:
         import threading
         import webbrowser
         threading.Timer(1.0, webbrowser.open, (url,)).start()
-    uvicorn.run(create_app(args.rules, args.workers), host=args.host, port=args.port,
-                log_level="warning")
+    uvicorn.run(create_app(args.rules, args.workers, args.solves, args.solve_time),
+                host=args.host, port=args.port, log_level="warning")
     return 0

@@ -15,7 +15,8 @@ function query(params) {
 }
 
 async function api(path, params) {
-  const response = await fetch(`/api/${path}?${query(params)}`);
+  const q = params instanceof URLSearchParams ? params.toString() : query(params);
+  const response = await fetch(`/api/${path}?${q}`);
   const doc = await response.json();
   if (!response.ok) {
     const message = doc && doc.error ? doc.error.message : response.statusText;
@@ -137,7 +138,179 @@ async function open(params, push) {
   }
 }
 
+// -- tabs -------------------------------------------------------------------------------
+function showTab(name) {
+  for (const t of ["state", "network", "plan"]) {
+    $(`tab-${t}`).setAttribute("aria-selected", String(t === name));
+    $(`page-${t}`).hidden = t !== name;
+  }
+}
+
+// -- the network (paper Fig. 6) ------------------------------------------------------------
+const SVG = "http://www.w3.org/2000/svg";
+
+function svgElement(tag, attrs) {
+  const e = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  return e;
+}
+
+async function drawNetwork() {
+  if (!current()) { say("show a state first"); return; }
+  const params = {...current(), ops: $("net-ops").value};
+  if ($("net-max").value) params.max_crossings = $("net-max").value;
+  say("");
+  let net;
+  try { net = await api("network", params); } catch (e) { say(e.message); return; }
+  const rows = [...new Set(net.states.map((s) => s.crossings))].sort((a, b) => b - a);
+  const pictures = net.states.length <= 40;   // small drawings while the network is small
+  const w = pictures ? 130 : 60, h = pictures ? 120 : 34, gapX = 24, gapY = 50;
+  const place = {};
+  let width = 0;
+  rows.forEach((n, r) => {
+    const row = net.states.filter((s) => s.crossings === n);
+    row.forEach((s, i) => { place[s.id] = {x: 10 + i * (w + gapX), y: 10 + r * (h + gapY)}; });
+    width = Math.max(width, 10 + row.length * (w + gapX));
+  });
+  const height = 10 + rows.length * (h + gapY);
+  const svg = svgElement("svg", {width, height, viewBox: `0 0 ${width} ${height}`});
+  for (const t of net.transitions) {
+    const a = place[t.source], b = place[t.target];
+    svg.append(svgElement("line", {x1: a.x + w / 2, y1: a.y + h / 2, x2: b.x + w / 2,
+                                   y2: b.y + h / 2}));
+  }
+  for (const s of net.states) {
+    const {x, y} = place[s.id];
+    const g = svgElement("g", {class: "node", tabindex: 0, role: "button",
+                               "data-state": s.notation,
+                               "aria-label": `open S${s.id}: ${s.notation}`});
+    g.append(svgElement("rect", {x, y, width: w, height: h, rx: 6}));
+    if (pictures) {
+      g.append(svgElement("image", {x: x + 5, y: y + 16, width: w - 10, height: h - 20,
+                                    href: `/api/draw.svg?${query({state: s.notation})}`}));
+    }
+    const label = svgElement("text", {x: x + 6, y: y + 13});
+    label.textContent = `S${s.id} (${s.crossings})`;
+    const title = svgElement("title", {});
+    title.textContent = s.notation;
+    g.append(label, title);
+    const openIt = () => { showTab("state"); open({state: s.notation}, true); };
+    g.addEventListener("click", openIt);
+    g.addEventListener("keydown", (e) => { if (e.key === "Enter" || e.key === " ") openIt(); });
+    svg.append(g);
+  }
+  $("network").replaceChildren(svg);
+  $("network-summary").textContent =
+    `${net.states.length} states, ${net.transitions.length} transitions (${params.ops})`;
+}
+
+// -- plans ------------------------------------------------------------------------------------
+let source = null;   // the stream of the proof running, if one is
+
+function planParams() {
+  const p = {state: current().label, manipulators: $("manipulators").value};
+  const kind = document.querySelector("input[name=goal-kind]:checked").value;
+  if (kind === "state") p.goal = $("goal-state").value.trim();
+  if (kind === "knot") p.goal_knot = $("goal-knot").value.trim();
+  const q = new URLSearchParams(query(p));
+  for (const end of ["left", "right"]) {
+    if ($(`fixed-${end}`).checked) q.append("fixed", end);
+    if ($(`grasped-${end}`).checked) q.append("grasped", end);
+  }
+  return q;
+}
+
+function grasp(g) { return `${g.motion || "hold"} of ${g.segment}${g.new ? "*" : ""}`; }
+
+function renderPlans(doc) {
+  const table = $("plan-table");
+  table.replaceChildren();
+  const head = element("tr");
+  const steps = doc.plans.length ? doc.plans[0].steps.length : 0;
+  for (const name of ["plan", ...Array.from({length: steps}, (_, i) => `step ${i + 1}`),
+                      "max N_m", "N_t", "N_c", "realizability"]) {
+    head.append(element("th", name, {scope: "col"}));
+  }
+  table.append(head);
+  doc.plans.forEach((p, i) => {
+    const row = element("tr");
+    row.append(element("td", String(i + 1)));
+    for (const st of p.steps) {
+      const cell = element("td");
+      cell.append(element("div", st.grasps.map(grasp).join(", ")),
+                  element("div", st.operation, {class: "result"}));
+      row.append(cell);
+    }
+    for (let k = p.steps.length; k < steps; k++) row.append(element("td", ""));
+    row.append(element("td", String(p.N_m)), element("td", String(p.N_t)),
+               element("td", String(p.N_c)), element("td", String(p.realizability)));
+    table.append(row);
+  });
+  $("storyboard").innerHTML = doc.storyboard || "";
+}
+
+function plan() {
+  if (!current()) { say("show a state first"); return; }
+  if (source) source.close();
+  const q = planParams();
+  say("");
+  $("plan-result").hidden = true;
+  $("plan-button").disabled = true;
+  $("cancel-button").disabled = false;
+  $("plan-progress").textContent = "starting";
+  source = new EventSource(`/api/solve?${q}`);
+  const done = () => { source.close(); source = null; $("plan-button").disabled = false;
+                       $("cancel-button").disabled = true; };
+  source.addEventListener("progress", (e) => {
+    const d = JSON.parse(e.data);
+    $("plan-progress").textContent = `${d.line} (${d.seconds} s)`;
+  });
+  source.addEventListener("result", async (e) => {
+    const doc = JSON.parse(e.data);
+    done();
+    if (!doc.plans.length) { $("plan-progress").textContent = `no plan: ${doc.message}`; return; }
+    $("plan-progress").textContent =
+      `N_t = ${doc.N_t}${doc.optimal ? ", proven optimal" : ""}, in ${doc.seconds} s`;
+    renderPlans(doc);
+    $("plan-result").hidden = false;
+    $("why-optimal").textContent = "…";
+    try {
+      const why = await api("why-optimal", q);
+      $("why-optimal").textContent = describeOptimal(why);
+    } catch (err) { $("why-optimal").textContent = err.message; }
+  });
+  source.addEventListener("error", (e) => {
+    if (e.data) say(JSON.parse(e.data).error.message);
+    else if (source) say("the connection to the server was lost");
+    $("plan-progress").textContent = "";
+    done();
+  });
+}
+
+function describeOptimal(d) {
+  const lines = [`N_t = ${d.N_t}, proven by the ${d.method} search`];
+  if (d.bound) lines.push(`lower bound: ${d.bound.fewest_transitions} transitions ` +
+                          `(${d.bound.source} bound)`);
+  for (const h of d.horizons || []) lines.push(`  horizon ${h.horizon}: refuted by ${h.refuted_by}`);
+  const c = (x) => x ? `N_t ${x.N_t}, N_c ${x.N_c}, realizability ${x.realizability}, ` +
+                       `max N_m ${x.N_m}` : "none";
+  lines.push(`best plan: ${c(d.best)}`, `next best: ${c(d.next)}`);
+  if (d.separated_by) lines.push(`separated by ${d.separated_by}`);
+  return lines.join("\n");
+}
+
 async function start() {
+  for (const t of ["state", "network", "plan"]) {
+    $(`tab-${t}`).addEventListener("click", () => showTab(t));
+  }
+  $("network-form").addEventListener("submit", (e) => { e.preventDefault(); drawNetwork(); });
+  $("plan-form").addEventListener("submit", (e) => { e.preventDefault(); plan(); });
+  $("cancel-button").addEventListener("click", () => {
+    if (source) { source.close(); source = null; }
+    $("plan-progress").textContent = "cancelled";
+    $("plan-button").disabled = false;
+    $("cancel-button").disabled = true;
+  });
   $("state-form").addEventListener("submit", (event) => {
     event.preventDefault();
     const state = $("state-input").value.trim();
