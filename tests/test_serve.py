@@ -170,6 +170,13 @@ def test_the_tutorial_in_a_browser(server, browser, size, tmp_path):
     page.click("#undo-button")
     page.wait_for_function(f"document.getElementById('notation').textContent == '{FIG2}'")
     assert page.is_disabled("#undo-button")
+    # the rules page: the rules that derive the operations that apply, marked, with
+    # their ground instances for Fig. 2
+    page.click("#tab-rules")
+    page.wait_for_selector("#rules .rule.derives")
+    marked = page.locator("#rules .rule.derives").all_inner_texts()
+    assert any(m.startswith("ops/ravel_iv.lp:13") and "ro_iv(right,3)" in m for m in marked)
+    assert any(m.startswith("ops/ravel_ii.lp:16") and "ro_ii(4,8)" in m for m in marked)
     page.close()
 
 

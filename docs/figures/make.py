@@ -96,6 +96,60 @@ def twisted():
     fig.savefig(HERE / "twisted.png", dpi=100)
 
 
+def classroom() -> None:
+    """Screenshots of the classroom page (knotasp serve) in headless Chromium: the
+    state page after RO_IV(C3) with why RO_II(C3,C4) applies, the network of Fig. 2,
+    the case study planned, and the rules for Fig. 2."""
+    import shutil
+
+    from playwright.sync_api import sync_playwright
+
+    from knotasp.serve.local import CHROMIUM_ARGS, serving
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        print("no Chromium: the classroom screenshots are not made", file=sys.stderr)
+        return
+    with serving() as url, sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
+        page = browser.new_page(viewport={"width": 1280, "height": 800})
+        page.set_default_timeout(120_000)
+        page.goto(url)
+        page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
+        page.select_option("#knot-select", "fig2")
+        page.click("#show-button")
+        page.wait_for_selector("#drawing svg")
+        page.click("button[data-op='RO_IV(C3)']")
+        page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
+        page.click("button[aria-label='why RO_II(C3,C4) applies']")
+        page.wait_for_function("document.getElementById('why').textContent.includes('applies')")
+        page.screenshot(path=str(HERE / "classroom-state.png"), full_page=True)
+        page.click("#undo-button")
+        page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 1")
+        page.click("#tab-network")
+        page.click("#network-button")
+        page.wait_for_selector("#network g.node image")
+        page.wait_for_timeout(4000)  # the small drawings load one by one
+        page.screenshot(path=str(HERE / "classroom-network.png"))
+        page.click("#tab-rules")
+        page.wait_for_selector("#rules .rule.derives")
+        page.locator("#rules .rule.derives").first.scroll_into_view_if_needed()
+        page.screenshot(path=str(HERE / "classroom-rules.png"))
+        page.click("#tab-state")
+        page.select_option("#knot-select", "overhand")
+        page.click("#show-button")
+        page.wait_for_function("document.getElementById('notation').textContent"
+                               ".startsWith('E_l-C1+a-C2+b-C3+a')")
+        page.click("#tab-plan")
+        page.check("#fixed-left")
+        page.check("#grasped-right")
+        page.fill("#manipulators", "3")
+        page.click("#plan-button")
+        page.wait_for_function("document.getElementById('why-optimal').textContent"
+                               ".includes('separated by')")
+        page.screenshot(path=str(HERE / "classroom-plan.png"), full_page=True)
+        browser.close()
+
+
 if __name__ == "__main__":
     from knotasp.drawing.picture import draw_network, draw_plan
     data = {}
@@ -114,3 +168,4 @@ if __name__ == "__main__":
     (HERE / "figures.json").write_text(json.dumps(data, indent=1) + "\n")
     simulated()
     twisted()
+    classroom()

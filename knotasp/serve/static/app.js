@@ -139,11 +139,38 @@ async function open(params, push) {
 }
 
 // -- tabs -------------------------------------------------------------------------------
+const TABS = ["state", "network", "plan", "rules"];
+
 function showTab(name) {
-  for (const t of ["state", "network", "plan"]) {
+  for (const t of TABS) {
     $(`tab-${t}`).setAttribute("aria-selected", String(t === name));
     $(`page-${t}`).hidden = t !== name;
   }
+  if (name === "rules") showRules();
+}
+
+// -- the rules and their ground instances ----------------------------------------------
+async function showRules() {
+  if (!current()) { $("rules-summary").textContent = "show a state first"; return; }
+  let doc;
+  try { doc = await api("ground", {...current(), ops: $("ops-select").value}); }
+  catch (e) { say(e.message); return; }
+  const box = $("rules");
+  box.replaceChildren();
+  let file = null, derives = 0;
+  for (const r of doc.rules) {
+    const [name] = r.rule.split(":");
+    if (name !== file) { file = name; box.append(element("h3", name, {class: "file"})); }
+    const operation = r.text.startsWith("op(") && r.ground.length > 0;
+    derives += operation;
+    const div = element("div", `${r.rule}  ${r.text}`,
+                        {class: operation ? "rule derives" : "rule"});
+    if (operation) div.setAttribute("aria-label", `${r.rule}, derives an operation`);
+    for (const g of r.ground) div.append(element("div", g, {class: "ground"}));
+    box.append(div);
+  }
+  $("rules-summary").textContent =
+    `${doc.rules.length} rules for ${doc.state}; ${derives} derive an operation that applies`;
 }
 
 // -- the network (paper Fig. 6) ------------------------------------------------------------
@@ -300,9 +327,7 @@ function describeOptimal(d) {
 }
 
 async function start() {
-  for (const t of ["state", "network", "plan"]) {
-    $(`tab-${t}`).addEventListener("click", () => showTab(t));
-  }
+  for (const t of TABS) $(`tab-${t}`).addEventListener("click", () => showTab(t));
   $("network-form").addEventListener("submit", (e) => { e.preventDefault(); drawNetwork(); });
   $("plan-form").addEventListener("submit", (e) => { e.preventDefault(); plan(); });
   $("cancel-button").addEventListener("click", () => {

@@ -1,0 +1,153 @@
+"""Benchmark: the classroom server (knotasp serve, docs/classroom.md), on 127.0.0.1 only.
+
+    python bench/serve_bench.py              # both parts, Markdown tables
+    python bench/serve_bench.py --clients 20
+
+* **First answer.**  In headless Chromium, for each bundled knot: the page is opened,
+  the knot chosen and Show pressed, and the time until its drawing and its operations
+  are on the page is taken.  Side by side, the naive way to the same answers: the four
+  commands the page asks for (show, identify, draw, network --depth 1), each run as a
+  process of its own, one after the other.
+* **Load.**  N clients at once each plan a bundled knot through the streaming solve
+  route, while a prober asks for a state's facts every 0.2 s.  Reported: the longest
+  solve alone, each client's time, and the prober's longest wait, which must stay below
+  the longest solve (a long proof does not block the others).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import statistics
+import subprocess
+import sys
+import threading
+import time
+import urllib.parse
+import urllib.request
+
+import knotasp
+from knotasp.resources import bundled_knots
+from knotasp.serve.local import CHROMIUM_ARGS, serving
+
+
+def first_answers(url: str) -> list[tuple[str, float, float]]:
+    from playwright.sync_api import sync_playwright
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    rows = []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
+        page = browser.new_page(viewport={"width": 1280, "height": 800})
+        page.set_default_timeout(120_000)
+        page.goto(url)
+        page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
+        for name in ["kink"] + bundled_knots():  # the first one warms the workers
+            page.goto(url)
+            page.wait_for_selector(f"#knot-select option[value='{name}']", state="attached")
+            page.select_option("#knot-select", name)
+            t0 = time.perf_counter()
+            page.click("#show-button")
+            page.wait_for_function(
+                "document.getElementById('ops-count').textContent.length > 0 && "
+                "document.querySelector('#drawing svg') !== null && "
+                f"document.querySelector('#breadcrumb li') !== null")
+            page_s = time.perf_counter() - t0
+            page.evaluate("document.getElementById('ops-count').textContent = ''")
+            rows.append((name, page_s, naive(name)))
+        browser.close()
+    return rows[1:]
+
+
+def naive(name: str) -> float:
+    """The same four answers, one process per command."""
+    t0 = time.perf_counter()
+    for argv in (["show", name, "--format", "json"], ["identify", name, "--format", "json"],
+                 ["draw", name, "--segments", "-o", "/tmp/knotasp-bench.svg"],
+                 ["network", name, "--depth", "1", "--ops", "raveling,arranging", "-q",
+                  "--format", "json"]):
+        subprocess.run([sys.executable, "-m", "knotasp", *argv], check=True,
+                       stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def solve_once(url: str, task) -> float:
+    q = urllib.parse.urlencode({"state": task.initial.notation(), "goal": task.goal.notation(),
+                                **({"manipulators": task.manipulators}
+                                   if task.manipulators else {})}
+                               | {}, doseq=True)
+    q += "".join(f"&fixed={e}" for e in task.fixed) + "".join(f"&grasped={e}"
+                                                              for e in task.grasped)
+    t0 = time.perf_counter()
+    with urllib.request.urlopen(f"{url}api/solve?{q}", timeout=600) as r:
+        text = r.read().decode()
+    if "event: result" not in text:
+        raise RuntimeError(text[-300:])
+    return time.perf_counter() - t0
+
+
+def load(url: str, clients: int) -> None:
+    names = ["overhand", "fig2", "figure-eight", "kink"]
+    tasks = [knotasp.load(names[k % len(names)]) for k in range(clients)]
+    alone = {n: solve_once(url, knotasp.load(n)) for n in names}
+    longest = max(alone.values())
+    times: list = [None] * clients
+    waits: list[float] = []
+    stop = threading.Event()
+
+    def prober():
+        q = urllib.parse.urlencode({"knot": "fig2"})
+        while not stop.is_set():
+            t0 = time.perf_counter()
+            with urllib.request.urlopen(f"{url}api/show?{q}", timeout=600) as r:
+                json.loads(r.read())
+            waits.append(time.perf_counter() - t0)
+            time.sleep(0.2)
+
+    def client(k):
+        times[k] = solve_once(url, tasks[k])
+
+    probe = threading.Thread(target=prober)
+    probe.start()
+    threads = [threading.Thread(target=client, args=(k,)) for k in range(clients)]
+    t0 = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    wall = time.perf_counter() - t0
+    stop.set()
+    probe.join()
+    print(f"\n### {clients} clients planning at once\n")
+    print("| | seconds |\n|---|---|")
+    for n, s in alone.items():
+        print(f"| {n} solved alone | {s:.2f} |")
+    print(f"| every client answered, wall time | {wall:.2f} |")
+    print(f"| a client's time: median / longest | {statistics.median(times):.2f} / "
+          f"{max(times):.2f} |")
+    print(f"| the prober's longest wait (of {len(waits)} requests) | {max(waits):.2f} |")
+    verdict = "below" if max(waits) < longest else "NOT below"
+    print(f"\nThe prober's longest wait is {verdict} the longest solve alone "
+          f"({longest:.2f} s).")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--clients", type=int, default=20)
+    ap.add_argument("--part", choices=("first", "load", "all"), default="all")
+    a = ap.parse_args()
+    with serving() as url:
+        if a.part in ("first", "all"):
+            rows = first_answers(url)
+            print("\n### The first answer of the state page, per bundled knot\n")
+            print("| knot | page (s) | four commands, one process each (s) | ratio |")
+            print("|---|---|---|---|")
+            for name, page_s, naive_s in rows:
+                print(f"| {name} | {page_s:.2f} | {naive_s:.2f} | {page_s / naive_s:.2f} |")
+            print(f"\nLongest first answer: {max(r[1] for r in rows):.2f} s.")
+        if a.part in ("load", "all"):
+            load(url, a.clients)
+
+
+if __name__ == "__main__":
+    main()
