@@ -4,7 +4,7 @@ the breadth-first search of the simple reference implementation (tests/reference
 on random tasks of every operation kind; and the two methods rank grasps alike."""
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import reference as ref
@@ -32,11 +32,12 @@ def reference_moves(s: State, kinds, fixed) -> set:
     return {key for _, key in out}
 
 
-def reference_distance(s: State, goal: State, kinds, fixed, bound: int):
+def reference_distance(s: State, goal: State, kinds, fixed, bound: int,
+                       max_steps: int = MAX_STEPS):
     """The fewest transitions from ``s`` to ``goal`` by breadth-first search over the
-    reference's states of at most ``bound`` crossings; None beyond MAX_STEPS."""
+    reference's states of at most ``bound`` crossings; None beyond ``max_steps``."""
     seen, frontier = {s.key()}, [s.key()]
-    for d in range(MAX_STEPS + 1):
+    for d in range(max_steps + 1):
         if goal.key() in frontier:
             return d
         nxt = []
@@ -65,17 +66,28 @@ def tasks(draw):
     return s, goal, fixed, kinds
 
 
+#: with crossing operations, the most crossings of a task here and the most steps: the
+#: reference's breadth-first search over every state up to that many crossings grows
+#: quickly (45 s for 2 crossings, 3 steps and every kind; a 4-crossing task took
+#: minutes of the slow tier)
+CROSSING_BOUND, CROSSING_STEPS = 2, 2
+
+
 @pytest.mark.slow
-@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=30, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(tasks())
 def test_every_method_finds_the_reference_N_t(task):
     s, goal, fixed, kinds = task
     bound = max(s.n, goal.n)
-    expected = reference_distance(s, goal, kinds, fixed, bound)
+    crossing = "crossing" in kinds
+    assume(not crossing or bound <= CROSSING_BOUND)
+    steps = CROSSING_STEPS if crossing else MAX_STEPS
+    expected = reference_distance(s, goal, kinds, fixed, bound, steps)
     enc = Encoding(kinds)
     for method in ("explicit", "horizon"):
         try:
-            r = plan(s, goal, encoding=enc, fixed=fixed, max_steps=MAX_STEPS, grasps=False,
+            r = plan(s, goal, encoding=enc, fixed=fixed, max_steps=steps, grasps=False,
                      method=method)
         except NoPlanError:
             assert expected is None, (method, s, goal, fixed, kinds)

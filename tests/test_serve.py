@@ -18,6 +18,7 @@ from knotasp.serve.app import create_app  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
+sys.path.insert(0, str(ROOT / "tests"))
 FIG2 = "E_l-C1+a-C2+b-C3-b-C4-a-C5+a-C1+b-C2+a-C5+b-C4-b-C3-a-E_r"
 
 
@@ -109,6 +110,42 @@ def test_a_proof_past_the_time_limit_is_stopped(tmp_path):
         events = _events(c.get("/api/solve", params={"state": big}).text)
     assert events[-1][0] == "error"
     assert events[-1][1]["error"]["kind"] == "time-limit"
+
+
+def test_the_bad_knot_states_of_the_command_lines_tests_are_400s(client):
+    """The knot-file cases of tests/test_cli_show.py whose states are bad, sent as the
+    plan page sends a task: each is refused with the command line's message."""
+    import yaml
+    from test_cli_show import BAD
+    sent = 0
+    for case, (text, message, _) in BAD.items():
+        try:
+            doc = yaml.safe_load(text)
+        except yaml.YAMLError:
+            continue
+        if set(doc) - {"name", "initial", "goal"}:
+            continue  # a knot file's own keys: the page writes those itself
+        r = client.get("/api/show", params={"state": doc["initial"]})
+        events = _events(client.get("/api/solve", params={"state": doc["initial"],
+                                                          "goal": doc["goal"]}).text)
+        kind, err = events[-1]
+        assert kind == "error" and message in err["error"]["message"], (case, err)
+        assert "Traceback" not in json.dumps(err)
+        if r.status_code == 400:  # a bad initial state: show refuses it too
+            assert message in r.json()["error"]["message"], case
+        sent += 1
+    assert sent >= 7
+
+
+def test_an_uploaded_curve_is_read_as_from_curve_reads_it(client, cli):
+    text = (ROOT / "docs" / "examples" / "trefoil-open.csv").read_text()
+    r = client.post("/api/from-curve", content=text)
+    want = _cli_json(cli, "from-curve", str(ROOT / "docs" / "examples" / "trefoil-open.csv"))
+    assert r.status_code == 200 and r.json()["state"] == want["state"]
+    r = client.post("/api/from-curve", content="1,2\n3,4\n")
+    assert r.status_code == 400 and "Traceback" not in r.text
+    r = client.post("/api/from-curve?points_format=npy", content=b"x")
+    assert r.status_code == 400
 
 
 def test_rules_come_from_the_servers_directory_only(client):
@@ -229,4 +266,14 @@ def test_bad_input_in_the_page_is_a_message(server, browser):
     page.press("#state-input", "Enter")
     page.wait_for_function("document.getElementById('message').textContent.length > 0")
     assert "met once" in page.inner_text("#message")
+    # a knot code, and an uploaded curve, open as their states
+    page.fill("#state-input", "X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]")
+    page.select_option("#code-format", "pd")
+    page.click("#show-button")
+    page.wait_for_selector("#drawing svg")
+    assert page.inner_text("#notation").count("C") == 6 and page.inner_text("#message") == ""
+    assert "3_1" in page.inner_text("#facts")
+    page.set_input_files("#curve-file", str(ROOT / "docs" / "examples" / "trefoil-open.csv"))
+    page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
+    assert page.inner_text("#notation") == "E_l-C1+b-C2+a-C3+b-C1+a-C2+b-C3+a-E_r"
     page.close()

@@ -89,6 +89,11 @@ def _answer(a: Answer) -> JSONResponse:
                   400 if a.status == 2 else 500)
 
 
+#: the largest curve a page may upload (bytes): 100 000 points of text
+MAX_CURVE = 4_000_000
+#: the curve formats ``from-curve`` reads, by the suffix it reads them by
+CURVE_SUFFIX = {"csv": ".csv", "json": ".json"}
+
 #: the ends of a rope, as a knot file names them
 ENDS = ("left", "right")
 
@@ -360,6 +365,27 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                            *encoding_args(rules), "--format", "json"])
         return _answer(Answer(a.status, a.out.replace(path, "the plan"),
                               a.err.replace(path, "the plan")))
+
+    @app.post("/api/from-curve", summary="an uploaded curve read as a state "
+                                         "(knotasp from-curve)")
+    async def from_curve(request: Request, points_format: str = "csv"):
+        if points_format not in CURVE_SUFFIX:
+            raise BadRequest(f"points_format is csv or json, not {points_format!r}")
+        size = int(request.headers.get("content-length") or 0)
+        if size > MAX_CURVE:
+            raise BadRequest(f"the curve has {size} bytes, more than the {MAX_CURVE} this "
+                             "server reads", "too-large")
+        body = await request.body()
+        if len(body) > MAX_CURVE:
+            raise BadRequest(f"the curve is larger than the {MAX_CURVE} bytes this server "
+                             "reads", "too-large")
+        with tempfile.TemporaryDirectory(prefix="knotasp-curve-") as folder:
+            path = os.path.join(folder, "curve" + CURVE_SUFFIX[points_format])
+            with open(path, "wb") as f:
+                f.write(body)
+            a = await run(["from-curve", path, "--format", "json"])
+        return _answer(Answer(a.status, a.out.replace(path, "the curve"),
+                              a.err.replace(path, "the curve")))
 
     @app.get("/api/rules", summary="the extension rule files this server may use")
     async def rule_files():

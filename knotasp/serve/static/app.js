@@ -340,7 +340,9 @@ async function start() {
     event.preventDefault();
     const state = $("state-input").value.trim();
     const knot = $("knot-select").value;
-    if (state) open({state}, true);
+    const format = $("code-format").value;
+    if (state && format !== "paper") open({code: state, code_format: format}, true);
+    else if (state) open({state}, true);
     else if (knot) open({knot}, true);
     else say("type a state or choose a bundled knot");
   });
@@ -351,6 +353,19 @@ async function start() {
   $("why-form").addEventListener("submit", (event) => {
     event.preventDefault();
     if (current() && $("why-input").value.trim()) explain($("why-input").value.trim());
+  });
+  $("curve-file").addEventListener("change", async () => {
+    const file = $("curve-file").files[0];
+    if (!file) return;
+    const format = file.name.toLowerCase().endsWith(".json") ? "json" : "csv";
+    say("");
+    try {
+      const response = await fetch(`/api/from-curve?points_format=${format}`,
+                                   {method: "POST", body: await file.text()});
+      const doc = await response.json();
+      if (!response.ok) throw new Error(doc.error.message);
+      open({state: doc.state}, true);
+    } catch (e) { say(e.message); }
   });
   $("undo-button").addEventListener("click", () => {
     if (visited.length > 1) { visited.pop(); open(current(), false); }
