@@ -165,6 +165,50 @@ def server():
         yield url
 
 
+def test_a_page_that_goes_away_stops_its_proof(server):
+    """Closing the stream of a plan (the page's Cancel) stops the proof: the server's
+    solver process ends and its task folder is removed."""
+    import glob
+    import tempfile
+    import time
+    import urllib.parse
+    from network_bench import random_state
+    pattern = str(Path(tempfile.gettempdir()) / "knotasp-plan-*")
+    before = set(glob.glob(pattern))
+    import socket
+    q = urllib.parse.urlencode({"state": random_state(14, 7).notation()})
+    host, port = urllib.parse.urlsplit(server).netloc.split(":")
+    sock = socket.create_connection((host, int(port)), timeout=120)
+    sock.sendall(f"GET /api/solve?{q} HTTP/1.1\r\nHost: {host}\r\n\r\n".encode())
+    got = b""
+    while b"event: progress" not in got:
+        got += sock.recv(4096)
+    running = set(glob.glob(pattern)) - before
+    assert len(running) == 1
+    sock.close()  # the page goes away
+    for _ in range(600):
+        if not (set(glob.glob(pattern)) & running):
+            break
+        time.sleep(0.1)
+    assert not (set(glob.glob(pattern)) & running)
+
+
+def test_serving_beyond_this_machine_warns(monkeypatch, capsys):
+    import uvicorn
+    from knotasp.launch import main
+    seen = {}
+    monkeypatch.setattr(uvicorn, "run", lambda app, **kw: seen.update(kw))
+    monkeypatch.setattr(sys, "argv", ["knotasp", "serve", "--host", "0.0.0.0"])
+    assert main() == 0
+    err = capsys.readouterr().err
+    assert seen["host"] == "0.0.0.0" and "warning: serving on 0.0.0.0" in err
+    monkeypatch.setattr(sys, "argv", ["knotasp", "serve"])
+    assert main() == 0 and seen["host"] == "127.0.0.1"
+    assert "warning" not in capsys.readouterr().err
+    monkeypatch.setattr(sys, "argv", ["knotasp", "serve", "--rules", "/no/such/dir"])
+    assert main() == 2 and "no such directory" in capsys.readouterr().err
+
+
 @pytest.fixture(scope="module")
 def browser():
     if CHROMIUM is None:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import asyncio
 import json
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -286,11 +287,11 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         board = os.path.join(folder, "storyboard.svg")
         argv = ["solve", *solve_argv(path, goal_knot, ops, plans, rules), "--draw", board,
                 "--rope", "drawn", "--format", "json"]
-        return StreamingResponse(_stream(argv, folder, path, board),
+        return StreamingResponse(_stream(request, argv, folder, path, board),
                                  media_type="text/event-stream",
                                  headers={"Cache-Control": "no-cache"})
 
-    async def _stream(argv, folder, path, board):
+    async def _stream(request, argv, folder, path, board):
         """The proof's progress, then its answer; the proof is stopped when the page
         goes away (closes the stream: cancel) or past the time limit."""
         t0 = time.monotonic()
@@ -318,6 +319,8 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                     try:
                         raw = await asyncio.wait_for(proc.stderr.readline(), min(left, 1.0))
                     except asyncio.TimeoutError:
+                        if await request.is_disconnected():  # the page went away
+                            return
                         continue
                     if not raw:
                         break
@@ -342,12 +345,11 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
             doc["seconds"] = round(time.monotonic() - t0, 2)
             yield _event("result", doc)
         finally:
+            # nothing awaited here: a stream the page closed is cancelled, and any await
+            # would be cancelled again before the clean-up ends
             if proc is not None and proc.returncode is None:
                 proc.kill()
-                await proc.wait()
-            for name in os.listdir(folder):
-                os.unlink(os.path.join(folder, name))
-            os.rmdir(folder)
+            shutil.rmtree(folder, ignore_errors=True)
 
     @app.get("/api/why-optimal", summary="why the best plan is optimal "
                                          "(knotasp explain --why-optimal)")
