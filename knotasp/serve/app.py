@@ -311,6 +311,7 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                     left = solve_seconds - (time.monotonic() - t0)
                     if left <= 0:
                         proc.kill()
+                        await proc.wait()
                         yield _event("error", {"error": {
                             "kind": "time-limit",
                             "message": f"the plan took more than {solve_seconds:.0f} s, "
