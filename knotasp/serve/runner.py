@@ -54,7 +54,8 @@ def run(argv: list[str], output_suffix: str | None = None) -> Answer:
 
 
 def _worker_start(parent: int) -> None:
-    """A worker's first imports, done when it starts rather than at the first request;
+    """A worker's first imports (the command line, and matplotlib for the drawings),
+    done when it starts rather than at the first request;
     and a watch on the server, so that the worker ends when the server does, however
     the server ended."""
     import threading
@@ -67,6 +68,11 @@ def _worker_start(parent: int) -> None:
 
     threading.Thread(target=watch, daemon=True).start()
     from ..cli import program  # noqa: F401
+    try:  # matplotlib's import is the slowest part of a first drawing
+        from ..drawing.picture import _plt
+        _plt()
+    except Exception:  # noqa: BLE001 - without the draw extra, drawings say so later
+        pass
 
 
 class Runner:
