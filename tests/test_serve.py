@@ -169,28 +169,38 @@ def test_a_page_that_goes_away_stops_its_proof(server):
     """Closing the stream of a plan (the page's Cancel) stops the proof: the server's
     solver process ends and its task folder is removed."""
     import glob
+    import socket
     import tempfile
     import time
     import urllib.parse
     from network_bench import random_state
     pattern = str(Path(tempfile.gettempdir()) / "knotasp-plan-*")
-    before = set(glob.glob(pattern))
-    import socket
-    q = urllib.parse.urlencode({"state": random_state(14, 7).notation()})
+    state = random_state(14, 11).notation()  # no other test plans it
+
+    def ours() -> set:  # the task folders of this test's plan (other tests plan too)
+        found = set()
+        for folder in glob.glob(pattern):
+            try:
+                if state in (Path(folder) / "classroom.yaml").read_text():
+                    found.add(folder)
+            except OSError:
+                pass
+        return found
+
+    q = urllib.parse.urlencode({"state": state})
     host, port = urllib.parse.urlsplit(server).netloc.split(":")
     sock = socket.create_connection((host, int(port)), timeout=120)
     sock.sendall(f"GET /api/solve?{q} HTTP/1.1\r\nHost: {host}\r\n\r\n".encode())
     got = b""
     while b"event: progress" not in got:
         got += sock.recv(4096)
-    running = set(glob.glob(pattern)) - before
-    assert len(running) == 1
+    assert len(ours()) == 1
     sock.close()  # the page goes away
     for _ in range(600):
-        if not (set(glob.glob(pattern)) & running):
+        if not ours():
             break
         time.sleep(0.1)
-    assert not (set(glob.glob(pattern)) & running)
+    assert not ours()
 
 
 def test_serving_beyond_this_machine_warns(monkeypatch, capsys):

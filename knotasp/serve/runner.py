@@ -69,9 +69,10 @@ def _worker_start(parent: int) -> None:
     threading.Thread(target=watch, daemon=True).start()
     from ..cli import program  # noqa: F401
     try:  # matplotlib's import is the slowest part of a first drawing
-        from ..drawing.picture import _plt
-        _plt()
-    except Exception:  # noqa: BLE001 - without the draw extra, drawings say so later
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot  # noqa: F401
+    except ImportError:  # without the draw extra, a drawing says so when asked for
         pass
 
 
