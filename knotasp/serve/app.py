@@ -23,7 +23,7 @@ from pathlib import Path
 
 import yaml
 
-from fastapi import FastAPI, Query, Request
+from fastapi import Depends, FastAPI, Query, Request
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 
@@ -159,10 +159,15 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     async def run(argv: list[str], suffix: str | None = None) -> Answer:
         return await runner["run"](argv, suffix)
 
-    State = dict(state=Query(None, description="a state in the paper's notation"),
-                 code=Query(None, description="a knot code (with code_format)"),
-                 code_format=Query(None, description="the code's format"),
-                 knot=Query(None, description="a bundled knot file's name"))
+    def given(state: str | None = Query(None, description="a state in the paper's notation"),
+              code: str | None = Query(None, description="a knot code (with code_format)"),
+              code_format: str | None = Query(None, description="the code's format"),
+              knot: str | None = Query(None, description="a bundled knot file's name")
+              ) -> list[str]:
+        """The state a request gives, as the command line's arguments."""
+        return state_args(state, code, code_format, knot)
+
+    Given = Depends(given)
 
     @app.get("/", include_in_schema=False)
     async def index():
@@ -175,24 +180,18 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         return _answer(await run(["knots", "--format", "json"]))
 
     @app.get("/api/show", summary="a state's segments, faces and closure (knotasp show)")
-    async def show(state: str | None = State["state"], code: str | None = State["code"],
-                   code_format: str | None = State["code_format"],
-                   knot: str | None = State["knot"]):
-        return _answer(await run(["show", *state_args(state, code, code_format, knot),
+    async def show(given_state: list[str] = Given):
+        return _answer(await run(["show", *given_state,
                                   "--format", "json"]))
 
     @app.get("/api/identify", summary="the knot of the rope's closure (knotasp identify)")
-    async def identify(state: str | None = State["state"], code: str | None = State["code"],
-                       code_format: str | None = State["code_format"],
-                       knot: str | None = State["knot"]):
-        return _answer(await run(["identify", *state_args(state, code, code_format, knot),
+    async def identify(given_state: list[str] = Given):
+        return _answer(await run(["identify", *given_state,
                                   "--format", "json"]))
 
     @app.get("/api/draw", summary="the drawing as SVG (knotasp draw -o OUT.svg)")
-    async def draw(state: str | None = State["state"], code: str | None = State["code"],
-                   code_format: str | None = State["code_format"],
-                   knot: str | None = State["knot"], segments: bool = True):
-        argv = ["draw", *state_args(state, code, code_format, knot)]
+    async def draw(given_state: list[str] = Given, segments: bool = True):
+        argv = ["draw", *given_state]
         a = await run(argv + (["--segments"] if segments else []), ".svg")
         if a.status == 0 and a.file is not None:
             return JSONResponse({"svg": a.file})
@@ -200,24 +199,19 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
 
     @app.get("/api/next", summary="the states one operation makes "
                                   "(knotasp network --depth 1)")
-    async def next_states(state: str | None = State["state"],
-                          code: str | None = State["code"],
-                          code_format: str | None = State["code_format"],
-                          knot: str | None = State["knot"], ops: str = "all",
+    async def next_states(given_state: list[str] = Given, ops: str = "all",
                           rules: list[str] | None = Query(None)):
-        return _answer(await run(["network", *state_args(state, code, code_format, knot),
+        return _answer(await run(["network", *given_state,
                                   "--depth", "1", "--ops", _bounded("ops", ops),
                                   *encoding_args(rules), "-q", "--format", "json"]))
 
     @app.get("/api/network", summary="the state transition network from the state "
                                      "(knotasp network)")
-    async def network(state: str | None = State["state"], code: str | None = State["code"],
-                      code_format: str | None = State["code_format"],
-                      knot: str | None = State["knot"], ops: str = "raveling",
+    async def network(given_state: list[str] = Given, ops: str = "raveling",
                       max_crossings: int | None = Query(None, ge=0, le=40),
                       depth: int | None = Query(None, ge=1, le=40),
                       rules: list[str] | None = Query(None)):
-        argv = ["network", *state_args(state, code, code_format, knot), "--ops",
+        argv = ["network", *given_state, "--ops",
                 _bounded("ops", ops), *encoding_args(rules), "-q", "--format", "json"]
         if max_crossings is not None:
             argv += ["--max-crossings", str(max_crossings)]
@@ -227,11 +221,8 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
 
     @app.get("/api/draw.svg", summary="the drawing as an SVG image, for an <img> "
                                       "(knotasp draw -o OUT.svg)")
-    async def draw_image(state: str | None = State["state"],
-                         code: str | None = State["code"],
-                         code_format: str | None = State["code_format"],
-                         knot: str | None = State["knot"], segments: bool = False):
-        argv = ["draw", *state_args(state, code, code_format, knot)]
+    async def draw_image(given_state: list[str] = Given, segments: bool = False):
+        argv = ["draw", *given_state]
         a = await run(argv + (["--segments"] if segments else []), ".svg")
         if a.status == 0 and a.file is not None:
             return Response(a.file, media_type="image/svg+xml")
@@ -239,21 +230,16 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
 
     @app.get("/api/explain", summary="whether an operation applies, and why "
                                      "(knotasp explain --op)")
-    async def explain(op: str, state: str | None = State["state"],
-                      code: str | None = State["code"],
-                      code_format: str | None = State["code_format"],
-                      knot: str | None = State["knot"], rules: list[str] | None = Query(None)):
-        return _answer(await run(["explain", *state_args(state, code, code_format, knot),
+    async def explain(op: str, given_state: list[str] = Given, rules: list[str] | None = Query(None)):
+        return _answer(await run(["explain", *given_state,
                                   "--op", _bounded("op", op), *encoding_args(rules),
                                   "--format", "json"]))
 
     @app.get("/api/ground", summary="the rules and their ground instances for the state "
                                     "(knotasp ground)")
-    async def ground(state: str | None = State["state"], code: str | None = State["code"],
-                     code_format: str | None = State["code_format"],
-                     knot: str | None = State["knot"], ops: str = "all",
+    async def ground(given_state: list[str] = Given, ops: str = "all",
                      rules: list[str] | None = Query(None)):
-        return _answer(await run(["ground", *state_args(state, code, code_format, knot),
+        return _answer(await run(["ground", *given_state,
                                   "--ops", _bounded("ops", ops), *encoding_args(rules),
                                   "--format", "json"]))
 
