@@ -323,20 +323,33 @@ def test_extension_without_grasp_data_is_planned_without_grasps(cli, tmp_path):
     assert r.code == 0 and "grasp: T_c- of L_{3b,r}" in r.out
 
 
-def test_rank_time_gives_the_best_found_and_says_so():
-    """Ranking a 10-crossing state takes seconds (docs/bench.md); with no time for it,
-    the plan is either the best found, marked as not proven, or the plan of crossing
-    states alone, without grasps.  N_t stays proven either way."""
+@pytest.mark.parametrize("method, n, seed, compare", [("horizon", 8, 1, True),
+                                                      ("explicit", 14, 2, False)])
+def test_no_rank_time_still_gives_a_grasp_plan_and_its_bound(method, n, seed, compare):
+    """Ranking these states takes seconds (docs/bench.md); with no time for it, the
+    plan is still graded: the best found, marked as not proven, which replays in
+    check-plan, and no better than the proven one.  N_t stays proven either way."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
     from network_bench import random_state
 
-    r = plan(random_state(10, 1), parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")),
-             rank_time=0.0, method="horizon")
+    s, enc = random_state(n, seed), Encoding(("raveling", "arranging"))
+    r = plan(s, parse("E_l-E_r"), encoding=enc, rank_time=0.0, method=method)
     p = r.plans[0]
-    assert r.optimal and p.N_t == 6
-    assert (p.graded and not p.proven) or (not p.graded and r.grasps_requested)
+    assert r.optimal and r.method == method
+    assert p.graded and not p.proven and r.ranking_stopped
+    assert p.bound is None or 0 <= p.bound["N_c"] <= p.N_c
+    if compare:  # (check-plan grounds the horizon search's rules: seconds at 8 crossings)
+        j = p.to_json()
+        task = loads(f"initial: {s.notation()}\ngoal: E_l-E_r\n")
+        v = check_plan(task, j["operations"], j["states"], enc,
+                       grasps=[st_["grasps"] for st_ in j["steps"]],
+                       criteria={k: j[k] for k in ("N_c", "N_m", "realizability")})
+        assert v.valid, v.message
+        best = plan(s, parse("E_l-E_r"), encoding=enc, rank_time=None, method=method)
+        assert best.plans[0].proven and best.plans[0].cost <= p.cost
+        assert best.horizon == r.horizon
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])

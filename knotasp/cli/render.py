@@ -103,6 +103,15 @@ def _criteria(result, max_crossings: int | None) -> list[str]:
                      f"{value(p.realizability)}"
                      + ("" if p.proven else "   (best found within --rank-time, not "
                                             "proven optimal)"))
+        b = p.bound
+        if b is not None and b["N_c"] == 0:
+            lines.append("bound: none proven within --rank-time")
+        elif b is not None:
+            known = f"no plan of N_t = {p.N_t} has N_c below {b['N_c']}"
+            if b["realizability"] is not None:
+                known += (f", and none with N_c = {b['N_c']} has realizability above "
+                          f"{value(b['realizability'])}")
+            lines.append(f"bound: {known}")
     b = result.bound
     if b is not None and b.source == "derived":
         lines.append(f"crossing-count bound: no operation changes the walk by more than "

@@ -117,6 +117,10 @@ class Plan:
     proven: bool = True
     #: its realizability as the rules compute it (plan/criteria.lp), when graded
     value: float | None = None
+    #: when not proven: clingo's lower bounds of the cost levels (GraspModel.lower),
+    #: and the fixed-point unit of the realizability level
+    lower: tuple | None = None
+    unit: int = 1
 
     @property
     def N_t(self) -> int:
@@ -138,6 +142,19 @@ class Plan:
         """The product of the steps' realizabilities (steps with no grasp data count
         1), as the rules compute it (``plan_value/2`` of plan/criteria.lp)."""
         return self.value if self.graded else None
+
+    @property
+    def bound(self) -> dict | None:
+        """What is proven of the best plan when this one is not proven to be it: the
+        fewest N_c any plan can have (``"N_c"``) and, when this plan's N_c is that
+        many, the highest realizability any plan with it can have
+        (``"realizability"``).  None when proven, or when nothing is known."""
+        if self.proven or not self.lower or len(self.lower) < 2 or len(self.cost) < 3:
+            return None
+        out = {"N_c": self.lower[1], "realizability": None}
+        if self.lower[1] == self.cost[1] and len(self.lower) > 2 and self.unit > 1:
+            out["realizability"] = (self.unit - self.lower[2]) / self.unit
+        return out
 
     @property
     def operations(self) -> list[str]:
@@ -168,7 +185,8 @@ class Plan:
                 "states": [s.notation() for s in self.states],
                 "steps": [s.to_json() for s in self.steps],
                 "N_t": self.N_t, "N_c": self.N_c, "N_m": self.N_m,
-                "realizability": self.realizability, "proven": self.proven}
+                "realizability": self.realizability, "proven": self.proven,
+                "bound": self.bound}
 
 
 @dataclass
@@ -187,6 +205,9 @@ class GraspModel:
     unit: int = 1
     #: the model was proven optimal (False: the best found before a time limit)
     proven: bool = True
+    #: when not proven: the lower bounds proven by then of clingo's cost levels,
+    #: highest priority first (None: none known)
+    lower: tuple | None = None
 
     def add(self, sym) -> bool:
         """Take one shown symbol; ``False`` if it is not about grasps."""
@@ -231,4 +252,4 @@ def with_grasps(plan: Plan, gm: GraspModel, cost=()) -> Plan:
     if gm.plan_value:
         value = gm.plan_value[max(gm.plan_value)] / gm.unit
     return Plan(plan.states, steps, graded=True, cost=tuple(cost), proven=gm.proven,
-                value=value)
+                value=value, lower=gm.lower, unit=gm.unit)

@@ -156,18 +156,20 @@ def messages_error(messages: list[str], name: str | None, what: str) -> KnotaspI
 
 
 def solve_interruptible(ctl: clingo.Control, on_model, deadline: float | None = None,
-                        tick=None):
+                        tick=None, until=None):
     """Solve in clingo's own thread and wait here, so that Ctrl-C stops the search at
     once (KeyboardInterrupt, which the CLI reports as "interrupted", status 130).
-    At ``deadline`` (``time.perf_counter()``) the search is stopped; the second value
-    returned says whether it was.  ``tick()``, if given, is called about every 0.2 s
-    while the search runs (a progress line)."""
+    At ``deadline`` (``time.perf_counter()``) the search is stopped, but only once
+    ``until()`` is true, if given (e.g. once a model is found); the second value
+    returned says whether it was stopped.  ``tick()``, if given, is called about
+    every 0.2 s while the search runs (a progress line)."""
     with ctl.solve(on_model=on_model, async_=True) as handle:
         try:
             while not handle.wait(0.2):
                 if tick is not None:
                     tick()
-                if deadline is not None and time.perf_counter() > deadline:
+                if deadline is not None and time.perf_counter() > deadline \
+                        and (until is None or until()):
                     handle.cancel()
                     return handle.get(), True
         except BaseException:  # Ctrl-C, or an error in a callback: stop clingo first

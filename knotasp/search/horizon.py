@@ -145,6 +145,21 @@ def search(task: Task, encoding: Encoding, limits: Limits, mode: str, progress, 
                       horizon=max_steps)
 
 
+#: when the proof of the best plan stops at its time limit before any plan is found,
+#: branch-and-bound looks for one: until its first plan, then this many seconds more
+#: to improve it (docs/criteria.md, "Time")
+FALLBACK_TIME = 2.0
+
+
+def lower_bounds(ctl: clingo.Control) -> tuple[int, ...] | None:
+    """The lower bounds of the cost levels that core-guided optimization (``usc``)
+    had proven when it stopped, highest priority first (None under another
+    strategy, whose bounds say nothing)."""
+    if not str(ctl.configuration.solver.opt_strategy).startswith("usc"):
+        return None
+    return tuple(int(x) for x in ctl.statistics["summary"]["lower"])
+
+
 def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, tick=None,
            read=None):
     """Up to ``k`` plans of horizon ``h``, best first: each is an optimal model of
@@ -153,20 +168,33 @@ def ranked(ctl: clingo.Control, h: int, query, k: int, deadline: float | None, t
     grasps)`` reads a model's plan (default: the states of plan/horizon.lp).
 
     At ``deadline`` the search stops: the best model found so far is kept, marked
-    as not proven optimal, and no more are ranked.  Returns the plans and whether
-    the deadline stopped it."""
+    as not proven optimal, with the lower bounds proven by then (``GraspModel.lower``),
+    and no more are ranked.  When the first plan has no model yet by then,
+    branch-and-bound goes on until it has one and :data:`FALLBACK_TIME` seconds more,
+    so that a ranking always gives a plan when one exists.  Returns the plans and
+    whether the deadline stopped it."""
     out = []
     ctl.configuration.solve.opt_mode = "opt"
     while len(out) < k:
         if out and deadline is not None and time.perf_counter() > deadline:
             return out, True  # the plans so far are proven; no time for the next
         best: list = []
-        res, stopped = solve_interruptible(ctl, lambda m: best.append((m.symbols(shown=True),
-                                                         tuple(m.cost))), deadline, tick)
+
+        def keep(m):
+            best.append((m.symbols(shown=True), tuple(m.cost)))
+        res, stopped = solve_interruptible(ctl, keep, deadline, tick)
+        lower = lower_bounds(ctl) if stopped else None
+        if stopped and not best and not out:
+            solver = ctl.configuration.solver
+            strategy = solver.opt_strategy
+            solver.opt_strategy = "bb,lin"
+            solve_interruptible(ctl, keep, time.perf_counter() + FALLBACK_TIME, tick,
+                                until=lambda: bool(best))
+            solver.opt_strategy = strategy
         if not best:
             return out, stopped
-        symbols, cost = best[-1]
-        gm = GraspModel(proven=not stopped)
+        symbols, cost = min(reversed(best), key=lambda b: b[1])  # the last of the best
+        gm = GraspModel(proven=not stopped, lower=lower)
         states, done = (read or (lambda sy, g: read_states(sy, h, g)))(symbols, gm)
         out.append((states, done, gm, cost))
         if stopped:
