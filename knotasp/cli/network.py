@@ -6,10 +6,12 @@ import sys
 
 from ..errors import KnotaspInputError
 from ..rules.encoding import parse_kinds
+from ..rules.executor import executor
 from ..words import count
 from . import progress
-from .common import (CROSSINGS, add_dpi_option, add_format, add_ops_options, add_state_options,
-                     encoding, given_state, number, output_path)
+from .common import (CROSSINGS, add_dpi_option, add_format, add_ops_options,
+                     add_parallel_options, add_state_options, encoding, given_state, number,
+                     output_path)
 
 
 def add_network(sub) -> None:
@@ -31,6 +33,7 @@ def add_network(sub) -> None:
                                                 "OUT.svg, .png or .pdf: states in rows by "
                                                 "crossings, each drawn up to 40 states")
     add_dpi_option(sp)
+    add_parallel_options(sp)
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     add_format(sp, ("text", "json", "dot", "graphml"))
     sp.set_defaults(func=cmd_network)
@@ -48,9 +51,11 @@ def cmd_network(args) -> int:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
                                 f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
     enc = encoding(args)
-    g = network(start, enc, fixed=fixed, max_crossings=args.max_crossings, depth=args.depth,
-                progress=progress.reporter(
-                    not args.quiet, lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
+    with executor(args.executor, args.jobs) as ex:
+        g = network(start, enc, fixed=fixed, max_crossings=args.max_crossings,
+                    depth=args.depth, executor=ex, progress=progress.reporter(
+                        not args.quiet,
+                        lambda n, m: f"{count(n, 'state')}, {count(m, 'transition')}"))
     progress.clear(args)
     if args.draw:  # before the output: a closed pipe (| head) must not lose the picture
         _draw(g, task, args)

@@ -12,7 +12,8 @@ from ..search.planner import plan
 from ..search.problem import default_max_crossings
 from . import progress
 from .common import (CROSSINGS, MANIPULATORS, PLAN_NUMBER, SECONDS, STEPS, add_dpi_option,
-                     add_format, add_ops_options, emit_json, encoding, load, output_path)
+                     add_format, add_ops_options, add_parallel_options, emit_json, encoding,
+                     load, output_path)
 from .pictures import add_rope_option
 from .render import plan_text
 
@@ -42,6 +43,7 @@ def add_solve(sub) -> None:
                          "horizon (iterative deepening in clingo), or auto: explicit "
                          "(leg by leg between via states) unless it grows too large "
                          "(default: auto; docs/planning.md)")
+    add_parallel_options(sp)
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     sp.add_argument("-v", "--verbose", action="store_true",
                     help="also say which encodings folder and files the plan was made with")
@@ -98,7 +100,8 @@ def cmd_solve(args) -> int:
             from ..model.knot_names import openings
             task.goal_knot = args.goal_knot
             planned = replace(planned, goal=tuple(openings(args.goal_knot)))
-        result = plan(planned, encoding=enc, limits=limits, method=Method(args.method),
+        result = plan(planned, encoding=enc, limits=limits, method=Method(args.method, jobs=args.jobs,
+                                                         executor=args.executor),
                       plans=args.plans, progress=progress.search_progress(not args.quiet))
     except NoPlanError as e:
         progress.clear(args)

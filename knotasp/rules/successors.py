@@ -24,8 +24,16 @@ from ..model.state import State, passage, walk_key
 from .control import control, ground
 from .encoding import Encoding, fixed_facts, state_facts
 
+class _Unnamed:
+    """The type of :data:`UNNAMED`: one object, which pickles as itself (a move may
+    be sent to another process, knotasp.rules.executor)."""
+
+    def __reduce__(self):
+        return "UNNAMED"
+
+
 #: the label of a move found without names (``successors(names=False)``)
-UNNAMED = object()
+UNNAMED = _Unnamed()
 
 
 @dataclass(frozen=True)
@@ -517,10 +525,14 @@ class CallSizer:
         """:func:`successors` of ``states`` (one call), its atoms recorded."""
         before = STATS["atoms"]
         out = successors(states, encoding, fixed, **options)
-        seen = self._seen.setdefault(encoding, [0, 0])
-        seen[0] += len(states)
-        seen[1] += STATS["atoms"] - before
+        self.record(encoding, len(states), STATS["atoms"] - before)
         return out
+
+    def record(self, encoding: Encoding, states: int, atoms: int) -> None:
+        """A call of ``states`` states under ``encoding`` grounded ``atoms`` atoms."""
+        seen = self._seen.setdefault(encoding, [0, 0])
+        seen[0] += states
+        seen[1] += atoms
 
 
 def _grasps_of(s: clingo.Symbol) -> frozenset:

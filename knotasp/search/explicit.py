@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 from ..model.state import State
 from ..rules.bound import ops_for
 from ..rules.encoding import KINDS, Encoding
+from ..rules.executor import SERIAL, Call, Executor
 from ..rules.successors import STATS, CallSizer, no_cyclic_gc
 from .options import STATE_LIMIT
 
@@ -173,16 +174,35 @@ def work() -> int:
     return STATS["atoms"] + SHOWN_WEIGHT * STATS["shown"]
 
 
-def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> None:
+def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None,
+            executor: Executor = SERIAL) -> None:
     """Compute the successors of the states ``todo`` (numbers) within ``window`` and
-    keep them in ``side``."""
-    # the states by the operation files that can reach the window from them, and by
-    # whether the rules must still test the window (bound.ops_for)
+    keep them in ``side``; ``executor`` runs the clingo calls."""
+    t0 = time.perf_counter()
+    for (call, part), (moves, done) in executor.imap(_calls(side, todo, window, fixed)):
+        side.sizer.record(call.encoding, len(part), done["atoms"])
+        side.work += done["atoms"] + SHOWN_WEIGHT * done["shown"]
+        side.computed += len(part)
+        for i, here in zip(part, moves):
+            by_n: dict = {}
+            for n, key in here:
+                by_n.setdefault(n, []).append(side.add(key))
+            side.succ[i] = (*window, {n: tuple(v) for n, v in by_n.items()})
+        if tick:
+            tick()
+    stats["successors"] += time.perf_counter() - t0
+    stats["expanded"] += len(todo)
+
+
+def _calls(side: Side, todo: list, window, fixed):
+    """The clingo calls for the successors of ``todo`` within ``window``, each sized
+    when it is asked for, as ``(Call, state numbers)``: the states grouped by the
+    operation files that can reach the window from them, and by whether the rules
+    must still test the window (bound.ops_for)."""
     groups: dict = {}
     for i in todo:
         groups.setdefault(ops_for(side.encoding, len(side.keys[i]) // 2, *window),
                           []).append(i)
-    t0 = time.perf_counter()
     for (enc, test), part_ids in groups.items():
         if not enc.applies():
             for i in part_ids:
@@ -191,22 +211,12 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None) -> No
         j = 0
         while j < len(part_ids):
             part = part_ids[j:j + side.sizer.size(enc)]
-            before = work()
-            moves = side.sizer.successors([side.state(i) for i in part], enc, fixed,
-                                          window=[window] * len(part) if test else None,
-                                          names=False)
-            side.work += work() - before
-            side.computed += len(part)
-            for i, here in zip(part, moves):
-                by_n: dict = {}
-                for m in here:
-                    by_n.setdefault(m.n, []).append(side.add(m.key))
-                side.succ[i] = (*window, {n: tuple(v) for n, v in by_n.items()})
+            options = [("names", False)]
+            if test:
+                options.append(("window", tuple([window] * len(part))))
+            yield Call(tuple(side.state(i) for i in part), enc, tuple(fixed),
+                       tuple(options), want="keys"), part
             j += len(part)
-            if tick:
-                tick()
-    stats["successors"] += time.perf_counter() - t0
-    stats["expanded"] += len(todo)
 
 
 def _exhausted(fwd: Ball, bwd: Ball | None, goal_keys, initial: State) -> None:
@@ -220,7 +230,7 @@ def _exhausted(fwd: Ball, bwd: Ball | None, goal_keys, initial: State) -> None:
 
 
 def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
-          tick=None) -> None:
+          tick=None, executor: Executor = SERIAL) -> None:
     """Add one depth to ``ball``, its states within ``window``; ``tick()`` is called
     after every clingo call."""
     d = len(ball.levels)
@@ -232,7 +242,7 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
     side = ball.side
     todo = [i for i in frontier if not side.covers(i, window)]
     if todo:
-        _expand(side, todo, window, fixed, stats, tick)
+        _expand(side, todo, window, fixed, stats, tick, executor)
     lo, hi = window
     depth, parents = ball.depth, ball.parents
     for i in frontier:
@@ -267,21 +277,21 @@ class Layers:
 
 def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, fixed, *,
                        max_crossings: int, step: int | None, shortest: int,
-                       max_steps: int, limit: int = STATE_LIMIT, progress=None
-                       ) -> Layers | None:
+                       max_steps: int, limit: int = STATE_LIMIT, progress=None,
+                       executor: Executor = SERIAL) -> Layers | None:
     """The fewest transitions from ``initial`` to ``goal`` (a state, or a list of
     alternative goals: any of them is the goal) and the shortest-path
     network; ``None`` if no plan has at most ``max_steps`` transitions.  ``step``:
     the most crossings one transition changes (``None``: unknown, no pruning);
     ``shortest``: no plan is shorter (from the same bound).  Raises
-    :class:`TooLarge` past ``limit`` states."""
+    :class:`TooLarge` past ``limit`` states.  ``executor`` runs the successor rules'
+    calls (:mod:`knotasp.rules.executor`): the answer is the same wherever they run."""
     with no_cyclic_gc():
         return _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest,
-                       max_steps, limit, progress)
-
+                       max_steps, limit, progress, executor)
 
 def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_steps,
-            limit, progress):
+            limit, progress, executor):
     undo = None if encoding.extra else inverse(encoding)
     stats = {"expanded": 0, "held": 0, "successors": 0.0}
     start = time.perf_counter()
@@ -319,7 +329,7 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
                 ball, w = fwd, wf
             else:
                 ball, w = bwd, wb
-            _grow(ball, w, fixed, limit, total, stats, tick)
+            _grow(ball, w, fixed, limit, total, stats, tick, executor)
             if not ball.closed:  # once closed, later (narrower) depths change nothing
                 ball.full = ball.full and w == (0, max_crossings)
                 ball.closed = ball.full and not ball.levels[-1]

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from itertools import islice
 from json.encoder import encode_basestring_ascii
 
 import networkx as nx
@@ -19,6 +20,7 @@ from ..errors import KnotaspInputError
 from ..model.state import State
 from ..rules.bound import ops_for
 from ..rules.encoding import Encoding
+from ..rules.executor import SERIAL, Call, Executor, target
 from ..rules.successors import CallSizer, no_cyclic_gc
 from ..words import count
 
@@ -29,7 +31,8 @@ BATCH = 2000
 
 def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | None = None,
             depth: int | None = None,
-            progress: Callable[[int, int], None] | None = None) -> nx.MultiDiGraph:
+            progress: Callable[[int, int], None] | None = None,
+            executor: Executor = SERIAL) -> nx.MultiDiGraph:
     """The network of states reachable from ``start``.
 
     Node ``i`` (0 = ``start``) has attributes ``state`` (in the orientation it was
@@ -38,19 +41,22 @@ def network(start: State, encoding: Encoding, *, fixed=(), max_crossings: int | 
     operation, whether its result is the stored state ``v`` turned over (the same
     state, every layer the other way), as happens when ``v`` was first reached in the
     other orientation.  With crossing operations, ``max_crossings`` or ``depth`` (the
-    most operations from ``start``) bounds the states kept.
+    most operations from ``start``) bounds the states kept.  ``executor``
+    (:mod:`knotasp.rules.executor`) runs the rules' calls: the network is the same
+    wherever they run.
     """
     if "crossing" in encoding.kinds and max_crossings is None and depth is None:
         raise KnotaspInputError("crossing operations make the network infinite: give "
                                 "--max-crossings N or --depth K", kind="usage")
     with no_cyclic_gc():
-        return _breadth_first(start, encoding, fixed, max_crossings, progress, depth)
+        return _breadth_first(start, encoding, fixed, max_crossings, progress, depth,
+                              executor)
 
 
 
 
-def _breadth_first(start, encoding, fixed, max_crossings, progress, depth=None
-                   ) -> nx.MultiDiGraph:
+def _breadth_first(start, encoding, fixed, max_crossings, progress, depth=None,
+                   executor: Executor = SERIAL) -> nx.MultiDiGraph:
     ids: dict[tuple, int] = {start.key(): 0}
     states = [start]
     # first[v]: the first layer of state v as stored (its orientation)
@@ -68,56 +74,77 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress, depth=None
     while frontier and (depth is None or level < depth):
         level += 1
         nxt = []
-        # with a crossing bound, a state at the bound needs no crossing operation, and
-        # no operation whose result is past the bound is read back (the rules still
-        # match it): both only save work, the network is the same.  One chunk of the
-        # level at a time, in breadth-first order, so that states keep their numbers;
-        # a chunk is about one clingo call's worth of ground atoms, so that memory
-        # stays flat.
-        c = 0
-        while c < len(frontier):
-            chunk, budget = [], sizer.atoms
-            groups: dict = {}
-            while c < len(frontier) and budget > 0 and len(chunk) < BATCH:
-                u = frontier[c]
-                enc, test = encoding, False
-                if max_crossings is not None:
-                    enc, test = ops_for(encoding, states[u].n, 0, max_crossings)
-                per = sizer.per_state(enc)
-                budget -= sizer.atoms / sizer.first if per is None else per
-                groups.setdefault((enc, test), []).append(u)
-                chunk.append(u)
-                c += 1
-            found: dict = {}
-            for (enc, test), us in groups.items():
-                window = [(0, max_crossings)] * len(us) if test else None
-                found.update(zip(us, sizer.successors([states[u] for u in us], enc, fixed,
-                                                      window=window)))
-            for u in chunk:
-                for m in found.pop(u):
-                    v = ids.get(m.key)
-                    if v is None:
-                        v = ids[m.key] = len(states)
-                        states.append(m.target)
-                        first.append(m.walk[0][2] if m.walk else None)
-                        nxt.append(v)
-                    # the result is the stored state turned over when its first layer
-                    # differs (both are numbered by first appearance)
-                    flipped = bool(m.walk) and m.walk[0][2] != first[v]
-                    name = names.setdefault(m.name, m.name)
-                    ty = names.setdefault(m.type, m.type)
-                    e = g.succ[u].get(v, {}).get(ty)
-                    if e is None:
-                        g.add_edge(u, v, ty, type=ty, kind=names.setdefault(m.kind, m.kind),
-                                   operations=[name], flipped=[flipped])
-                    elif name not in e["operations"]:
-                        e["operations"].append(name)
-                        e["flipped"].append(flipped)
+        # the chunks' calls go to the executor as it takes them (one at a time in
+        # this process, so that each chunk is sized by what the calls before it
+        # grounded; in parallel, a level goes out in at least two chunks per job),
+        # and each chunk's moves are taken in order once its calls are back
+        most = -(-len(frontier) // (2 * executor.jobs)) if executor.parallel else BATCH
+        chunks = _chunks(frontier, states, encoding, fixed, max_crossings, sizer,
+                         min(BATCH, most))
+        items = ((call, (chunk, us, k == len(calls) - 1))
+                 for chunk, calls in chunks for k, (call, us) in enumerate(calls))
+        found: dict = {}
+        for (call, (chunk, us, last)), (moves, work) in executor.imap(items):
+            sizer.record(call.encoding, len(us), work["atoms"])
+            found.update(zip(us, moves))
+            if last:
+                for u in chunk:
+                    for m in found.pop(u):
+                        key, name, ty, kind, layer = m
+                        v = ids.get(key)
+                        if v is None:
+                            v = ids[key] = len(states)
+                            states.append(target(m))
+                            first.append(layer)
+                            nxt.append(v)
+                        # the result is the stored state turned over when its first
+                        # layer differs (both are numbered by first appearance)
+                        flipped = layer is not None and layer != first[v]
+                        name = names.setdefault(name, name)
+                        ty = names.setdefault(ty, ty)
+                        e = g.succ[u].get(v, {}).get(ty)
+                        if e is None:
+                            g.add_edge(u, v, ty, type=ty, kind=names.setdefault(kind, kind),
+                                       operations=[name], flipped=[flipped])
+                        elif name not in e["operations"]:
+                            e["operations"].append(name)
+                            e["flipped"].append(flipped)
         if progress:
             progress(len(states), g.number_of_edges())
         frontier = nxt
     g.add_nodes_from((v, {"state": s, "crossings": s.n}) for v, s in enumerate(states))
     return g
+
+
+def _chunks(frontier, states, encoding, fixed, max_crossings, sizer: CallSizer,
+            most: int = BATCH):
+    """A level's states in chunks of about one clingo call's worth of ground atoms
+    each (so that memory stays flat), in breadth-first order, so that states keep
+    their numbers; each sized when it is asked for, of at most ``most`` states.  Each chunk is ``(states,
+    [(Call, states), ...])``: one call per set of operation files.  With a crossing
+    bound, a state at the bound needs no crossing operation, and no operation whose
+    result is past the bound is read back (the rules still match it): both only save
+    work, the network is the same."""
+    c = 0
+    while c < len(frontier):
+        chunk, budget = [], sizer.atoms
+        groups: dict = {}
+        while c < len(frontier) and budget > 0 and len(chunk) < most:
+            u = frontier[c]
+            enc, test = encoding, False
+            if max_crossings is not None:
+                enc, test = ops_for(encoding, states[u].n, 0, max_crossings)
+            per = sizer.per_state(enc)
+            budget -= sizer.atoms / sizer.first if per is None else per
+            groups.setdefault((enc, test), []).append(u)
+            chunk.append(u)
+            c += 1
+        calls = []
+        for (enc, test), us in groups.items():
+            options = (("window", tuple([(0, max_crossings)] * len(us))),) if test else ()
+            calls.append((Call(tuple(states[u] for u in us), enc, tuple(fixed), options,
+                                want="edges"), us))
+        yield chunk, calls
 
 
 def find_state(g: nx.MultiDiGraph, state: State) -> int | None:

@@ -45,12 +45,18 @@ class Method:
     plans knotting backwards from the goal, as the paper does (``"forward"``: always
     forwards); ``mode`` is how the horizon search grounds, ``"multishot"`` (one
     Control, horizon by horizon) or ``"oneshot"`` (a new Control per horizon).  The
-    choices other than ``name`` are there to compare the ways (tests, bench/)."""
+    choices other than ``name``, ``jobs`` and ``executor`` are there to compare the
+    ways (tests, bench/)."""
 
     name: str = "auto"
     direction: str = "auto"
     mode: str = "multishot"
     state_limit: int = STATE_LIMIT
+    #: where the explicit search's successor rules run (knotasp.rules.executor):
+    #: ``jobs`` local processes (1: this process, 0: one per core), or the Dask
+    #: scheduler ``executor`` (``dask://HOST:PORT``)
+    jobs: int = 1
+    executor: str | None = None
 
     def __post_init__(self):
         if self.name not in METHODS:

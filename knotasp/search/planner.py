@@ -21,6 +21,7 @@ from ..model.state import State
 from ..model.task import Task
 from ..rules.bound import ChangeBound, change_bound
 from ..rules.encoding import KINDS, Encoding, parse_kinds
+from ..rules.executor import executor
 from ..rules.successors import no_cyclic_gc
 from ..words import count
 from .explicit import Exhausted, TooLarge, fewest_transitions, inverse, join
@@ -106,7 +107,7 @@ def _rule_located(fn):
 #: the keywords of :func:`plan` that stand for a field of its objects
 _TASK_KEYS = ("via", "fixed", "grasped")
 _LIMIT_KEYS = ("max_steps", "max_crossings", "manipulators", "rank_time")
-_METHOD_KEYS = ("direction", "mode", "state_limit")
+_METHOD_KEYS = ("direction", "mode", "state_limit", "jobs", "executor")
 
 
 def plan(task: Task | State, goal=None, *, encoding: Encoding | None = None,
@@ -121,7 +122,8 @@ def plan(task: Task | State, goal=None, *, encoding: Encoding | None = None,
     ``plan(initial, goal, via=..., fixed=..., max_steps=..., ...)`` is the same with
     the objects' fields as keywords: ``via``, ``fixed`` and ``grasped`` of the task;
     ``max_steps``, ``max_crossings``, ``manipulators`` and ``rank_time`` of the
-    limits; ``direction``, ``mode`` and ``state_limit`` of the method.
+    limits; ``direction``, ``mode``, ``state_limit``, ``jobs`` and ``executor`` of the
+    method.
 
     Plans are ranked by the criteria of ``encodings/plan/criteria.lp``: fewest
     transitions N_t, then fewest grasp changes N_c, then best realizability, then
@@ -230,8 +232,9 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
     manipulator limit (the horizon search then goes on from N_t)."""
     start = time.perf_counter()
     try:
-        layers = _legs(task, encoding, limits, method, bound, _explicit_progress(progress,
-                                                                                 start))
+        with executor(method.executor, method.jobs) as ex:
+            layers = _legs(task, encoding, limits, method, bound,
+                           _explicit_progress(progress, start), ex)
     except TooLarge:
         return None
     net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps)
@@ -289,7 +292,7 @@ def _explicit_progress(progress, start: float):
     return tell
 
 
-def _legs(task: Task, encoding, limits: Limits, method: Method, bound, tell):
+def _legs(task: Task, encoding, limits: Limits, method: Method, bound, tell, ex):
     """The shortest-path network of the whole task by the explicit search.
 
     With via states, each leg (initial -> via 1 -> ... -> goal) is searched on its
@@ -306,7 +309,7 @@ def _legs(task: Task, encoding, limits: Limits, method: Method, bound, tell):
                 prev, target, encoding, task.fixed, max_crossings=limits.max_crossings,
                 step=step, shortest=min(bound.fewest_steps(prev.n, n) for n in set(n_targets)),
                 max_steps=limits.max_steps - (layers.N_t if layers else 0), limit=limit,
-                progress=tell)
+                progress=tell, executor=ex)
             if leg is None:
                 raise NoPlanError(f"no plan within {count(limits.max_steps, 'step')} "
                                   f"(max_steps={limits.max_steps}); every horizon up to "

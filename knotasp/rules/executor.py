@@ -1,0 +1,240 @@
+"""Where the successor rules run: in this process, in a pool of local processes
+(``--jobs N``), or across the workers of a Dask cluster (``--executor
+dask://HOST:PORT``), behind one interface (docs/parallel.md).
+
+A search hands an :class:`Executor` a list of *calls*, each a batch of states for one
+clingo call of :func:`knotasp.rules.successors.successors`, and gets their moves
+back in the same order.  The calls are independent (each grounds its own states),
+so where they run changes nothing but the time: a network or an explicit search
+takes the results in the order of the calls, and numbers its states as one process
+would.  The work counts of each call (:data:`~knotasp.rules.successors.STATS`) come
+back with its moves, so that the call sizes and the explicit search's choice of the
+side to grow are learnt as in one process.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from collections import deque
+from multiprocessing import get_context
+
+import clingo
+
+from ..errors import KnotaspInputError
+from ..model.state import State
+from .encoding import Encoding
+from .successors import STATS, Move, no_cyclic_gc, successors
+
+
+@dataclass(frozen=True)
+class Call:
+    """One clingo call of the successor rules: ``states`` under ``encoding`` and
+    ``fixed`` ends, with :func:`successors`'s ``options`` (``window``, ``names``,
+    ``regions``).  ``want`` is what comes back of each move: ``"moves"`` (the
+    :class:`~knotasp.rules.successors.Move`), ``"keys"`` (its result's crossing count
+    and key: an explicit search) or ``"edges"`` (:func:`edge`: a network)."""
+
+    states: tuple[State, ...]
+    encoding: Encoding
+    fixed: tuple = ()
+    options: tuple = ()  # (name, value) pairs
+    want: str = "moves"
+
+
+def run(call: Call):
+    """Run one call, here: what it wants of each move, per state, and the work
+    counts it added to STATS.  This is what a worker runs."""
+    before = dict(STATS)
+    with no_cyclic_gc():  # as the searches read moves: many small tuples, no cycles
+        moves = successors(list(call.states), call.encoding, call.fixed,
+                           **dict(call.options))
+        if call.want == "keys":
+            out = [[(m.n, m.key) for m in here] for here in moves]
+        elif call.want == "edges":
+            out = [[edge(m) for m in here] for here in moves]
+        else:
+            out = [[_portable(m) for m in here] for here in moves]
+    return out, {k: STATS[k] - before[k] for k in STATS}
+
+
+def edge(m: Move) -> tuple:
+    """What a network keeps of a move, small to send: its result's key, the
+    operation's name, type and kind, and the first layer of the result as reached
+    (the key has "a" there: "b" means the result is the key's state turned over).
+    :func:`target` gives the result back."""
+    return m.key, m.name, m.type, m.kind, m.walk[0][2] if m.walk else None
+
+
+def target(e: tuple) -> State:
+    """The result of an :func:`edge`, in the orientation reached (as ``Move.target``)."""
+    s = State.from_tuples(e[0])
+    return s.flipped() if e[4] == "b" else s
+
+
+def _portable(m: Move) -> Move:
+    """``m`` with its name worked out, so that it pickles without clingo symbols (a
+    label may be one): the name is kept as the move's cached name."""
+    if isinstance(m.label, clingo.Symbol):
+        name = m.name
+        m = Move(m.type, m.kind, m.walk, m.term, m.region, m.rank, m.term, ())
+        m.__dict__["name"] = name
+    return m
+
+
+def _account(delta: dict) -> None:
+    for k, v in delta.items():
+        STATS[k] += v
+
+
+@dataclass
+class Executor:
+    """Runs calls in this process, one after the other."""
+
+    #: how many calls may run at once
+    jobs: int = 1
+
+    def map(self, calls: list[Call]):
+        """The results of ``calls``, in order, as each is ready: its moves per state
+        and its work counts, which are added to this process's STATS."""
+        for c in calls:
+            yield run(c)  # it ran here: STATS counted it already
+
+    def imap(self, items):
+        """``((call, tag), result)`` for ``(call, tag)`` pairs made lazily (an
+        iterable), in order, the results as in :meth:`map`.  In this process one call
+        at a time, so that each call can be sized by what the calls before it
+        grounded; in parallel, up to four calls per job are out at once."""
+        for call, tag in items:
+            yield (call, tag), run(call)
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    @property
+    def parallel(self) -> bool:
+        return self.jobs > 1
+
+    def describe(self) -> str:
+        return "this process"
+
+
+class _Pooled(Executor):
+    """An executor whose calls run elsewhere: up to four per job are out at once,
+    and their results come back in order."""
+
+    def map(self, calls: list[Call]):
+        yield from (result for _, result in self.imap((c, None) for c in calls))
+
+    def imap(self, items):
+        pending: deque = deque()
+        it = iter(items)
+        try:
+            while True:
+                while len(pending) < 4 * self.jobs:
+                    item = next(it, None)
+                    if item is None:
+                        break
+                    pending.append((item, self._submit(item[0])))
+                if not pending:
+                    return
+                item, future = pending.popleft()
+                out, delta = future.result()
+                _account(delta)
+                yield item, (out, delta)
+        finally:
+            for _, f in pending:
+                f.cancel()
+
+    def _submit(self, call: Call):
+        raise NotImplementedError
+
+
+@dataclass
+class Processes(_Pooled):
+    """Runs calls in a pool of ``jobs`` local processes, started when first needed
+    (forked from a server process that has imported the rules once) and kept until
+    :meth:`close`."""
+
+    _pool: ProcessPoolExecutor | None = field(default=None, repr=False)
+
+    def _submit(self, call: Call):
+        if self._pool is None:
+            # not forked from this process, whose threads a fork would not carry over
+            context = get_context("forkserver")
+            context.set_forkserver_preload([__name__])
+            self._pool = ProcessPoolExecutor(self.jobs, mp_context=context)
+        return self._pool.submit(run, call)
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+
+    def describe(self) -> str:
+        return f"{self.jobs} local processes"
+
+
+@dataclass
+class Dask(_Pooled):
+    """Runs calls on the workers of a Dask cluster (``distributed``, the ``cluster``
+    extra): ``address`` is its scheduler's, ``tcp://HOST:PORT``.  Every worker needs
+    knotasp installed, at the same version; extension files must be at the same
+    paths on the workers."""
+
+    address: str = ""
+    _client: object = field(default=None, repr=False)
+
+    def __post_init__(self):
+        try:
+            from distributed import Client
+        except ImportError:
+            raise KnotaspInputError("--executor dask://... needs Dask's distributed "
+                                    "scheduler: pip install 'knotasp[cluster]'",
+                                    kind="usage") from None
+        try:
+            self._client = Client(self.address, timeout=10, set_as_default=False)
+        except (OSError, TimeoutError) as e:
+            raise KnotaspInputError(f"cannot reach the Dask scheduler at {self.address}: "
+                                    f"{e}", kind="usage") from None
+        self.jobs = max(1, sum(self._client.nthreads().values()))
+
+    def _submit(self, call: Call):
+        return self._client.submit(run, call, pure=False)
+
+    def close(self) -> None:
+        if self._client is not None:
+            self._client.close()
+            self._client = None
+
+    def describe(self) -> str:
+        return f"the Dask cluster at {self.address} ({self.jobs} worker threads)"
+
+
+def executor(spec: str | None = None, jobs: int = 1) -> Executor:
+    """The executor of ``--executor SPEC`` and ``--jobs N``: ``dask://HOST:PORT`` (a
+    Dask scheduler), else local processes when ``jobs`` > 1 (0: one per core), else
+    this process."""
+    if spec:
+        if spec.startswith("dask://"):
+            return Dask(address="tcp://" + spec[len("dask://"):])
+        if spec.startswith("tcp://"):
+            return Dask(address=spec)
+        raise KnotaspInputError(f"unknown executor {spec!r}: expected dask://HOST:PORT",
+                                kind="usage")
+    if jobs < 0:
+        raise KnotaspInputError(f"--jobs {jobs}: expected 0 (one per core) or more",
+                                kind="usage")
+    n = (os.cpu_count() or 1) if jobs == 0 else jobs
+    return Processes(jobs=n) if n > 1 else Executor()
+
+
+#: the executor of a search given none: this process
+SERIAL = Executor()
