@@ -27,7 +27,8 @@ from ..model.task import Task
 from ..rules.bound import ops_for
 from ..rules.control import control, ground
 from ..rules.encoding import Encoding, fixed_facts, state_facts
-from ..rules.successors import Move, successors
+from ..rules.executor import SERIAL, Call, Executor
+from ..rules.successors import Move
 from .explicit import Layers
 from .horizon import ranked
 from .options import Limits
@@ -50,8 +51,9 @@ class Network:
 
 
 def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
-             regions: bool) -> Network:
-    """Follow the layers from ``initial`` in the orientation of each move."""
+             regions: bool, executor: Executor = SERIAL) -> Network:
+    """Follow the layers from ``initial`` in the orientation of each move;
+    ``executor`` runs the successor rules' calls."""
     start = initial.renumbered()
     nodes = [(start, 0)]
     index = {(0, start.passages): 0}  # by step: with via states a state may recur
@@ -66,11 +68,19 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
             s = nodes[u][0]
             groups.setdefault(ops_for(encoding, s.n, lo, hi), []).append(u)
         nxt = []
+        calls = []
+        size = -(-len(current) // (2 * executor.jobs))  # two calls per job, or one
         for (enc, test), us in groups.items():
             if not enc.applies():
                 continue
-            moves = successors([nodes[u][0] for u in us], enc, fixed, regions=regions,
-                               window=[(lo, hi)] * len(us) if test else None)
+            for j in range(0, len(us), size):
+                part = us[j:j + size]
+                options = [("regions", regions)]
+                if test:
+                    options.append(("window", tuple([(lo, hi)] * len(part))))
+                calls.append((Call(tuple(nodes[u][0] for u in part), enc, tuple(fixed),
+                                   tuple(options)), part))
+        for (_, us), (moves, _) in executor.imap(calls):
             for u, here in zip(us, moves):
                 for m in here:
                     if m.key not in allowed:

@@ -231,13 +231,14 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
     method's state limit or when the plans of N_t transitions all break the
     manipulator limit (the horizon search then goes on from N_t)."""
     start = time.perf_counter()
-    try:
-        with executor(method.executor, method.jobs) as ex:
+    with executor(method.executor, method.jobs) as ex:
+        try:
             layers = _legs(task, encoding, limits, method, bound,
                            _explicit_progress(progress, start), ex)
-    except TooLarge:
-        return None
-    net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps)
+        except TooLarge:
+            return None
+        net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps,
+                       executor=ex)
     log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
             "result": "plan" if leg["plan"] else "none", "method": "explicit",
             "expanded": leg["expanded"]} for leg in layers.stats.get("lengths", [])]
