@@ -208,7 +208,10 @@ def test_pull_end_two_tells_the_two_ends_apart(cli, tmp_path):
             "--format", "json")
     p = r.json()["plans"][0]
     assert p["operations"] == ["RO_IV2(C1,C2)"]
-    assert p["steps"][0]["grasps"][0]["segment"] == "L_{l,1a}"
+    step = p["steps"][0]
+    region = {x["role"]: x["segment"] for x in step["region"]}
+    assert region == regions["ro_iv2(left,1,2)"]  # the free end's operation
+    assert step["grasps"][0]["segment"] in region.values()
     plans = _write(tmp_path, "plan.json", r.out)
     r = cli("check-plan", f, plans, "--ops", "raveling", "--encoding", "pull_end_two.lp")
     assert r.code == 0, r.out

@@ -83,3 +83,11 @@ piece(e,K,J) :- acc(e,K,N), n_put(e,K,I), J = N..N+I.
 1 { carry(e,K,J) : piece(e,K,J) } 1 :- taken(e), transition(e,S,_), grasping(S,K).
 % held(T,J): segment J of the state T is held
 held(T,J) :- carry(e,_,J), transition(e,_,T).
+
+% ---- Test: a grasp is held still only to be used ------------------------------------
+% A manipulator keeps holding a piece of rope only if it still holds it, moving it or
+% holding it still, during the next transition: a grasp held still and then let go
+% saves no grasp change and only takes a manipulator.  (Without this rule every such
+% plan ties on N_c and realizability with the same plan letting go at once, and the
+% solver has them all to rule out.)
+:- taken(e), transition(e,S,T), hold(S,K), carry(e,K,J), not grasping(T,J).

@@ -36,8 +36,10 @@ from .problem import grasped_segments
 
 #: clingo options for ranking over a known network: core-guided optimization
 #: (unsatisfiable cores) proves the best plan of a small network far sooner than the
-#: default branch-and-bound (docs/bench.md: 25 times on a 12-crossing state)
-SOLVER_OPTIONS = ("--opt-strategy=usc",)
+#: default branch-and-bound (docs/bench.md: 25 times on a 12-crossing state), and
+#: its K variant with bound 1 (``usc,k,1``) sooner again on large ones (4 times on an
+#: 18-crossing state, docs/bench.md "Ranking the grasps")
+SOLVER_OPTIONS = ("--opt-strategy=usc,k,1",)
 
 
 @dataclass
