@@ -2,16 +2,17 @@
 (--jobs N) and across a Dask cluster (--executor dask://HOST:PORT), with the same
 answers as one process."""
 
+import io
 import json
 import sys
 from pathlib import Path
 
 import pytest
 
-from knotasp import parse
-from knotasp.rules.encoding import Encoding
+from knotasp import load, parse
+from knotasp.rules.encoding import KINDS, Encoding
 from knotasp.rules.executor import Call, Executor, Processes, executor, run
-from knotasp.search.networks import network
+from knotasp.search.networks import network, write_json
 from knotasp.search.planner import plan
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
@@ -20,22 +21,38 @@ from network_bench import random_state  # noqa: E402
 RA = Encoding(("raveling", "arranging"))
 
 
+def as_json(g) -> str:
+    buf = io.StringIO()
+    write_json(g, buf)
+    return buf.getvalue()
+
+
 def without_time(out: str) -> dict:
     d = json.loads(out)
     d.pop("time", None)
     return d
 
 
-@pytest.mark.parametrize("args", [
-    ("network", "overhand", "--ops", "all", "--max-crossings", "4"),
-    ("network", "--state", random_state(10, 2).notation(), "--ops", "raveling,arranging"),
-    ("network", "overhand", "--from", "goal", "--ops", "crossing", "--max-crossings", "3"),
+@pytest.mark.parametrize("start, kinds, bound", [
+    ("overhand", KINDS, 4),
+    (random_state(10, 2).notation(), ("raveling", "arranging"), None),
+    ("overhand goal", ("crossing",), 3),
 ])
-def test_a_network_in_two_processes_is_the_same(cli, args):
-    one = cli(*args, "-q", "--format", "json")
-    two = cli(*args, "-q", "--format", "json", "--jobs", "2")
-    assert one.code == two.code == 0, two.err
-    assert one.out == two.out  # the same states, numbered alike, and transitions
+def test_a_network_in_two_processes_is_the_same(start, kinds, bound):
+    """Every call sent to two processes from the first (``warm=0``): the same JSON."""
+    s = load(start.split()[0]).goal if start.endswith("goal") else (
+        parse(start) if start.startswith("E_l") else load(start).initial)
+    enc = Encoding(kinds)
+    with Processes(jobs=2, warm=0) as ex:
+        there = network(s, enc, max_crossings=bound, executor=ex)
+        assert ex._pool is not None  # it ran there
+    assert as_json(there) == as_json(network(s, enc, max_crossings=bound))
+
+
+def test_the_commands_take_jobs(cli):
+    args = ("network", "overhand", "--ops", "all", "--max-crossings", "3", "-q",
+            "--format", "json")
+    assert cli(*args, "--jobs", "2").out == cli(*args).out
 
 
 @pytest.mark.parametrize("task", ["overhand", "stevedore", "tie-overhand", "granny"])
@@ -48,17 +65,19 @@ def test_a_plan_in_two_processes_is_the_same(cli, task):
 
 def test_the_explicit_search_in_two_processes_grows_the_same_network():
     s = random_state(12, 3)
-    one = plan(s, parse("E_l-E_r"), encoding=RA, grasps=False, method="explicit")
-    two = plan(s, parse("E_l-E_r"), encoding=RA, grasps=False, method="explicit", jobs=2)
+    one = plan(s, parse("E_l-E_r"), encoding=RA, method="explicit")
+    with Processes(jobs=2, warm=0) as ex:
+        two = plan(s, parse("E_l-E_r"), encoding=RA, method="explicit", executor=ex)
+        assert ex._pool is not None
     assert one.horizon == two.horizon
-    assert one.plans[0].operations == two.plans[0].operations
+    assert one.plans[0].to_json() == two.plans[0].to_json()
 
 
 def test_calls_come_back_in_order_with_their_work():
     states = [random_state(n, 1) for n in (4, 6, 8, 5)]
     calls = [Call((s,), RA, want="keys") for s in states]
     here = [run(c)[0] for c in calls]
-    with Processes(jobs=2) as ex:
+    with Processes(jobs=2, warm=0) as ex:
         there = list(ex.map(calls))
     assert [out for out, _ in there] == here
     assert all(work["atoms"] > 0 and work["calls"] == 1 for _, work in there)

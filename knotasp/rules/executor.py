@@ -126,9 +126,21 @@ class Executor:
         return "this process"
 
 
+#: an executor that runs calls elsewhere runs them in this process until they have
+#: ground this many atoms (several seconds' work, docs/parallel.md): a search that is
+#: over by then would gain less from other processes than starting them and sending
+#: them its states costs
+WARM_ATOMS = 1_500_000
+
+
 class _Pooled(Executor):
-    """An executor whose calls run elsewhere: up to four per job are out at once,
-    and their results come back in order."""
+    """An executor whose calls run elsewhere, once :data:`WARM_ATOMS` of work have
+    been done here: up to four calls per job are out at once, and their results come
+    back in order."""
+
+    #: atoms ground in this process so far; calls go elsewhere past ``warm`` of them
+    _here = 0
+    warm = WARM_ATOMS
 
     def map(self, calls: list[Call]):
         yield from (result for _, result in self.imap((c, None) for c in calls))
@@ -136,6 +148,13 @@ class _Pooled(Executor):
     def imap(self, items):
         pending: deque = deque()
         it = iter(items)
+        while self._here < self.warm:
+            item = next(it, None)
+            if item is None:
+                return
+            out, delta = run(item[0])
+            self._here += delta["atoms"]
+            yield item, (out, delta)
         try:
             while True:
                 while len(pending) < 4 * self.jobs:
@@ -163,6 +182,8 @@ class Processes(_Pooled):
     (forked from a server process that has imported the rules once) and kept until
     :meth:`close`."""
 
+    #: run calls here until they have ground this many atoms (:data:`WARM_ATOMS`)
+    warm: int = WARM_ATOMS
     _pool: ProcessPoolExecutor | None = field(default=None, repr=False)
 
     def _submit(self, call: Call):
@@ -190,6 +211,8 @@ class Dask(_Pooled):
     paths on the workers."""
 
     address: str = ""
+    #: a cluster asked for is used from the first call
+    warm: int = 0
     _client: object = field(default=None, repr=False)
 
     def __post_init__(self):
@@ -218,10 +241,13 @@ class Dask(_Pooled):
         return f"the Dask cluster at {self.address} ({self.jobs} worker threads)"
 
 
-def executor(spec: str | None = None, jobs: int = 1) -> Executor:
+def executor(spec=None, jobs: int = 1) -> Executor:
     """The executor of ``--executor SPEC`` and ``--jobs N``: ``dask://HOST:PORT`` (a
     Dask scheduler), else local processes when ``jobs`` > 1 (0: one per core), else
-    this process."""
+    this process.  An :class:`Executor` given as ``spec`` is itself (the caller keeps
+    it, and closes it)."""
+    if isinstance(spec, Executor):
+        return _Kept(spec)
     if spec:
         if spec.startswith("dask://"):
             return Dask(address="tcp://" + spec[len("dask://"):])
@@ -234,6 +260,23 @@ def executor(spec: str | None = None, jobs: int = 1) -> Executor:
                                 kind="usage")
     n = (os.cpu_count() or 1) if jobs == 0 else jobs
     return Processes(jobs=n) if n > 1 else Executor()
+
+
+class _Kept(Executor):
+    """Another executor, not closed with this one (a caller's pool, kept for its
+    next search)."""
+
+    def __init__(self, inner: Executor):
+        self.inner, self.jobs = inner, inner.jobs
+
+    def map(self, calls):
+        return self.inner.map(calls)
+
+    def imap(self, items):
+        return self.inner.imap(items)
+
+    def describe(self) -> str:
+        return self.inner.describe()
 
 
 #: the executor of a search given none: this process

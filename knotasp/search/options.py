@@ -54,9 +54,9 @@ class Method:
     state_limit: int = STATE_LIMIT
     #: where the explicit search's successor rules run (knotasp.rules.executor):
     #: ``jobs`` local processes (1: this process, 0: one per core), or the Dask
-    #: scheduler ``executor`` (``dask://HOST:PORT``)
+    #: scheduler ``executor`` (``dask://HOST:PORT``), or an Executor the caller keeps
     jobs: int = 1
-    executor: str | None = None
+    executor: object = None
 
     def __post_init__(self):
         if self.name not in METHODS:
