@@ -15,9 +15,9 @@ side to grow are learnt as in one process.
 from __future__ import annotations
 
 import os
+from collections import deque
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
-from collections import deque
 from multiprocessing import get_context
 
 import clingo

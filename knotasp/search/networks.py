@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
-from itertools import islice
 from json.encoder import encode_basestring_ascii
 
 import networkx as nx
