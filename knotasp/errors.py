@@ -31,6 +31,11 @@ class KnotaspInputError(KnotaspError):
         self.line = line
         self.token = token
 
+    def __reduce__(self):
+        # whole, with its keyword fields: an error raised where the rules ran, in
+        # another process (knotasp.rules.executor), is reported here as it was there
+        return _input_error, (self.message, self.kind, self.source, self.line, self.token)
+
     def located(self, source: str | None = None, line: int | None = None) -> "KnotaspInputError":
         """Fill in the location if it is not known yet; returns ``self``."""
         if self.source is None:
@@ -67,6 +72,12 @@ class NoPlanError(KnotaspError):
         self.message = message
         self.kind = kind
         self.horizon = horizon
+
+
+def _input_error(message, kind, source, line, token) -> KnotaspInputError:
+    """A :class:`KnotaspInputError` again, from what :meth:`~KnotaspInputError.__reduce__`
+    kept."""
+    return KnotaspInputError(message, kind=kind, source=source, line=line, token=token)
 
 
 #: the planner's parameters that a message may name, and the CLI option of each

@@ -122,3 +122,15 @@ def test_an_unreachable_scheduler_is_bad_input(cli):
     r = cli("network", "fig2", "--executor", "dask://127.0.0.1:9", "-q")
     assert r.code == 2 and "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in r.err
     assert "Traceback" not in r.err
+
+
+def test_bad_input_found_in_another_process_is_reported_whole(tmp_path):
+    """An error of the rules raised in a worker (here: an extension file that is not
+    there) comes back as the same bad-input error, with its kind and file."""
+    from knotasp import load
+    from knotasp.errors import KnotaspInputError
+    missing = str(tmp_path / "gone.lp")
+    call = Call((load("fig2").initial,), Encoding(("raveling",), (missing,)))
+    with Processes(jobs=2, warm=0) as ex, pytest.raises(KnotaspInputError) as e:
+        list(ex.map([call, call]))
+    assert e.value.kind == "missing-file" and e.value.source == missing
