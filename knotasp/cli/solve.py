@@ -100,8 +100,8 @@ def cmd_solve(args) -> int:
             from ..model.knot_names import openings
             task.goal_knot = args.goal_knot
             planned = replace(planned, goal=tuple(openings(args.goal_knot)))
-        result = plan(planned, encoding=enc, limits=limits, method=Method(args.method, jobs=args.jobs,
-                                                         executor=args.executor),
+        method = Method(args.method, jobs=args.jobs, executor=args.executor)
+        result = plan(planned, encoding=enc, limits=limits, method=method,
                       plans=args.plans, progress=progress.search_progress(not args.quiet))
     except NoPlanError as e:
         progress.clear(args)

@@ -122,9 +122,6 @@ class Executor:
     def parallel(self) -> bool:
         return self.jobs > 1
 
-    def describe(self) -> str:
-        return "this process"
-
 
 #: an executor that runs calls elsewhere runs them in this process until they have
 #: ground this many atoms (several seconds' work, docs/parallel.md): a search that is
@@ -139,8 +136,8 @@ class _Pooled(Executor):
     back in order."""
 
     #: atoms ground in this process so far; calls go elsewhere past ``warm`` of them
+    #: (a field of each kind)
     _here = 0
-    warm = WARM_ATOMS
 
     def map(self, calls: list[Call]):
         yield from (result for _, result in self.imap((c, None) for c in calls))
@@ -199,9 +196,6 @@ class Processes(_Pooled):
             self._pool.shutdown(cancel_futures=True)
             self._pool = None
 
-    def describe(self) -> str:
-        return f"{self.jobs} local processes"
-
 
 @dataclass
 class Dask(_Pooled):
@@ -237,9 +231,6 @@ class Dask(_Pooled):
             self._client.close()
             self._client = None
 
-    def describe(self) -> str:
-        return f"the Dask cluster at {self.address} ({self.jobs} worker threads)"
-
 
 def executor(spec=None, jobs: int = 1) -> Executor:
     """The executor of ``--executor SPEC`` and ``--jobs N``: ``dask://HOST:PORT`` (a
@@ -274,9 +265,6 @@ class _Kept(Executor):
 
     def imap(self, items):
         return self.inner.imap(items)
-
-    def describe(self) -> str:
-        return self.inner.describe()
 
 
 #: the executor of a search given none: this process

@@ -520,14 +520,6 @@ class CallSizer:
             return self.first
         return max(1, min(self.most, int(self.atoms / max(per, 1.0))))
 
-    def successors(self, states: list[State], encoding: Encoding, fixed=(), **options
-                   ) -> list[list[Move]]:
-        """:func:`successors` of ``states`` (one call), its atoms recorded."""
-        before = STATS["atoms"]
-        out = successors(states, encoding, fixed, **options)
-        self.record(encoding, len(states), STATS["atoms"] - before)
-        return out
-
     def record(self, encoding: Encoding, states: int, atoms: int) -> None:
         """A call of ``states`` states under ``encoding`` grounded ``atoms`` atoms."""
         seen = self._seen.setdefault(encoding, [0, 0])

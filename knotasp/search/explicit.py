@@ -39,7 +39,7 @@ from ..model.state import State
 from ..rules.bound import ops_for
 from ..rules.encoding import KINDS, Encoding
 from ..rules.executor import SERIAL, Call, Executor
-from ..rules.successors import STATS, CallSizer, no_cyclic_gc
+from ..rules.successors import CallSizer, no_cyclic_gc
 from .options import STATE_LIMIT
 
 #: the kind that undoes each kind (docs/model.md section 3: CO_x is the inverse of RO_x)
@@ -168,10 +168,11 @@ def _window(n_other, remaining: int, step: int | None, max_crossings: int):
 SHOWN_WEIGHT = 4
 
 
-def work() -> int:
-    """The successor calls' work so far: ground atoms, and shown atoms read back
-    (:data:`SHOWN_WEIGHT` each)."""
-    return STATS["atoms"] + SHOWN_WEIGHT * STATS["shown"]
+def work(counts: dict) -> int:
+    """The work of successor calls from their counts (as
+    :data:`~knotasp.rules.successors.STATS` keeps them): ground atoms, and shown atoms
+    read back (:data:`SHOWN_WEIGHT` each)."""
+    return counts["atoms"] + SHOWN_WEIGHT * counts["shown"]
 
 
 def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None,
@@ -181,7 +182,7 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None,
     t0 = time.perf_counter()
     for (call, part), (moves, done) in executor.imap(_calls(side, todo, window, fixed)):
         side.sizer.record(call.encoding, len(part), done["atoms"])
-        side.work += done["atoms"] + SHOWN_WEIGHT * done["shown"]
+        side.work += work(done)
         side.computed += len(part)
         for i, here in zip(part, moves):
             by_n: dict = {}
@@ -289,6 +290,7 @@ def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, f
     with no_cyclic_gc():
         return _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest,
                        max_steps, limit, progress, executor)
+
 
 def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_steps,
             limit, progress, executor):

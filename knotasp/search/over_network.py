@@ -71,7 +71,8 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
             groups.setdefault(ops_for(encoding, s.n, lo, hi), []).append(u)
         nxt = []
         calls = []
-        size = -(-len(current) // (2 * executor.jobs))  # two calls per job, or one
+        # one call per group here; in parallel, two per job
+        size = -(-len(current) // (2 * executor.jobs)) if executor.parallel else len(current)
         for (enc, test), us in groups.items():
             if not enc.applies():
                 continue
