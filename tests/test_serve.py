@@ -15,6 +15,7 @@ pytest.importorskip("fastapi")
 from fastapi.testclient import TestClient  # noqa: E402
 
 from knotasp.serve.app import create_app  # noqa: E402
+from knotasp.serve.local import plan_task, show_knot  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
@@ -238,10 +239,7 @@ def test_the_tutorial_in_a_browser(server, browser, size, tmp_path):
     page = browser.new_page(viewport={"width": size[0], "height": size[1]})
     page.set_default_timeout(60_000)
     page.goto(server)
-    page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
-    page.select_option("#knot-select", "fig2")
-    page.click("#show-button")
-    page.wait_for_selector("#drawing svg")
+    show_knot(page, "fig2")
     assert page.inner_text("#notation") == FIG2
     assert "unknot" in page.inner_text("#facts")
     first = page.inner_html("#drawing")
@@ -278,10 +276,7 @@ def test_the_network_and_a_plan_in_a_browser(server, browser):
     page = browser.new_page(viewport={"width": 1280, "height": 800})
     page.set_default_timeout(90_000)
     page.goto(server)
-    page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
-    page.select_option("#knot-select", "fig2")
-    page.click("#show-button")
-    page.wait_for_selector("#drawing svg")
+    show_knot(page, "fig2")
     page.click("#tab-network")
     page.click("#network-button")
     page.wait_for_selector("#network g.node")
@@ -291,15 +286,8 @@ def test_the_network_and_a_plan_in_a_browser(server, browser):
     node.click()
     page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
     assert page.is_visible("#page-state") and page.inner_text("#notation") == target
-    page.select_option("#knot-select", "overhand")
-    page.click("#show-button")
-    page.wait_for_function("document.getElementById('notation').textContent"
-                           ".startsWith('E_l-C1+a-C2+b-C3+a')")
-    page.click("#tab-plan")
-    page.check("#fixed-left")
-    page.check("#grasped-right")
-    page.fill("#manipulators", "3")
-    page.click("#plan-button")
+    show_knot(page, "overhand")
+    plan_task(page, fixed="left", grasped="right", manipulators=3)
     page.wait_for_selector("#plan-result:not([hidden])")
     first = page.inner_text("#plan-table tr:nth-child(2)")
     steps = [x for x in first.split() if x.startswith("L_")]

@@ -104,7 +104,7 @@ def classroom() -> None:
 
     from playwright.sync_api import sync_playwright
 
-    from knotasp.serve.local import CHROMIUM_ARGS, serving
+    from knotasp.serve.local import CHROMIUM_ARGS, plan_task, serving, show_knot
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
         print("no Chromium: the classroom screenshots are not made", file=sys.stderr)
@@ -114,10 +114,7 @@ def classroom() -> None:
         page = browser.new_page(viewport={"width": 1280, "height": 800})
         page.set_default_timeout(120_000)
         page.goto(url)
-        page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
-        page.select_option("#knot-select", "fig2")
-        page.click("#show-button")
-        page.wait_for_selector("#drawing svg")
+        show_knot(page, "fig2")
         page.click("button[data-op='RO_IV(C3)']")
         page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
         page.click("button[aria-label='why RO_II(C3,C4) applies']")
@@ -135,15 +132,8 @@ def classroom() -> None:
         page.locator("#rules .rule.derives").first.scroll_into_view_if_needed()
         page.screenshot(path=str(HERE / "classroom-rules.png"))
         page.click("#tab-state")
-        page.select_option("#knot-select", "overhand")
-        page.click("#show-button")
-        page.wait_for_function("document.getElementById('notation').textContent"
-                               ".startsWith('E_l-C1+a-C2+b-C3+a')")
-        page.click("#tab-plan")
-        page.check("#fixed-left")
-        page.check("#grasped-right")
-        page.fill("#manipulators", "3")
-        page.click("#plan-button")
+        show_knot(page, "overhand")
+        plan_task(page, fixed="left", grasped="right", manipulators=3)
         page.wait_for_function("document.getElementById('why-optimal').textContent"
                                ".includes('separated by')")
         page.screenshot(path=str(HERE / "classroom-plan.png"), full_page=True)

@@ -53,3 +53,30 @@ def serving(*args: str, wait: float = 120.0):
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                  "--no-first-run", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync"]
+
+
+def show_knot(page, name: str) -> None:
+    """On the classroom page open in ``page`` (a Playwright page), show the bundled
+    knot ``name`` on the State tab and wait until its state and drawing are there."""
+    from ..model.knotfile import load
+    notation = load(name).initial.notation()
+    page.wait_for_selector(f"#knot-select option[value={name}]", state="attached")
+    page.select_option("#knot-select", name)
+    page.click("#show-button")
+    page.wait_for_function(f"document.getElementById('notation').textContent == '{notation}'")
+    page.wait_for_selector("#drawing svg")
+
+
+def plan_task(page, *, fixed: str | None = None, grasped: str | None = None,
+              manipulators: int | None = None) -> None:
+    """On the Plan tab, plan the state shown to the straight rope with the ``fixed``
+    and ``grasped`` end ("left" or "right") and at most ``manipulators``; the caller
+    waits for what it wants of the answer."""
+    page.click("#tab-plan")
+    if fixed:
+        page.check(f"#fixed-{fixed}")
+    if grasped:
+        page.check(f"#grasped-{grasped}")
+    if manipulators is not None:
+        page.fill("#manipulators", str(manipulators))
+    page.click("#plan-button")
