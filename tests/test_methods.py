@@ -145,3 +145,31 @@ def test_the_explicit_search_grows_the_same_balls_on_every_run():
     assert logs[0] == logs[1]
     assert runs[0].horizon == runs[1].horizon == 5
     assert [p.operations for p in runs[0].plans] == [p.operations for p in runs[1].plans]
+
+
+def test_past_the_state_limit_the_horizon_search_starts_where_the_explicit_one_stopped():
+    """The lengths the explicit search refuted before it passed its state limit are
+    not searched again: the horizon search only grounds them (result "bound")."""
+    t = load("figure-eight-to-overhand")
+    full = plan(t.initial, t.goal, fixed=t.fixed, grasps=False, method="explicit")
+    refuted = [e["horizon"] for e in full.log if e["result"] == "none"]
+    r = plan(t.initial, t.goal, fixed=t.fixed, state_limit=200, grasps=False)
+    assert r.method == "horizon" and r.horizon == full.horizon == 5
+    solved = [e["horizon"] for e in r.log if e["result"] != "bound"]
+    assert solved == [5] and max(refuted) == 4
+
+
+def test_a_knot_type_goal_past_the_state_limit_is_not_handed_to_the_horizon_search():
+    from knotasp.model.knot_names import openings
+    goals = tuple(openings("4_1"))
+    with pytest.raises(NoPlanError) as e:
+        plan(load("straight").initial, goals, state_limit=3)
+    assert e.value.kind == "state-limit" and "--state-limit" in str(e.value)
+    r = plan(load("straight").initial, goals, grasps=False)
+    assert r.method == "explicit" and r.horizon == 3
+
+
+def test_the_state_limit_is_a_whole_number():
+    from knotasp.errors import KnotaspInputError
+    with pytest.raises(KnotaspInputError, match="state limit"):
+        plan(load("kink").initial, load("kink").goal, state_limit=0)

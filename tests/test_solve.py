@@ -140,6 +140,17 @@ def test_exhausted_horizon_has_its_own_message(cli):
     assert r.json()["plans"] == []
 
 
+def test_a_knot_type_goal_past_the_state_limit_has_its_own_message(cli):
+    r = cli("solve", "straight", "--goal-knot", "4_1", "--state-limit", "3", "-q")
+    assert r.code == 1 and r.out == "" and "Traceback" not in r.err
+    assert "state limit (3 states)" in r.err and "--state-limit" in r.err
+    r = cli("solve", "straight", "--goal-knot", "4_1", "--state-limit", "3",
+            "--format", "json")
+    assert r.code == 1 and r.json()["reason"] == "state-limit"
+    r = cli("solve", "straight", "--state-limit", "0")
+    assert r.code == 2 and "state limit 0" in r.err and "Traceback" not in r.err
+
+
 def test_a_plan_for_the_goal_itself_is_empty():
     task = load("overhand")
     r = plan(task.initial, task.initial.flipped(), fixed=task.fixed)

@@ -7,7 +7,7 @@ from dataclasses import replace
 
 from ..errors import KnotaspInputError, NoPlanError, cli_spelling
 from ..rules.encoding import Encoding
-from ..search.options import MAX_STEPS, RANK_TIME, Limits, Method
+from ..search.options import MAX_STEPS, RANK_TIME, STATE_LIMIT, Limits, Method
 from ..search.planner import plan
 from ..search.problem import default_max_crossings
 from . import progress
@@ -43,6 +43,10 @@ def add_solve(sub) -> None:
                          "horizon (iterative deepening in clingo), or auto: explicit "
                          "(leg by leg between via states) unless it grows too large "
                          "(default: auto; docs/planning.md)")
+    sp.add_argument("--state-limit", type=int, default=STATE_LIMIT, metavar="N",
+                    help="with --method auto, the most states the explicit search holds "
+                         "before the horizon search takes over (default: %(default)s; a "
+                         "goal by knot type is not handed over: the plan stops there)")
     add_parallel_options(sp)
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     sp.add_argument("-v", "--verbose", action="store_true",
@@ -100,7 +104,8 @@ def cmd_solve(args) -> int:
             from ..model.knot_names import openings
             task.goal_knot = args.goal_knot
             planned = replace(planned, goal=tuple(openings(args.goal_knot)))
-        method = Method(args.method, jobs=args.jobs, executor=args.executor)
+        method = Method(args.method, state_limit=args.state_limit, jobs=args.jobs,
+                        executor=args.executor)
         result = plan(planned, encoding=enc, limits=limits, method=method,
                       plans=args.plans, progress=progress.search_progress(not args.quiet))
     except NoPlanError as e:

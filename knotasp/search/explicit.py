@@ -55,7 +55,13 @@ def inverse(encoding: Encoding) -> Encoding:
 
 
 class TooLarge(Exception):
-    """The explicit search would hold more than its state limit."""
+    """The explicit search would hold more than its state limit.  ``shortest``: what
+    it had proven by then, that no plan has fewer transitions (every shorter length
+    was refuted exhaustively)."""
+
+    def __init__(self, shortest: int = 0):
+        super().__init__(shortest)
+        self.shortest = shortest
 
 
 class Exhausted(Exception):
@@ -331,7 +337,10 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
                 ball, w = fwd, wf
             else:
                 ball, w = bwd, wb
-            _grow(ball, w, fixed, limit, total, stats, tick, executor)
+            try:
+                _grow(ball, w, fixed, limit, total, stats, tick, executor)
+            except TooLarge:
+                raise TooLarge(length) from None
             if not ball.closed:  # once closed, later (narrower) depths change nothing
                 ball.full = ball.full and w == (0, max_crossings)
                 ball.closed = ball.full and not ball.levels[-1]

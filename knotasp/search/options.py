@@ -62,6 +62,9 @@ class Method:
         if self.name not in METHODS:
             raise KnotaspInputError(f"unknown method {self.name!r}: expected auto, explicit "
                                     "or horizon", kind="usage")
+        if not isinstance(self.state_limit, int) or self.state_limit < 1:
+            raise KnotaspInputError(f"state limit {self.state_limit!r}: expected a whole "
+                                    "number of states, at least 1", kind="usage")
 
     @property
     def limit(self) -> int | None:

@@ -180,16 +180,26 @@ def plan_task(task: Task, encoding: Encoding, limits: Limits, method: Method, *,
         limits = replace(limits, max_crossings=default_max_crossings(
             task.initial, task.targets(alternatives=False)))
     bound = change_bound(encoding, task.fixed, 2 * limits.max_crossings)
+    shortest = 0  # no plan is shorter: what the explicit search proved before it stopped
     if method.name != "horizon":
         with no_cyclic_gc():  # bulk reading of moves: no reference cycles to collect
-            found = _explicit(task, encoding, limits, method, bound, plans, grasps, progress)
-        if found is not None:
+            try:
+                found = _explicit(task, encoding, limits, method, bound, plans, grasps,
+                                  progress)
+            except TooLarge as e:
+                if len(task.goals) > 1:
+                    raise _past_state_limit(method, e.shortest) from None
+                found, shortest = None, e.shortest
+        if isinstance(found, PlanResult):
             return found
+        if found is not None:  # every plan of N_t transitions breaks the manipulator limit
+            shortest = found
     if len(task.goals) == 1 and method.direction == "auto" and backwards(encoding):
-        return _backward(task, encoding, limits, method, bound, plans, grasps, progress)
+        return _backward(task, encoding, limits, method, bound, plans, grasps, progress,
+                         shortest)
     # forwards; alternative goals (goal.lp's alternative/2) are always planned forwards
     found, log = search(task, encoding, limits, method.mode, progress, grasp=grasps,
-                        plans=plans, bound=bound)
+                        plans=plans, bound=bound, min_horizon=shortest)
     common = dict(optimal=True, log=log, max_crossings=limits.max_crossings, bound=bound)
     if not grasps:
         states, done, _, _ = found[0]
@@ -199,13 +209,27 @@ def plan_task(task: Task, encoding: Encoding, limits: Limits, method: Method, *,
     return PlanResult(ranked, horizon=ranked[0].N_t, **common)
 
 
+def _past_state_limit(method: Method, shortest: int) -> NoPlanError:
+    """The error of a knot-type goal past the explicit search's state limit.  Such a
+    goal is not handed to the horizon search: from the straight rope to 5_1 it does
+    not prove N_t in 300 s where the explicit search takes one (docs/planning.md)."""
+    return NoPlanError(
+        f"the explicit search passed its state limit ({method.state_limit} states) with "
+        f"no plan shorter than {shortest} transitions; a goal by knot type is not "
+        "planned by the horizon search (far slower on such goals): raise the limit "
+        "(--state-limit, Method(state_limit=...)) or give the goal as one state",
+        kind="state-limit", horizon=shortest)
+
+
 def _backward(task: Task, encoding, limits: Limits, method: Method, bound, plans, grasps,
-              progress) -> PlanResult:
+              progress, shortest: int = 0) -> PlanResult:
     """The paper's way to knot: ravel the goal down to the initial state, reverse the
-    plan, then grade it forwards along its own states."""
+    plan, then grade it forwards along its own states.  ``shortest``: no plan is
+    shorter (the explicit search refuted those lengths)."""
     back = Task(task.goal, task.initial, tuple(reversed(task.via)), task.fixed)
     found, log = search(back, inverse(encoding), replace(limits, manipulators=None),
-                        method.mode, progress, grasp=False, bound=bound)
+                        method.mode, progress, grasp=False, bound=bound,
+                        min_horizon=shortest)
     states = found[0][0][::-1]
     initial = task.initial.renumbered()
     if states[0] != initial and states[0].flipped() == initial:
@@ -226,17 +250,14 @@ def _backward(task: Task, encoding, limits: Limits, method: Method, bound, plans
 
 
 def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans, grasps,
-              progress) -> PlanResult | None:
-    """Plan by the explicit search; ``None`` when it would hold more than the
-    method's state limit or when the plans of N_t transitions all break the
-    manipulator limit (the horizon search then goes on from N_t)."""
+              progress) -> PlanResult | int | None:
+    """Plan by the explicit search; N_t when the plans of N_t transitions all break
+    the manipulator limit (the horizon search then goes on from N_t).  Raises
+    :class:`TooLarge` past the method's state limit."""
     start = time.perf_counter()
     with executor(method.executor, method.jobs) as ex:
-        try:
-            layers = _legs(task, encoding, limits, method, bound,
-                           _explicit_progress(progress, start), ex)
-        except TooLarge:
-            return None
+        layers = _legs(task, encoding, limits, method, bound,
+                       _explicit_progress(progress, start), ex)
         net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps,
                        executor=ex)
     log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
@@ -262,7 +283,7 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
     if not found and stopped:
         return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
     if not found:
-        return None  # every plan of N_t breaks the manipulator limit
+        return layers.N_t  # every plan of N_t breaks the manipulator limit
     out = [with_grasps(p, gm, cost) for p, gm, cost in found]
     if len(out) < plans and not stopped:
         # more plans than N_t has: the horizon search goes on from N_t + 1
@@ -306,11 +327,15 @@ def _legs(task: Task, encoding, limits: Limits, method: Method, bound, tell, ex)
     try:
         for target in task.targets():
             n_targets = [t.n for t in target] if isinstance(target, list) else [target.n]
-            leg = fewest_transitions(
-                prev, target, encoding, task.fixed, max_crossings=limits.max_crossings,
-                step=step, shortest=min(bound.fewest_steps(prev.n, n) for n in set(n_targets)),
-                max_steps=limits.max_steps - (layers.N_t if layers else 0), limit=limit,
-                progress=tell, executor=ex)
+            try:
+                leg = fewest_transitions(
+                    prev, target, encoding, task.fixed, max_crossings=limits.max_crossings,
+                    step=step,
+                    shortest=min(bound.fewest_steps(prev.n, n) for n in set(n_targets)),
+                    max_steps=limits.max_steps - (layers.N_t if layers else 0), limit=limit,
+                    progress=tell, executor=ex)
+            except TooLarge as e:  # the legs before are proven: the whole is that longer
+                raise TooLarge(e.shortest + (layers.N_t if layers else 0)) from None
             if leg is None:
                 raise NoPlanError(f"no plan within {count(limits.max_steps, 'step')} "
                                   f"(max_steps={limits.max_steps}); every horizon up to "
