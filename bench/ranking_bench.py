@@ -1,6 +1,7 @@
-"""Benchmark: ranking the grasps over the shortest-path network, at 8 to 20 crossings.
+"""Benchmark: ranking the grasps over the shortest-path network, at 8 to 20 crossings,
+beside the naive way.
 
-    python bench/ranking_bench.py                 # the table of docs/bench.md, "Ranking"
+    python bench/ranking_bench.py                 # the tables of docs/bench.md, "Ranking"
     python bench/ranking_bench.py --sizes 14 16   # some rows only
 
 Rows: random states (bench/network_bench.py, seeds 1 to 3) raveled to the straight
@@ -9,6 +10,14 @@ search, default --rank-time of 60 s).  Each row runs in a child process: the net
 states and transitions, N_t, the seconds to prove N_t, to ground the ranking and to
 solve it, whether the best plan was proven (else its bound), its N_c, max N_m and
 realizability, and the child's peak memory.  One run each, wall-clock seconds.
+
+The second table runs, for the same rows, each in a child process of its own and in
+process (start-up not counted): knotasp's N_t alone (the explicit search, crossing
+states only), the pure-Python bidirectional search of bench/naive.py (the same
+method and pruning, the rules transcribed by hand), the naive listing of the whole
+raveling + arranging network (bench/naive.py, stopped past LISTING_CAP states), and
+the whole grasp-ranked plan again; bench/naive.py's transcription is first checked
+against knotasp's successors.
 """
 
 from __future__ import annotations
@@ -47,10 +56,69 @@ print(json.dumps({"N_t": r.horizon, **sizes, "total": total, "ground": last["gro
 """
 
 
+NAIVE = """
+import json, sys, time
+sys.path.insert(0, sys.argv[1])
+from network_bench import random_state
+from knotasp import parse
+from knotasp.rules.encoding import Encoding
+from knotasp.search import planner
+import naive
+what, n, seed = sys.argv[4], int(sys.argv[2]), int(sys.argv[3])
+s = random_state(n, seed)
+walk = tuple(s.passages)
+t0 = time.perf_counter()
+if what == "bidirectional":
+    out = naive.bidirectional(walk, ())[0]
+elif what == "listing":
+    out = naive.listing(walk, cap=int(sys.argv[5]))
+elif what == "N_t":
+    out = planner.plan(s, parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")),
+                       grasps=False, method="explicit").horizon
+else:
+    r = planner.plan(s, parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")))
+    out = [r.horizon, r.plans[0].proven]
+print(json.dumps([time.perf_counter() - t0, out]))
+"""
+
+#: the naive listing stops past this many states
+LISTING_CAP = 100_000
+
+
 def row(n: int, seed: int) -> dict:
     out = subprocess.run([sys.executable, "-c", CHILD, str(ROOT), str(n), str(seed)],
                          capture_output=True, text=True, check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
+
+
+def naive_row(n: int, seed: int, what: str):
+    """(seconds, result) of one of NAIVE's measures, in a child process."""
+    out = subprocess.run([sys.executable, "-c", NAIVE, str(ROOT), str(n), str(seed), what,
+                          str(LISTING_CAP)], capture_output=True, text=True, check=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def naive_table(sizes) -> None:
+    sys.path.insert(0, str(ROOT))
+    import naive
+    naive.check()
+    print("\n| state | N_t | knotasp N_t s | bidirectional (Python) s | N_t / bidirectional "
+          "| network listed: states | listing (Python) s | knotasp, grasps ranked s "
+          "| ranked / listing |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for n in sizes:
+        for seed in (1, 2, 3):
+            k, nt = naive_row(n, seed, "N_t")
+            b, nb = naive_row(n, seed, "bidirectional")
+            assert nt == nb, (n, seed, nt, nb)
+            li, states = naive_row(n, seed, "listing")
+            r, (nr, proven) = naive_row(n, seed, "ranked")
+            assert nr == nt
+            listed = f"{states}" if states <= LISTING_CAP else f"> {LISTING_CAP}"
+            ratio = f"{r / li:.1f}" if states <= LISTING_CAP else "-"
+            print(f"| random{n} seed {seed} | {nt} | {k:.2f} | {b:.3f} | {k / b:.1f} "
+                  f"| {listed} | {li:.3f} | {r:.2f}{'' if proven else ' (not proven)'} "
+                  f"| {ratio} |", flush=True)
 
 
 def main(sizes) -> None:
@@ -72,4 +140,8 @@ def main(sizes) -> None:
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="*", default=[8, 10, 12, 14, 16, 18, 20])
-    main(ap.parse_args().sizes)
+    ap.add_argument("--naive", action="store_true", help="only the table beside the naive way")
+    a = ap.parse_args()
+    if not a.naive:
+        main(a.sizes)
+    naive_table(a.sizes)

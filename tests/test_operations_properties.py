@@ -203,3 +203,14 @@ def test_each_built_in_files_crossing_change_holds_for_every_walk():
         outside = f":- size(1,N), len(0,M), {2 * lo} <= N-M, N-M <= {2 * hi}."
         assert solve(name, outside).unsatisfiable, name
         assert solve(name, "").satisfiable, name
+
+
+def test_the_benchmarks_hand_transcription_of_the_rules_agrees_with_them():
+    """bench/naive.py, the baseline of docs/bench.md's "beside the naive way", computes
+    the same successors as the rule files (raveling and arranging, crossing, with and
+    without a fixed end) on random states of up to 9 crossings."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
+    import naive
+    naive.check(samples=20)

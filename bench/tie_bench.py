@@ -1,0 +1,103 @@
+"""Benchmark: tying knots of the table from the straight rope, by knot type.
+
+    python bench/tie_bench.py                  # 30 knots of 9 and 10 crossings (seed 1)
+    python bench/tie_bench.py --seed 2 --count 10
+    python bench/tie_bench.py --all            # every knot of the table (hours)
+
+Each row is ``knotasp solve straight --goal-knot K -q --format json`` in a child
+process (every kind of operation, the default limits): N_t proven, the grasps ranked.
+The sample is drawn with ``random.Random(seed)`` from the table's knots of 9 and 10
+crossings, each in a chirality drawn the same way (an amphichiral knot has one).  A
+row is stopped at --limit seconds (60); its wall-clock seconds and the child's peak
+memory (its own maximum resident set size, which it prints last) are printed with
+the plan's N_t, N_c and whether the ranking was proven.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import subprocess
+import sys
+import time
+
+from knotasp.model.knot_names import table
+
+
+def sample(seed: int, count: int, everything: bool) -> list[str]:
+    """The knots to tie, as --goal-knot names."""
+    rng = random.Random(seed)
+    knots = [k for k in table()["knots"] if k["name"] != "0_1"]
+    if not everything:
+        knots = rng.sample([k for k in knots if k["crossings"] in (9, 10)], count)
+    out = []
+    for k in knots:
+        word = "" if k["amphicheiral"] or not rng.random() < 0.5 else " mirror"
+        if k["name"] == "3_1":
+            word = " left" if word else " right"
+        out.append(k["name"] + word)
+    return out
+
+
+#: the child: the command, then its own peak memory on the last line of stderr
+CHILD = """
+import resource, sys
+from knotasp.launch import main
+sys.argv[0] = "knotasp"
+try:
+    code = main()
+except SystemExit as e:
+    code = e.code
+sys.stderr.write("\\nMaxRSS %d\\n" % resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+sys.exit(code)
+"""
+
+
+def tie(name: str, limit: float) -> dict:
+    """One knot, in a child process: seconds, peak MiB, and the plan's figures."""
+    t0 = time.perf_counter()
+    try:
+        p = subprocess.run([sys.executable, "-c", CHILD, "solve", "straight",
+                            "--goal-knot", name, "-q", "--format", "json"],
+                           capture_output=True, text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        return {"seconds": None}
+    seconds = time.perf_counter() - t0
+    peak = int(p.stderr.strip().splitlines()[-1].split()[-1])
+    out = {"seconds": seconds, "MiB": peak // 1024, "code": p.returncode}
+    if p.returncode == 0:
+        d = json.loads(p.stdout)
+        best = d["plans"][0]
+        out.update(N_t=d["N_t"], N_c=best["N_c"], proven=best["proven"])
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--count", type=int, default=30)
+    ap.add_argument("--all", action="store_true", help="every knot of the table")
+    ap.add_argument("--limit", type=float, default=60.0)
+    a = ap.parse_args()
+    knots = sample(a.seed, a.count, a.all)
+    print("| knot | N_t | N_c | ranking | s | peak MiB |")
+    print("|---|---|---|---|---|---|")
+    done = 0
+    for name in knots:
+        r = tie(name, a.limit)
+        if r["seconds"] is None:
+            print(f"| {name} | - | - | - | > {a.limit:g} | - |", flush=True)
+            continue
+        if r["code"] != 0:
+            print(f"| {name} | exit {r['code']} | - | - | {r['seconds']:.1f} | {r['MiB']} |",
+                  flush=True)
+            continue
+        done += 1
+        print(f"| {name} | {r['N_t']} | {r['N_c']} | {'proven' if r['proven'] else 'not proven'} "
+              f"| {r['seconds']:.1f} | {r['MiB'] or '-'} |", flush=True)
+    print(f"\ntied within {a.limit:g} s: {done} of {len(knots)}")
+
+
+if __name__ == "__main__":
+    main()
