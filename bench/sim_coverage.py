@@ -18,6 +18,9 @@ Groups:
   straight rope with raveling operations, both ends free and, for every other one, the
   left end fixed.
 
+Rows run on every core (``--jobs``, default 0: one process per core; the executor of
+knotasp.rules.executor), so the seconds of each run are those of a loaded machine.
+
 A run counts as followed when every step is reached.  A step that is not reached is
 put in words by what the rope read back as: nothing changed (the motion did not carry
 the strand across, or the rope slid back), more crossings than planned (the rope made a
@@ -40,6 +43,7 @@ sys.path.insert(0, str(HERE))
 import knotasp  # noqa: E402
 from knotasp.errors import KnotaspError  # noqa: E402
 from knotasp.resources import bundled_knots  # noqa: E402
+from knotasp.rules.executor import Executor, executor  # noqa: E402
 from knotasp.sim.run import simulate  # noqa: E402
 
 
@@ -62,22 +66,43 @@ def reason(run, states) -> str:
 TALLY: dict = {}
 
 
-def trial(states, steps, fixed, seed: int) -> tuple[bool, str | None, float, int]:
+def trial(job) -> tuple[bool, str | None, float, int, dict]:
+    """One simulation, ``job = (states, steps, fixed, seed)``: followed, why not,
+    seconds, steps reached, and per (operation, motion) the steps [reached, tried]."""
+    states, steps, fixed, seed = job
     t0 = time.perf_counter()
     try:
         run = simulate(states, steps, fixed, seed=seed)
     except KnotaspError as e:
-        return False, f"simulation fault: {e}", time.perf_counter() - t0, 0
+        return False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}
+    tried: dict = {}
     for s, planned in zip(run.steps, steps):
         key = (planned.operation.split("(")[0],
                " + ".join(f"{g.motion} ({planned_role(planned, g.segment)})"
                           for g in planned.moving))
-        TALLY.setdefault(key, [0, 0])
-        TALLY[key][0] += s.ok
-        TALLY[key][1] += 1
+        tried.setdefault(key, [0, 0])
+        tried[key][0] += s.ok
+        tried[key][1] += 1
     done = sum(s.ok for s in run.steps)
     ok = run.reached and len(run.steps) == len(steps)
-    return ok, None if ok else reason(run, states), time.perf_counter() - t0, done
+    return ok, None if ok else reason(run, states), time.perf_counter() - t0, done, tried
+
+
+#: where the trials run (main() sets it from --jobs)
+EXECUTOR = Executor()
+
+
+def trials(rows: list[tuple]) -> list[tuple]:
+    """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
+    trials run on EXECUTOR, and TALLY counted."""
+    out = []
+    for row, result in zip(rows, EXECUTOR.each(trial, [r[4] for r in rows])):
+        for key, (ok, n) in result[4].items():
+            TALLY.setdefault(key, [0, 0])
+            TALLY[key][0] += ok
+            TALLY[key][1] += n
+        out.append((*row[:4], result[:4]))
+    return out
 
 
 def planned_role(step, segment: str) -> str:
@@ -94,6 +119,7 @@ def tally() -> None:
 
 
 def table(title: str, rows: list[tuple]) -> None:
+    rows = trials(rows)
     print(f"\n### {title}\n")
     print("| task | plan | seed | steps reached | followed | seconds | why not |")
     print("|---|---|---|---|---|---|---|")
@@ -122,14 +148,14 @@ def case(seeds: int) -> None:
         p = next(p for p in ranked
                  if tuple(" + ".join(map(str, s.grasps)) for s in p.steps) == want)
         rows += [("overhand", f"Table 2, {i}", seed, p.N_t,
-                  trial(p.states, p.steps, t.fixed, seed)) for seed in range(seeds)]
+                  (p.states, p.steps, t.fixed, seed)) for seed in range(seeds)]
     table("The paper's case study: the overhand raveled, plans 1 to 3 of Table 2", rows)
 
 
 def fig2(seeds: int) -> None:
     t = knotasp.load("fig2")
     plans = knotasp.solve(t, plans=3).plans
-    rows = [("fig2", i, seed, p.N_t, trial(p.states, p.steps, t.fixed, seed))
+    rows = [("fig2", i, seed, p.N_t, (p.states, p.steps, t.fixed, seed))
             for i, p in enumerate(plans, 1) for seed in range(seeds)]
     table("The Fig. 2 state raveled, knotasp's plans 1 to 3", rows)
 
@@ -141,7 +167,7 @@ def untying() -> None:
         if t.goal.n or not t.initial.n:
             continue
         p = knotasp.solve(t).plans[0]
-        rows.append((name, 1, 0, p.N_t, trial(p.states, p.steps, t.fixed, 0)))
+        rows.append((name, 1, 0, p.N_t, (p.states, p.steps, t.fixed, 0)))
     table("Every bundled untying task, plan 1", rows)
 
 
@@ -156,7 +182,7 @@ def tying() -> None:
             name = "tie figure-eight"
         else:
             p, fixed = knotasp.solve(t).plans[0], t.fixed
-        rows.append((name, 1, 0, p.N_t, trial(p.states, p.steps, fixed, 0)))
+        rows.append((name, 1, 0, p.N_t, (p.states, p.steps, fixed, 0)))
     table("Tying from the straight rope (crossing operations), plan 1", rows)
 
 
@@ -172,7 +198,7 @@ def random_group(n: int) -> None:
                          fixed=fixed, rank_time=10)
         p = r.plans[0]
         rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, 0,
-                     p.N_t, trial(p.states, p.steps, fixed, 0)))
+                     p.N_t, (p.states, p.steps, fixed, 0)))
     table(f"{n} random raveling plans of 3 to 6 crossings", rows)
 
 
@@ -182,7 +208,10 @@ def main() -> None:
                     default="all")
     ap.add_argument("--seeds", type=int, default=4, help="seeds per case-study plan")
     ap.add_argument("--random", type=int, default=50, help="random plans")
+    ap.add_argument("--jobs", type=int, default=0, help="processes (0: one per core)")
     a = ap.parse_args()
+    global EXECUTOR
+    EXECUTOR = executor(jobs=a.jobs)
     if a.group in ("case", "all"):
         case(a.seeds)
     if a.group in ("fig2", "all"):
@@ -194,6 +223,7 @@ def main() -> None:
     if a.group in ("random", "all"):
         random_group(a.random)
     tally()
+    EXECUTOR.close()
 
 
 if __name__ == "__main__":

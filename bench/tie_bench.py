@@ -6,9 +6,10 @@
 
 Each row is ``knotasp solve straight --goal-knot K -q --format json`` in a child
 process (every kind of operation, the default limits): N_t proven, the grasps ranked.
-The sample is drawn with ``random.Random(seed)`` from the table's knots of 9 and 10
-crossings, each in a chirality drawn the same way (an amphichiral knot has one).  A
-row is stopped at --limit seconds (60); its wall-clock seconds and the child's peak
+Knots are tied one after the other unless --jobs says otherwise (the executor of
+knotasp.rules.executor).  The sample is drawn with ``random.Random(seed)`` from the
+table's knots of 9 and 10 crossings, each in a chirality drawn the same way (an
+amphichiral knot has one).  A row is stopped at --limit seconds (60); its wall-clock seconds and the child's peak
 memory (its own maximum resident set size, which it prints last) are printed with
 the plan's N_t, N_c and whether the ranking was proven.
 """
@@ -23,6 +24,7 @@ import sys
 import time
 
 from knotasp.model.knot_names import table
+from knotasp.rules.executor import executor
 
 
 def sample(seed: int, count: int, everything: bool) -> list[str]:
@@ -54,8 +56,10 @@ sys.exit(code)
 """
 
 
-def tie(name: str, limit: float) -> dict:
-    """One knot, in a child process: seconds, peak MiB, and the plan's figures."""
+def tie(job) -> dict:
+    """One knot, ``job = (name, limit)``, in a child process: seconds, peak MiB, and
+    the plan's figures."""
+    name, limit = job
     t0 = time.perf_counter()
     try:
         p = subprocess.run([sys.executable, "-c", CHILD, "solve", "straight",
@@ -79,13 +83,16 @@ def main() -> None:
     ap.add_argument("--count", type=int, default=30)
     ap.add_argument("--all", action="store_true", help="every knot of the table")
     ap.add_argument("--limit", type=float, default=60.0)
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="knots tied at once (0: one per core; the times are then those "
+                         "of a loaded machine)")
     a = ap.parse_args()
     knots = sample(a.seed, a.count, a.all)
     print("| knot | N_t | N_c | ranking | s | peak MiB |")
     print("|---|---|---|---|---|---|")
     done = 0
-    for name in knots:
-        r = tie(name, a.limit)
+    ex = executor(jobs=a.jobs)
+    for name, r in zip(knots, ex.each(tie, [(k, a.limit) for k in knots])):
         if r["seconds"] is None:
             print(f"| {name} | - | - | - | > {a.limit:g} | - |", flush=True)
             continue
@@ -96,6 +103,7 @@ def main() -> None:
         done += 1
         print(f"| {name} | {r['N_t']} | {r['N_c']} | {'proven' if r['proven'] else 'not proven'} "
               f"| {r['seconds']:.1f} | {r['MiB'] or '-'} |", flush=True)
+    ex.close()
     print(f"\ntied within {a.limit:g} s: {done} of {len(knots)}")
 
 

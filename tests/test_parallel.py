@@ -83,6 +83,18 @@ def test_calls_come_back_in_order_with_their_work():
     assert all(work["atoms"] > 0 and work["calls"] == 1 for _, work in there)
 
 
+def test_whole_tasks_run_in_other_processes_and_come_back_in_order():
+    """Executor.each, what the benchmark and coverage scripts run their rows on."""
+    import os
+    texts = [random_state(n, 1).notation() for n in (3, 5, 4, 6, 2)]
+    with Processes(jobs=2) as ex:
+        states = list(ex.each(parse, texts))
+        where = set(ex.each(os.path.realpath, ["/proc/self"] * 6))
+    assert [s.notation() for s in states] == texts
+    assert list(Executor().each(parse, texts)) == states
+    assert where and f"/proc/{os.getpid()}" not in where
+
+
 def test_executor_choices(cli):
     assert type(executor()) is Executor and not executor().parallel
     assert isinstance(executor(jobs=3), Processes) and executor(jobs=3).jobs == 3

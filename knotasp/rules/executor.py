@@ -109,6 +109,14 @@ class Executor:
         for call, tag in items:
             yield (call, tag), run(call)
 
+    def each(self, fn, items):
+        """``fn(item)`` for every item, in order, as each is ready: whole tasks (a
+        benchmark's rows, a coverage run's simulations) rather than successor calls.
+        Where the executor runs them elsewhere, ``fn`` must be a module's function
+        and it and the items must pickle."""
+        for x in items:
+            yield fn(x)
+
     def close(self) -> None:
         pass
 
@@ -169,8 +177,33 @@ class _Pooled(Executor):
             for _, f in pending:
                 f.cancel()
 
+    def each(self, fn, items):
+        pending: deque = deque()
+        it = iter(items)
+        try:
+            while True:
+                while len(pending) < 2 * self.jobs:
+                    x = next(it, _END)
+                    if x is _END:
+                        break
+                    pending.append(self._start(fn, x))
+                if not pending:
+                    return
+                yield pending.popleft().result()
+        finally:
+            for f in pending:
+                f.cancel()
+
     def _submit(self, call: Call):
+        return self._start(run, call)
+
+    def _start(self, fn, arg):
+        """A future of ``fn(arg)``, run elsewhere."""
         raise NotImplementedError
+
+
+#: the end of an iterable (items may be None)
+_END = object()
 
 
 @dataclass
@@ -183,13 +216,13 @@ class Processes(_Pooled):
     warm: int = WARM_ATOMS
     _pool: ProcessPoolExecutor | None = field(default=None, repr=False)
 
-    def _submit(self, call: Call):
+    def _start(self, fn, arg):
         if self._pool is None:
             # not forked from this process, whose threads a fork would not carry over
             context = get_context("forkserver")
             context.set_forkserver_preload([__name__])
             self._pool = ProcessPoolExecutor(self.jobs, mp_context=context)
-        return self._pool.submit(run, call)
+        return self._pool.submit(fn, arg)
 
     def close(self) -> None:
         if self._pool is not None:
@@ -223,8 +256,8 @@ class Dask(_Pooled):
                                     f"{e}", kind="usage") from None
         self.jobs = max(1, sum(self._client.nthreads().values()))
 
-    def _submit(self, call: Call):
-        return self._client.submit(run, call, pure=False)
+    def _start(self, fn, arg):
+        return self._client.submit(fn, arg, pure=False)
 
     def close(self) -> None:
         if self._client is not None:
@@ -265,6 +298,9 @@ class _Kept(Executor):
 
     def imap(self, items):
         return self.inner.imap(items)
+
+    def each(self, fn, items):
+        return self.inner.each(fn, items)
 
 
 #: the executor of a search given none: this process
