@@ -374,3 +374,77 @@ def test_every_ranked_plan_passes_check_plan(s, fixed, grasped, manipulators):
                        criteria={k: j[k] for k in ("N_c", "N_m", "realizability")},
                        manipulators=manipulators)
         assert v.valid, (v.message, j)
+
+
+def _brute_force_best(net, encoding, task, limits, most=20_000):
+    """Every plan of ``net`` with every choice of grasps, as models of the ranking
+    program with its #minimize ignored, each graded from what it shows: the best
+    criteria (N_c, then realizability highest, then max N_m), and the paths seen."""
+    from knotasp.manipulation.plans import GraspModel, with_grasps
+    from knotasp.search.over_network import ranking_program
+    ctl, read, query = ranking_program(net, encoding, task, limits)
+    ctl.configuration.solve.opt_mode = "ignore"
+    ctl.configuration.solve.models = 0
+    ctl.assign_external(query, True)
+    best, paths, models = None, set(), 0
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            models += 1
+            assert models <= most, "too many plans to enumerate"
+            gm = GraspModel()
+            states, p = read(model.symbols(shown=True), gm)
+            g = with_grasps(p, gm)
+            paths.add(tuple(s.key() for s in states))
+            # the product of the steps' values is the realizability the rules compute
+            value = 1.0
+            for step in g.steps:
+                value *= step.realizability if step.realizability is not None else 1.0
+            assert g.realizability == pytest.approx(value)
+            key = (g.N_c, -g.realizability, g.N_m)
+            best = key if best is None else min(best, key)
+    return best, paths, models
+
+
+@pytest.mark.parametrize("n, seed, fixed, manipulators", [
+    # best: N_c 1 and realizability 0.5 (six paths); N_c 2; 0.5 on one of three paths;
+    # no manipulator limit; two manipulators
+    (4, 6, ("left",), 1), (5, 17, ("left",), 1), (5, 18, (), 1), (4, 8, (), None),
+    (3, 2, ("left",), 2)])
+def test_the_ranking_is_the_best_of_every_plan_and_grasp_enumerated(n, seed, fixed,
+                                                                     manipulators):
+    """On small random tasks (raveling to the straight rope), the plan the ranking
+    proves best has the best criteria among every plan of the shortest-path network
+    with every choice of grasps, enumerated one by one; and every path of the network
+    is among the enumerated plans."""
+    import sys
+    from pathlib import Path
+
+    import networkx as nx
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
+    from network_bench import random_state
+
+    from knotasp.manipulation.plans import with_grasps
+    from knotasp.model.task import Task
+    from knotasp.search.explicit import fewest_transitions
+    from knotasp.search.options import Limits
+    from knotasp.search.over_network import oriented, rank
+    s = random_state(n, seed)
+    enc = Encoding(("raveling", "arranging"))
+    task = Task(s, parse("E_l-E_r"), fixed=fixed)
+    limits = Limits(max_crossings=n, manipulators=manipulators, rank_time=None)
+    layers = fewest_transitions(s, task.goal, enc, fixed, max_crossings=n, step=2,
+                                shortest=0, max_steps=20)
+    net = oriented(layers, s, enc, fixed, regions=False)
+    found, stopped, _ = rank(net, enc, task, limits, plans=1)
+    assert found and not stopped
+    best = with_grasps(*found[0])
+    assert best.proven
+    brute, paths, models = _brute_force_best(net, enc, task, limits, most=5000)
+    assert (best.N_c, -best.realizability, best.N_m) == brute
+    g = nx.DiGraph([(u, v) for u, _, v in net.edges])
+    last = [i for i, (_, t) in enumerate(net.nodes) if t == net.N_t]
+    every = {tuple(net.nodes[i][0].key() for i in path)
+             for end in last for path in nx.all_simple_paths(g, 0, end)}
+    assert paths <= every
+    if manipulators is None:  # no limit: every path has some grasp plan
+        assert paths == every and models > len(every)

@@ -147,6 +147,19 @@ def rank(net: Network, encoding: Encoding, task: Task, limits: Limits, *, plans:
     plan/criteria.lp, as ``(Plan, GraspModel, cost)``; whether the deadline stopped the
     ranking; and the seconds spent grounding and solving."""
     t0 = time.perf_counter()
+    ctl, read, query = ranking_program(net, encoding, task, limits)
+    t1 = time.perf_counter()
+    found, stopped = ranked(ctl, net.N_t, query, plans, deadline, tick, read=read)
+    t2 = time.perf_counter()
+    return ([(p, gm, cost) for (_, p, gm, cost) in found], stopped,
+            {"ground": t1 - t0, "solve": t2 - t1})
+
+
+def ranking_program(net: Network, encoding: Encoding, task: Task, limits: Limits):
+    """The ranking of plan/network.lp over ``net``, ground: ``(ctl, read, query)``,
+    the Control, ``read(symbols, gm)`` turning a model's shown atoms into its states
+    and :class:`Plan` (its grasps added to ``gm``), and the external that asks for
+    plans of ``net.N_t`` transitions."""
     ctl = control(SOLVER_OPTIONS)
     encoding.add_to(ctl, plan="network")
     grasped = grasped_segments(task.initial.renumbered(), task.grasped)
@@ -161,7 +174,6 @@ def rank(net: Network, encoding: Encoding, task: Task, limits: Limits, *, plans:
     for e in range(len(net.edges)):
         parts += [("edit", [n(e)]), ("grasps", [n(e)])]
     ground(ctl, parts)
-    t1 = time.perf_counter()
     step_of = {i: t for i, (_, t) in enumerate(net.nodes)}
     by_term = {(u, m.term): (m, v) for u, m, v in net.edges}
 
@@ -183,8 +195,4 @@ def rank(net: Network, encoding: Encoding, task: Task, limits: Limits, *, plans:
             u = v
         return states, Plan(states, steps)
 
-    query = clingo.Function("query", [n(net.N_t)])
-    found, stopped = ranked(ctl, net.N_t, query, plans, deadline, tick, read=read)
-    t2 = time.perf_counter()
-    return ([(p, gm, cost) for (_, p, gm, cost) in found], stopped,
-            {"ground": t1 - t0, "solve": t2 - t1})
+    return ctl, read, clingo.Function("query", [n(net.N_t)])
