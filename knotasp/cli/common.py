@@ -145,9 +145,10 @@ def read_plan_file(path: str) -> str:
 def add_parallel_options(sp) -> None:
     """``--jobs N`` and ``--executor SPEC``: where the successor rules run
     (knotasp.rules.executor; docs/parallel.md)."""
-    sp.add_argument("--jobs", type=number(int, 0, 1024), default=1, metavar="N",
-                    help="run the successor rules in N local processes (0: one per core; "
-                         "default: 1, this process); the answer is the same")
+    sp.add_argument("--jobs", type=number(int, 0, 1024), default=0, metavar="N",
+                    help="run the successor rules in N local processes (1: this process; "
+                         "default: 0, one per core, once a search has done a few seconds "
+                         "of work here); the answer is the same")
     sp.add_argument("--executor", metavar="dask://HOST:PORT",
                     help="run the successor rules on the workers of the Dask cluster "
                          "whose scheduler is at HOST:PORT (the cluster extra)")

@@ -53,9 +53,10 @@ class Method:
     mode: str = "multishot"
     state_limit: int = STATE_LIMIT
     #: where the explicit search's successor rules run (knotasp.rules.executor):
-    #: ``jobs`` local processes (1: this process, 0: one per core), or the Dask
-    #: scheduler ``executor`` (``dask://HOST:PORT``), or an Executor the caller keeps
-    jobs: int = 1
+    #: ``jobs`` local processes (1: this process, 0: one per core, once the search
+    #: has done WARM_ATOMS of work here), or the Dask scheduler ``executor``
+    #: (``dask://HOST:PORT``), or an Executor the caller keeps
+    jobs: int = 0
     executor: object = None
 
     def __post_init__(self):
