@@ -6,10 +6,11 @@ beside the naive way.
 
 Rows: random states (bench/network_bench.py, seeds 1 to 3) raveled to the straight
 rope under raveling and arranging, planned as ``knotasp solve`` plans them (explicit
-search, default --rank-time of 60 s).  Each row runs in a child process: the network's
-states and transitions, N_t, the seconds to prove N_t, to ground the ranking and to
-solve it, whether the best plan was proven (else its bound), its N_c, max N_m and
-realizability, and the child's peak memory.  One run each, wall-clock seconds.
+search, default --rank-time of 60 s) but in one process (``jobs=1``).  Each row runs
+in a child process: the network's states and transitions, N_t, the seconds to prove
+N_t, to ground the ranking and to solve it, whether the best plan was proven (else
+its bound), its N_c, max N_m and realizability, and the child's peak memory.  One
+run each, wall-clock seconds.
 
 The second table runs, for the same rows, each in a child process of its own and in
 process (start-up not counted): knotasp's N_t alone (the explicit search, crossing
@@ -45,7 +46,7 @@ planner.rank = rank
 n, seed = int(sys.argv[2]), int(sys.argv[3])
 t0 = time.perf_counter()
 r = planner.plan(random_state(n, seed), parse("E_l-E_r"),
-                 encoding=Encoding(("raveling", "arranging")))
+                 encoding=Encoding(("raveling", "arranging")), jobs=1)
 total = time.perf_counter() - t0
 p, last = r.plans[0], r.log[-1]
 print(json.dumps({"N_t": r.horizon, **sizes, "total": total, "ground": last["ground"],
@@ -74,9 +75,10 @@ elif what == "listing":
     out = naive.listing(walk, cap=int(sys.argv[5]))
 elif what == "N_t":
     out = planner.plan(s, parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")),
-                       grasps=False, method="explicit").horizon
+                       grasps=False, method="explicit", jobs=1).horizon
 else:
-    r = planner.plan(s, parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")))
+    r = planner.plan(s, parse("E_l-E_r"), encoding=Encoding(("raveling", "arranging")),
+                     jobs=1)
     out = [r.horizon, r.plans[0].proven]
 print(json.dumps([time.perf_counter() - t0, out]))
 """
