@@ -52,12 +52,12 @@ def test_a_network_in_two_processes_is_the_same(start, kinds, bound):
 def test_the_commands_take_jobs(cli):
     args = ("network", "overhand", "--ops", "all", "--max-crossings", "3", "-q",
             "--format", "json")
-    assert cli(*args, "--jobs", "2").out == cli(*args).out
+    assert cli(*args, "--jobs", "2").out == cli(*args, "--jobs", "1").out
 
 
 @pytest.mark.parametrize("task", ["overhand", "stevedore", "tie-overhand", "granny"])
 def test_a_plan_in_two_processes_is_the_same(cli, task):
-    one = cli("solve", task, "-q", "--format", "json", "--plans", "2")
+    one = cli("solve", task, "-q", "--format", "json", "--plans", "2", "--jobs", "1")
     two = cli("solve", task, "-q", "--format", "json", "--plans", "2", "--jobs", "2")
     assert one.code == two.code == 0, two.err
     assert without_time(one.out) == without_time(two.out)
@@ -65,7 +65,7 @@ def test_a_plan_in_two_processes_is_the_same(cli, task):
 
 def test_the_explicit_search_in_two_processes_grows_the_same_network():
     s = random_state(12, 3)
-    one = plan(s, parse("E_l-E_r"), encoding=RA, method="explicit")
+    one = plan(s, parse("E_l-E_r"), encoding=RA, method="explicit", jobs=1)
     with Processes(jobs=2, warm=0) as ex:
         two = plan(s, parse("E_l-E_r"), encoding=RA, method="explicit", executor=ex)
         assert ex._pool is not None
@@ -96,6 +96,9 @@ def test_whole_tasks_run_in_other_processes_and_come_back_in_order():
 
 
 def test_executor_choices(cli):
+    from knotasp.search.options import Method
+    assert Method().jobs == 0  # one process per core by default (docs/parallel.md)
+    assert "default: 0, one per core" in " ".join(cli("solve", "--help").out.split())
     assert type(executor()) is Executor and not executor().parallel
     assert isinstance(executor(jobs=3), Processes) and executor(jobs=3).jobs == 3
     assert executor(jobs=0).jobs >= 1
