@@ -151,7 +151,6 @@ class _Pooled(Executor):
         yield from (result for _, result in self.imap((c, None) for c in calls))
 
     def imap(self, items):
-        pending: deque = deque()
         it = iter(items)
         while self._here < self.warm:
             item = next(it, None)
@@ -160,42 +159,35 @@ class _Pooled(Executor):
             out, delta = run(item[0])
             self._here += delta["atoms"]
             yield item, (out, delta)
+        for item, (out, delta) in self._in_order(it, lambda item: self._start(run, item[0]),
+                                                 4 * self.jobs):
+            _account(delta)
+            yield item, (out, delta)
+
+    def each(self, fn, items):
+        for _, result in self._in_order(iter(items), lambda x: self._start(fn, x),
+                                        2 * self.jobs):
+            yield result
+
+    @staticmethod
+    def _in_order(it, start, width: int):
+        """``(item, result)`` for the items of the iterator ``it``, in order: up to
+        ``width`` of them out at once, each started by ``start(item)`` (a future)."""
+        pending: deque = deque()
         try:
             while True:
-                while len(pending) < 4 * self.jobs:
-                    item = next(it, None)
-                    if item is None:
+                while len(pending) < width:
+                    item = next(it, _END)
+                    if item is _END:
                         break
-                    pending.append((item, self._submit(item[0])))
+                    pending.append((item, start(item)))
                 if not pending:
                     return
                 item, future = pending.popleft()
-                out, delta = future.result()
-                _account(delta)
-                yield item, (out, delta)
+                yield item, future.result()
         finally:
             for _, f in pending:
                 f.cancel()
-
-    def each(self, fn, items):
-        pending: deque = deque()
-        it = iter(items)
-        try:
-            while True:
-                while len(pending) < 2 * self.jobs:
-                    x = next(it, _END)
-                    if x is _END:
-                        break
-                    pending.append(self._start(fn, x))
-                if not pending:
-                    return
-                yield pending.popleft().result()
-        finally:
-            for f in pending:
-                f.cancel()
-
-    def _submit(self, call: Call):
-        return self._start(run, call)
 
     def _start(self, fn, arg):
         """A future of ``fn(arg)``, run elsewhere."""

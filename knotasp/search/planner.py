@@ -211,8 +211,8 @@ def plan_task(task: Task, encoding: Encoding, limits: Limits, method: Method, *,
 
 def _past_state_limit(method: Method, shortest: int) -> NoPlanError:
     """The error of a knot-type goal past the explicit search's state limit.  Such a
-    goal is not handed to the horizon search: from the straight rope to 5_1 it does
-    not prove N_t in 300 s where the explicit search takes one (docs/planning.md)."""
+    goal is not handed to the horizon search: from the straight rope to 5_1 it had
+    not proven N_t after 100 s, where the explicit search takes one (docs/planning.md)."""
     return NoPlanError(
         f"the explicit search passed its state limit ({method.state_limit} states) with "
         f"no plan shorter than {shortest} transitions; a goal by knot type is not "
