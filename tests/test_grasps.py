@@ -340,13 +340,13 @@ def test_no_rank_time_still_gives_a_grasp_plan_and_its_bound(method, n, seed, co
     assert r.optimal and r.method == method
     assert p.graded and not p.proven and r.ranking_stopped
     assert p.bound is None or 0 <= p.bound["N_c"] <= p.N_c
-    if compare:  # (check-plan grounds the horizon search's rules: seconds at 8 crossings)
-        j = p.to_json()
-        task = loads(f"initial: {s.notation()}\ngoal: E_l-E_r\n")
-        v = check_plan(task, j["operations"], j["states"], enc,
-                       grasps=[st_["grasps"] for st_ in j["steps"]],
-                       criteria={k: j[k] for k in ("N_c", "N_m", "realizability")})
-        assert v.valid, v.message
+    j = p.to_json()
+    task = loads(f"initial: {s.notation()}\ngoal: E_l-E_r\n")
+    v = check_plan(task, j["operations"], j["states"], enc,
+                   grasps=[st_["grasps"] for st_ in j["steps"]],
+                   criteria={k: j[k] for k in ("N_c", "N_m", "realizability")})
+    assert v.valid, v.message
+    if compare:  # (the proven ranking of the 14-crossing state takes half a minute)
         best = plan(s, parse("E_l-E_r"), encoding=enc, rank_time=None, method=method)
         assert best.plans[0].proven and best.plans[0].cost <= p.cost
         assert best.horizon == r.horizon

@@ -1,12 +1,14 @@
 """Replaying a plan's grasps and unit motions with the encodings (``check-plan``).
 
-Once a plan's states and operations replay (:mod:`knotasp.check.validate`), its grasps are
-checked with the planning encodings themselves: at each step the moving grasps must
-be one of the operation's grasp sets (``grasp/options.lp``), no step may need more
-manipulators than the task has, and the whole plan, operations and grasps fixed by
-assumptions, must be a model of ``plan/grasps.lp`` (a grasp held still must be on a
-piece of rope held before, outside the operation's crossing region).  The model then
-gives N_c, max N_m and the realizability, which must agree with any the plan states.
+Once a plan's states and operations replay (:mod:`knotasp.check.validate`), its
+grasps are checked with the planning encodings themselves: at each step the moving
+grasps must be one of the operation's grasp sets (``grasp/options.lp``), no step may
+need more manipulators than the task has, and the whole plan, operations and grasps
+fixed by assumptions, must be a model of ``plan/grasps.lp`` over the plan's own
+states (``plan/network.lp`` on a network of one path): a grasp held still must be on
+a piece of rope held before, outside the operation's crossing region.  The model
+then gives N_c, max N_m and the realizability, which must agree with any the plan
+states.
 """
 
 from __future__ import annotations
@@ -24,11 +26,10 @@ from ..manipulation.plans import (
     with_grasps,
 )
 from ..model.state import State
-from ..rules.control import control, ground
 from ..rules.encoding import Encoding
 from ..rules.successors import grasp_sets
-from ..search.parts import criteria_part, grasp_parts, horizon_parts
-from ..search.problem import grasped_segments, problem_facts
+from ..search.over_network import network_program, path_network
+from ..search.problem import grasped_segments
 from ..words import count
 
 _MOTION = re.compile(r"([TR]_[cp])([+-])")
@@ -76,22 +77,18 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
     for t, ts in enumerate(terms):
         graded = [flat[(seq[t], term)] for term in ts if flat[(seq[t], term)] is not None]
         sets.append([x for g in graded for x in g] if graded else None)
-    facts = problem_facts(seq[0], seq[1:] or seq, fixed, max(s.n for s in seq),
-                          grasped_segments(seq[0], grasped), manipulators)
-    ctl = control()
-    encoding.add_to(ctl, plan=True)
-    ctl.add("base", [], "\n".join(facts))
-    parts = [("base", [])]
-    for t in range(n + 1):
-        parts += horizon_parts(t) + grasp_parts(t)
-    ground(ctl, parts + criteria_part(n))
+    # the plan as a network of one path (plan/network.lp): its states are known, so
+    # only its operations' grasps are ground, not every operation of every state a
+    # plan of n steps could reach
+    ctl, _, _ = network_program(path_network(seq, terms), encoding, fixed,
+                                max(s.n for s in seq), grasped_segments(seq[0], grasped),
+                                manipulators)
     atoms = ctl.symbolic_atoms
 
     def at_step(name, arity, t):
         return [a.symbol for a in atoms.by_signature(name, arity)
                 if a.symbol.arguments[0].number == t]
 
-    ctl.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
     assume = []
     for t, (term, claim) in enumerate(zip(terms, claims)):
         term = set(term)

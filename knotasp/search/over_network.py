@@ -158,13 +158,40 @@ def rank(net: Network, encoding: Encoding, task: Task, limits: Limits, *, plans:
 def ranking_program(net: Network, encoding: Encoding, task: Task, limits: Limits):
     """The ranking of plan/network.lp over ``net``, ground: ``(ctl, read, query)``,
     the Control, ``read(symbols, gm)`` turning a model's shown atoms into its states
-    and :class:`Plan` (its grasps added to ``gm``), and the external that asks for
+    and :class:`Plan` (its grasps added to ``gm``), and the atom that asks for
     plans of ``net.N_t`` transitions."""
+    grasped = grasped_segments(task.initial.renumbered(), task.grasped)
+    return network_program(net, encoding, task.fixed, limits.max_crossings, grasped,
+                           limits.manipulators)
+
+
+@dataclass(frozen=True)
+class Applied:
+    """An operation known by its term alone (:attr:`Move.term`): a step of a plan
+    read from a file, whose states are known."""
+
+    term: str
+
+
+def path_network(states: list[State], terms: list[list[str]]) -> Network:
+    """The network of one plan: ``states[t]`` at step t and, from it to the next
+    state, one transition per operation term that may stand for step t
+    (``terms[t]``, as :class:`Applied`)."""
+    return Network([(s, t) for t, s in enumerate(states)],
+                   [(t, Applied(term), t + 1) for t, ts in enumerate(terms) for term in ts],
+                   len(terms))
+
+
+def network_program(net: Network, encoding: Encoding, fixed, max_crossings: int,
+                    grasped=(), manipulators: int | None = None):
+    """plan/network.lp over ``net``, ground, for a task with the ends ``fixed``, no
+    state above ``max_crossings``, the segments ``grasped`` of the initial state held
+    and at most ``manipulators``: ``(ctl, read, query)`` as :func:`ranking_program`
+    gives them."""
     ctl = control(SOLVER_OPTIONS)
     encoding.add_to(ctl, plan="network")
-    grasped = grasped_segments(task.initial.renumbered(), task.grasped)
-    ctl.add("base", [], "\n".join(network_facts(net, task.fixed, limits.max_crossings,
-                                                grasped, limits.manipulators)))
+    ctl.add("base", [], "\n".join(network_facts(net, fixed, max_crossings, grasped,
+                                                manipulators)))
     n = clingo.Number
     parts = [("base", []), ("criteria", [n(net.N_t)])]
     for i, (_, t) in enumerate(net.nodes):

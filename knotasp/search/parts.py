@@ -1,6 +1,5 @@
 """The program parts a plan of a given horizon grounds (docs/planning.md, "Program
-parts"): shared by the planner and by check-plan, which replays a plan with the
-same planning files."""
+parts")."""
 
 from __future__ import annotations
 
