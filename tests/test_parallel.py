@@ -49,6 +49,19 @@ def test_a_network_in_two_processes_is_the_same(start, kinds, bound):
     assert as_json(there) == as_json(network(s, enc, max_crossings=bound))
 
 
+def test_the_python_network_takes_jobs_and_an_executor():
+    """knotasp.network() runs the rules where it is told, as the command does."""
+    import knotasp
+    from knotasp.errors import KnotaspInputError
+    s = random_state(10, 2).notation()
+    with Processes(jobs=2, warm=0) as ex:
+        there = knotasp.network(s, "raveling,arranging", executor=ex)
+        assert ex._pool is not None
+    assert as_json(there) == as_json(knotasp.network(s, "raveling,arranging", jobs=1))
+    with pytest.raises(KnotaspInputError, match="--jobs -1"):
+        knotasp.network(s, jobs=-1)
+
+
 def test_the_commands_take_jobs(cli):
     args = ("network", "overhand", "--ops", "all", "--max-crossings", "3", "-q",
             "--format", "json")

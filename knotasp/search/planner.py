@@ -21,7 +21,7 @@ from ..model.state import State
 from ..model.task import Task
 from ..rules.bound import ChangeBound, change_bound
 from ..rules.encoding import KINDS, Encoding, parse_kinds
-from ..rules.executor import executor
+from ..rules.executor import executor as make_executor
 from ..rules.successors import no_cyclic_gc
 from ..words import count
 from .explicit import Exhausted, TooLarge, fewest_transitions, inverse, join
@@ -255,7 +255,7 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
     the manipulator limit (the horizon search then goes on from N_t).  Raises
     :class:`TooLarge` past the method's state limit."""
     start = time.perf_counter()
-    with executor(method.executor, method.jobs) as ex:
+    with make_executor(method.executor, method.jobs) as ex:
         layers = _legs(task, encoding, limits, method, bound,
                        _explicit_progress(progress, start), ex)
         net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps,
@@ -372,13 +372,17 @@ def as_task(task) -> KnotTask:
 
 
 def network(task, ops="raveling", *, start: str = "initial", encodings=(),
-            max_crossings: int | None = None, fixed=None):
+            max_crossings: int | None = None, fixed=None, jobs: int = 0,
+            executor=None):
     """The state transition network (a :class:`networkx.MultiDiGraph`, see
     :func:`knotasp.search.networks.network`) reachable from a task's initial state (or its
     goal, ``start="goal"``) under ``ops``.  ``task`` is a :class:`KnotTask`, a knot
     file or bundled knot, a :class:`State` or a state's notation; ``fixed`` (the
     fixed ends) defaults to the task's.  Crossing operations need
-    ``max_crossings``."""
+    ``max_crossings``.  The successor rules run as ``knotasp network``'s
+    ``--jobs`` and ``--executor`` say: ``jobs`` local processes (0: one per core,
+    once the network has done enough work here to pay for them; 1: this process),
+    or on the Dask scheduler ``executor`` (``"dask://HOST:PORT"``)."""
     from .networks import network as _network
     if isinstance(task, State):
         state, task_fixed = task, ()
@@ -392,9 +396,10 @@ def network(task, ops="raveling", *, start: str = "initial", encodings=(),
                                     kind="usage")
         state, task_fixed = (t.initial if start == "initial" else t.goal), t.fixed
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
-    return _network(state, Encoding(kinds, tuple(encodings)),
-                    fixed=task_fixed if fixed is None else tuple(fixed),
-                    max_crossings=max_crossings)
+    with make_executor(executor, jobs) as ex:
+        return _network(state, Encoding(kinds, tuple(encodings)),
+                        fixed=task_fixed if fixed is None else tuple(fixed),
+                        max_crossings=max_crossings, executor=ex)
 
 
 def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
