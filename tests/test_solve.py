@@ -178,6 +178,19 @@ def test_check_plan_reports_the_first_invalid_step(cli, tmp_path):
     assert "step 2: RO_IV(C3) does not apply" in r.out and "RO_IV(C2)" in r.out
 
 
+def test_check_plan_on_a_plan_file_it_cannot_read(cli, tmp_path):
+    """A missing plan file, a folder and a file that is not text are bad input, each
+    named (exit 2, no traceback)."""
+    bad = tmp_path / "latin1.json"
+    bad.write_bytes(b'{"operations": ["RO_I(C1)\xe9"]}')
+    for path, says in ((tmp_path / "none.json", "no such plan file"),
+                       (tmp_path, "cannot read the plan: Is a directory"),
+                       (bad, "cannot read the plan: not UTF-8 text")):
+        r = cli("check-plan", "overhand", path)
+        assert r.code == 2 and says in r.err and str(path) in r.err, r.err
+        assert "Traceback" not in r.err
+
+
 def test_check_plan_reports_a_wrong_state(cli, tmp_path):
     doc = solve_json(cli, "overhand")
     doc["plans"][0]["states"][2] = "E_l-C1+a-C1+b-C2+a-C2+b-E_r"

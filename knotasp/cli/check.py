@@ -5,7 +5,7 @@ from __future__ import annotations
 from ..errors import KnotaspInputError
 from ..words import count
 from .common import (MANIPULATORS, PLAN_NUMBER, add_format, add_ops_options, emit_json,
-                     encoding, load)
+                     encoding, load, read_plan_file)
 
 
 def add_check_plan(sub) -> None:
@@ -30,13 +30,7 @@ def add_check_plan(sub) -> None:
 def cmd_check_plan(args) -> int:
     from ..check.validate import check_plan, load_plans
     task = load(args.file)
-    try:
-        with open(args.plan, encoding="utf-8") as f:
-            text = f.read()
-    except (OSError, UnicodeDecodeError) as e:
-        raise KnotaspInputError(f"cannot read plan file: {e}", kind="missing-file",
-                                source=args.plan) from None
-    docs = load_plans(text, args.plan)
+    docs = load_plans(read_plan_file(args.plan), args.plan)
     if args.plan_number is not None and not 1 <= args.plan_number <= len(docs):
         raise KnotaspInputError(f"--plan {args.plan_number}: the file holds "
                                 f"{count(len(docs), 'plan')}", kind="usage",

@@ -135,11 +135,14 @@ def read_plan_file(path: str) -> str:
     try:
         return Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise KnotaspInputError(f"no such file: {path}", kind="missing-file",
+        raise KnotaspInputError("no such plan file", kind="missing-file",
                                 source=path) from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise KnotaspInputError(f"cannot read the plan: {e}", kind="bad-plan",
+    except OSError as e:
+        raise KnotaspInputError(f"cannot read the plan: {e.strerror or e}", kind="bad-plan",
                                 source=path) from None
+    except UnicodeDecodeError as e:
+        raise KnotaspInputError(f"cannot read the plan: not UTF-8 text ({e.reason} at byte "
+                                f"{e.start})", kind="bad-plan", source=path) from None
 
 
 def add_parallel_options(sp) -> None:

@@ -130,6 +130,12 @@ class Executor:
     def parallel(self) -> bool:
         return self.jobs > 1
 
+    def share(self, n: int, alone: int) -> int:
+        """How many of ``n`` states one call takes: ``alone`` in this process, and
+        where calls run at once, a share that makes at least two calls per job (so
+        that a job that finishes early takes another)."""
+        return -(-n // (2 * self.jobs)) if self.parallel else alone
+
 
 #: an executor that runs calls elsewhere runs them in this process until they have
 #: ground this many atoms (several seconds' work, docs/parallel.md): a search that is

@@ -77,7 +77,7 @@ def _breadth_first(start, encoding, fixed, max_crossings, progress, depth=None,
         # this process, so that each chunk is sized by what the calls before it
         # grounded; in parallel, a level goes out in at least two chunks per job),
         # and each chunk's moves are taken in order once its calls are back
-        most = -(-len(frontier) // (2 * executor.jobs)) if executor.parallel else BATCH
+        most = executor.share(len(frontier), BATCH)
         chunks = _chunks(frontier, states, encoding, fixed, max_crossings, sizer,
                          min(BATCH, most))
         items = ((call, (chunk, us, k == len(calls) - 1))

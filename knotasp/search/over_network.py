@@ -72,7 +72,7 @@ def oriented(layers: Layers, initial: State, encoding: Encoding, fixed,
         nxt = []
         calls = []
         # one call per group here; in parallel, two per job
-        size = -(-len(current) // (2 * executor.jobs)) if executor.parallel else len(current)
+        size = executor.share(len(current), len(current))
         for (enc, test), us in groups.items():
             if not enc.applies():
                 continue
