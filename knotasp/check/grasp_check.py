@@ -90,8 +90,7 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
                 if a.symbol.arguments[0].number == t]
 
     assume = []
-    for t, (term, claim) in enumerate(zip(terms, claims)):
-        term = set(term)
+    for t, claim in enumerate(claims[:n]):
         step = t + 1
         state = seq[t]
         moving, still = set(), set()
@@ -120,9 +119,6 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
             raise GraspError(step, f"step {step}: needs "
                                    f"{count(len(moving) + len(still), 'manipulator')}, the "
                                    f"task has {manipulators}")
-        for s in at_step("do", 2, t):
-            if str(s.arguments[1]) not in term:
-                assume.append((s, False))
         for s in at_step("moved_by", 4, t):
             a = s.arguments
             assume.append((s, (a[1].number, a[2].name, a[3].string) in moving))
@@ -139,8 +135,9 @@ def check_grasps(seq: list[State], terms: list[list[str]], claims: list[list[dic
     ctl.configuration.solve.opt_mode = "opt"
     res = ctl.solve(assumptions=assume, on_model=lambda m: found.append(m.symbols(shown=True)))
     if not res.satisfiable:
-        ops_only = [(a, v) for a, v in assume if a.name == "do"]
-        if not ctl.solve(assumptions=ops_only).satisfiable:
+        # the network holds the plan's operations only: with no grasps fixed, it has
+        # a model unless the rule files contradict each other
+        if not ctl.solve().satisfiable:
             raise GraspError(None, "the planning rules (encodings/plan/) admit no plan with "
                                    "these operations and states, although each step "
                                    "replays; the rule files disagree with each other")
