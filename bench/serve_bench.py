@@ -24,6 +24,7 @@ import subprocess
 import sys
 import threading
 import time
+import urllib.error
 import urllib.parse
 import urllib.request
 
@@ -51,7 +52,7 @@ def first_answers(url: str) -> list[tuple[str, float, float]]:
             page.wait_for_function(
                 "document.getElementById('ops-count').textContent.length > 0 && "
                 "document.querySelector('#drawing svg') !== null && "
-                f"document.querySelector('#breadcrumb li') !== null")
+                "document.querySelector('#breadcrumb li') !== null")
             page_s = time.perf_counter() - t0
             page.evaluate("document.getElementById('ops-count').textContent = ''")
             rows.append((name, page_s, naive(name)))
@@ -131,10 +132,62 @@ def load(url: str, clients: int) -> None:
           f"({longest:.2f} s).")
 
 
+#: 199 kinks: a state of 2.6 KB whose network, explanation and drawing are heavy
+KINKS = "E_l-" + "".join(f"C{i}+a-C{i}+b-" for i in range(1, 200)) + "E_r"
+
+
+def _get(url: str, route: str, params: dict) -> tuple[int, float]:
+    q = urllib.parse.urlencode(params)
+    t0 = time.perf_counter()
+    try:
+        with urllib.request.urlopen(f"{url}api/{route}?{q}", timeout=600) as r:
+            r.read()
+            status = r.status
+    except urllib.error.HTTPError as e:
+        e.read()
+        status = e.code
+    return status, time.perf_counter() - t0
+
+
+def heavy(url: str) -> None:
+    """Light requests (show and draw of a bundled knot) while two heavy ones (network
+    and explanation of 199 kinks) run, against the same light requests alone."""
+    light = [("show", {"knot": "fig2"}), ("draw", {"knot": "overhand"}),
+             ("identify", {"knot": "kink"})]
+    alone = {r: min(_get(url, r, p)[1] for _ in range(3)) for r, p in light}
+    answers: dict = {}
+
+    def ask(route):
+        answers[route] = _get(url, route, {"state": KINKS, "op": "RO_I(C1)"})
+
+    threads = [threading.Thread(target=ask, args=(r,)) for r in ("next", "explain")]
+    for t in threads:
+        t.start()
+    time.sleep(1.0)
+    beside: dict = {r: [] for r, _ in light}
+    while any(t.is_alive() for t in threads):
+        for r, p in light:
+            status, s = _get(url, r, p)
+            if any(t.is_alive() for t in threads):
+                beside[r].append(s)
+        time.sleep(0.2)
+    for t in threads:
+        t.join()
+    print("\n### Light requests while two heavy ones run\n")
+    print("| request | alone (s) | beside two heavy: median / longest (s) | ratio | "
+          "answers |\n|---|---|---|---|---|")
+    for r, _ in light:
+        xs = beside[r] or [float("nan")]
+        print(f"| {r} | {alone[r]:.2f} | {statistics.median(xs):.2f} / {max(xs):.2f} | "
+              f"{max(xs) / alone[r]:.1f} | {len(beside[r])} |")
+    for r, (status, s) in answers.items():
+        print(f"\nheavy {r} of 199 kinks: HTTP {status} after {s:.1f} s")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--clients", type=int, default=20)
-    ap.add_argument("--part", choices=("first", "load", "all"), default="all")
+    ap.add_argument("--part", choices=("first", "load", "heavy", "all"), default="all")
     a = ap.parse_args()
     with serving() as url:
         if a.part in ("first", "all"):
@@ -147,6 +200,8 @@ def main() -> None:
             print(f"\nLongest first answer: {max(r[1] for r in rows):.2f} s.")
         if a.part in ("load", "all"):
             load(url, a.clients)
+        if a.part in ("heavy", "all"):
+            heavy(url)
 
 
 if __name__ == "__main__":

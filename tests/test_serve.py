@@ -56,8 +56,8 @@ def test_the_api_answers_as_the_command_line(client, cli):
     ({"path": "show", "code": "X[1,2,3]", "code_format": "pd"}, "4 arcs"),
     ({"path": "show", "code": "X[1,2,3]"}, "code_format"),
     ({"path": "show"}, "give a state"),
-    ({"path": "show", "knot": "../etc/passwd"}, "not a path"),
-    ({"path": "show", "knot": "no-such-knot"}, "no bundled knot of that name"),
+    ({"path": "show", "knot": "../etc/passwd"}, "knot names a bundled knot"),
+    ({"path": "show", "knot": "no-such-knot"}, "knot names a bundled knot"),
     ({"path": "explain", "knot": "fig2", "op": "RO_IV(3)"}, "written C3"),
     ({"path": "next", "knot": "fig2", "ops": "frobnicate"}, "frobnicate"),
     ({"path": "next", "knot": "fig2", "rules": "../x.lp"}, "no rule file"),
@@ -207,13 +207,21 @@ def test_a_page_that_goes_away_stops_its_proof(server):
 def test_serving_beyond_this_machine_warns(monkeypatch, capsys):
     import uvicorn
     from knotasp.launch import main
+    from knotasp.serve.local import free_port
     seen = {}
-    monkeypatch.setattr(uvicorn, "run", lambda app, **kw: seen.update(kw))
-    monkeypatch.setattr(sys, "argv", ["knotasp", "serve", "--host", "0.0.0.0"])
+
+    def served(self, sockets=None):
+        seen["host"] = sockets[0].getsockname()[0]
+        for s in sockets:
+            s.close()
+
+    monkeypatch.setattr(uvicorn.Server, "run", served)
+    monkeypatch.setattr(sys, "argv", ["knotasp", "serve", "--host", "0.0.0.0",
+                                      "--port", str(free_port())])
     assert main() == 0
     err = capsys.readouterr().err
     assert seen["host"] == "0.0.0.0" and "warning: serving on 0.0.0.0" in err
-    monkeypatch.setattr(sys, "argv", ["knotasp", "serve"])
+    monkeypatch.setattr(sys, "argv", ["knotasp", "serve", "--port", str(free_port())])
     assert main() == 0 and seen["host"] == "127.0.0.1"
     assert "warning" not in capsys.readouterr().err
     monkeypatch.setattr(sys, "argv", ["knotasp", "serve", "--rules", "/no/such/dir"])

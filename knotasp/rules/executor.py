@@ -14,6 +14,7 @@ side to grow are learnt as in one process.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections import deque
 from concurrent.futures import ProcessPoolExecutor
@@ -23,6 +24,7 @@ from multiprocessing import get_context
 import clingo
 
 from ..errors import KnotaspInputError
+from ..lifetime import end_with
 from ..model.state import State
 from .encoding import Encoding
 from .successors import STATS, Move, no_cyclic_gc, successors
@@ -120,11 +122,19 @@ class Executor:
     def close(self) -> None:
         pass
 
+    def terminate(self) -> None:
+        """End at once, the calls under way too (an interrupted search: its workers
+        are killed, not waited for)."""
+        self.close()
+
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc):
-        self.close()
+    def __exit__(self, kind, *exc):
+        if kind is None:
+            self.close()
+        else:
+            self.terminate()
 
     @property
     def parallel(self) -> bool:
@@ -140,8 +150,14 @@ class Executor:
 #: an executor that runs calls elsewhere runs them in this process until they have
 #: ground this many atoms (several seconds' work, docs/parallel.md): a search that is
 #: over by then would gain less from other processes than starting them and sending
-#: them its states costs
+#: them its states costs.  The environment variable ``KNOTASP_WARM_ATOMS`` sets it
+#: (0: every call goes to the pool, as the tests that kill a search need)
 WARM_ATOMS = 1_500_000
+
+
+def _warm_atoms() -> int:
+    text = os.environ.get("KNOTASP_WARM_ATOMS", "")
+    return int(text) if text.isascii() and text.isdigit() else WARM_ATOMS
 
 
 class _Pooled(Executor):
@@ -208,10 +224,12 @@ _END = object()
 class Processes(_Pooled):
     """Runs calls in a pool of ``jobs`` local processes, started when first needed
     (forked from a server process that has imported the rules once) and kept until
-    :meth:`close`."""
+    :meth:`close`.  The workers end with this process, however it ends
+    (:func:`knotasp.lifetime.end_with`): Python's forkserver exits when this process
+    has gone, and the kernel then kills the workers forked from it."""
 
     #: run calls here until they have ground this many atoms (:data:`WARM_ATOMS`)
-    warm: int = WARM_ATOMS
+    warm: int = field(default_factory=_warm_atoms)
     _pool: ProcessPoolExecutor | None = field(default=None, repr=False)
 
     def _start(self, fn, arg):
@@ -219,12 +237,22 @@ class Processes(_Pooled):
             # not forked from this process, whose threads a fork would not carry over
             context = get_context("forkserver")
             context.set_forkserver_preload([__name__])
-            self._pool = ProcessPoolExecutor(self.jobs, mp_context=context)
+            self._pool = ProcessPoolExecutor(self.jobs, mp_context=context,
+                                             initializer=end_with, initargs=(os.getpid(),))
         return self._pool.submit(fn, arg)
 
     def close(self) -> None:
         if self._pool is not None:
             self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+
+    def terminate(self) -> None:
+        if self._pool is not None:
+            # the pool's own processes (concurrent.futures keeps them by pid)
+            for proc in list(getattr(self._pool, "_processes", {}).values()):
+                with contextlib.suppress(OSError, ValueError):
+                    proc.kill()
+            self._pool.shutdown(wait=False, cancel_futures=True)
             self._pool = None
 
 

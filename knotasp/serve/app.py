@@ -12,13 +12,13 @@ directory the server was started with, never uploaded text: clingo runs any
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import os
 import shutil
 import sys
 import tempfile
 import time
-from contextlib import asynccontextmanager
 from pathlib import Path
 
 import yaml
@@ -27,7 +27,7 @@ from fastapi import Depends, FastAPI, Query, Request
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 
-from .runner import Answer, Runner
+from .runner import Answer, Limits, Runner, kill_session, reap
 
 STATIC = Path(__file__).resolve().parent / "static"
 #: the longest value a request may give (characters): a state of 250 crossings
@@ -53,27 +53,73 @@ def _bounded(name: str, value: str | None) -> str | None:
     return value
 
 
+def value(option: str, text: str) -> str:
+    """``--option=TEXT``: a value joined to its option, so that the command line reads
+    it as data even when it begins with ``-`` (never as an option of its own)."""
+    return f"{option}={text}"
+
+
+def unflagged(text: str) -> str:
+    """A value given on its own (not joined to an option): one that begins with
+    ``-`` gets a leading space, which every reader of a code ignores, so that the
+    command line does not read it as an option."""
+    return " " + text if text.startswith("-") else text
+
+
+class Knots:
+    """The knot files a request may name: the bundled ones, and the ``.yaml`` files of
+    the folder the server was started with (``--knots DIR``); never another path."""
+
+    def __init__(self, folder: str | None = None):
+        self.folder = Path(folder).resolve() if folder else None
+
+    def path(self, name: str) -> str:
+        """The command-line argument of the knot file ``name`` (a bare name, with or
+        without ``.yaml``)."""
+        from ..resources import bundled_knots
+        stem = name[:-5] if name.endswith(".yaml") else name
+        if self.folder is not None and stem and "/" not in stem and "\\" not in stem \
+                and not stem.startswith("."):
+            path = (self.folder / f"{stem}.yaml").resolve()
+            if path.parent == self.folder and path.is_file():
+                return str(path)
+        if stem in bundled_knots():
+            return stem
+        where = " or of the server's knots folder" if self.folder else ""
+        raise BadRequest(f"knot names a bundled knot{where}, not {name[:60]!r} (the "
+                         "bundled knots are listed at /api/knots)", "missing-file")
+
+    def names(self) -> list[str]:
+        if self.folder is None:
+            return []
+        return sorted(p.stem for p in self.folder.glob("*.yaml") if p.is_file())
+
+
 def state_args(state: str | None, code: str | None, code_format: str | None,
-               knot: str | None) -> list[str]:
-    """The command-line arguments that give a command its state."""
+               knot: str | None, knots: Knots | None = None) -> list[str]:
+    """The command-line arguments that give a command its state; every value is data
+    (:func:`value`), and ``knot`` names a knot file of ``knots``."""
+    from ..model.formats import FORMATS
     given = [x is not None for x in (state, code, knot)]
     if sum(given) != 1:
         raise BadRequest("give a state as one of state, code (with code_format) or knot")
     if state is not None:
-        return ["--state", _bounded("state", state)]
+        return [value("--state", _bounded("state", state))]
     if code is not None:
-        if not code_format:
-            raise BadRequest("a code needs its code_format: paper, ext-gauss, gauss, pd, "
-                             "dt or twisted")
-        return ["--code", _bounded("code_format", code_format), _bounded("code", code)]
-    if "/" in knot or "\\" in knot or knot.startswith("."):
-        raise BadRequest(f"knot is the name of a bundled knot, not a path: {knot!r}")
-    return [_bounded("knot", knot)]
+        if code_format not in FORMATS:
+            raise BadRequest(f"a code needs its code_format: {', '.join(FORMATS)}"
+                             + (f", not {code_format[:40]!r}" if code_format else ""))
+        return ["--code", code_format, unflagged(_bounded("code", code))]
+    return [(knots or Knots()).path(_bounded("knot", knot))]
 
 
 def _answer(a: Answer) -> JSONResponse:
     """A command's answer as HTTP: its JSON (200; exit status 1, nothing found, is an
-    answer too), or its error message (400 for bad input, 500 otherwise)."""
+    answer too), or its error message (400 for bad input, 500 otherwise); a command
+    stopped at a bound of the server's is 413, with the bound named."""
+    if a.limit is not None:
+        return _error(a.limit, LIMIT_MESSAGES.get(a.limit, a.limit),
+                      503 if a.limit == "server-stopping" else 413)
     doc = None
     try:
         doc = json.loads(a.out) if a.out.strip() else None
@@ -89,6 +135,16 @@ def _answer(a: Answer) -> JSONResponse:
     return _error("usage" if a.status == 2 else "error", message,
                   400 if a.status == 2 else 500)
 
+
+#: what a command stopped at one of the server's bounds is told
+LIMIT_MESSAGES = {
+    "time-limit": "the request took longer than this server gives one request "
+                  "(knotasp serve --time); ask for less: a smaller state, fewer operations",
+    "memory-limit": "the request needed more memory than this server gives one request "
+                    "(knotasp serve --memory); ask for less: a smaller state, fewer operations",
+    "client-gone": "the client went away before the answer",
+    "server-stopping": "the server is stopping",
+}
 
 #: the largest curve a page may upload (bytes): 100 000 points of text
 MAX_CURVE = 4_000_000
@@ -119,22 +175,49 @@ def _event(kind: str, data) -> bytes:
     return f"event: {kind}\ndata: {json.dumps(data)}\n\n".encode()
 
 
+#: a light request (a state's facts or drawing) with a state of at most this many
+#: characters runs on the light workers (about 30 crossings); others on the heavy ones
+LIGHT_TEXT = 400
+
+
 def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
-               solve_seconds: float = 120.0) -> FastAPI:
-    """The application; ``rules_dir`` holds the extension rules a request may name; at
-    most ``solves`` plans are proven at once, each for at most ``solve_seconds``."""
+               solve_seconds: float = 120.0, knots_dir: str | None = None,
+               limits: Limits = Limits(), light_workers: int = 2) -> FastAPI:
+    """The application; ``rules_dir`` holds the extension rules a request may name and
+    ``knots_dir`` the knot files, beside the bundled ones; at most ``solves`` plans are
+    proven at once, each for at most ``solve_seconds``; every other command runs on
+    one of ``workers`` worker processes (``light_workers`` more for a small state's
+    facts and drawing) within ``limits``."""
     rules = Path(rules_dir).resolve() if rules_dir else None
+    knot_files = Knots(knots_dir)
     runner: dict = {}
 
-    @asynccontextmanager
+    @contextlib.asynccontextmanager
     async def lifespan(app):
-        runner["run"] = Runner(workers)
+        runner["run"] = Runner(workers, light_workers, limits)
         runner["solves"] = asyncio.Semaphore(solves)
-        yield
-        runner["run"].close()
+        try:
+            yield
+        finally:
+            for proc in list(runner.get("procs", ())):
+                kill_session(proc.pid)
+            await asyncio.gather(*map(reap, runner.get("procs", ())),
+                                 *runner.get("dying", ()))
+            await runner["run"].aclose()
 
     app = FastAPI(title="knotasp", description=__doc__, lifespan=lifespan,
                   openapi_url="/api/openapi.json", docs_url=None, redoc_url=None)
+
+    def stop() -> None:
+        """Stop every command and proof at once (the server is stopping: a Ctrl-C);
+        safe to call from a signal handler."""
+        runner["stopping"] = True
+        if "run" in runner:
+            runner["run"].stop()
+        for proc in list(runner.get("procs", ())):
+            kill_session(proc.pid)
+
+    app.state.stop = stop
 
     @app.exception_handler(BadRequest)
     async def _bad(request: Request, e: BadRequest):
@@ -152,12 +235,18 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                                  "(knotasp serve --rules DIR)")
             path = (rules / name).resolve()
             if path.parent != rules or path.suffix != ".lp" or not path.is_file():
-                raise BadRequest(f"no rule file {name!r} in the server's rules directory")
+                raise BadRequest(f"no rule file {name[:60]!r} in the server's rules "
+                                 "directory")
             out += ["--encoding", str(path)]
         return out
 
-    async def run(argv: list[str], suffix: str | None = None) -> Answer:
-        return await runner["run"](argv, suffix)
+    async def run(request: Request, argv: list[str], suffix: str | None = None,
+                  light: bool = False) -> Answer:
+        """``knotasp ARGV`` on a worker: a light one for a light request of a small
+        state, stopped when the client goes."""
+        small = all(len(a) <= LIGHT_TEXT for a in argv)
+        pool = runner["run"].light if light and small else runner["run"].heavy
+        return await pool(argv, suffix, gone=request.is_disconnected)
 
     def given(state: str | None = Query(None, description="a state in the paper's notation"),
               code: str | None = Query(None, description="a knot code (with code_format)"),
@@ -165,7 +254,7 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
               knot: str | None = Query(None, description="a bundled knot file's name")
               ) -> list[str]:
         """The state a request gives, as the command line's arguments."""
-        return state_args(state, code, code_format, knot)
+        return state_args(state, code, code_format, knot, knot_files)
 
     Given = Depends(given)
 
@@ -176,78 +265,83 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
 
     @app.get("/api/knots", summary="the bundled knot files (knotasp knots)")
-    async def knots():
-        return _answer(await run(["knots", "--format", "json"]))
+    async def knots(request: Request):
+        return _answer(await run(request, ["knots", "--format", "json"], light=True))
 
     @app.get("/api/show", summary="a state's segments, faces and closure (knotasp show)")
-    async def show(given_state: list[str] = Given):
-        return _answer(await run(["show", *given_state,
-                                  "--format", "json"]))
+    async def show(request: Request, given_state: list[str] = Given):
+        return _answer(await run(request, ["show", *given_state, "--format", "json"],
+                                 light=True))
 
     @app.get("/api/identify", summary="the knot of the rope's closure (knotasp identify)")
-    async def identify(given_state: list[str] = Given):
-        return _answer(await run(["identify", *given_state,
-                                  "--format", "json"]))
+    async def identify(request: Request, given_state: list[str] = Given):
+        return _answer(await run(request, ["identify", *given_state, "--format", "json"],
+                                 light=True))
+
+    async def drawing(request: Request, given_state: list[str], segments: bool) -> Answer:
+        argv = ["draw", *given_state, *(["--segments"] if segments else [])]
+        return await run(request, argv, ".svg", light=True)
 
     @app.get("/api/draw", summary="the drawing as SVG (knotasp draw -o OUT.svg)")
-    async def draw(given_state: list[str] = Given, segments: bool = True):
-        argv = ["draw", *given_state]
-        a = await run(argv + (["--segments"] if segments else []), ".svg")
+    async def draw(request: Request, given_state: list[str] = Given, segments: bool = True):
+        a = await drawing(request, given_state, segments)
         if a.status == 0 and a.file is not None:
             return JSONResponse({"svg": a.file})
         return _answer(a)
 
     @app.get("/api/next", summary="the states one operation makes "
                                   "(knotasp network --depth 1)")
-    async def next_states(given_state: list[str] = Given, ops: str = "all",
-                          rules: list[str] | None = Query(None)):
-        return _answer(await run(["network", *given_state,
-                                  "--depth", "1", "--ops", _bounded("ops", ops),
-                                  *encoding_args(rules), "-q", "--format", "json"]))
+    async def next_states(request: Request, given_state: list[str] = Given,
+                          ops: str = "all", rules: list[str] | None = Query(None)):
+        return _answer(await run(request, [
+            "network", *given_state, "--depth", "1", value("--ops", _bounded("ops", ops)),
+            *encoding_args(rules), "--jobs", "1", "-q", "--format", "json"]))
 
     @app.get("/api/network", summary="the state transition network from the state "
                                      "(knotasp network)")
-    async def network(given_state: list[str] = Given, ops: str = "raveling",
+    async def network(request: Request, given_state: list[str] = Given,
+                      ops: str = "raveling",
                       max_crossings: int | None = Query(None, ge=0, le=40),
                       depth: int | None = Query(None, ge=1, le=40),
                       rules: list[str] | None = Query(None)):
-        argv = ["network", *given_state, "--ops",
-                _bounded("ops", ops), *encoding_args(rules), "-q", "--format", "json"]
+        argv = ["network", *given_state, value("--ops", _bounded("ops", ops)),
+                *encoding_args(rules), "--jobs", "1", "-q", "--format", "json"]
         if max_crossings is not None:
             argv += ["--max-crossings", str(max_crossings)]
         if depth is not None:
             argv += ["--depth", str(depth)]
-        return _answer(await run(argv))
+        return _answer(await run(request, argv))
 
     @app.get("/api/draw.svg", summary="the drawing as an SVG image, for an <img> "
                                       "(knotasp draw -o OUT.svg)")
-    async def draw_image(given_state: list[str] = Given, segments: bool = False):
-        argv = ["draw", *given_state]
-        a = await run(argv + (["--segments"] if segments else []), ".svg")
+    async def draw_image(request: Request, given_state: list[str] = Given,
+                         segments: bool = False):
+        a = await drawing(request, given_state, segments)
         if a.status == 0 and a.file is not None:
             return Response(a.file, media_type="image/svg+xml")
         return _answer(a)
 
     @app.get("/api/explain", summary="whether an operation applies, and why "
                                      "(knotasp explain --op)")
-    async def explain(op: str, given_state: list[str] = Given, rules: list[str] | None = Query(None)):
-        return _answer(await run(["explain", *given_state,
-                                  "--op", _bounded("op", op), *encoding_args(rules),
-                                  "--format", "json"]))
+    async def explain(request: Request, op: str, given_state: list[str] = Given,
+                      rules: list[str] | None = Query(None)):
+        return _answer(await run(request, [
+            "explain", *given_state, value("--op", _bounded("op", op)),
+            *encoding_args(rules), "--format", "json"]))
 
     @app.get("/api/ground", summary="the rules and their ground instances for the state "
                                     "(knotasp ground)")
-    async def ground(given_state: list[str] = Given, ops: str = "all",
+    async def ground(request: Request, given_state: list[str] = Given, ops: str = "all",
                      rules: list[str] | None = Query(None)):
-        return _answer(await run(["ground", *given_state,
-                                  "--ops", _bounded("ops", ops), *encoding_args(rules),
-                                  "--format", "json"]))
+        return _answer(await run(request, [
+            "ground", *given_state, value("--ops", _bounded("ops", ops)),
+            *encoding_args(rules), "--format", "json"]))
 
     def solve_argv(path: str, goal_knot, ops, plans, rules_) -> list[str]:
-        argv = [path, "--ops", _bounded("ops", ops), "--plans", str(plans),
+        argv = [path, value("--ops", _bounded("ops", ops)), "--plans", str(plans),
                 *encoding_args(rules_)]
         if goal_knot:
-            argv += ["--goal-knot", _bounded("goal_knot", goal_knot)]
+            argv.append(value("--goal-knot", _bounded("goal_knot", goal_knot)))
         return argv
 
     Plan = dict(state=Query(..., description="the initial state, in the paper's notation"),
@@ -287,24 +381,35 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                 yield _event("progress", {"line": "waiting for a free solver",
                                           "seconds": 0})
             async with runner["solves"]:
+                if runner.get("stopping"):
+                    return
+                # a session of its own: the proof and every process it starts (its
+                # pool) are killed together
                 proc = await asyncio.create_subprocess_exec(
                     sys.executable, "-m", "knotasp", *argv, stdout=asyncio.subprocess.PIPE,
-                    stderr=asyncio.subprocess.PIPE,
+                    stderr=asyncio.subprocess.PIPE, start_new_session=True,
                     env={**os.environ, "KNOTASP_PROGRESS": "lines"})
+                runner.setdefault("procs", set()).add(proc)
                 out = asyncio.ensure_future(proc.stdout.read())
                 err_lines = []
                 while True:
                     left = solve_seconds - (time.monotonic() - t0)
+                    if runner.get("stopping"):
+                        yield _event("error", {"error": {
+                            "kind": "server-stopping",
+                            "message": LIMIT_MESSAGES["server-stopping"]}})
+                        return
                     if left <= 0:
-                        proc.kill()
-                        await proc.wait()
+                        kill_session(proc.pid)
+                        out.cancel()
+                        await reap(proc)
                         yield _event("error", {"error": {
                             "kind": "time-limit",
                             "message": f"the plan took more than {solve_seconds:.0f} s, "
                                        "this server's limit for one proof"}})
                         return
                     try:
-                        raw = await asyncio.wait_for(proc.stderr.readline(), min(left, 1.0))
+                        raw = await asyncio.wait_for(proc.stderr.readline(), min(left, 0.25))
                     except asyncio.TimeoutError:
                         if await request.is_disconnected():  # the page went away
                             return
@@ -334,13 +439,15 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         finally:
             # nothing awaited here: a stream the page closed is cancelled, and any await
             # would be cancelled again before the clean-up ends
-            if proc is not None and proc.returncode is None:
-                proc.kill()
+            if proc is not None:
+                kill_session(proc.pid)  # its pool too, if it has ended and left one
+                runner.get("procs", set()).discard(proc)
+                runner.setdefault("dying", set()).add(asyncio.ensure_future(reap(proc)))
             shutil.rmtree(folder, ignore_errors=True)
 
     @app.get("/api/why-optimal", summary="why the best plan is optimal "
                                          "(knotasp explain --why-optimal)")
-    async def why_optimal(state: str = Plan["state"], goal: str | None = Plan["goal"],
+    async def why_optimal(request: Request, state: str = Plan["state"], goal: str | None = Plan["goal"],
                           fixed: list[str] | None = Plan["fixed"],
                           grasped: list[str] | None = Plan["grasped"],
                           manipulators: int | None = Plan["manipulators"], ops: str = "all",
@@ -350,8 +457,9 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
             path = os.path.join(folder, "classroom.yaml")
             with open(path, "w", encoding="utf-8") as f:
                 f.write(text)
-            a = await run(["explain", path, "--why-optimal", "--ops", _bounded("ops", ops),
-                           *encoding_args(rules), "--format", "json"])
+            a = await run(request, ["explain", path, "--why-optimal",
+                                    value("--ops", _bounded("ops", ops)),
+                                    *encoding_args(rules), "--format", "json"])
         return _answer(Answer(a.status, a.out.replace(path, "the plan"),
                               a.err.replace(path, "the plan")))
 
@@ -360,7 +468,10 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     async def from_curve(request: Request, points_format: str = "csv"):
         if points_format not in CURVE_SUFFIX:
             raise BadRequest(f"points_format is csv or json, not {points_format!r}")
-        size = int(request.headers.get("content-length") or 0)
+        length = request.headers.get("content-length") or "0"
+        if not (length.isascii() and length.isdigit()):
+            raise BadRequest(f"content-length is a number of bytes, not {length[:20]!r}")
+        size = int(length[:20])
         if size > MAX_CURVE:
             raise BadRequest(f"the curve has {size} bytes, more than the {MAX_CURVE} this "
                              "server reads", "too-large")
@@ -372,7 +483,7 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
             path = os.path.join(folder, "curve" + CURVE_SUFFIX[points_format])
             with open(path, "wb") as f:
                 f.write(body)
-            a = await run(["from-curve", path, "--format", "json"])
+            a = await run(request, ["from-curve", path, "--format", "json"])
         return _answer(Answer(a.status, a.out.replace(path, "the curve"),
                               a.err.replace(path, "the curve")))
 

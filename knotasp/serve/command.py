@@ -38,7 +38,46 @@ def add_serve(sub) -> None:
                     help="plans proven at once; the others wait (default: 2)")
     sp.add_argument("--solve-time", type=number(float, 1, 3600), default=120.0,
                     metavar="SEC", help="the longest one proof may take (default: 120)")
+    sp.add_argument("--time", type=number(float, 1, 3600), default=30.0, metavar="SEC",
+                    help="the longest any other request may take (default: 30)")
+    sp.add_argument("--memory", type=number(int, 256, 1 << 20), default=2048, metavar="MB",
+                    help="the memory one request may use, in MB (default: 2048)")
+    sp.add_argument("--knots", metavar="DIR",
+                    help="a directory of knot files (.yaml) that requests may name, beside "
+                         "the bundled ones; no other file is read")
     sp.set_defaults(func=cmd_serve, format="text")
+
+
+def _directory(option: str, path: str | None) -> None:
+    from pathlib import Path
+    if path is not None and not Path(path).is_dir():
+        raise KnotaspInputError(f"{option} {path}: no such directory", kind="missing-file",
+                                source=path)
+
+
+def listen(host: str, port: int):
+    """A socket listening on ``host``:``port``, or the reason it cannot be (bad input:
+    the port is taken, the address is not this machine's or not an address)."""
+    import socket
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM,
+                                   flags=socket.AI_PASSIVE)
+    except (socket.gaierror, UnicodeError) as e:
+        raise KnotaspInputError(f"--host {host}: not an address of this machine "
+                                f"({getattr(e, 'strerror', None) or e})", kind="usage",
+                                token=host) from None
+    family, kind, proto, _, address = infos[0]
+    sock = socket.socket(family, kind, proto)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind(address)
+        sock.listen(128)
+    except OSError as e:
+        sock.close()
+        raise KnotaspInputError(f"cannot serve on {host}:{port}: {e.strerror or e}",
+                                kind="usage", token=f"{host}:{port}") from None
+    sock.set_inheritable(False)
+    return sock
 
 
 def cmd_serve(args) -> int:
@@ -46,14 +85,13 @@ def cmd_serve(args) -> int:
         import uvicorn
 
         from .app import create_app
+        from .runner import Limits
     except ImportError:
         raise KnotaspInputError("serve needs the serve extra: pip install 'knotasp[serve]'",
                                 kind="missing-extra") from None
-    if args.rules is not None:
-        from pathlib import Path
-        if not Path(args.rules).is_dir():
-            raise KnotaspInputError(f"--rules {args.rules}: no such directory",
-                                    kind="missing-file", source=args.rules)
+    _directory("--rules", args.rules)
+    _directory("--knots", args.knots)
+    sock = listen(args.host, args.port)
     if args.host != LOCAL:
         print(f"knotasp: warning: serving on {args.host}, not {LOCAL}: anyone who can reach "
               "this address can run clingo here", file=sys.stderr)
@@ -63,6 +101,25 @@ def cmd_serve(args) -> int:
         import threading
         import webbrowser
         threading.Timer(1.0, webbrowser.open, (url,)).start()
-    uvicorn.run(create_app(args.rules, args.workers, args.solves, args.solve_time),
-                host=args.host, port=args.port, log_level="warning")
+    app = create_app(args.rules, args.workers, args.solves, args.solve_time,
+                     knots_dir=args.knots, limits=Limits(args.time, args.memory))
+    # a Ctrl-C stops the server at once: the open streams of plans are closed, not
+    # waited for (their proofs are killed with the workers)
+    config = uvicorn.Config(app, log_level="warning", timeout_graceful_shutdown=1)
+    _server_class()(config).run(sockets=[sock])
     return 0
+
+
+def _server_class():
+    import uvicorn
+
+    class Server(uvicorn.Server):
+        """uvicorn's server, which on a Ctrl-C or SIGTERM first stops the application's
+        commands (their requests are answered at once), so that its graceful shutdown
+        has nothing left to wait for or cancel."""
+
+        def handle_exit(self, sig, frame):
+            self.config.app.state.stop()
+            super().handle_exit(sig, frame)
+
+    return Server

@@ -19,13 +19,18 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
-def serving(*args: str, wait: float = 120.0):
+def serving(*args: str, wait: float = 120.0, log=None, cwd=None, env=None, server=None):
     """``knotasp serve`` with ``args`` on a free port of 127.0.0.1: yields its URL once it
-    answers, and stops it after."""
+    answers, and stops it after.  ``log``: a file for what the server writes to
+    standard error; ``server``: a dict that gets the server's process (``"proc"``)."""
     port = free_port()
     proc = subprocess.Popen([sys.executable, "-m", "knotasp", "serve", "--port", str(port),
-                             *args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+                             *args], stdout=subprocess.DEVNULL,
+                            stderr=log if log is not None else subprocess.PIPE, cwd=cwd,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})},
+                            start_new_session=True)
+    if server is not None:
+        server["proc"] = proc
     url = f"http://127.0.0.1:{port}/"
     try:
         end = time.monotonic() + wait  # a loaded machine starts it slowly
@@ -35,7 +40,8 @@ def serving(*args: str, wait: float = 120.0):
                 break
             except OSError:
                 if proc.poll() is not None:
-                    raise RuntimeError(proc.stderr.read().decode()) from None
+                    raise RuntimeError(proc.stderr.read().decode() if proc.stderr else
+                                       f"knotasp serve ended: {proc.returncode}") from None
                 if time.monotonic() > end:
                     raise RuntimeError(f"knotasp serve did not answer within {wait:.0f} s") \
                         from None

@@ -1,94 +1,179 @@
-"""The command line run for the API: a ``knotasp`` command in a worker process, its
-output captured, so that the API's answers are the command's own.
+"""The command line run for the API: a ``knotasp`` command in a worker process
+(:mod:`.worker`), its output captured, so that the API's answers are the command's
+own.
 
-A pool of worker processes runs the commands, so that a long one does not block the
-server's event loop and at most ``workers`` run at once; a worker keeps its imports
-warm between commands.
+Workers come in pools: one for light requests (a small state's facts and drawing)
+and one for heavy ones (networks, explanations, ground programs), so that light
+requests are answered while heavy ones run.  Every command has a time limit and a
+memory bound, and is stopped when its client has gone: the worker running it is
+killed with everything it started (it leads a session of its own), and another takes
+its place.  Workers end with the server, however it ends.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
-import io
-import multiprocessing
+import json
 import os
-import tempfile
-from concurrent.futures import ProcessPoolExecutor
+import signal
+import sys
 from dataclasses import dataclass
 
+from .worker import Answer
 
-@dataclass
-class Answer:
-    """What a command did: its exit status, its standard output and its standard error,
-    and the text of the file it wrote, if asked for one."""
-
-    status: int
-    out: str
-    err: str
-    file: str | None = None
+__all__ = ["Answer", "Limits", "Pool", "Runner", "kill_session", "reap"]
 
 
-def run(argv: list[str], output_suffix: str | None = None) -> Answer:
-    """Run ``knotasp ARGV`` here and capture what it says; with ``output_suffix``, the
-    command writes a file of that suffix (``-o``), whose text is returned too."""
-    from ..cli.program import main
-    out, err = io.StringIO(), io.StringIO()
-    path = None
-    if output_suffix:
-        fd, path = tempfile.mkstemp(suffix=output_suffix)
-        os.close(fd)
-        os.unlink(path)
-        argv = [*argv, "-o", path]
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            status = main(list(argv))
-        text = None
-        if path and status == 0 and os.path.exists(path):
-            with open(path, encoding="utf-8") as f:
-                text = f.read()
-        return Answer(status, out.getvalue(), err.getvalue(), text)
-    finally:
-        if path and os.path.exists(path):
-            os.unlink(path)
+@dataclass(frozen=True)
+class Limits:
+    """The bounds of one command: ``seconds`` of work, ``memory`` MB of address space
+    for its worker (0: none)."""
+
+    seconds: float = 30.0
+    memory: int = 2048
 
 
-def _worker_start(parent: int) -> None:
-    """A worker's first imports (the command line, and matplotlib for the drawings),
-    done when it starts rather than at the first request;
-    and a watch on the server, so that the worker ends when the server does, however
-    the server ended."""
-    import threading
-    import time
+def kill_session(pid: int) -> None:
+    """Kill process ``pid`` and every process of its session (it leads one)."""
+    for kill in (lambda: os.killpg(pid, signal.SIGKILL), lambda: os.kill(pid, signal.SIGKILL)):
+        with contextlib.suppress(ProcessLookupError, PermissionError, OSError):
+            kill()
 
-    def watch() -> None:
-        while os.getppid() == parent:
-            time.sleep(1.0)
-        os._exit(0)
 
-    threading.Thread(target=watch, daemon=True).start()
-    from ..cli import program  # noqa: F401
-    try:  # matplotlib's import is the slowest part of a first drawing
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot  # noqa: F401
-    except ImportError:  # without the draw extra, a drawing says so when asked for
-        pass
+async def reap(proc: asyncio.subprocess.Process) -> None:
+    """Wait until a killed process has ended, and let go of its pipes (before the
+    event loop closes)."""
+    with contextlib.suppress(Exception):
+        await asyncio.wait_for(proc.wait(), 5.0)
+    transport = getattr(proc, "_transport", None)
+    if transport is not None:
+        transport.close()
+
+
+class _Worker:
+    """One worker process, in a session of its own."""
+
+    def __init__(self, proc: asyncio.subprocess.Process):
+        self.proc = proc
+
+    @classmethod
+    async def start(cls, memory: int) -> "_Worker":
+        proc = await asyncio.create_subprocess_exec(
+            sys.executable, "-m", "knotasp.serve.worker", "--server", str(os.getpid()),
+            "--memory", str(memory), stdin=asyncio.subprocess.PIPE,
+            stdout=asyncio.subprocess.PIPE, start_new_session=True,
+            limit=64 * 1024 * 1024)  # one answer is one line: an SVG of megabytes
+        ready = await proc.stdout.readline()
+        if ready.strip() != b"ready":
+            kill_session(proc.pid)
+            raise RuntimeError("a worker did not start")
+        return cls(proc)
+
+    async def ask(self, argv: list[str], suffix: str | None) -> Answer:
+        self.proc.stdin.write((json.dumps({"argv": argv, "suffix": suffix}) + "\n").encode())
+        await self.proc.stdin.drain()
+        line = await self.proc.stdout.readline()
+        if not line:
+            raise EOFError("the worker ended")
+        return Answer(**json.loads(line))
+
+    def kill(self) -> None:
+        kill_session(self.proc.pid)
+
+    async def reap(self) -> None:
+        await reap(self.proc)
+
+
+class Pool:
+    """At most ``size`` workers, started when first needed and kept warm: a command
+    waits for a free one."""
+
+    def __init__(self, size: int, limits: Limits):
+        self.size, self.limits = size, limits
+        #: set by :meth:`stop`: no command starts any more
+        self.stopping = False
+        self._idle: list[_Worker] = []
+        self._all: set[_Worker] = set()
+        self._dying: set[asyncio.Future] = set()
+        self._free = asyncio.Semaphore(size)
+
+    async def __call__(self, argv: list[str], suffix: str | None = None,
+                       gone=None) -> Answer:
+        """``knotasp ARGV`` on a worker of this pool.  ``gone`` is an async callable
+        that says whether the client has gone; the command is stopped then, and past
+        the time limit (an answer with ``limit`` set)."""
+        async with self._free:
+            if self.stopping:
+                return Answer(2, "", "", limit="server-stopping")
+            worker = self._idle.pop() if self._idle else None
+            if worker is None or worker.proc.returncode is not None:
+                worker = await _Worker.start(self.limits.memory)
+                self._all.add(worker)
+            task = asyncio.ensure_future(worker.ask(argv, suffix))
+            loop = asyncio.get_running_loop()
+            deadline = loop.time() + self.limits.seconds
+            answer = None
+            try:
+                while answer is None:
+                    left = deadline - loop.time()
+                    if left <= 0:
+                        answer = Answer(2, "", "", limit="time-limit")
+                        break
+                    done, _ = await asyncio.wait({task}, timeout=min(left, 0.25))
+                    if done:
+                        try:
+                            answer = task.result()
+                        except (EOFError, OSError):  # it ended under the command
+                            answer = Answer(2, "", "", limit="server-stopping"
+                                            if self.stopping else "memory-limit")
+                    elif gone is not None and await gone():
+                        answer = Answer(2, "", "", limit="client-gone")
+            finally:
+                if answer is None or answer.limit is not None:  # stopped, or cancelled
+                    task.cancel()
+                    worker.kill()
+                    self._all.discard(worker)
+                    self._dying.add(asyncio.ensure_future(worker.reap()))
+                else:
+                    self._idle.append(worker)
+            return answer
+
+    def stop(self) -> None:
+        """Stop at once: every worker is killed, so that the commands under way end
+        (their answers say the server is stopping) and none starts."""
+        self.stopping = True
+        self.close()
+
+    def close(self) -> None:
+        for worker in self._all:
+            worker.kill()
+
+    async def aclose(self) -> None:
+        """Kill every worker and wait until they have ended."""
+        self.close()
+        await asyncio.gather(*(w.reap() for w in self._all), *self._dying)
+        self._all.clear()
+        self._idle.clear()
+        self._dying.clear()
 
 
 class Runner:
-    """Commands run in ``workers`` worker processes."""
+    """The server's pools: ``light`` workers for a small state's facts and drawings,
+    ``workers`` for everything else."""
 
-    def __init__(self, workers: int = 2):
-        # spawned, not forked: a forked worker would hold the server's listening socket
-        # open after the server stops, and keep the port taken
-        self.pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_start,
-                                        initargs=(os.getpid(),),
-                                        mp_context=multiprocessing.get_context("spawn"))
+    def __init__(self, workers: int = 2, light: int = 2, limits: Limits = Limits()):
+        self.heavy = Pool(workers, limits)
+        self.light = Pool(light, limits)
 
-    async def __call__(self, argv: list[str], output_suffix: str | None = None) -> Answer:
-        loop = asyncio.get_running_loop()
-        return await loop.run_in_executor(self.pool, run, argv, output_suffix)
+    @property
+    def stopping(self) -> bool:
+        return self.heavy.stopping
 
-    def close(self) -> None:
-        self.pool.shutdown(wait=True, cancel_futures=True)
+    def stop(self) -> None:
+        self.heavy.stop()
+        self.light.stop()
+
+    async def aclose(self) -> None:
+        await self.heavy.aclose()
+        await self.light.aclose()
