@@ -67,7 +67,9 @@ def _state(link) -> State:
 
 #: knots whose polynomials other knots share, knots past the table, and composites
 SAMPLE = ["3_1", "5_1", "6_2", "8_8", "8_16", "9_42", "10_132", "11n_37", "11a_175",
-          "3_1 # 4_1", "3_1 # 3_1", "4_1 # 5_2"]
+          "3_1 # 4_1", "3_1 # 3_1", "4_1 # 5_2",
+          # 13 crossings: Jones polynomials that KnotInfo writes with /t terms
+          "13n_2041", "13a_4305", "12n_242", "13a_1"]
 
 
 @pytest.mark.parametrize("name", SAMPLE)
@@ -165,3 +167,49 @@ def test_a_knot_file_and_a_goal_mean_the_same_by_a_bare_name(cli, tmp_path):
     assert all(identify(s).knot == "3_1 right" for s in openings("3_1"))
     r = cli("solve", "straight", "--goal-knot", "4_1 left", "-q")
     assert r.code == 2 and "amphichiral" in r.err
+
+
+def test_knotinfo_s_polynomials_with_negative_powers_written_as_division():
+    from knotasp.model.invariants import parse_laurent
+    assert parse_laurent("9 + 2/t^2 - 5/t - 12*t") == {-2: 2, -1: -5, 0: 9, 1: -12}
+    assert parse_laurent("t^(-2)-t^(-1)+ 1-t+ t^2") == {-2: 1, -1: -1, 0: 1, 1: -1, 2: 1}
+    assert parse_laurent("47 + t^(-8) - 4/t^7") == {0: 47, -8: 1, -7: -4}
+    for bad in ("", "x", "1 +", "t^", "3 4", "~~1", "2/x"):
+        with pytest.raises(ValueError):
+            parse_laurent(bad)
+
+
+def test_the_shipped_tables_are_knotinfo_s_polynomials():
+    """Every knot of both shipped tables has KnotInfo's Jones and Alexander
+    polynomials as read now, and (for a seeded sample) as KnotInfo's text evaluates,
+    read by Python's own parser, at four points."""
+    from fractions import Fraction
+
+    from database_knotinfo import link_list
+
+    from knotasp.model.invariants import alexander_normal, evaluate, evaluate_text, parse_laurent
+    from knotasp.model.knot_names import knotinfo_knots, table
+    theirs = {k["name"]: k for k in link_list()}
+    shipped = [*table()["knots"], *knotinfo_knots()]
+    assert len(shipped) > 12900 and {k["crossings"] for k in shipped} == set(range(14)) - {1, 2}
+    rng = random.Random(13)
+    for k in shipped:
+        ki = theirs[k["name"]]
+        assert k["jones"] == parse_laurent(ki["jones_polynomial"]), k["name"]
+        assert k["alexander"] == alexander_normal(parse_laurent(ki["alexander_polynomial"]))
+        if rng.random() < 0.05 or k["name"] in ("13n_2041", "13a_4305"):
+            for t in (Fraction(2), Fraction(-1, 3)):
+                assert evaluate(k["jones"], t) == evaluate_text(ki["jones_polynomial"], t)
+
+
+def test_the_knots_of_11_to_13_crossings_are_shipped():
+    """The 12,716 knots of 11 to 13 crossings load from their shipped table, without
+    KnotInfo's package (whose tables take seconds to load; bench/identify_bench.py)."""
+    import subprocess
+    import sys
+    code = ("import sys; sys.modules['database_knotinfo'] = None; "
+            "from knotasp.model.knot_names import knotinfo_knots, parse_knot; "
+            "n = len(knotinfo_knots()); parse_knot('13n_2041'); print(n)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert int(out[0]) == 12716

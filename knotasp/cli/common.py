@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -17,6 +18,10 @@ from ..model.planarity import infer_layers
 from ..rules.encoding import Encoding, parse_kinds
 
 
+#: how a whole number and a number of seconds are written
+_NUMBER = {int: r"[+-]?\d{1,12}", float: r"[+-]?(\d{1,12}(\.\d*)?|\.\d+)([eE][+-]?\d{1,3})?"}
+
+
 def number(kind, lo, hi, what: str | None = None):
     """An argparse type: a whole number (``kind=int``) or a finite number of seconds
     (``kind=float``) from ``lo`` to ``hi``; anything else is a usage error (exit 2)
@@ -24,6 +29,10 @@ def number(kind, lo, hi, what: str | None = None):
 
     def parse(text: str):
         try:
+            # ASCII digits only: int() and float() also take other scripts' digits
+            # and underscores (٥, 1_0), which no user means as a number here
+            if not re.fullmatch(_NUMBER[kind], text.strip(), re.ASCII):
+                raise ValueError
             value = kind(text)
         except ValueError:
             raise argparse.ArgumentTypeError(
@@ -131,9 +140,14 @@ def output_path(out: str, option: str, suffixes=PICTURES) -> str:
 
 
 def read_plan_file(path: str) -> str:
-    """A plan file's text (a missing or unreadable file is bad input)."""
+    """A plan file's text (a missing or unreadable file is bad input, and so is a pipe
+    or device, which would wait for a writer)."""
+    p = Path(path)
+    if p.exists() and not p.is_file() and not p.is_dir():
+        raise KnotaspInputError("cannot read the plan: not a regular file (a pipe or "
+                                "device)", kind="bad-plan", source=path)
     try:
-        return Path(path).read_text(encoding="utf-8")
+        return p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise KnotaspInputError("no such plan file", kind="missing-file",
                                 source=path) from None

@@ -57,6 +57,9 @@ def cmd_draw(args) -> int:
     as_json = args.format == "json" or (args.output or "").lower().endswith(".json")
     if args.output:
         output_path(args.output, "-o", (".json",) if as_json else PICTURES)
+    elif not as_json and sys.stdout.isatty():
+        raise KnotaspInputError("draw writes a picture: give -o OUT.svg, .png or .pdf (or "
+                                "redirect standard output to a file for SVG)", kind="usage")
     state, fixed = _drawn_state(args)
     names = state.renumbered().segments()
     for g in args.grasp or ():

@@ -37,7 +37,12 @@ class _Version(argparse.Action):
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, with usage errors as JSON too when the command line asks for JSON."""
+    """argparse, with usage errors as JSON too when the command line asks for JSON, and
+    no abbreviated options: ``--state`` is never read as ``--state-limit``."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message):
         argv = sys.argv[1:] if _ARGV is None else _ARGV
@@ -92,7 +97,11 @@ def _quiet_stdout() -> None:
 
 def main(argv: list[str] | None = None, extra=()) -> int:
     global _ARGV
-    parser = build_parser(extra)
+    try:
+        parser = build_parser(extra)
+    except KeyboardInterrupt:  # a Ctrl-C while the commands' parsers are made
+        print("knotasp: interrupted", file=sys.stderr)
+        return 130
     _ARGV = argv
     args = _parse(parser, argv)
     as_json = getattr(args, "format", "text") == "json"

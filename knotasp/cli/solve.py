@@ -26,7 +26,13 @@ def add_solve(sub) -> None:
                                     "proven by breadth-first search over the states "
                                     "the rules in encodings/ give (or clingo's horizon "
                                     "search), the ranking by clingo's optimization.  Exit status 1 when there is no plan.")
-    sp.add_argument("file", help="knot file, or the name of a bundled knot")
+    sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
+    sp.add_argument("--state", metavar="NOTATION",
+                    help="plan from this state instead of a knot file's (no end fixed or "
+                         "grasped), e.g. 'E_l-C1+a-C1+b-E_r'")
+    sp.add_argument("--goal", metavar="NOTATION",
+                    help="plan to this state instead of the file's goal (with --state: "
+                         "default the straight rope, E_l-E_r)")
     add_ops_options(sp, "all")
     _add_limits(sp)
     sp.add_argument("--goal-knot", metavar="KNOT",
@@ -89,10 +95,29 @@ def encodings_used(enc: Encoding) -> dict:
             "files": [name for name, _, _ in enc.files(plan=True, grasps=True)]}
 
 
+def _task(args):
+    """The task of a knot file, or of ``--state`` (one of them), its goal replaced by
+    ``--goal`` if given."""
+    import yaml
+
+    from ..model.knotfile import loads
+    if (args.file is None) == (args.state is None):
+        raise KnotaspInputError("solve takes a knot FILE or --state NOTATION (one of them)",
+                                kind="usage")
+    if args.state is not None:
+        doc = {"name": "state", "initial": args.state, "goal": args.goal or "E_l-E_r"}
+        return loads(yaml.safe_dump(doc), source="--state")
+    task = load(args.file)
+    if args.goal is None:
+        return task
+    from ..model.notation import parse
+    return replace(task, goal=parse(args.goal, source="--goal"), goal_knot=None, goals=[])
+
+
 def cmd_solve(args) -> int:
     if args.draw:
         output_path(args.draw, "--draw")
-    task = load(args.file)
+    task = _task(args)
     _check_bounds(args, task)
     enc = encoding(args)
     limits = Limits(args.max_steps, args.max_crossings,

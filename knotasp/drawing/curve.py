@@ -62,7 +62,7 @@ def read_points(path, fmt: str | None = None):
         import io
         import sys
         if fmt == "npy":
-            return _npy(np, io.BytesIO(sys.stdin.buffer.read()), "<stdin>")
+            return _npy(np, sys.stdin.buffer.read(), "<stdin>")
         text = sys.stdin.read()
         fmt = fmt or ("json" if text.lstrip()[:1] in ("[", "{") else "csv")
         return _parse_text(np, text, fmt, "<stdin>")
@@ -73,9 +73,12 @@ def read_points(path, fmt: str | None = None):
         raise KnotaspInputError(f"unknown points format of {path.name}: expected .csv, "
                                 ".json or .npy (or --points-format)", kind="usage",
                                 source=src)
+    if path.exists() and not path.is_file():  # a pipe would wait for a writer
+        raise KnotaspInputError("not a regular file (a directory, pipe or device): give a "
+                                "points file", kind="missing-file", source=src)
     try:
         if fmt == "npy":
-            return _npy(np, path, src)
+            return _npy(np, path.read_bytes(), src)
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise KnotaspInputError(f"no such file: {path}", kind="missing-file",
@@ -86,10 +89,26 @@ def read_points(path, fmt: str | None = None):
     return _parse_text(np, text, fmt, src)
 
 
-def _npy(np, f, src):
+def _npy(np, data: bytes, src):
+    """The array of a ``.npy`` file's bytes: its header read first, and the array only
+    if the file holds as many values as the header claims (a header of 128 bytes can
+    claim terabytes)."""
+    import io
+    import tokenize
+    from math import prod
+    f = io.BytesIO(data)
     try:
+        version = np.lib.format.read_magic(f)
+        read = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                else np.lib.format.read_array_header_2_0)
+        shape, _, dtype = read(f)
+        if prod(shape) * dtype.itemsize > len(data) - f.tell():
+            raise ValueError(f"its header claims shape {shape} of {dtype}, more than the "
+                             f"{len(data)} bytes of the file hold")
+        f.seek(0)
         a = np.load(f, allow_pickle=False)
-    except (ValueError, EOFError, OSError) as e:
+    except (ValueError, EOFError, OSError, SyntaxError, TypeError, tokenize.TokenError,
+            MemoryError) as e:
         raise _bad(f"not a NumPy array file: {e}", src) from None
     if a.ndim != 2 or a.shape[1] != 3:
         raise _bad(f"expected an array of shape (N, 3), got {a.shape}", src)

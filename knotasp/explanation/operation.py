@@ -63,7 +63,7 @@ def parse_name(text: str) -> tuple[str, tuple[str, ...]]:
         if not a:
             raise KnotaspInputError(f"cannot read the operation '{text}': an empty argument",
                                     kind="usage", token=text)
-        out.append(a[1:] if re.fullmatch(r"[Cc]\d+", a) else a)
+        out.append(a[1:] if re.fullmatch(r"[Cc]\d+", a, re.ASCII) else a)
     return m.group(1).lower(), tuple(out)
 
 

@@ -47,7 +47,7 @@ when the code is planar, which is checked.
 
 from __future__ import annotations
 
-import ast
+import json
 import re
 
 from .. import limits
@@ -129,13 +129,35 @@ def to_twisted(state: State) -> str:
                           for row in twisted_array(state)) + "]"
 
 
+def integer_lists(text: str):
+    """Lists (or tuples) of whole numbers nested at most two deep, such as
+    ``[(1,5,2,4), (3,1,4,6)]`` or ``[[0,1],[1,0]]``, read as lists; a ValueError for
+    anything else.  Not Python's ``literal_eval``, which outside text can make take
+    gigabytes (``'~' * 50000 + '1'``) or recurse past the stack."""
+    if not re.fullmatch(r"[\[\]()\d\s,+-]*", text, re.ASCII):
+        raise ValueError("only brackets, commas and whole numbers")
+    depth = deepest = 0
+    for ch in text:
+        if ch in "[(":
+            depth += 1
+            deepest = max(deepest, depth)
+            if depth > 2:
+                raise ValueError("nested more than two deep")
+        elif ch in "])":
+            depth -= 1
+    compact = text.replace("(", "[").replace(")", "]")
+    compact = re.sub(r"(?<![\d])\+", "", compact)  # +3 is 3
+    compact = re.sub(r",\s*\]", "]", compact)  # a trailing comma, as Python allows
+    return json.loads(compact)
+
+
 def from_twisted(text: str) -> State:
     text = text.strip()
     example = "[[0,1],[1,0],[1,-1],[-1,-1]]"
     try:
-        rows = ast.literal_eval(text) if text else None
+        rows = integer_lists(text) if text else None
         rows = [list(r) for r in rows]
-    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+    except (ValueError, TypeError):
         raise _bad(f"expected TWISTED's 4 x 2n array as a nested list, such as {example}",
                    text[:40]) from None
     if len(rows) != 4:
@@ -242,7 +264,7 @@ def from_pd(text: str, cut: int | None = None) -> State:
             if not tuples:
                 raise ValueError
         else:
-            tuples = [tuple(t) for t in ast.literal_eval(text)]
+            tuples = [tuple(t) for t in integer_lists(text)]
     except (ValueError, SyntaxError, TypeError):
         raise _bad("expected a PD code such as X[1,5,2,4] X[3,1,4,6] X[5,3,6,2] or "
                    "[(1,5,2,4), ...]", text[:40]) from None

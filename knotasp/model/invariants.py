@@ -22,6 +22,8 @@ elimination over the integer polynomials: n^3 products, for any n).
 
 from __future__ import annotations
 
+import re
+
 from itertools import product
 
 from .formats import closed, pd_tuples
@@ -223,23 +225,74 @@ def alexander_normal(p: Poly) -> Poly:
     return {e - shift: sign * c for e, c in p.items()}
 
 
+#: one term of a Laurent polynomial as KnotInfo writes them: a sign, a coefficient,
+#: and a power of t written ``t``, ``t^3``, ``t^(-2)``, ``*t^2`` or ``/t^7`` (a
+#: negative power): ``- 4/t^7``, ``+ 37*t``, ``t^(-8)``, ``47``
+_TERM = re.compile(r"\s*([+-])?\s*(\d+)?\s*(?:([*/])?\s*(t)(?:\s*\^\s*(?:\(\s*(-?\d+)\s*\)"
+                   r"|(-?\d+)))?)?\s*")
+
+
 def parse_laurent(text: str) -> Poly:
-    """KnotInfo's writing of a Laurent polynomial in t, e.g. ``t^(-2)-t^(-1)+ 1-t+ t^2``
-    (its Jones and Alexander polynomials), as ``{exponent: coefficient}``."""
-    import re
+    """KnotInfo's writing of a Laurent polynomial in t, as ``{exponent: coefficient}``:
+    every form its tables use (``t^(-2)-t^(-1)+ 1-t+ t^2``, ``2*t^3``, and the
+    13-crossing knots' ``9 + 2/t^2 - 5/t - 12*t``).  A ValueError for text that is not
+    such a polynomial: every character is read, none skipped."""
     out: dict = {}
-    for sign, coef, power in re.findall(r"([+-]?)\s*(\d*)\*?(t(?:\^\(?-?\d+\)?)?)?",
-                                        text.replace(" ", "")):
-        if not coef and not power:
-            continue
+    pos, n = 0, len(text)
+    if not text.strip():
+        raise ValueError("an empty polynomial")
+    while pos < n:
+        m = _TERM.match(text, pos)
+        sign, coef, op, t, e1, e2 = m.groups()
+        if m.end() == pos or (coef is None and t is None) or (op == "/" and coef is None) \
+                or (op == "*" and coef is None) or (pos > 0 and sign is None):
+            raise ValueError(f"not a Laurent polynomial in t at column {pos + 1}: "
+                             f"{text[pos:pos + 20]!r}")
         c = int(coef) if coef else 1
-        if power:
-            m = re.fullmatch(r"t(?:\^\(?(-?\d+)\)?)?", power)
-            e = int(m.group(1)) if m.group(1) else 1
-        else:
-            e = 0
+        e = (int(e1 or e2) if (e1 or e2) else 1) if t else 0
+        if op == "/":
+            e = -e
         out[e] = out.get(e, 0) + (-c if sign == "-" else c)
+        pos = m.end()
     return {e: c for e, c in out.items() if c}
+
+
+def evaluate_text(text: str, t) -> "Fraction":
+    """The value at ``t`` of a polynomial written as arithmetic in ``t`` (``+ - * /``,
+    ``^`` for powers, whole numbers): read independently of :func:`parse_laurent`, by
+    Python's own parser with only those operations allowed, so that the two can be
+    checked against each other."""
+    import ast
+    from fractions import Fraction
+    tree = ast.parse(text.replace("^", "**").strip(), mode="eval")
+    ops = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
+           ast.Mult: lambda a, b: a * b, ast.Div: lambda a, b: a / b,
+           ast.Pow: lambda a, b: a ** b}
+
+    def value(node):
+        if isinstance(node, ast.Expression):
+            return value(node.body)
+        if isinstance(node, ast.BinOp) and type(node.op) in ops:
+            right = value(node.right)
+            if isinstance(node.op, ast.Pow) and (right.denominator != 1 or abs(right) > 99):
+                raise ValueError("a power of t is a small whole number")
+            return ops[type(node.op)](value(node.left), right)
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            v = value(node.operand)
+            return -v if isinstance(node.op, ast.USub) else v
+        if isinstance(node, ast.Constant) and type(node.value) is int:
+            return Fraction(node.value)
+        if isinstance(node, ast.Name) and node.id == "t":
+            return Fraction(t)
+        raise ValueError(f"not a polynomial in t: {ast.dump(node)[:40]}")
+
+    return value(tree)
+
+
+def evaluate(poly: Poly, t) -> "Fraction":
+    """The value of ``{exponent: coefficient}`` at ``t``."""
+    from fractions import Fraction
+    return sum((c * Fraction(t) ** e for e, c in poly.items()), Fraction(0))
 
 
 #: the most crossings of a closure whose Jones polynomial is compared (2^n states)

@@ -14,8 +14,8 @@ summands by ``#``: ``3_1 left # 3_1 right``.
 The closure is first simplified (spherogram, where installed), and a knot whose
 crossing number exceeds the crossings of a diagram of it cannot be it: candidates are
 the prime knots and their connected sums of at most that many crossings, all listed
-together (KnotInfo's own tables add the prime knots of 11 to 13 crossings where the
-database-knotinfo package is installed).  The two polynomials do not tell every knot apart (nor every chiral
+together (a second shipped table, knots-11-13.json.gz, adds the prime knots of 11 to
+13 crossings).  The two polynomials do not tell every knot apart (nor every chiral
 knot from its mirror image): when several names fit, all are given and none is
 chosen; when the diagram has more crossings than the table covers, a knot beyond the
 table may share them, and no name is chosen either.
@@ -57,36 +57,28 @@ def table() -> dict:
     return data
 
 
-#: the most crossings of the knots read from KnotInfo's own tables, where the
-#: database-knotinfo package (the tables extra) is installed
+#: the most crossings of the knots of the second shipped table
+#: (knotasp/model/data/knots-11-13.json.gz, made from KnotInfo's own tables)
 KNOTINFO_CROSSINGS = 13
 
 
 @lru_cache(maxsize=1)
 def knotinfo_knots() -> list[dict]:
-    """The prime knots past the shipped table, of up to :data:`KNOTINFO_CROSSINGS`
-    crossings, from the database-knotinfo package, as table entries; none when the
-    package is not installed."""
-    try:
-        import database_knotinfo
-    except ImportError:
-        return []
-    top = table()["max_crossings"]
-    out = []
-    for k in database_knotinfo.link_list():
-        n = k.get("crossing_number", "")
-        if not n.isdigit() or not top < int(n) <= KNOTINFO_CROSSINGS or not k.get("pd_notation"):
-            continue
-        out.append({"name": k["name"], "crossings": int(n),
-                    "amphicheiral": "amphicheiral" in k.get("symmetry_type", ""),
-                    "pd": k["pd_notation"], "jones": parse_laurent(k["jones_polynomial"]),
-                    "alexander": alexander_normal(parse_laurent(k["alexander_polynomial"]))})
-    return out
+    """The prime knots past the first table, of up to :data:`KNOTINFO_CROSSINGS`
+    crossings, as table entries: the second shipped table, compressed (it loads in a
+    tenth of a second)."""
+    import gzip
+    from importlib import resources
+    raw = resources.files("knotasp.model.data").joinpath("knots-11-13.json.gz").read_bytes()
+    data = json.loads(gzip.decompress(raw))
+    for k in data["knots"]:
+        k["jones"] = {int(e): c for e, c in k["jones"].items()}
+        k["alexander"] = {int(e): c for e, c in k["alexander"].items()}
+    return data["knots"]
 
 
 def known_crossings() -> int:
-    """The most crossings of the knots knotasp can name: the shipped table's, or
-    KnotInfo's own tables' where the package is installed."""
+    """The most crossings of the knots knotasp can name: the second shipped table's."""
     return KNOTINFO_CROSSINGS if knotinfo_knots() else table()["max_crossings"]
 
 

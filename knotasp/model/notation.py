@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import re
 
+from .. import limits
 from ..errors import KnotaspInputError
 from .planarity import infer_layers
 from .state import Passage, State
 
-_TOKEN = re.compile(r"E_l|E_r|C(\d+)([+-])?([ab])?(?=[-\s]|$)")
+_TOKEN = re.compile(r"E_l|E_r|C(\d+)([+-])?([ab])?(?=[-\s]|$)", re.ASCII)
 _SEP = re.compile(r"[\s-]+")
 
 
@@ -44,6 +45,9 @@ def tokenize(text: str, *, source: str | None = None, line: int | None = None) -
                        f"or a crossing such as C1+a (C, number, type + or -, optional layer a/b)",
                        tok, source, line)
         tok = m.group(0)
+        if m.group(1) and len(m.group(1)) > limits.NUMBER_DIGITS:
+            raise _bad(f"'{tok[:12]}...' (column {i + 1}): a crossing number has at most "
+                       f"{limits.NUMBER_DIGITS} digits", tok[:20], source, line)
         if tok.startswith("C") and m.group(2) is None:
             raise _bad(f"'{tok}' (column {i + 1}) has no crossing type: expected {tok}+ or {tok}-",
                        tok, source, line)

@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import re
 
+from .. import limits
 from ..errors import KnotaspInputError
 
 _NAME = re.compile(r"^([A-Za-z][A-Za-z0-9_]*)(?:\((.*)\))?$")
-_CROSSING = re.compile(r"[Cc](\d+)")
+_CROSSING = re.compile(r"[Cc](\d+)", re.ASCII)
 
 
 def op_key(text: str, source: str | None = None) -> str:
@@ -39,11 +40,16 @@ def op_key(text: str, source: str | None = None) -> str:
         if not a:
             raise KnotaspInputError(f"cannot read the operation {text!r}: an empty argument",
                                     kind="bad-operation", source=source, token=str(text))
-        if a.isdigit():
+        if a.isascii() and a.isdigit():
             raise KnotaspInputError(f"cannot read the operation {text!r}: a crossing is "
                                     f"written C{a}, not {a}", kind="bad-operation",
                                     source=source, token=str(text))
         c = _CROSSING.fullmatch(a)
+        if c and len(c.group(1)) > limits.NUMBER_DIGITS:
+            raise KnotaspInputError(f"cannot read the operation {str(text)[:40]!r}...: the "
+                                    f"crossing number has more than {limits.NUMBER_DIGITS} "
+                                    "digits", kind="bad-operation", source=source,
+                                    token=a[:20])
         out.append(f"C{int(c.group(1))}" if c else a.upper())
     return f"{functor}({','.join(out)})"
 

@@ -10,6 +10,7 @@ naming the file and line, with clingo's own words (exit status 2 in the CLI).
 
 from __future__ import annotations
 
+import contextlib
 import re
 import time
 from pathlib import Path
@@ -41,6 +42,10 @@ def add_files(ctl: clingo.Control, files) -> None:
     for name, text, path in files:
         if path is not None:
             check_includes(Path(path))
+            with contextlib.suppress(OSError, UnicodeDecodeError):
+                text = Path(path).read_text(encoding="utf-8")
+        if text is not None:
+            check_ascii(text, str(path) if path is not None else name)
         try:
             if path is not None:
                 ctl.load(str(path))
@@ -53,13 +58,39 @@ def add_files(ctl: clingo.Control, files) -> None:
             raise encoding_error(ctl, name, "cannot parse") from None
 
 
+#: what clingo reads besides ASCII: comments and strings
+_COMMENT_OR_STRING = re.compile(r'%\*.*?\*%|%[^\n]*|"(?:[^"\\\n]|\\.)*"', re.S)
+
+
+def check_ascii(text: str, source: str) -> None:
+    """Rule text is ASCII outside its comments and strings, as clingo reads it: a
+    letter such as ``é`` in a rule would make clingo cut it in half in its message
+    (and fail in its own message handler), so it is refused here, with its line."""
+    code = _COMMENT_OR_STRING.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)
+    bad = re.search(r"[^\x00-\x7f]", code)
+    if bad:
+        line = code[:bad.start()].count("\n") + 1
+        column = bad.start() - (code.rfind("\n", 0, bad.start()) + 1) + 1
+        raise KnotaspInputError(f"{bad.group()!r} (column {column}) is not ASCII: clingo "
+                                "reads names, numbers and operators in ASCII only (other "
+                                "letters may stand in comments and strings)",
+                                kind="bad-encoding", source=source, line=line,
+                                token=bad.group())
+
+
 _INCLUDE = re.compile(r'^\s*#include\s*"([^"]*)"\s*\.', re.M)
 
 
-def check_includes(path: Path, depth: int = 0) -> None:
+def check_includes(path: Path, depth: int = 0, seen: set | None = None) -> None:
     """Every ``#include "F".`` of a rule file (and of the files it includes) names a
     regular file: a device or a pipe (``/dev/stdin``) would make clingo wait for
-    input, a directory or a missing file is an error with the line."""
+    input, a directory or a missing file is an error with the line.  Each file is read
+    once (``seen``): a file that includes itself twice is not read 2^20 times."""
+    seen = set() if seen is None else seen
+    key = path.resolve()
+    if key in seen:
+        return
+    seen.add(key)
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
@@ -76,7 +107,7 @@ def check_includes(path: Path, depth: int = 0) -> None:
                                     "device, pipe or directory); include a rule file",
                                     kind="bad-encoding", source=str(path), line=line)
         if target.is_file() and depth < 20:
-            check_includes(target, depth + 1)
+            check_includes(target, depth + 1, seen)
 
 
 class _Grounder:
