@@ -16,7 +16,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "knotasp"
 #: the floors, lowest first, as docs/architecture.md draws them; a module of a floor may
 #: import its own floor's modules and any floor below
 FLOORS = [
-    {"errors", "limits", "words", "output", "resources"},   # the ground floor
+    {"errors", "limits", "words", "output", "resources", "lifetime"},   # the ground floor
     {"model"}, {"drawing"}, {"rules"}, {"manipulation"}, {"sim"}, {"search"}, {"check"},
     {"explanation"}, {"cli"}, {"serve"},
     {"__init__", "__main__", "launch"},                      # the API and the program

@@ -22,6 +22,11 @@ from ..rules.encoding import Encoding, parse_kinds
 _NUMBER = {int: r"[+-]?\d{1,12}", float: r"[+-]?(\d{1,12}(\.\d*)?|\.\d+)([eE][+-]?\d{1,3})?"}
 
 
+#: what float() reads that is not a finite number, refused as such below
+_NOT_FINITE = ("nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "+infinity",
+               "-infinity")
+
+
 def number(kind, lo, hi, what: str | None = None):
     """An argparse type: a whole number (``kind=int``) or a finite number of seconds
     (``kind=float``) from ``lo`` to ``hi``; anything else is a usage error (exit 2)
@@ -31,7 +36,8 @@ def number(kind, lo, hi, what: str | None = None):
         try:
             # ASCII digits only: int() and float() also take other scripts' digits
             # and underscores (٥, 1_0), which no user means as a number here
-            if not re.fullmatch(_NUMBER[kind], text.strip(), re.ASCII):
+            if not re.fullmatch(_NUMBER[kind], text.strip(), re.ASCII) and \
+                    not (kind is float and text.strip().lower() in _NOT_FINITE):
                 raise ValueError
             value = kind(text)
         except ValueError:

@@ -135,7 +135,7 @@ def integer_lists(text: str):
     anything else.  Not Python's ``literal_eval``, which outside text can make take
     gigabytes (``'~' * 50000 + '1'``) or recurse past the stack."""
     if not re.fullmatch(r"[\[\]()\d\s,+-]*", text, re.ASCII):
-        raise ValueError("only brackets, commas and whole numbers")
+        raise ValueError("only brackets, commas and whole numbers may stand in it")
     depth = deepest = 0
     for ch in text:
         if ch in "[(":
@@ -157,9 +157,10 @@ def from_twisted(text: str) -> State:
     try:
         rows = integer_lists(text) if text else None
         rows = [list(r) for r in rows]
-    except (ValueError, TypeError):
-        raise _bad(f"expected TWISTED's 4 x 2n array as a nested list, such as {example}",
-                   text[:40]) from None
+    except (ValueError, TypeError) as e:
+        why = f" ({e})" if isinstance(e, ValueError) and "whole numbers" in str(e) else ""
+        raise _bad(f"expected TWISTED's 4 x 2n array as a nested list, such as {example}"
+                   f"{why}", text[:40]) from None
     if len(rows) != 4:
         raise _bad(f"a TWISTED array has 4 rows ({', '.join(TWISTED_ROWS)}), not "
                    f"{len(rows)}", text[:40])
