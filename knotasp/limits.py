@@ -14,6 +14,9 @@ MAX_STEPS = 1000
 #: the largest crossing bound (--max-crossings): far above any state whose network
 #: can be searched, and far below clingo's 32-bit integers
 MAX_CROSSINGS = 1000
+#: the most crossings of a state read (notation, a code, a knot file): the largest
+#: crossing bound, and about 3 s for ``show`` (a state of 100,000 kinks took minutes)
+STATE_CROSSINGS = MAX_CROSSINGS
 #: the most manipulators (--manipulators): more than a state of MAX_CROSSINGS
 #: crossings has segments, so any larger number means "no limit"
 MAX_MANIPULATORS = 2 * MAX_CROSSINGS + 1

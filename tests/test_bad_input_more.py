@@ -94,3 +94,63 @@ def test_options_are_never_abbreviated_and_solve_takes_a_state(cli):
     assert r.code == 0 and "3 -> 1 crossings" in r.out
     _one_line_exit_2(cli("solve"), "knot FILE or --state")
     _one_line_exit_2(cli("solve", "kink", "--state", KINKS), "one of them")
+
+
+@pytest.mark.parametrize("region", [5, [[1, 2, 3]], [{"role": 1, "segment": "x"}], "tail"])
+def test_a_plan_file_whose_step_is_of_the_wrong_shape(cli, tmp_path, region):
+    import json
+    r = cli("solve", "overhand", "--format", "json")
+    doc = json.loads(r.out)
+    doc["plans"][0]["steps"][0]["region"] = region
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps(doc))
+    _one_line_exit_2(cli("draw-plan", "overhand", plan, "-o", tmp_path / "x.svg"),
+                     "plan.json", '"region"')
+    assert not (tmp_path / "x.svg").exists()
+
+
+LABEL_OF_NO_CROSSING = """#program step(t).
+op(t,xx(K),"X",crossing) :- seg(t,K), K = 0.
+ins(t,xx(K),K,1,new(1),a)  :- op(t,xx(K),"X",crossing).
+ins(t,xx(K),K,2,new(1),b) :- op(t,xx(K),"X",crossing).
+new_sign(t,xx(K),new(1),"+") :- op(t,xx(K),"X",crossing).
+#program name(t).
+label(t,xx(K),xx(new(2))) :- op(t,xx(K),"X",crossing).
+"""
+
+
+def test_an_extension_label_of_a_crossing_it_does_not_insert(cli, tmp_path):
+    f = tmp_path / "label.lp"
+    f.write_text(LABEL_OF_NO_CROSSING)
+    _one_line_exit_2(cli("network", "straight", "--ops", "crossing", "--encoding", f,
+                         "--depth", "1"), "names the new crossing new(2)")
+    _one_line_exit_2(cli("solve", "--state", "E_l-E_r", "--goal", KINKS, "--encoding", f),
+                     "names the new crossing new(2)")
+
+
+def test_a_state_past_the_crossing_limit_is_refused_at_once(cli, tmp_path):
+    from knotasp import limits
+    n = limits.STATE_CROSSINGS + 1
+    kinks = "E_l-" + "".join(f"C{i}+a-C{i}+b-" for i in range(1, n + 1)) + "E_r"
+    _one_line_exit_2(cli("show", "--state", kinks), f"at most {limits.STATE_CROSSINGS}")
+    f = tmp_path / "many.yaml"
+    f.write_text(f"initial: {kinks}\ngoal: E_l-E_r\n")
+    _one_line_exit_2(cli("show", f), "many.yaml", "crossings")
+    gauss = ",".join(f"{i}+c,{i}-c" for i in range(1, n + 1))
+    _one_line_exit_2(cli("show", "--code", "ext-gauss", gauss), "crossings")
+
+
+def test_a_large_crossing_network_is_announced(cli):
+    r = cli("network", "overhand", "--ops", "crossing", "--max-crossings", "4")
+    assert r.code == 0 and "warning" not in r.err
+    import subprocess
+    import sys
+    proc = subprocess.Popen([sys.executable, "-m", "knotasp", "network", "overhand", "--ops",
+                             "crossing", "--max-crossings", "99", "-q"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        first = proc.stderr.readline()  # said before the work starts
+    finally:
+        proc.kill()
+        proc.wait()
+    assert first.startswith("knotasp: warning: crossing operations from 3 crossings up to 99")

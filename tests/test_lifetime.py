@@ -94,7 +94,8 @@ def test_the_pool_ends_with_a_killed_search(sig):
     assert ended_within(started, 5.0) == set()
     if sig == signal.SIGINT:
         assert proc.returncode == 130
-        assert "Traceback" not in proc.stderr.read().decode()
+        # nothing but the one line: no traceback, no leaked semaphores
+        assert proc.stderr.read().decode().strip() == "knotasp: interrupted"
 
 
 def test_a_terminal_ctrl_c_ends_the_search_and_its_pool_without_a_traceback():

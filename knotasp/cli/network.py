@@ -51,6 +51,7 @@ def cmd_network(args) -> int:
         raise KnotaspInputError(f"--max-crossings {args.max_crossings} is below the "
                                 f"{count(start.n, 'crossing')} of the {args.start} state", kind="usage")
     enc = encoding(args)
+    _warn_of_size(start.n, enc, args)
     with executor(args.executor, args.jobs) as ex:
         g = network(start, enc, fixed=fixed, max_crossings=args.max_crossings,
                     depth=args.depth, executor=ex, progress=progress.reporter(
@@ -68,6 +69,30 @@ def cmd_network(args) -> int:
     else:
         write_text(g, sys.stdout)
     return 0
+
+
+#: crossing networks grow about 25-fold with each crossing allowed (docs/network.md):
+#: past this many crossings above the start's, the command warns before it starts
+WARN_CROSSINGS_ABOVE = 4
+#: a start of this many crossings has thousands of crossing operations
+WARN_START_CROSSINGS = 30
+
+
+def _warn_of_size(n: int, enc, args) -> None:
+    """Say at the start when a network is likely to take minutes and gigabytes."""
+    if "crossing" not in enc.kinds:
+        return
+    if args.max_crossings is not None and args.max_crossings - n >= WARN_CROSSINGS_ABOVE \
+            and args.depth is None:
+        print(f"knotasp: warning: crossing operations from {count(n, 'crossing')} up to "
+              f"{args.max_crossings}: such a network grows about 25-fold with each crossing "
+              "allowed (the overhand's: 39 states at 4, 1,097 at 5, 27,309 at 6), so this "
+              "may take hours and gigabytes; --depth K bounds it, Ctrl-C stops it",
+              file=sys.stderr)
+    elif n >= WARN_START_CROSSINGS:
+        print(f"knotasp: warning: crossing operations of a state of {count(n, 'crossing')} "
+              "are thousands for each state (every pair of segments on a face): this may "
+              "take minutes and gigabytes; Ctrl-C stops it", file=sys.stderr)
 
 
 def _draw(g, task, args) -> None:

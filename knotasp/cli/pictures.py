@@ -139,10 +139,19 @@ def storyboard(args, task, states, steps, title: str):
     return simulated(run, task.fixed, title=f"{title}, the simulated rope", planned=states)
 
 
+def plan_step(d: dict, source: str):
+    """A plan file's step (bad input, with the file, where it is not one)."""
+    from ..manipulation.plans import Step
+    try:
+        return Step.from_json(d)
+    except ValueError as e:
+        raise KnotaspInputError(f"step {d.get('operation', '?')!s:.40}: {e}", kind="bad-plan",
+                                source=source) from None
+
+
 def cmd_draw_plan(args) -> int:
     from ..check.validate import load_plans
     from ..drawing.picture import save
-    from ..manipulation.plans import Step
     output_path(args.output, "-o")
     task = load(args.file)
     plans = load_plans(read_plan_file(args.plan_file), args.plan_file)  # as check-plan's
@@ -160,7 +169,7 @@ def cmd_draw_plan(args) -> int:
     steps = [{**(st if isinstance(st, dict) else {}), "operation": o}
              for st, o in zip(p.steps or [{}] * len(p.operations), p.operations)]
     if all(isinstance(st, dict) and st.get("grasps") and "region" in st for st in steps):
-        steps = [Step.from_json(st) for st in steps]
+        steps = [plan_step(st, args.plan_file) for st in steps]
     save(storyboard(args, task, states, steps, f"{task.name}, plan {args.plan}"),
          args.output, dpi=args.dpi)
     return 0

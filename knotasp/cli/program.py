@@ -130,5 +130,15 @@ def main(argv: list[str] | None = None, extra=()) -> int:
         print("knotasp: interrupted", file=sys.stderr)
         if argv is None:  # the program itself: end now, without freeing what the
             sys.stderr.flush()  # interrupted work built (a large network takes seconds)
-            os._exit(130)       # or waiting for a grounding left in its thread (control.py)
+            _release_pool_resources()  # or waiting for a grounding left in its thread
+            os._exit(130)              # (control.py)
         return 130
+
+
+def _release_pool_resources() -> None:
+    """Before ending at once: the semaphores of a pool's queues are released, so that
+    multiprocessing's resource tracker does not warn of them as leaked."""
+    util = sys.modules.get("multiprocessing.util")
+    if util is not None:
+        with contextlib.suppress(Exception):
+            util._run_finalizers(0)

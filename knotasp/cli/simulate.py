@@ -10,6 +10,7 @@ from ..words import count
 from . import progress
 from .common import (PLAN_NUMBER, add_format, emit_json, load, number, output_path,
                      read_plan_file)
+from .pictures import plan_step
 
 
 def add_simulate(sub) -> None:
@@ -46,7 +47,6 @@ def add_simulate(sub) -> None:
 def _plan_of(args, task):
     """The states and steps to execute: the plan file's N-th plan, checked against the
     task, or the plan solve finds."""
-    from ..manipulation.plans import Step
     from ..model.notation import parse
     if args.plan_file is None:
         from ..search.planner import solve
@@ -71,7 +71,7 @@ def _plan_of(args, task):
         raise KnotaspInputError(f"the plan is not a plan of {task.name}: {verdict.message}",
                                 kind="bad-plan", source=args.plan_file)
     return ([parse(s, source=args.plan_file) for s in doc.states],
-            [Step.from_json(st) for st in doc.steps])
+            [plan_step(st, args.plan_file) for st in doc.steps])
 
 
 def cmd_simulate(args) -> int:

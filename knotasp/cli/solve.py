@@ -105,9 +105,10 @@ def _task(args):
         raise KnotaspInputError("solve takes a knot FILE or --state NOTATION (one of them)",
                                 kind="usage")
     if args.state is not None:
-        doc = {"name": "state", "initial": args.state, "goal": args.goal or "E_l-E_r"}
-        return loads(yaml.safe_dump(doc), source="--state")
-    task = load(args.file)
+        task = loads(yaml.safe_dump({"name": "state", "initial": args.state,
+                                     "goal": "E_l-E_r"}), source="--state")
+    else:
+        task = load(args.file)
     if args.goal is None:
         return task
     from ..model.notation import parse

@@ -47,9 +47,18 @@ class Grasp:
 
     @classmethod
     def from_json(cls, d: dict) -> "Grasp":
-        """The grasp :meth:`to_json` wrote."""
-        return cls(d["segment"], d.get("motion"), d.get("realizability"),
-                   bool(d.get("new", False)))
+        """The grasp :meth:`to_json` wrote (a ValueError naming the field at fault for
+        anything else)."""
+        if not isinstance(d, dict) or not isinstance(d.get("segment"), str):
+            raise ValueError('a grasp is {"segment": "L_{...}", "motion": ..., '
+                             '"realizability": ...}')
+        motion, value = d.get("motion"), d.get("realizability")
+        if motion is not None and not isinstance(motion, str):
+            raise ValueError(f'a grasp\'s "motion" is text such as "T_c+", not {motion!r}')
+        if value is not None and (isinstance(value, bool)
+                                  or not isinstance(value, (int, float))):
+            raise ValueError(f'a grasp\'s "realizability" is a number, not {value!r}')
+        return cls(d["segment"], motion, value, bool(d.get("new", False)))
 
 
 @dataclass(frozen=True)
@@ -96,11 +105,23 @@ class Step:
 
     @classmethod
     def from_json(cls, d: dict) -> "Step":
-        """The step :meth:`to_json` wrote (``solve --format json``'s steps)."""
-        return cls(d["operation"], d.get("type", ""), d.get("kind", ""),
-                   tuple(d.get("alternatives", ())),
-                   tuple((r["role"], r["segment"]) for r in d.get("region", ())),
-                   tuple(Grasp.from_json(g) for g in d.get("grasps", ())))
+        """The step :meth:`to_json` wrote (``solve --format json``'s steps); a
+        ValueError naming the field at fault for anything else."""
+        def listed(key):
+            v = d.get(key, ())
+            if not isinstance(v, (list, tuple)):
+                raise ValueError(f'a step\'s "{key}" is a list, not {str(v)[:30]}')
+            return v
+        region = listed("region")
+        if any(not isinstance(r, dict) or not isinstance(r.get("role"), str)
+               or not isinstance(r.get("segment"), str) for r in region):
+            raise ValueError('a step\'s "region" lists {"role": ..., "segment": ...} pairs')
+        alternatives = listed("alternatives")
+        if not all(isinstance(a, str) for a in alternatives):
+            raise ValueError('a step\'s "alternatives" are operation names')
+        return cls(d["operation"], str(d.get("type", "")), str(d.get("kind", "")),
+                   tuple(alternatives), tuple((r["role"], r["segment"]) for r in region),
+                   tuple(Grasp.from_json(g) for g in listed("grasps")))
 
 
 @dataclass

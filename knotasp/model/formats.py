@@ -68,6 +68,10 @@ def _bad(message: str, token: str | None = None) -> KnotaspInputError:
 
 def _check(passages: list, fmt: str) -> State:
     """The rope of ``passages`` as a state, renumbered, if it is one."""
+    if len(passages) > 2 * limits.STATE_CROSSINGS:
+        raise KnotaspInputError(f"a code of {len(passages) // 2} crossings: knotasp reads "
+                                f"states of at most {limits.STATE_CROSSINGS} crossings "
+                                "(docs/limits.md)", kind="too-large")
     seen: dict = {}
     for p in passages:
         seen.setdefault(p.crossing, []).append(p)

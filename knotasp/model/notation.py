@@ -65,6 +65,12 @@ def parse_state(text: str, *, source: str | None = None, line: int | None = None
         raise KnotaspInputError(f"a state must be a string of notation such as "
                                 f"'E_l-C1+a-C1+b-E_r', not {type(text).__name__}",
                                 kind="wrong-type", source=source, line=line)
+    passages = len(re.findall(r"C\d", text))
+    if passages > 2 * limits.STATE_CROSSINGS:
+        raise KnotaspInputError(f"a state of about {passages // 2} crossings: knotasp reads "
+                                f"states of at most {limits.STATE_CROSSINGS} crossings "
+                                "(docs/limits.md)", kind="too-large", source=source,
+                                line=line)
     tokens = tokenize(text, source=source, line=line)
     if not tokens or tokens[0] != "E_l":
         raise _bad(f"a state starts with E_l, not '{tokens[0] if tokens else ''}'",

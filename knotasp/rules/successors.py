@@ -161,6 +161,11 @@ def _apply(passages: tuple, e: _Edit, top: int) -> tuple[list, dict]:
         # by_seg[k]: the passages inserted into segment k (after position k), by rank
         by_seg: dict[int, list] = {}
         for k, r, x, layer in e.ins:
+            if x not in e.signs:  # only an extension's rule can leave one out
+                raise KnotaspInputError(
+                    f"an operation inserts the new crossing {x} and gives it no type: "
+                    f"show new_sign(t,O,{x},G) with its ins/6 (docs/extending.md)",
+                    kind="bad-extension", token="new_sign")
             by_seg.setdefault(k, []).append((r, (ids[x], e.signs[x], layer)))
         walk = [p for _, p in sorted(by_seg.get(0, []), key=lambda a: a[0])]
         for i, p in enumerate(ps, start=1):
@@ -222,11 +227,22 @@ def _text_new_name(text: str, new_number: dict[str, int]) -> str:
     args, new = [], []
     for a in text[i + 1:-1].split(","):
         if a.startswith("new("):
-            new.append(new_number[a])
+            new.append(_new_number(a, new_number, text))
         else:
             args.append(f"C{a}" if a.lstrip("-").isdigit() else a)
     args += [f"C{n}" for n in sorted(new)]
     return f"{text[:i].upper()}({','.join(args)})"
+
+
+def _new_number(x: str, new_number: dict[str, int], label: str) -> int:
+    """The number in the target of the new crossing ``x`` that a label names."""
+    if x not in new_number:  # only an extension's label can name one
+        raise KnotaspInputError(
+            f"the label {label} names the new crossing {x}, which its operation does not "
+            f"insert (it inserts {', '.join(sorted(new_number)) or 'none'}): a label/3 "
+            "names the crossings of its operation's ins/6 (docs/extending.md)",
+            kind="bad-extension", token=x)
+    return new_number[x]
 
 
 def _name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
@@ -236,7 +252,7 @@ def _name(sym: clingo.Symbol, new_number: dict[str, int]) -> str:
         if a.type == clingo.SymbolType.Number:
             args.append(f"C{a.number}")
         elif a.type == clingo.SymbolType.Function and a.name == "new":
-            new.append(new_number[str(a)])
+            new.append(_new_number(str(a), new_number, str(sym)))
         else:
             args.append(str(a))
     args += [f"C{n}" for n in sorted(new)]
