@@ -20,10 +20,14 @@ from .errors import KnotaspInputError
 
 def check_writable(path: str, option: str = "-o") -> Path:
     """``path`` as a :class:`Path`, if a file can be written there; else bad input
-    naming the option and what is wrong (no such directory, a directory, no
-    permission)."""
-    p = Path(path)
+    naming the option and what is wrong (no such directory, a directory, a device or
+    pipe, no permission, a directory where no file can be made).  A symbolic link is
+    written through: its target is checked."""
+    p = Path(os.path.realpath(path)) if Path(path).is_symlink() else Path(path)
     parent = p.parent if str(p.parent) else Path(".")
+    if p.exists() and not p.is_file() and not p.is_dir():
+        raise KnotaspInputError(f"{option} {path}: is a device or pipe, expected a file to "
+                                "write", kind="unwritable-output", token=path)
     if p.is_dir():
         raise KnotaspInputError(f"{option} {path}: is a directory, expected a file to write",
                                 kind="unwritable-output", token=path)
@@ -36,6 +40,14 @@ def check_writable(path: str, option: str = "-o") -> Path:
     if p.exists() and not os.access(p, os.W_OK):
         raise KnotaspInputError(f"{option} {path}: the file is not writable",
                                 kind="unwritable-output", token=path)
+    try:  # as atomic_write will: a file made beside it (/proc allows no new file)
+        fd, probe = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part", dir=parent)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as e:
+        raise KnotaspInputError(f"{option} {path}: no file can be written in {parent} "
+                                f"({e.strerror or e})", kind="unwritable-output",
+                                token=path) from None
     return p
 
 
@@ -43,8 +55,9 @@ def check_writable(path: str, option: str = "-o") -> Path:
 def atomic_write(path: str | os.PathLike, binary: bool = False):
     """A file object to write ``path`` with: it is a temporary file beside ``path``,
     renamed to ``path`` when the block ends normally, and removed when it does not.
-    The new file has the permissions a plain ``open`` would give it."""
-    p = Path(path)
+    The new file has the permissions a plain ``open`` would give it.  A symbolic link
+    is written through (its target replaced, the link kept)."""
+    p = Path(os.path.realpath(path)) if Path(path).is_symlink() else Path(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part", dir=p.parent or ".")
     try:
         with os.fdopen(fd, "wb" if binary else "w", **({} if binary else

@@ -154,3 +154,26 @@ def test_a_large_crossing_network_is_announced(cli):
         proc.kill()
         proc.wait()
     assert first.startswith("knotasp: warning: crossing operations from 3 crossings up to 99")
+
+
+def test_an_output_through_a_symlink_keeps_the_link(cli, tmp_path):
+    target = tmp_path / "real.svg"
+    target.write_text("old")
+    link = tmp_path / "link.svg"
+    link.symlink_to(target)
+    assert cli("draw", "kink", "-o", link).code == 0
+    assert link.is_symlink() and target.read_text().startswith("<?xml")
+
+
+def test_a_device_or_a_place_with_no_files_is_no_output(cli, tmp_path):
+    if os.path.exists("/dev/null"):
+        dev = tmp_path / "null.svg"
+        try:
+            os.symlink("/dev/null", dev)
+        except OSError:
+            pytest.skip("no symlinks")
+        _one_line_exit_2(cli("draw", "kink", "-o", dev), "device or pipe")
+        assert os.path.exists("/dev/null") and not os.path.isfile("/dev/null")
+    if os.path.isdir("/proc/self"):
+        _one_line_exit_2(cli("draw", "kink", "-o", "/proc/x.svg"), "/proc/x.svg",
+                         "no file can be written")
