@@ -14,6 +14,8 @@ from hypothesis import strategies as st
 from knotasp import load, loads, parse
 from knotasp.rules.encoding import KINDS, Encoding
 from knotasp.search.networks import network
+
+from conftest import ROOT
 from knotasp.search.planner import plan, solve
 from knotasp.resources import encoding_text
 from knotasp.model.state import Passage, State
@@ -448,3 +450,13 @@ def test_the_ranking_is_the_best_of_every_plan_and_grasp_enumerated(n, seed, fix
     assert paths <= every
     if manipulators is None:  # no limit: every path has some grasp plan
         assert paths == every and models > len(every)
+
+
+def test_a_step_with_no_grasp_data_leaves_the_realizability_unknown(cli):
+    """An extension's operation type without realizability entries: the plan says so,
+    and does not print a realizability of 1 for it."""
+    r = cli("solve", ROOT / "docs" / "examples" / "two-kinks.yaml", "--encoding",
+            ROOT / "docs" / "examples" / "two_loops.lp")
+    assert r.code == 0 and "(no grasp data)" in r.out
+    assert "realizability unknown: operation type I2 has no realizability entries" in r.out
+    assert "realizability = 1" not in r.out

@@ -245,7 +245,7 @@ def test_simulate_without_the_sim_extra_says_how_to_install_it(cli, monkeypatch)
 
 
 def test_a_storyboard_of_the_simulated_rope_from_the_command_line(cli, tmp_path):
-    """draw-plan draws the simulated rope with the sim extra (--rope auto); where the
+    """draw-plan draws the simulated rope with the sim extra (--rope simulated); where the
     rope stops short of the plan, the states it did not reach follow, drawn."""
     two = "E_l-C1+a-C1+b-C2+a-C2+b-E_r"
     task = tmp_path / "two.yaml"
@@ -268,5 +268,6 @@ def test_a_storyboard_of_the_simulated_rope_from_the_command_line(cli, tmp_path)
     assert len(titles) == len(states) == 3
     assert "NOT reached" in titles[1] and "as planned: not simulated" in titles[2]
     out = tmp_path / "sb.png"
-    r = cli("draw-plan", str(task), str(tmp_path / "plan.json"), "-o", str(out), "-q")
+    r = cli("draw-plan", str(task), str(tmp_path / "plan.json"), "-o", str(out), "-q",
+            "--rope", "simulated")
     assert r.code == 0 and out.read_bytes().startswith(b"\x89PNG"), r.err

@@ -1,5 +1,5 @@
 % two_loops.lp -- the tutorial's extension: RO_I2, pulling out two loops that follow
-% each other along the rope, in one operation (docs/tutorial.md, step 8).
+% each other along the rope, in one operation (docs/tutorial.md, "6. Adding an operation type").
 %
 % Precondition: the two passages of crossing C are adjacent (a loop, as for RO_I),
 % and so are those of crossing D, right after them: positions P, P+1 and P+2, P+3.

@@ -108,11 +108,12 @@ def add_draw_plan(sub) -> None:
 
 
 def add_rope_option(sp) -> None:
-    sp.add_argument("--rope", choices=("auto", "simulated", "drawn"), default="auto",
-                    help="what the storyboard shows: the rope as simulated step by step "
-                         "(the sim extra; the plan needs its grasps), or each state drawn "
-                         "as close as it can lie to the one before; auto: simulated when "
-                         "the sim extra is installed and the plan has its grasps")
+    sp.add_argument("--rope", choices=("drawn", "simulated", "auto"), default="drawn",
+                    help="what the storyboard shows: each state drawn as close as it can "
+                         "lie to the one before, with the grasps' arrows (the default), or "
+                         "the rope as simulated step by step (the sim extra; the plan needs "
+                         "its grasps; seconds a step); auto: simulated when the sim extra "
+                         "is installed and the plan has its grasps")
 
 
 def storyboard(args, task, states, steps, title: str):

@@ -98,7 +98,13 @@ def _criteria(result, max_crossings: int | None) -> list[str]:
     if not p.graded and result.grasps_requested:
         lines.append("grasps: no grasp plan found within --rank-time; the plan of "
                      "crossing states is given alone")
-    if p.graded:
+    blind = sorted({st.type for st in p.steps if st.no_grasp_data})
+    if p.graded and blind:
+        lines.append(f"N_c = {p.N_c} and max N_m = {p.N_m} over the steps with grasp data; "
+                     f"realizability unknown: operation type{'s' if len(blind) > 1 else ''} "
+                     f"{', '.join(blind)} {'have' if len(blind) > 1 else 'has'} no "
+                     "realizability entries (docs/criteria.md)")
+    elif p.graded:
         lines.append(f"N_c = {p.N_c}, max N_m = {p.N_m}, realizability = "
                      f"{value(p.realizability)}"
                      + ("" if p.proven else "   (best found within --rank-time, not "
