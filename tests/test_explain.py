@@ -259,3 +259,11 @@ def test_every_operation_that_does_not_apply_gets_a_reason():
         for name in names:
             d = explain_op(s, name)
             assert d["applies"] or d["reasons"], (knot, name)
+
+
+def test_the_plain_reason_comes_first(cli):
+    """RO_IV(C1) on the overhand: its left end is fixed, said before the atoms that
+    are false for other lengths of walk."""
+    r = cli("explain", "overhand", "--op", "RO_IV(C1)")
+    reasons = [ln for ln in r.out.splitlines() if ln.startswith("  - ")]
+    assert reasons[0].startswith("  - fixed(left) holds"), reasons

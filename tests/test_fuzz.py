@@ -63,6 +63,12 @@ def _apply(text: str, edits) -> str:
 @example(("gauss", "O" + "1" * 5000 + "-U1-"))
 @example(("paper", "E_l " + " ".join(f"C{i}+" for i in range(1, 13)) * 2 + " E_r"))
 @example(("paper", "E_l-C99999999999999999999+a-E_r"))
+@example(("paper", "E_l-C" + "9" * 4400 + "+a-C" + "9" * 4400 + "+b-E_r"))
+@example(("paper", "E_l-C\u0665+a-C\u0665+b-E_r"))
+@example(("pd", "~" * 50000 + "1"))
+@example(("pd", "[" * 50000))
+@example(("twisted", "[[0,1],[1,0],[1.5,-1],[1,1]]"))
+@example(("ext-gauss", ",".join(f"{i}+c,{i}-c" for i in range(1, 1100))))
 def test_codes_parse_or_fail_cleanly(case):
     from knotasp.model.formats import from_code, to_code
     fmt, text = case
@@ -142,3 +148,90 @@ def test_broken_npy_files_fail_cleanly(tmp_path, data):
     f.write_bytes(data)
     with pytest.raises(KnotaspInputError):
         read_points(f)
+
+
+# -- the readers of polynomials, plan steps, .npy curves and rule files -------------
+
+@SETTINGS
+@given(st.one_of(_mutated("9 + 2/t^2 - 5/t - 12*t"), _mutated("t^(-2)-t^(-1)+ 1-t+ t^2"),
+                 st.text(max_size=40)))
+@example("~" * 5000 + "1")
+@example("t^" + "9" * 5000)
+def test_laurent_polynomials_read_or_fail_cleanly(text):
+    """parse_laurent reads KnotInfo's polynomials or raises ValueError; what it reads
+    has the value the text has, wherever Python's own parser reads the text too."""
+    from fractions import Fraction
+
+    from knotasp.model.invariants import evaluate, evaluate_text, parse_laurent
+    start = time.perf_counter()
+    try:
+        poly = parse_laurent(text)
+    except ValueError:
+        poly = None
+    assert time.perf_counter() - start < BOUND
+    if poly is not None:
+        try:
+            want = evaluate_text(text, Fraction(3))
+        except (ValueError, SyntaxError, ZeroDivisionError, TypeError, RecursionError,
+                MemoryError, OverflowError):
+            return
+        assert evaluate(poly, Fraction(3)) == want, (text, poly)
+
+
+STEP = {"operation": "RO_IV(C3)", "type": "IV", "kind": "raveling",
+        "region": [{"role": "behind", "segment": "L_{2a,3b}"}],
+        "grasps": [{"segment": "L_{3b,r}", "motion": "T_c-", "realizability": 1}]}
+
+
+@SETTINGS
+@given(st.one_of(_mutated(json.dumps(STEP)), st.text(max_size=60)))
+@example('{"operation": "x", "region": 5}')
+@example('{"operation": "x", "region": [[1, 2, 3]]}')
+@example('{"operation": "x", "grasps": [{"segment": 3}]}')
+def test_plan_steps_read_or_fail_cleanly(text):
+    from knotasp.manipulation.plans import Step
+    try:
+        d = json.loads(text)
+    except (ValueError, RecursionError):
+        return
+    if not isinstance(d, dict) or not isinstance(d.get("operation"), str):
+        return
+    try:
+        Step.from_json(d)
+    except ValueError as e:
+        assert str(e)
+
+
+@SETTINGS
+@given(st.binary(max_size=200))
+@example(b"\x93NUMPY\x01\x00\x36\x00{'descr': '<f8', 'fortran_order': False, 'shape': (3,")
+@example(b"\x93NUMPY\x01\x00\x46\x00{'descr': '<f8', 'fortran_order': False, "
+         b"'shape': (100000000000, 3), }" + b" " * 10 + b"\n")
+def test_npy_curves_read_or_fail_cleanly(data):
+    pytest.importorskip("numpy")
+    from knotasp.drawing.curve import _npy, numpy_module
+    _either(_npy, numpy_module(), b"\x93NUMPY\x01\x00" + data, "curve.npy")
+    _either(_npy, numpy_module(), data, "curve.npy")
+
+
+@SETTINGS
+@given(st.one_of(_mutated('#program step(t).\nop(t,x(K),"X",raveling) :- loop(t,K).\n'),
+                 st.text(max_size=60)))
+@example("p :- \u00e9.\n")
+@example('#include "self.lp".\n')
+def test_rule_files_are_checked_or_fail_cleanly(tmp_path_factory, text):
+    """A rule file's text: its ASCII check and its warnings, or knotasp's own error
+    (clingo's parse errors are left to clingo's message)."""
+    from knotasp.rules.control import check_ascii
+    from knotasp.rules.lint import lint_files
+    f = tmp_path_factory.mktemp("rules") / "x.lp"
+    f.write_text(text, encoding="utf-8")
+    _either(check_ascii, text, str(f))
+    try:
+        check_ascii(text, str(f))
+    except KnotaspInputError:
+        return
+    start = time.perf_counter()
+    for w in lint_files([f]):
+        assert w.line >= 0 and w.message
+    assert time.perf_counter() - start < BOUND

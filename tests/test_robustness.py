@@ -390,7 +390,9 @@ def test_ctrl_c_ends_a_long_grounding_at_once(tmp_path):
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=60)
     took = time.perf_counter() - start
-    assert proc.returncode == 130 and err.strip() == "knotasp: interrupted" and out == ""
+    *warnings, last = err.strip().splitlines()  # big/3 is used by nothing: a warning
+    assert proc.returncode == 130 and last == "knotasp: interrupted" and out == ""
+    assert all(": warning: big/3 is defined but nothing uses it" in w for w in warnings)
     assert took < 10  # far above the milliseconds it takes, far below the grounding
 
 

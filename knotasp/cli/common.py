@@ -92,6 +92,9 @@ def add_ops_options(sp, default: str) -> None:
     sp.add_argument("--encoding", action="append", metavar="FILE.lp",
                     help="load more ASP rules beside the built-in ones (repeatable); an "
                          "operation type defined there is used under its own name")
+    sp.add_argument("--strict", action="store_true",
+                    help="treat the warnings about --encoding files (a predicate nothing "
+                         "defines, a misspelt head, a wrong arity) as errors: exit 2")
 
 
 def add_dpi_option(sp) -> None:
@@ -102,8 +105,18 @@ def add_dpi_option(sp) -> None:
 
 
 def encoding(args) -> Encoding:
-    """The encoding of ``--ops`` and ``--encoding``."""
-    return Encoding(parse_kinds(args.ops), tuple(args.encoding or ()))
+    """The encoding of ``--ops`` and ``--encoding``; the warnings about the
+    ``--encoding`` files are printed (errors with ``--strict``)."""
+    kinds = parse_kinds(args.ops)
+    if args.encoding:
+        from ..rules.lint import lint_files
+        files = [f for f in args.encoding if Path(f).is_file()]
+        for w in lint_files(files):
+            if getattr(args, "strict", False):
+                raise KnotaspInputError(f"{w.message} (--strict)", kind="lint",
+                                        source=w.source, line=w.line)
+            print(f"knotasp: {w}", file=sys.stderr)
+    return Encoding(kinds, tuple(args.encoding or ()))
 
 
 def load(path):

@@ -419,7 +419,10 @@ def _failures(atoms, infos, docs, want, labelled) -> list[dict]:
             continue
         seen.add(key)
         out.append({"fails": fails, "through": _chain(h, f, via, infos)})
-    out.sort(key=lambda r: (len(r["fails"]), len(r["through"]),
+    # the plain reasons first: a fact that holds and stands in the way (fixed(left)),
+    # before an atom that is false for values the state does not have (len(t,1))
+    out.sort(key=lambda r: (not all("holds" in x for x in r["fails"]), len(r["fails"]),
+                            len(r["through"]),
                             [(x["rule"], x["literal"]) for x in r["fails"]]))
     return out
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import gc
 import re
+import sys
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -421,6 +422,10 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
 
 
 
+#: the operation types (with their rule files) already warned of as changing nothing
+_SAID_UNCHANGED: set = set()
+
+
 class _Checker:
     """The checks of an extension's atoms and results (knotasp/rules/extension_check.py),
     for one successors() call: each fault is bad input naming the rule."""
@@ -488,11 +493,21 @@ class _Checker:
                 "ins", f"the new crossing {missing[0]} has no new_sign"), t, e.term)
 
     def result(self, t: int, e: "_Edit", walk) -> None:
-        """After it: the result is a state, and a real rope."""
+        """After it: the result is a state, and a real rope; one that is the state
+        itself is warned of (once an operation type)."""
         why = self.ec.check_result(walk)
         if why is not None:
             self._raise(self.ec.ExtensionFault("ins" if e.ins else "del", why), t, e.term)
         key = walk_key(walk)
+        said = (e.type, tuple(f[0] for f in self.files))
+        if key == walk_key(self.states[t].passages) and said not in _SAID_UNCHANGED:
+            _SAID_UNCHANGED.add(said)
+            functor = str(e.term).split("(")[0]
+            source, line = self.ec.locate(self.files, "op", functor)
+            where = f"{source}:{line}: " if source else ""
+            print(f"knotasp: {where}warning: the operation {e.term} on "
+                  f"{self.states[t].notation()} changes nothing (a transition from the "
+                  "state to itself): are its del/swap/ins atoms misspelt?", file=sys.stderr)
         if key not in _REALIZABLE:
             from ..model.planarity import is_realizable
             if len(_REALIZABLE) > 200_000:
