@@ -12,6 +12,10 @@
   route, while a prober asks for a state's facts every 0.2 s.  Reported: the longest
   solve alone, each client's time, and the prober's longest wait, which must stay below
   the longest solve (a long proof does not block the others).
+* **Light beside heavy.**  show, draw and identify of bundled knots while a network and
+  an explanation of 199 kinks run, against the same requests alone.
+* **Stop.**  Ctrl-C while two heavy requests and a proof run: the seconds until the
+  server has ended.
 """
 
 from __future__ import annotations
@@ -184,10 +188,40 @@ def heavy(url: str) -> None:
         print(f"\nheavy {r} of 199 kinks: HTTP {status} after {s:.1f} s")
 
 
+def stop() -> None:
+    """Ctrl-C (SIGINT to the server's process group) while two heavy requests and a
+    proof run: the seconds until the server has ended, five times."""
+    import os
+    import signal
+    times = []
+    for _ in range(5):
+        info: dict = {}
+        with serving(server=info) as url:
+            proc = info["proc"]
+            threads = [threading.Thread(target=_get, args=(url, r, {"state": KINKS,
+                                                                   "op": "RO_I(C1)"}))
+                       for r in ("next", "explain")]
+            threads.append(threading.Thread(target=_get, args=(url, "solve", {
+                "state": "E_l-E_r", "goal_knot": "10_76"})))
+            for t in threads:
+                t.start()
+            time.sleep(3.0)
+            t0 = time.perf_counter()
+            os.killpg(proc.pid, signal.SIGINT)
+            proc.wait(timeout=60)
+            times.append(time.perf_counter() - t0)
+            for t in threads:
+                t.join()
+    print("\n### Ctrl-C while two heavy requests and a proof run\n")
+    print(f"seconds until the server had ended, 5 runs: min {min(times):.2f}, median "
+          f"{statistics.median(times):.2f}, max {max(times):.2f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--clients", type=int, default=20)
-    ap.add_argument("--part", choices=("first", "load", "heavy", "all"), default="all")
+    ap.add_argument("--part", choices=("first", "load", "heavy", "stop", "all"),
+                    default="all")
     a = ap.parse_args()
     with serving() as url:
         if a.part in ("first", "all"):
@@ -202,6 +236,8 @@ def main() -> None:
             load(url, a.clients)
         if a.part in ("heavy", "all"):
             heavy(url)
+    if a.part in ("stop", "all"):
+        stop()
 
 
 if __name__ == "__main__":

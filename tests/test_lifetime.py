@@ -107,3 +107,20 @@ def test_a_terminal_ctrl_c_ends_the_search_and_its_pool_without_a_traceback():
     assert proc.returncode == 130
     err = proc.stderr.read().decode()
     assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+
+
+def test_ctrl_c_stops_a_large_crossing_network_within_seconds():
+    """A network that would run for hours (its pool forced): Ctrl-C ends it, and its
+    pool, with "interrupted" and status 130 (it had taken 50 s: the pool was waited
+    for)."""
+    argv = ["network", "overhand", "--ops", "crossing", "--max-crossings", "99", "-q",
+            "--jobs", "2"]
+    proc, started = start_with_pool(argv, start_new_session=True)
+    t0 = time.monotonic()
+    os.killpg(proc.pid, signal.SIGINT)
+    proc.wait(timeout=60)
+    took = time.monotonic() - t0
+    assert proc.returncode == 130 and ended_within(started, 5.0) == set()
+    err = proc.stderr.read().decode().strip().splitlines()
+    assert err[-1] == "knotasp: interrupted" and all("warning" in e for e in err[:-1])
+    assert took < 30  # far above the second it takes, far below the pool's calls

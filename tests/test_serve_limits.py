@@ -265,3 +265,27 @@ def test_a_port_in_use_or_a_bad_host_is_bad_input():
                        timeout=60)
     assert r.returncode == 2 and "--host no.such.invalid" in r.stderr
     assert not alive([])
+
+
+def test_a_client_that_goes_away_stops_its_command(tmp_path):
+    """A heavy request whose client closes the connection: its worker is killed (the
+    command does not run on to its time limit), and the server answers the next."""
+    import socket
+    log = tmp_path / "server.log"
+    info = {}
+    with open(log, "w") as f, serving("--time", "600", log=f, server=info) as url:
+        server = info["proc"].pid
+        host, port = urllib.parse.urlsplit(url).netloc.split(":")
+        q = urllib.parse.urlencode({"state": KINKS, "op": "RO_I(C1)"})
+        sock = socket.create_connection((host, int(port)), timeout=60)
+        sock.sendall(f"GET /api/explain?{q} HTTP/1.1\r\nHost: {host}\r\n\r\n".encode())
+        deadline = time.monotonic() + 60
+        while not descendants(server) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        time.sleep(2.0)  # the worker is at work
+        workers = descendants(server)
+        assert workers
+        sock.close()  # the client goes away
+        assert ended_within(workers, 30.0) == set()
+        assert get(url, "show", {"knot": "kink"})[0] == 200
+    no_traceback(log)
