@@ -106,7 +106,10 @@ def _npy(np, data: bytes, src):
             raise ValueError(f"its header claims shape {shape} of {dtype}, more than the "
                              f"{len(data)} bytes of the file hold")
         f.seek(0)
-        a = np.load(f, allow_pickle=False)
+        import warnings
+        with warnings.catch_warnings():  # numpy's note on a header of Python 2's
+            warnings.simplefilter("ignore", UserWarning)
+            a = np.load(f, allow_pickle=False)
     except (ValueError, EOFError, OSError, SyntaxError, TypeError, tokenize.TokenError,
             MemoryError) as e:
         raise _bad(f"not a NumPy array file: {e}", src) from None
