@@ -41,6 +41,28 @@ def test_a_rope_settles_as_drawn():
         assert Shape.of(rope.curve()).state.same_as(s)
 
 
+@pytest.mark.slow
+def test_a_hundred_random_drawn_states_settle_as_themselves():
+    """Every drawn state of 3 to 8 crossings is the rope a plan starts from: 100 random
+    ones (seeded), each built from its drawing and settled, read back as themselves
+    (spherogram's orthogonal layout, which the sim extra brings)."""
+    import sys
+    pytest.importorskip("spherogram")
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
+    from network_bench import random_state
+    states = [random_state(n, seed) for n in range(3, 9)
+              for seed in range(17 if n < 8 else 15)]
+    assert len(states) == 100
+    wrong = []
+    for s in states:
+        rope = Rope(geometry(s).points, hands=1)
+        rope.settle(2.0)
+        got = Shape.of(rope.curve()).state
+        if got is None or not got.same_as(s):
+            wrong.append((s.notation(), got.notation() if got is not None else None))
+    assert wrong == []
+
+
 def test_a_loop_pulled_open_reads_back_straight():
     """RO_I by Table 2's T_c+ of the segment after, the left end held by a fixture: the
     loop is pulled out, and the rope's shape reads back as the straight rope."""
