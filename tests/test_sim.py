@@ -244,6 +244,19 @@ def test_the_fig10_loop(direction):
     assert r.twist > r.greenhill
 
 
+@pytest.mark.slow
+def test_greenhill_s_clamped_rod_buckles_near_his_critical_twist():
+    """Greenhill's own case: a straight rope clamped at both ends, no slack, no
+    gravity, twisted slowly.  Its centre line leaves the axis within 15 % of
+    2.86 pi EI / GJ, and not at a smaller twist: below it the rod stays straight."""
+    from knotasp.sim.twist import greenhill_onset
+    b = greenhill_onset()
+    assert b.twist is not None
+    assert abs(b.twist / b.greenhill - 1) <= 0.15, b.twist / b.greenhill
+    below = [off for phi, off in b.trace if phi < 0.8 * b.greenhill]
+    assert max(below) <= 1.5 * b.trace[0][1]  # straight, as it started, up to then
+
+
 def test_a_step_that_changes_the_knot_type_is_a_simulation_fault():
     """A type I-III step cannot change the knot type of the rope's closure; a rope that
     reads as another knot after one is a simulation fault: a strand passed through

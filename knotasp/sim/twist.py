@@ -10,6 +10,11 @@ loop opens in) after each, and the twist at which the reading first has a crossi
 the result.  It is compared with Greenhill's critical twist of a clamped rod, the twist
 at which a straight rod buckles: ``2.86 pi EI / GJ`` (a twisting moment of
 ``2.86 pi EI / L``).
+
+:func:`greenhill_onset` is Greenhill's own case on the same rope: straight, clamped at
+both ends (no slack), free of gravity, twisted slowly; the onset of buckling is read
+from the rope's centre line, where its largest distance from the axis, shrinking
+while the twist stiffens it, turns and grows to twice its least.
 """
 
 from __future__ import annotations
@@ -86,3 +91,51 @@ def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.
             rope.check_finite("twisting the rope")
             return TwistedLoop(state, phi, greenhill(params), rope.curve())
     return TwistedLoop(None, phi, greenhill(params), rope.curve())
+
+
+@dataclass
+class Buckling:
+    """Where a straight clamped rope began to buckle under twist."""
+
+    #: the twist at the onset (rad; None: none within the twist tried)
+    twist: float | None
+    #: Greenhill's critical twist of these stiffnesses (rad)
+    greenhill: float
+    #: (twist, the centre line's largest distance from the axis) after every step
+    trace: list
+
+
+def greenhill_onset(*, length: float = 0.6, segment: float = 0.02, step: float = 0.02,
+                    hold: float = 0.1, bow: float = 1e-4, upto: float = 1.6,
+                    params: RopeParameters | None = None) -> Buckling:
+    """Twist a straight rope of ``length`` (m), clamped at both ends with no slack and
+    no gravity, by ``step`` radians every ``hold`` seconds, up to ``upto`` times
+    Greenhill's twist; ``bow`` (m) is the small bow it starts with, so that it knows
+    which way to bend.  The onset is the first twist at which the centre line's largest
+    distance from the axis is twice the least it has had (it shrinks while the twist
+    stiffens the rod, and grows once the rod buckles)."""
+    params = params or RopeParameters(scale=length, timestep=0.001, damping=0.001,
+                                      gravity=0.0, grip_time=0.002, segment=segment)
+    n = max(8, int(round(length / params.segment)) + 1)
+    s = np.linspace(0.0, 1.0, n)
+    points = np.column_stack([s, bow / length * np.sin(np.pi * s), np.zeros(n)])
+    rope = Rope(points, fixed=("left",), hands=1, params=params)
+    rope.grasp(0, len(rope.bodies) - 1)
+    start, q0 = rope.hand_pose(0)
+    axis = np.array([1.0, 0.0, 0.0])
+    rope.step(int(round(0.2 / params.timestep)))
+    critical = greenhill(params)
+    phi, least, onset, trace = 0.0, np.inf, None, []
+    while phi < upto * critical:
+        phi += step
+        rope.set_hand(0, start, qmul(axis_angle(axis, -phi), q0))
+        rope.step(int(round(hold / params.timestep)))
+        rope.check_finite("twisting the rope")
+        c = rope.curve()
+        off = float(np.max(np.linalg.norm(c[:, 1:] - c[0, 1:], axis=1)))
+        trace.append((phi, off))
+        least = min(least, off)
+        if onset is None and off > 2 * least:
+            onset = phi
+            break
+    return Buckling(onset, critical, trace)
