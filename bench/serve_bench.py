@@ -3,9 +3,9 @@
     python bench/serve_bench.py              # both parts, Markdown tables
     python bench/serve_bench.py --clients 20
 
-* **First answer.**  In headless Chromium, for each bundled knot: the page is opened,
-  the knot chosen and Show pressed, and the time until its drawing and its operations
-  are on the page is taken.  Side by side, the naive way to the same answers: the four
+* **First answer.**  In headless Chromium, for each bundled knot: a link to it
+  (``/?knot=NAME``) is opened, and the time until its drawing and its operations are
+  on the page is taken.  Side by side, the naive way to the same answers: the four
   commands the page asks for (show, identify, draw, network --depth 1), each run as a
   process of its own, one after the other.
 * **Load.**  N clients at once each plan a bundled knot through the streaming solve
@@ -48,17 +48,14 @@ def first_answers(url: str) -> list[tuple[str, float, float]]:
         page.goto(url)
         page.wait_for_selector("#knot-select option[value=fig2]", state="attached")
         for name in ["kink"] + bundled_knots():  # the first one warms the workers
-            page.goto(url)
-            page.wait_for_selector(f"#knot-select option[value='{name}']", state="attached")
-            page.select_option("#knot-select", name)
+            notation = knotasp.load(name).initial.notation()
             t0 = time.perf_counter()
-            page.click("#show-button")
+            page.goto(f"{url}?knot={name}")  # a link to the knot: it opens drawn
             page.wait_for_function(
-                "document.getElementById('ops-count').textContent.length > 0 && "
-                "document.querySelector('#drawing svg') !== null && "
-                "document.querySelector('#breadcrumb li') !== null")
+                "Number(document.body.dataset.opened || 0) > 0 && "
+                f"document.getElementById('notation').textContent == '{notation}' && "
+                "document.querySelector('#drawing svg') !== null")
             page_s = time.perf_counter() - t0
-            page.evaluate("document.getElementById('ops-count').textContent = ''")
             rows.append((name, page_s, naive(name)))
         browser.close()
     return rows[1:]

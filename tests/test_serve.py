@@ -312,6 +312,7 @@ def test_bad_input_in_the_page_is_a_message(server, browser):
     page = browser.new_page()
     page.set_default_timeout(60_000)
     page.goto(server)
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")  # Fig. 2
     page.fill("#state-input", "E_l-C1+a-E_r")
     page.press("#state-input", "Enter")
     page.wait_for_function("document.getElementById('message').textContent.length > 0")
@@ -320,10 +321,51 @@ def test_bad_input_in_the_page_is_a_message(server, browser):
     page.fill("#state-input", "X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]")
     page.select_option("#code-format", "pd")
     page.click("#show-button")
-    page.wait_for_selector("#drawing svg")
+    page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
     assert page.inner_text("#notation").count("C") == 6 and page.inner_text("#message") == ""
     assert "3_1" in page.inner_text("#facts")
     page.set_input_files("#curve-file", str(ROOT / "docs" / "examples" / "trefoil-open.csv"))
-    page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 2")
+    page.wait_for_function("document.querySelectorAll('#breadcrumb li').length == 3")
     assert page.inner_text("#notation") == "E_l-C1+b-C2+a-C3+b-C1+a-C2+b-C3+a-E_r"
+    page.close()
+
+
+def test_every_page_s_state_is_in_its_address(server, browser, tmp_path):
+    """A teacher's link opens what it names: the start page opens on Fig. 2, drawn; a
+    knot's link opens it drawn; an operation applied is a new address that Back and
+    Forward return to; the plan page takes the knot file's fixed and grasped ends and
+    its manipulators; a network's link draws it."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.set_default_timeout(90_000)
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(server)
+    page.wait_for_selector("#drawing svg")
+    assert page.inner_text("#notation") == FIG2 and page.is_visible("#state-view")
+    assert page.url.endswith("/?knot=fig2")
+    page.goto(server + "?knot=overhand")
+    overhand = "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r"
+    page.wait_for_function(f"document.getElementById('notation').textContent == '{overhand}'")
+    page.wait_for_selector("#drawing svg")
+    page.click("#operations li button")
+    page.wait_for_function(f"document.getElementById('notation').textContent != '{overhand}'")
+    after = page.inner_text("#notation")
+    assert "state=" in page.url
+    page.go_back()
+    page.wait_for_function(f"document.getElementById('notation').textContent == '{overhand}'")
+    assert page.url.endswith("?knot=overhand")
+    page.go_forward()
+    page.wait_for_function(f"document.getElementById('notation').textContent == '{after}'")
+    page.goto(server + "plan?knot=overhand")
+    page.wait_for_selector("#page-plan:not([hidden])")
+    page.wait_for_function("document.getElementById('fixed-left').checked")
+    assert [page.is_checked(f"#{x}") for x in ("fixed-left", "fixed-right", "grasped-left",
+                                               "grasped-right")] == [True, False, False, True]
+    assert page.input_value("#manipulators") == "3"
+    assert "fixed=left" in page.url and "grasped=right" in page.url
+    page.screenshot(path=str(tmp_path / "plan-link.png"))
+    page.goto(server + "network?knot=fig2&ops=raveling")
+    page.wait_for_selector("#network g.node")
+    assert page.inner_text("#network-summary").startswith("14 states")
+    assert errors == []
     page.close()

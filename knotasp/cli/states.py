@@ -193,6 +193,8 @@ def cmd_knots(args) -> int:
         t = load(name)
         rows.append({"file": f"{name}.yaml", "name": t.name, "knot": t.knot,
                      "initial_crossings": t.initial.n, "goal_crossings": t.goal.n,
+                     "fixed": list(t.fixed), "grasped": list(t.grasped),
+                     "manipulators": t.manipulators,
                      "description": " ".join(t.description.split())})
     if args.format == "json":
         emit_json(rows)

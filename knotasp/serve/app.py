@@ -259,7 +259,12 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     Given = Depends(given)
 
     @app.get("/", include_in_schema=False)
+    @app.get("/network", include_in_schema=False)
+    @app.get("/plan", include_in_schema=False)
+    @app.get("/rules", include_in_schema=False)
     async def index():
+        """The page, at the address of each of its tabs (the tab and its state are in
+        the address: a link opens them)."""
         return FileResponse(STATIC / "index.html")
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")

@@ -67,8 +67,11 @@ def show_knot(page, name: str) -> None:
     from ..model.knotfile import load
     notation = load(name).initial.notation()
     page.wait_for_selector(f"#knot-select option[value={name}]", state="attached")
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")  # the first
+    before = page.evaluate("Number(document.body.dataset.opened)")
     page.select_option("#knot-select", name)
     page.click("#show-button")
+    page.wait_for_function(f"Number(document.body.dataset.opened) > {before}")
     page.wait_for_function(f"document.getElementById('notation').textContent == '{notation}'")
     page.wait_for_selector("#drawing svg")
 

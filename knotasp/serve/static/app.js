@@ -5,6 +5,12 @@
 const $ = (id) => document.getElementById(id);
 // the states visited, as API queries ({knot} or {state}); the last is on screen
 const visited = [];
+// the bundled knot files, by name: their fixed and grasped ends and manipulators
+const knots = {};
+// the state a page opens on when its address names none: the paper's Fig. 2
+const FIRST = {knot: "fig2"};
+// what of a state's query goes into the address
+const STATE_KEYS = ["knot", "state", "code", "code_format"];
 
 function query(params) {
   const q = new URLSearchParams();
@@ -117,13 +123,85 @@ function renderBreadcrumb() {
   $("undo-button").disabled = visited.length < 2;
 }
 
-async function open(params, push) {
+// -- the address: every page's state is in it, and restored from it --------------------
+function stateOf(params) {
+  return Object.fromEntries(STATE_KEYS.filter((k) => params[k]).map((k) => [k, params[k]]));
+}
+
+function address(tab, extra = {}) {
+  const q = new URLSearchParams(query({...stateOf(current() || FIRST), ...extra}));
+  if (tab === "network") {
+    q.set("ops", $("net-ops").value);
+    if ($("net-max").value) q.set("max_crossings", $("net-max").value);
+  }
+  if (tab === "plan") {
+    for (const [k, v] of planParams()) if (k !== "state") q.append(k, v);
+  }
+  const path = tab === "state" ? "/" : `/${tab}`;
+  return `${path}?${q}`;
+}
+
+function remember(tab, push) {
+  const url = address(tab);
+  if (url === location.pathname + location.search) return;
+  if (push) history.pushState({tab}, "", url); else history.replaceState({tab}, "", url);
+}
+
+function tabOf(path) {
+  const name = path.replace(/^\//, "");
+  return TABS.includes(name) ? name : "state";
+}
+
+// the plan form of a bundled knot: its file's fixed and grasped ends, manipulators
+function planFormFor(params) {
+  const k = params.knot && knots[params.knot];
+  if (!k) return;
+  for (const end of ["left", "right"]) {
+    $(`fixed-${end}`).checked = k.fixed.includes(end);
+    $(`grasped-${end}`).checked = k.grasped.includes(end);
+  }
+  if (k.manipulators) $("manipulators").value = k.manipulators;
+}
+
+// the page as its address says: the tab, the state, the forms
+async function restore() {
+  const q = new URLSearchParams(location.search);
+  const tab = tabOf(location.pathname);
+  const params = Object.fromEntries(STATE_KEYS.filter((k) => q.get(k)).map((k) => [k, q.get(k)]));
+  const state = Object.keys(params).length ? params : FIRST;
+  if (tab === "network") {
+    if (q.get("ops")) $("net-ops").value = q.get("ops");
+    $("net-max").value = q.get("max_crossings") || "";
+  }
+  if (tab === "plan") {
+    planFormFor(state);
+    for (const end of ["left", "right"]) {
+      if (q.has("fixed")) $(`fixed-${end}`).checked = q.getAll("fixed").includes(end);
+      if (q.has("grasped")) $(`grasped-${end}`).checked = q.getAll("grasped").includes(end);
+    }
+    if (q.get("manipulators")) $("manipulators").value = q.get("manipulators");
+    if (q.get("goal_knot")) {
+      document.querySelector("input[name=goal-kind][value=knot]").checked = true;
+      $("goal-knot").value = q.get("goal_knot");
+    } else if (q.get("goal")) {
+      document.querySelector("input[name=goal-kind][value=state]").checked = true;
+      $("goal-state").value = q.get("goal");
+    }
+  }
+  const same = current() && JSON.stringify(stateOf(current())) === JSON.stringify(state);
+  if (!same) await open(state, !current(), false);
+  showTab(tab, false);
+  if (tab === "network" && q.get("ops")) drawNetwork();
+}
+
+async function open(params, push, address = true) {
   say("");
   try {
     const [show, knot, drawing, next] = await Promise.all([
       api("show", params), api("identify", params), api("draw", params),
       api("next", {...params, ops: $("ops-select").value})]);
     const entry = {...params, label: show.notation};
+    if (push && current() && current().label === show.notation) push = false;  // shown
     if (push) visited.push(entry); else visited[visited.length - 1] = entry;
     $("notation").textContent = show.notation;
     $("drawing").innerHTML = drawing.svg;
@@ -132,20 +210,25 @@ async function open(params, push) {
     $("why").textContent = "";
     $("state-view").hidden = false;
     renderBreadcrumb();
+    planFormFor(params);
+    if (address) remember("state", push);
     window.scrollTo(0, 0);
   } catch (e) {
     say(e.message);
   }
+  // how many states have been asked for and answered (the browser tests wait on it)
+  document.body.dataset.opened = String(Number(document.body.dataset.opened || 0) + 1);
 }
 
 // -- tabs -------------------------------------------------------------------------------
 const TABS = ["state", "network", "plan", "rules"];
 
-function showTab(name) {
+function showTab(name, push = true) {
   for (const t of TABS) {
     $(`tab-${t}`).setAttribute("aria-selected", String(t === name));
     $(`page-${t}`).hidden = t !== name;
   }
+  if (push !== null) remember(name, push);
   if (name === "rules") showRules();
 }
 
@@ -221,7 +304,7 @@ async function drawNetwork() {
     const title = svgElement("title", {});
     title.textContent = s.notation;
     g.append(label, title);
-    const openIt = () => { showTab("state"); open({state: s.notation}, true); };
+    const openIt = () => { showTab("state", null); open({state: s.notation}, true); };
     g.addEventListener("click", openIt);
     g.addEventListener("keydown", (e) => { if (e.key === "Enter" || e.key === " ") openIt(); });
     svg.append(g);
@@ -328,8 +411,12 @@ function describeOptimal(d) {
 
 async function start() {
   for (const t of TABS) $(`tab-${t}`).addEventListener("click", () => showTab(t));
-  $("network-form").addEventListener("submit", (e) => { e.preventDefault(); drawNetwork(); });
-  $("plan-form").addEventListener("submit", (e) => { e.preventDefault(); plan(); });
+  $("network-form").addEventListener("submit", (e) => {
+    e.preventDefault(); remember("network", false); drawNetwork();
+  });
+  $("plan-form").addEventListener("submit", (e) => {
+    e.preventDefault(); remember("plan", false); plan();
+  });
   $("cancel-button").addEventListener("click", () => {
     if (source) { source.close(); source = null; }
     $("plan-progress").textContent = "cancelled";
@@ -372,12 +459,15 @@ async function start() {
   });
   try {
     for (const k of await api("knots", {})) {
+      knots[k.name] = k;
       $("knot-select").append(element("option", `${k.name} (${k.initial_crossings} crossings)`,
                                       {value: k.name}));
     }
   } catch (e) {
     say(e.message);
   }
+  window.addEventListener("popstate", () => { restore(); });
+  await restore();
 }
 
 start();
