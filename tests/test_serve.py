@@ -369,3 +369,19 @@ def test_every_page_s_state_is_in_its_address(server, browser, tmp_path):
     assert page.inner_text("#network-summary").startswith("14 states")
     assert errors == []
     page.close()
+
+
+def test_a_goal_left_empty_is_asked_for(server, browser):
+    """A knot goal (or a goal state) chosen with its field empty is asked for; it does
+    not plan to the straight rope instead."""
+    page = browser.new_page()
+    page.set_default_timeout(60_000)
+    page.goto(server + "plan?knot=kink")
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")
+    for kind, words in (("knot", "type the knot to tie"), ("state", "type the goal state")):
+        page.check(f"input[name=goal-kind][value={kind}]")
+        page.click("#plan-button")
+        page.wait_for_function("document.getElementById('message').textContent.length > 0")
+        assert words in page.inner_text("#message")
+        assert page.is_hidden("#plan-result") and page.is_enabled("#plan-button")
+    page.close()

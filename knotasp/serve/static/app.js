@@ -361,6 +361,13 @@ function renderPlans(doc) {
 
 function plan() {
   if (!current()) { say("show a state first"); return; }
+  const kind = document.querySelector("input[name=goal-kind]:checked").value;
+  if (kind === "knot" && !$("goal-knot").value.trim()) {
+    say("type the knot to tie, such as 3_1 left, or choose another goal"); return;
+  }
+  if (kind === "state" && !$("goal-state").value.trim()) {
+    say("type the goal state, such as E_l-C1+a-C1+b-E_r, or choose another goal"); return;
+  }
   if (source) source.close();
   const q = planParams();
   say("");
@@ -373,7 +380,8 @@ function plan() {
                        $("cancel-button").disabled = true; };
   source.addEventListener("progress", (e) => {
     const d = JSON.parse(e.data);
-    $("plan-progress").textContent = `${d.line} (${d.seconds} s)`;
+    // the line's own seconds (the proof's) give way to the page's (since Plan)
+    $("plan-progress").textContent = `${d.line.replace(/\s*\(\d+ s\)$/, "")} (${d.seconds} s)`;
   });
   source.addEventListener("result", async (e) => {
     const doc = JSON.parse(e.data);
