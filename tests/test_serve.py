@@ -385,3 +385,23 @@ def test_a_goal_left_empty_is_asked_for(server, browser):
         assert words in page.inner_text("#message")
         assert page.is_hidden("#plan-result") and page.is_enabled("#plan-button")
     page.close()
+
+
+def test_a_network_without_a_bound_is_told_in_the_page_s_words(server, browser):
+    """Crossing operations with no bound: the page's message names its own fields, the
+    stale summary is cleared; with a depth the network is drawn."""
+    page = browser.new_page()
+    page.set_default_timeout(90_000)
+    page.goto(server + "network?knot=fig2&ops=raveling")
+    page.wait_for_selector("#network g.node")
+    page.select_option("#net-ops", "all")
+    page.click("#network-button")
+    page.wait_for_function("document.getElementById('message').textContent.length > 0")
+    message = page.inner_text("#message")
+    assert "'at most N crossings'" in message and "'at most K operations away'" in message
+    assert "--" not in message and page.inner_text("#network-summary") == ""
+    page.fill("#net-depth", "1")
+    page.click("#network-button")
+    page.wait_for_selector("#network g.node")
+    assert "depth=1" in page.url and page.inner_text("#message") == ""
+    page.close()

@@ -133,6 +133,7 @@ function address(tab, extra = {}) {
   if (tab === "network") {
     q.set("ops", $("net-ops").value);
     if ($("net-max").value) q.set("max_crossings", $("net-max").value);
+    if ($("net-depth").value) q.set("depth", $("net-depth").value);
   }
   if (tab === "plan") {
     for (const [k, v] of planParams()) if (k !== "state") q.append(k, v);
@@ -145,6 +146,14 @@ function remember(tab, push) {
   const url = address(tab);
   if (url === location.pathname + location.search) return;
   if (push) history.pushState({tab}, "", url); else history.replaceState({tab}, "", url);
+}
+
+// the command line's words in a message, as the page names the same things
+function pageWords(message) {
+  return message.replace(/--max-crossings N/g, "'at most N crossings'")
+                .replace(/--depth K/g, "'at most K operations away'")
+                .replace(/--max-crossings/g, "'at most ... crossings'")
+                .replace(/--depth/g, "'operations away'");
 }
 
 function tabOf(path) {
@@ -172,6 +181,7 @@ async function restore() {
   if (tab === "network") {
     if (q.get("ops")) $("net-ops").value = q.get("ops");
     $("net-max").value = q.get("max_crossings") || "";
+    $("net-depth").value = q.get("depth") || "";
   }
   if (tab === "plan") {
     planFormFor(state);
@@ -267,11 +277,14 @@ function svgElement(tag, attrs) {
 
 async function drawNetwork() {
   if (!current()) { say("show a state first"); return; }
-  const params = {...current(), ops: $("net-ops").value};
+  const params = {...stateOf(current()), ops: $("net-ops").value};
   if ($("net-max").value) params.max_crossings = $("net-max").value;
+  if ($("net-depth").value) params.depth = $("net-depth").value;
   say("");
+  $("network-summary").textContent = "";
+  $("network").replaceChildren();
   let net;
-  try { net = await api("network", params); } catch (e) { say(e.message); return; }
+  try { net = await api("network", params); } catch (e) { say(pageWords(e.message)); return; }
   const rows = [...new Set(net.states.map((s) => s.crossings))].sort((a, b) => b - a);
   const pictures = net.states.length <= 40;   // small drawings while the network is small
   const w = pictures ? 130 : 60, h = pictures ? 120 : 34, gapX = 24, gapY = 50;
