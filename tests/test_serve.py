@@ -405,3 +405,34 @@ def test_a_network_without_a_bound_is_told_in_the_page_s_words(server, browser):
     page.wait_for_selector("#network g.node")
     assert "depth=1" in page.url and page.inner_text("#message") == ""
     page.close()
+
+
+def test_a_plan_of_a_bundled_knot_is_titled_by_its_name(client):
+    """The page names the task by the bundled knot it shows (its storyboard's title is
+    "overhand, plan 1", not a placeholder); a name that is not a plain word is refused."""
+    import yaml
+    assert yaml.safe_load(plan_task_text("E_l-E_r", "overhand"))["name"] == "overhand"
+    assert yaml.safe_load(plan_task_text("E_l-E_r", None))["name"] == "state"
+    r = client.get("/api/solve", params={"state": "E_l-E_r", "name": "a/b; c"})
+    assert 400 <= r.status_code < 500
+
+
+def plan_task_text(state, name):
+    from knotasp.serve.app import plan_task as task_text
+    return task_text(state, None, None, None, None, name)
+
+
+def test_the_tab_list_takes_the_arrow_keys(server, browser):
+    page = browser.new_page()
+    page.set_default_timeout(60_000)
+    page.goto(server)
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")
+    page.focus("#tab-state")
+    page.keyboard.press("ArrowRight")
+    assert page.get_attribute("#tab-network", "aria-selected") == "true"
+    assert page.is_visible("#page-network") and page.url.split("?")[0].endswith("/network")
+    page.keyboard.press("End")
+    assert page.get_attribute("#tab-rules", "aria-selected") == "true"
+    page.keyboard.press("ArrowRight")  # round to the first
+    assert page.get_attribute("#tab-state", "aria-selected") == "true"
+    page.close()

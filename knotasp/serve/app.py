@@ -156,14 +156,15 @@ ENDS = ("left", "right")
 
 
 def plan_task(state: str, goal: str | None, fixed: list[str] | None,
-              grasped: list[str] | None, manipulators: int | None) -> str:
+              grasped: list[str] | None, manipulators: int | None,
+              name: str | None = None) -> str:
     """A knot file for a plan the page asks for, as YAML text (the command line checks
     it as it checks any knot file)."""
-    for name, ends in (("fixed", fixed), ("grasped", grasped)):
+    for which, ends in (("fixed", fixed), ("grasped", grasped)):
         bad = [e for e in ends or [] if e not in ENDS]
         if bad:
-            raise BadRequest(f"{name} ends are left or right, not {bad[0]!r}")
-    doc = {"name": "classroom", "initial": _bounded("state", state),
+            raise BadRequest(f"{which} ends are left or right, not {bad[0]!r}")
+    doc = {"name": name or "state", "initial": _bounded("state", state),
            "goal": _bounded("goal", goal) or "E_l-E_r", "fixed": list(fixed or []),
            "grasped": list(grasped or [])}
     if manipulators is not None:
@@ -354,7 +355,10 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                 goal_knot=Query(None, description="or any opening of this knot, e.g. 3_1 left"),
                 fixed=Query(None, description="ends held by a fixture: left, right"),
                 grasped=Query(None, description="ends grasped at the start: left, right"),
-                manipulators=Query(None, ge=1, le=10))
+                manipulators=Query(None, ge=1, le=10),
+                name=Query(None, max_length=40, pattern=r"^[A-Za-z0-9_ -]+$",
+                           description="the task's name, as plans and storyboards show it "
+                                       "(default: state)"))
 
     @app.get("/api/solve", summary="a plan, proven and ranked, streamed as server-sent "
                                    "events: progress lines, then the result (knotasp solve)")
@@ -363,8 +367,9 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                     fixed: list[str] | None = Plan["fixed"],
                     grasped: list[str] | None = Plan["grasped"],
                     manipulators: int | None = Plan["manipulators"], ops: str = "all",
-                    plans: int = Query(3, ge=1, le=20), rules: list[str] | None = Query(None)):
-        text = plan_task(state, goal, fixed, grasped, manipulators)
+                    plans: int = Query(3, ge=1, le=20), rules: list[str] | None = Query(None),
+                    name: str | None = Plan["name"]):
+        text = plan_task(state, goal, fixed, grasped, manipulators, name)
         folder = tempfile.mkdtemp(prefix="knotasp-plan-")
         path = os.path.join(folder, "classroom.yaml")
         with open(path, "w", encoding="utf-8") as f:

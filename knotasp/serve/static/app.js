@@ -136,7 +136,7 @@ function address(tab, extra = {}) {
     if ($("net-depth").value) q.set("depth", $("net-depth").value);
   }
   if (tab === "plan") {
-    for (const [k, v] of planParams()) if (k !== "state") q.append(k, v);
+    for (const [k, v] of planParams()) if (k !== "state" && k !== "name") q.append(k, v);
   }
   const path = tab === "state" ? "/" : `/${tab}`;
   return `${path}?${q}`;
@@ -332,6 +332,7 @@ let source = null;   // the stream of the proof running, if one is
 
 function planParams() {
   const p = {state: current().label, manipulators: $("manipulators").value};
+  if (current().knot) p.name = current().knot;   // the storyboard's title
   const kind = document.querySelector("input[name=goal-kind]:checked").value;
   if (kind === "state") p.goal = $("goal-state").value.trim();
   if (kind === "knot") p.goal_knot = $("goal-knot").value.trim();
@@ -432,6 +433,16 @@ function describeOptimal(d) {
 
 async function start() {
   for (const t of TABS) $(`tab-${t}`).addEventListener("click", () => showTab(t));
+  // the tab list's keys: the arrows go to the tab before or after, Home and End to the ends
+  $("tabs").addEventListener("keydown", (e) => {
+    const at = TABS.findIndex((t) => $(`tab-${t}`).getAttribute("aria-selected") === "true");
+    const to = {ArrowRight: at + 1, ArrowLeft: at - 1, Home: 0, End: TABS.length - 1}[e.key];
+    if (to === undefined) return;
+    e.preventDefault();
+    const name = TABS[(to + TABS.length) % TABS.length];
+    showTab(name);
+    $(`tab-${name}`).focus();
+  });
   $("network-form").addEventListener("submit", (e) => {
     e.preventDefault(); remember("network", false); drawNetwork();
   });
