@@ -16,7 +16,6 @@ import contextlib
 import json
 import os
 import shutil
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -27,7 +26,7 @@ from fastapi import Depends, FastAPI, Query, Request
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 
-from .runner import Answer, Limits, Runner, kill_session, reap
+from .runner import Answer, Limits, Runner
 
 STATIC = Path(__file__).resolve().parent / "static"
 #: the longest value a request may give (characters): a state of 250 crossings
@@ -88,11 +87,6 @@ class Knots:
         where = " or of the server's knots folder" if self.folder else ""
         raise BadRequest(f"knot names a bundled knot{where}, not {name[:60]!r} (the "
                          "bundled knots are listed at /api/knots)", "missing-file")
-
-    def names(self) -> list[str]:
-        if self.folder is None:
-            return []
-        return sorted(p.stem for p in self.folder.glob("*.yaml") if p.is_file())
 
 
 def state_args(state: str | None, code: str | None, code_format: str | None,
@@ -200,10 +194,6 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         try:
             yield
         finally:
-            for proc in list(runner.get("procs", ())):
-                kill_session(proc.pid)
-            await asyncio.gather(*map(reap, runner.get("procs", ())),
-                                 *runner.get("dying", ()))
             await runner["run"].aclose()
 
     app = FastAPI(title="knotasp", description=__doc__, lifespan=lifespan,
@@ -212,11 +202,8 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     def stop() -> None:
         """Stop every command and proof at once (the server is stopping: a Ctrl-C);
         safe to call from a signal handler."""
-        runner["stopping"] = True
         if "run" in runner:
             runner["run"].stop()
-        for proc in list(runner.get("procs", ())):
-            kill_session(proc.pid)
 
     app.state.stop = stop
 
@@ -391,28 +378,22 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                 yield _event("progress", {"line": "waiting for a free solver",
                                           "seconds": 0})
             async with runner["solves"]:
-                if runner.get("stopping"):
+                if runner["run"].stopping:
                     return
-                # a session of its own: the proof and every process it starts (its
-                # pool) are killed together
-                proc = await asyncio.create_subprocess_exec(
-                    sys.executable, "-m", "knotasp", *argv, stdout=asyncio.subprocess.PIPE,
-                    stderr=asyncio.subprocess.PIPE, start_new_session=True,
-                    env={**os.environ, "KNOTASP_PROGRESS": "lines"})
-                runner.setdefault("procs", set()).add(proc)
+                proc = await runner["run"].start_proof(
+                    argv, {**os.environ, "KNOTASP_PROGRESS": "lines"})
                 out = asyncio.ensure_future(proc.stdout.read())
                 err_lines = []
                 while True:
                     left = solve_seconds - (time.monotonic() - t0)
-                    if runner.get("stopping"):
+                    if runner["run"].stopping:
                         yield _event("error", {"error": {
                             "kind": "server-stopping",
                             "message": LIMIT_MESSAGES["server-stopping"]}})
                         return
                     if left <= 0:
-                        kill_session(proc.pid)
+                        runner["run"].end_proof(proc)
                         out.cancel()
-                        await reap(proc)
                         yield _event("error", {"error": {
                             "kind": "time-limit",
                             "message": f"the plan took more than {solve_seconds:.0f} s, "
@@ -447,12 +428,8 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
             doc["seconds"] = round(time.monotonic() - t0, 2)
             yield _event("result", doc)
         finally:
-            # nothing awaited here: a stream the page closed is cancelled, and any await
-            # would be cancelled again before the clean-up ends
             if proc is not None:
-                kill_session(proc.pid)  # its pool too, if it has ended and left one
-                runner.get("procs", set()).discard(proc)
-                runner.setdefault("dying", set()).add(asyncio.ensure_future(reap(proc)))
+                runner["run"].end_proof(proc)
             shutil.rmtree(folder, ignore_errors=True)
 
     @app.get("/api/why-optimal", summary="why the best plan is optimal "

@@ -81,9 +81,6 @@ class _Worker:
     def kill(self) -> None:
         kill_session(self.proc.pid)
 
-    async def reap(self) -> None:
-        await reap(self.proc)
-
 
 class Pool:
     """At most ``size`` workers, started when first needed and kept warm: a command
@@ -134,7 +131,7 @@ class Pool:
                     task.cancel()
                     worker.kill()
                     self._all.discard(worker)
-                    self._dying.add(asyncio.ensure_future(worker.reap()))
+                    self._dying.add(asyncio.ensure_future(reap(worker.proc)))
                 else:
                     self._idle.append(worker)
             return answer
@@ -152,7 +149,7 @@ class Pool:
     async def aclose(self) -> None:
         """Kill every worker and wait until they have ended."""
         self.close()
-        await asyncio.gather(*(w.reap() for w in self._all), *self._dying)
+        await asyncio.gather(*(reap(w.proc) for w in self._all), *self._dying)
         self._all.clear()
         self._idle.clear()
         self._dying.clear()
@@ -160,20 +157,48 @@ class Pool:
 
 class Runner:
     """The server's pools: ``light`` workers for a small state's facts and drawings,
-    ``workers`` for everything else."""
+    ``workers`` for everything else; and the proofs under way, each a ``knotasp
+    solve`` process in a session of its own (:meth:`start_proof`)."""
 
     def __init__(self, workers: int = 2, light: int = 2, limits: Limits = Limits()):
         self.heavy = Pool(workers, limits)
         self.light = Pool(light, limits)
+        #: set by :meth:`stop`: no command or proof starts any more
+        self.stopping = False
+        self._proofs: set = set()
+        self._dying: set[asyncio.Future] = set()
 
-    @property
-    def stopping(self) -> bool:
-        return self.heavy.stopping
+    async def start_proof(self, argv: list[str], env: dict) -> asyncio.subprocess.Process:
+        """``knotasp ARGV`` as a proof: its own process, in a session of its own, so that
+        it and every process it starts (its pool) are ended together
+        (:meth:`end_proof`); its standard output and error are pipes."""
+        proc = await asyncio.create_subprocess_exec(
+            sys.executable, "-m", "knotasp", *argv, stdout=asyncio.subprocess.PIPE,
+            stderr=asyncio.subprocess.PIPE, start_new_session=True, env=env)
+        self._proofs.add(proc)
+        return proc
+
+    def end_proof(self, proc) -> None:
+        """Kill a proof and its session (its pool too, if it has ended and left one);
+        it is reaped in the background.  Nothing is awaited: a stream the page closed is
+        cancelled, and an await would be cancelled again."""
+        kill_session(proc.pid)
+        if proc in self._proofs:
+            self._proofs.discard(proc)
+            self._dying.add(asyncio.ensure_future(reap(proc)))
 
     def stop(self) -> None:
+        """Stop every command and proof at once (safe in a signal handler)."""
+        self.stopping = True
         self.heavy.stop()
         self.light.stop()
+        for proc in list(self._proofs):
+            kill_session(proc.pid)
 
     async def aclose(self) -> None:
+        for proc in list(self._proofs):
+            self.end_proof(proc)
+        await asyncio.gather(*self._dying)
+        self._dying.clear()
         await self.heavy.aclose()
         await self.light.aclose()
