@@ -18,12 +18,17 @@ from pathlib import Path
 from .errors import KnotaspInputError
 
 
+def _target(path) -> Path:
+    """The file that writing ``path`` writes: a symbolic link's target."""
+    return Path(os.path.realpath(path)) if Path(path).is_symlink() else Path(path)
+
+
 def check_writable(path: str, option: str = "-o") -> Path:
     """``path`` as a :class:`Path`, if a file can be written there; else bad input
     naming the option and what is wrong (no such directory, a directory, a device or
     pipe, no permission, a directory where no file can be made).  A symbolic link is
     written through: its target is checked."""
-    p = Path(os.path.realpath(path)) if Path(path).is_symlink() else Path(path)
+    p = _target(path)
     parent = p.parent if str(p.parent) else Path(".")
     if p.exists() and not p.is_file() and not p.is_dir():
         raise KnotaspInputError(f"{option} {path}: is a device or pipe, expected a file to "
@@ -57,7 +62,7 @@ def atomic_write(path: str | os.PathLike, binary: bool = False):
     renamed to ``path`` when the block ends normally, and removed when it does not.
     The new file has the permissions a plain ``open`` would give it.  A symbolic link
     is written through (its target replaced, the link kept)."""
-    p = Path(os.path.realpath(path)) if Path(path).is_symlink() else Path(path)
+    p = _target(path)
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part", dir=p.parent or ".")
     try:
         with os.fdopen(fd, "wb" if binary else "w", **({} if binary else

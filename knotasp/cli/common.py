@@ -178,6 +178,16 @@ def read_plan_file(path: str) -> str:
                                 f"{e.start})", kind="bad-plan", source=path) from None
 
 
+def plan_step(d: dict, source: str):
+    """A plan file's step (bad input, with the file, where it is not one)."""
+    from ..manipulation.plans import Step
+    try:
+        return Step.from_json(d)
+    except ValueError as e:
+        raise KnotaspInputError(f"step {d.get('operation', '?')!s:.40}: {e}", kind="bad-plan",
+                                source=source) from None
+
+
 def add_parallel_options(sp) -> None:
     """``--jobs N`` and ``--executor SPEC``: where the successor rules run
     (knotasp.rules.executor; docs/parallel.md)."""

@@ -71,8 +71,9 @@ def cmd_network(args) -> int:
     return 0
 
 
-#: crossing networks grow about 25-fold with each crossing allowed (docs/network.md):
-#: past this many crossings above the start's, the command warns before it starts
+#: crossing networks grow about 25-fold with each crossing allowed (the overhand's has
+#: 39, 1,097 and 27,309 states at 4, 5 and 6 crossings): past this many crossings above
+#: the start's, the command warns before it starts
 WARN_CROSSINGS_ABOVE = 4
 #: a start of this many crossings has thousands of crossing operations
 WARN_START_CROSSINGS = 30

@@ -14,7 +14,7 @@ from ..model.planarity import infer_layers
 from ..words import count
 from . import progress
 from .common import (PICTURES, PLAN_NUMBER, add_dpi_option, add_format, add_state_options,
-                     emit_json, given_state, load, output_path, read_plan_file)
+                     emit_json, given_state, load, output_path, plan_step, read_plan_file)
 
 
 # -- draw ---------------------------------------------------------------------------------
@@ -138,16 +138,6 @@ def storyboard(args, task, states, steps, title: str):
     run = simulate(states, steps, task.fixed, progress=tell)
     progress.clear(args)
     return simulated(run, task.fixed, title=f"{title}, the simulated rope", planned=states)
-
-
-def plan_step(d: dict, source: str):
-    """A plan file's step (bad input, with the file, where it is not one)."""
-    from ..manipulation.plans import Step
-    try:
-        return Step.from_json(d)
-    except ValueError as e:
-        raise KnotaspInputError(f"step {d.get('operation', '?')!s:.40}: {e}", kind="bad-plan",
-                                source=source) from None
 
 
 def cmd_draw_plan(args) -> int:

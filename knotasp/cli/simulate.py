@@ -9,8 +9,7 @@ from ..errors import KnotaspInputError
 from ..words import count
 from . import progress
 from .common import (PLAN_NUMBER, add_format, emit_json, load, number, output_path,
-                     read_plan_file)
-from .pictures import plan_step
+                     plan_step, read_plan_file)
 
 
 def add_simulate(sub) -> None:

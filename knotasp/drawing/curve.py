@@ -59,7 +59,6 @@ def read_points(path, fmt: str | None = None):
     NumPy ``.npy`` array of shape (N, 3)."""
     np = numpy_module()
     if str(path) == "-":  # standard input: the format given, else JSON or CSV by its text
-        import io
         import sys
         if fmt == "npy":
             return _npy(np, sys.stdin.buffer.read(), "<stdin>")

@@ -140,11 +140,10 @@ def integer_lists(text: str):
     gigabytes (``'~' * 50000 + '1'``) or recurse past the stack."""
     if not re.fullmatch(r"[\[\]()\d\s,+-]*", text, re.ASCII):
         raise ValueError("only brackets, commas and whole numbers may stand in it")
-    depth = deepest = 0
+    depth = 0
     for ch in text:
         if ch in "[(":
             depth += 1
-            deepest = max(deepest, depth)
             if depth > 2:
                 raise ValueError("nested more than two deep")
         elif ch in "])":

@@ -23,6 +23,7 @@ elimination over the integer polynomials: n^3 products, for any n).
 from __future__ import annotations
 
 import re
+from fractions import Fraction
 
 from itertools import product
 
@@ -257,13 +258,12 @@ def parse_laurent(text: str) -> Poly:
     return {e: c for e, c in out.items() if c}
 
 
-def evaluate_text(text: str, t) -> "Fraction":
+def evaluate_text(text: str, t) -> Fraction:
     """The value at ``t`` of a polynomial written as arithmetic in ``t`` (``+ - * /``,
     ``^`` for powers, whole numbers): read independently of :func:`parse_laurent`, by
     Python's own parser with only those operations allowed, so that the two can be
     checked against each other."""
     import ast
-    from fractions import Fraction
     tree = ast.parse(text.replace("^", "**").strip(), mode="eval")
     ops = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
            ast.Mult: lambda a, b: a * b, ast.Div: lambda a, b: a / b,
@@ -289,9 +289,8 @@ def evaluate_text(text: str, t) -> "Fraction":
     return value(tree)
 
 
-def evaluate(poly: Poly, t) -> "Fraction":
+def evaluate(poly: Poly, t) -> Fraction:
     """The value of ``{exponent: coefficient}`` at ``t``."""
-    from fractions import Fraction
     return sum((c * Fraction(t) ** e for e, c in poly.items()), Fraction(0))
 
 

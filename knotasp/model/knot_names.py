@@ -33,11 +33,9 @@ from ..errors import KnotaspInputError
 from ..words import count
 from .invariants import (
     alexander,
-    alexander_normal,
     jones,
     mirror,
     multiply,
-    parse_laurent,
     to_text,
 )
 from .state import State
@@ -46,15 +44,22 @@ from .state import State
 MAX_CROSSINGS = limits.IDENTIFY_CROSSINGS
 
 
-@lru_cache(maxsize=1)
-def table() -> dict:
+def _shipped(name: str) -> dict:
+    """A shipped table (knotasp/model/data/NAME, gzip-compressed where it ends in
+    ``.gz``), its polynomials' exponents read back as numbers."""
+    import gzip
     from importlib import resources
-    data = json.loads(resources.files("knotasp.model.data").joinpath("knots.json")
-                      .read_text(encoding="utf-8"))
+    raw = resources.files("knotasp.model.data").joinpath(name).read_bytes()
+    data = json.loads(gzip.decompress(raw) if name.endswith(".gz") else raw)
     for k in data["knots"]:
         k["jones"] = {int(e): c for e, c in k["jones"].items()}
         k["alexander"] = {int(e): c for e, c in k["alexander"].items()}
     return data
+
+
+@lru_cache(maxsize=1)
+def table() -> dict:
+    return _shipped("knots.json")
 
 
 #: the most crossings of the knots of the second shipped table
@@ -67,14 +72,7 @@ def knotinfo_knots() -> list[dict]:
     """The prime knots past the first table, of up to :data:`KNOTINFO_CROSSINGS`
     crossings, as table entries: the second shipped table, compressed (it loads in a
     tenth of a second)."""
-    import gzip
-    from importlib import resources
-    raw = resources.files("knotasp.model.data").joinpath("knots-11-13.json.gz").read_bytes()
-    data = json.loads(gzip.decompress(raw))
-    for k in data["knots"]:
-        k["jones"] = {int(e): c for e, c in k["jones"].items()}
-        k["alexander"] = {int(e): c for e, c in k["alexander"].items()}
-    return data["knots"]
+    return _shipped("knots-11-13.json.gz")["knots"]
 
 
 def known_crossings() -> int:

@@ -10,7 +10,6 @@ naming the file and line, with clingo's own words (exit status 2 in the CLI).
 
 from __future__ import annotations
 
-import contextlib
 import re
 import time
 from pathlib import Path
@@ -40,12 +39,10 @@ def add_files(ctl: clingo.Control, files) -> None:
     by clingo from there, so that its messages name it; the others are added as
     text."""
     for name, text, path in files:
-        if path is not None:
-            check_includes(Path(path))
-            with contextlib.suppress(OSError, UnicodeDecodeError):
-                text = Path(path).read_text(encoding="utf-8")
-        if text is not None:
-            check_ascii(text, str(path) if path is not None else name)
+        if path is not None:  # a user's file (the built-in ones are ASCII, and tested)
+            own = check_includes(Path(path))
+            if own is not None:
+                check_ascii(own, str(path))
         try:
             if path is not None:
                 ctl.load(str(path))
@@ -81,20 +78,21 @@ def check_ascii(text: str, source: str) -> None:
 _INCLUDE = re.compile(r'^\s*#include\s*"([^"]*)"\s*\.', re.M)
 
 
-def check_includes(path: Path, depth: int = 0, seen: set | None = None) -> None:
+def check_includes(path: Path, depth: int = 0, seen: set | None = None) -> str | None:
     """Every ``#include "F".`` of a rule file (and of the files it includes) names a
     regular file: a device or a pipe (``/dev/stdin``) would make clingo wait for
     input, a directory or a missing file is an error with the line.  Each file is read
-    once (``seen``): a file that includes itself twice is not read 2^20 times."""
+    once (``seen``): a file that includes itself twice is not read 2^20 times.  Returns
+    the file's text (None where it cannot be read: clingo says why when it loads it)."""
     seen = set() if seen is None else seen
     key = path.resolve()
     if key in seen:
-        return
+        return None
     seen.add(key)
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
-        return  # reported when clingo loads it
+        return None  # reported when clingo loads it
     code = re.sub(r"%[^\n]*", "", text)  # comments out, lines kept
     for m in _INCLUDE.finditer(code):
         target = Path(m.group(1))
@@ -108,6 +106,7 @@ def check_includes(path: Path, depth: int = 0, seen: set | None = None) -> None:
                                     kind="bad-encoding", source=str(path), line=line)
         if target.is_file() and depth < 20:
             check_includes(target, depth + 1, seen)
+    return text
 
 
 class _Grounder:

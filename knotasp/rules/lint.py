@@ -105,14 +105,14 @@ def _builtin() -> frozenset:
     from ..resources import encodings_dir
     out = set()
 
-    def walk(folder, prefix=""):
+    def walk(folder):
         for entry in folder.iterdir():
             if entry.name.endswith(".lp"):
                 for _, _, name, arity, _ in signatures(entry.read_text(encoding="utf-8")):
                     out.add((name, arity))
             elif entry.is_dir() and not entry.name.startswith(("_", ".")) \
                     and entry.name != "extensions":
-                walk(entry, prefix + entry.name + "/")
+                walk(entry)
 
     walk(encodings_dir())
     return frozenset(out)
@@ -129,34 +129,32 @@ def lint(paths) -> list[Warning_]:
             (defined if role == "head" else used).add((name, arity))
     out = []
     for source, found in atoms.items():
-        said = set()
+        said = set()  # one warning an atom of a file, at its first line
         for part, role, name, arity, line in found:
             key = (role, name, arity)
+            if key in said:
+                continue
+            said.add(key)
             if name in SCHEMA:
                 want, where = SCHEMA[name]
-                if arity != want and key not in said:
+                if arity != want:
                     out.append(Warning_(source, line, f"{name}/{arity}: knotasp reads "
                                         f"{name}/{want} (docs/extending.md): this atom is "
                                         "not read as the operation's"))
-                elif role == "head" and part != where and arity == want and key not in said:
+                elif role == "head" and part != where:
                     out.append(Warning_(source, line, f"{name}/{arity} is defined under "
                                         f"#program {part}, but knotasp grounds it under "
                                         f"#program {where}{'(t)' if where != 'base' else ''}."
                                         " (docs/extending.md)"))
-                said.add(key)
-                continue
-            if role == "body" and (name, arity) not in defined and key not in said:
+            elif role == "body" and (name, arity) not in defined:
                 out.append(Warning_(source, line, f"{name}/{arity} is used but no rule "
                                     "defines it (a misspelt predicate? the rule never "
                                     "fires)"))
-                said.add(key)
-            elif role == "head" and (name, arity) not in used and key not in said:
+            elif role == "head" and (name, arity) not in used:
+                near = _closest(name)
                 out.append(Warning_(source, line, f"{name}/{arity} is defined but nothing "
-                                    "uses it, and knotasp does not read it (a misspelt "
-                                    f"{_closest(name)}?)" if _closest(name) else
-                                    f"{name}/{arity} is defined but nothing uses it, and "
-                                    "knotasp does not read it"))
-                said.add(key)
+                                    "uses it, and knotasp does not read it"
+                                    + (f" (a misspelt {near}?)" if near else "")))
     return sorted(out, key=lambda w: (w.source, w.line))
 
 

@@ -437,6 +437,8 @@ class _Checker:
         self.files = [f for f in encoding.files()
                       if f[2] is not None or f[0].startswith("extensions/")]
         self.shape = [(len(s.passages), {p.crossing for p in s.passages}) for s in states]
+        #: each state's key, to tell a result that is the state itself
+        self.keys = [walk_key(s.passages) for s in states]
         # the operations the extension's rules can show atoms of: by the functor of
         # their operation term, or (a rule whose term is a variable) of every one
         self.functors: dict = {}
@@ -499,15 +501,8 @@ class _Checker:
         if why is not None:
             self._raise(self.ec.ExtensionFault("ins" if e.ins else "del", why), t, e.term)
         key = walk_key(walk)
-        said = (e.type, tuple(f[0] for f in self.files))
-        if key == walk_key(self.states[t].passages) and said not in _SAID_UNCHANGED:
-            _SAID_UNCHANGED.add(said)
-            functor = str(e.term).split("(")[0]
-            source, line = self.ec.locate(self.files, "op", functor)
-            where = f"{source}:{line}: " if source else ""
-            print(f"knotasp: {where}warning: the operation {e.term} on "
-                  f"{self.states[t].notation()} changes nothing (a transition from the "
-                  "state to itself): are its del/swap/ins atoms misspelt?", file=sys.stderr)
+        if key == self.keys[t]:
+            self._unchanged(t, e)
         if key not in _REALIZABLE:
             from ..model.planarity import is_realizable
             if len(_REALIZABLE) > 200_000:
@@ -517,6 +512,20 @@ class _Checker:
             self._raise(self.ec.ExtensionFault(
                 "op", f"the result {walk_state(walk).notation()} is not a real rope (its "
                       "rotation system is not planar)"), t, e.term)
+
+    def _unchanged(self, t: int, e: "_Edit") -> None:
+        """Warn of an operation whose result is the state it started from (once an
+        operation type and its rule files)."""
+        said = (e.type, tuple(f[0] for f in self.files))
+        if said in _SAID_UNCHANGED:
+            return
+        _SAID_UNCHANGED.add(said)
+        functor = str(e.term).split("(")[0]
+        source, line = self.ec.locate(self.files, "op", functor)
+        where = f"{source}:{line}: " if source else ""
+        print(f"knotasp: {where}warning: the operation {e.term} on "
+              f"{self.states[t].notation()} changes nothing (a transition from the "
+              "state to itself): are its del/swap/ins atoms misspelt?", file=sys.stderr)
 
 
 #: planarity of the results of extension operations, by walk key (a network meets
