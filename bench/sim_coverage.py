@@ -50,10 +50,12 @@ from knotasp.sim.run import simulate  # noqa: E402
 def reason(run, states) -> str:
     """Why a run stopped, in words (docs/simulation.md, "Coverage")."""
     s = next(s for s in run.steps if not s.ok)
-    before = states[s.index - 1]
+    if s.refused:
+        return "no motion of the search executes the step on the rope model"
+    before = states[s.index - 1] if s.index - 1 < len(states) else None
     if s.reached is None:
         return "the rope's shape could not be read"
-    if s.reached.same_as(before):
+    if before is not None and s.reached.same_as(before):
         return "nothing changed: the strand was not carried across, or slid back"
     if s.reached.n > s.planned.n:
         return "more crossings than planned: the rope made a new crossing"
@@ -66,15 +68,37 @@ def reason(run, states) -> str:
 TALLY: dict = {}
 
 
+#: how a run is made (main() sets it from --mode): ``rule`` (each step by its motion
+#: rule), ``search`` (each step's motion searched on model variants first, open loop),
+#: ``closed`` (searched, and replanned from what the rope reached, within BUDGET)
+MODE = "rule"
+BUDGET = 6
+
+
 def trial(job) -> tuple[bool, str | None, float, int, dict]:
-    """One simulation, ``job = (states, steps, fixed, seed)``: followed, why not,
-    seconds, steps reached, and per (operation, motion) the steps [reached, tried]."""
-    states, steps, fixed, seed = job
+    """One simulation, ``job = (states, steps, fixed, seed, kinds, manipulators)``:
+    followed (closed loop: the goal reached), why not, seconds, steps reached, per
+    (operation, motion) the steps [reached, tried], and the replans."""
+    states, steps, fixed, seed, kinds, manipulators = job
     t0 = time.perf_counter()
+    search = replan = None
+    if MODE in ("search", "closed"):
+        from knotasp.sim.search import MotionSearch
+        most = max((len(s.grasps) for s in steps), default=0)
+        # a hand for an anchor, where the manipulator limit leaves one free
+        free = 1 if manipulators is None else max(0, manipulators - most)
+        search = MotionSearch(free_hands=min(free, 1))
+    if MODE == "closed":
+        from knotasp.rules.encoding import Encoding
+        from knotasp.search.options import Limits
+        from knotasp.search.replan import replanner
+        replan = replanner(states[-1], fixed, encoding=Encoding(kinds),
+                           limits=Limits(manipulators=manipulators, rank_time=10))
     try:
-        run = simulate(states, steps, fixed, seed=seed)
+        run = simulate(states, steps, fixed, seed=seed, search=search, replan=replan,
+                       budget=BUDGET)
     except KnotaspError as e:
-        return False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}
+        return (False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}, 0)
     tried: dict = {}
     for s, planned in zip(run.steps, steps):
         key = (planned.operation.split("(")[0],
@@ -84,9 +108,16 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         tried[key][0] += s.ok
         tried[key][1] += 1
     done = sum(s.ok for s in run.steps)
-    ok = run.reached and len(run.steps) == len(steps)
-    return ok, None if ok else reason(run, states), time.perf_counter() - t0, done, tried
+    ok = run.goal_reached if MODE == "closed" else run.reached and len(run.steps) == len(steps)
+    why = None if ok else (run.fault or run.stopped or reason(run, states)
+                           if MODE != "closed" or run.failures else "budget")
+    return ok, why, time.perf_counter() - t0, done, tried, run.replans
 
+
+#: the seed of the random group's runs (main() sets it from --random-seed)
+SEED = 0
+#: every kind of operation (a plan of a knot file)
+ALL = ("raveling", "arranging", "crossing")
 
 #: where the trials run (main() sets it from --jobs)
 EXECUTOR = Executor()
@@ -101,7 +132,7 @@ def trials(rows: list[tuple]) -> list[tuple]:
             TALLY.setdefault(key, [0, 0])
             TALLY[key][0] += ok
             TALLY[key][1] += n
-        out.append((*row[:4], result[:4]))
+        out.append((*row[:4], result[:4] + (result[5],)))
     return out
 
 
@@ -121,11 +152,13 @@ def tally() -> None:
 def table(title: str, rows: list[tuple]) -> None:
     rows = trials(rows)
     print(f"\n### {title}\n")
-    print("| task | plan | seed | steps reached | followed | seconds | why not |")
-    print("|---|---|---|---|---|---|---|")
-    for name, plan, seed, n, (ok, why, secs, done) in rows:
+    print(f"mode: {MODE}" + (f", budget {BUDGET} replans" if MODE == "closed" else ""))
+    print()
+    print("| task | plan | seed | steps reached | followed | replans | seconds | why not |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, plan, seed, n, (ok, why, secs, done, replans) in rows:
         print(f"| {name} | {plan} | {seed} | {done} of {n} | {'yes' if ok else 'no'} | "
-              f"{secs:.1f} | {why or ''} |")
+              f"{replans} | {secs:.1f} | {why or ''} |")
     followed = sum(r[4][0] for r in rows)
     print(f"\n{followed} of {len(rows)} followed.")
     why = Counter(r[4][1] for r in rows if not r[4][0])
@@ -148,30 +181,31 @@ def case(seeds: int) -> None:
         p = next(p for p in ranked
                  if tuple(" + ".join(map(str, s.grasps)) for s in p.steps) == want)
         rows += [("overhand", f"Table 2, {i}", seed, p.N_t,
-                  (p.states, p.steps, t.fixed, seed)) for seed in range(seeds)]
+                  (p.states, p.steps, t.fixed, seed, ALL, 3)) for seed in range(seeds)]
     table("The paper's case study: the overhand raveled, plans 1 to 3 of Table 2", rows)
 
 
 def fig2(seeds: int) -> None:
     t = knotasp.load("fig2")
     plans = knotasp.solve(t, plans=3).plans
-    rows = [("fig2", i, seed, p.N_t, (p.states, p.steps, t.fixed, seed))
+    rows = [("fig2", i, seed, p.N_t, (p.states, p.steps, t.fixed, seed, ALL, t.manipulators))
             for i, p in enumerate(plans, 1) for seed in range(seeds)]
     table("The Fig. 2 state raveled, knotasp's plans 1 to 3", rows)
 
 
-def untying() -> None:
+def untying(seeds: int) -> None:
     rows = []
     for name in bundled_knots():
         t = knotasp.load(name)
         if t.goal.n or not t.initial.n:
             continue
         p = knotasp.solve(t).plans[0]
-        rows.append((name, 1, 0, p.N_t, (p.states, p.steps, t.fixed, 0)))
+        rows += [(name, 1, seed, p.N_t, (p.states, p.steps, t.fixed, seed, ALL,
+                                         t.manipulators)) for seed in range(seeds)]
     table("Every bundled untying task, plan 1", rows)
 
 
-def tying() -> None:
+def tying(seeds: int) -> None:
     rows = []
     for name, goal in (("tie-overhand", None), ("figure-eight", "figure-eight")):
         t = knotasp.load(name)
@@ -182,7 +216,8 @@ def tying() -> None:
             name = "tie figure-eight"
         else:
             p, fixed = knotasp.solve(t).plans[0], t.fixed
-        rows.append((name, 1, 0, p.N_t, (p.states, p.steps, fixed, 0)))
+        rows += [(name, 1, seed, p.N_t, (p.states, p.steps, fixed, seed, ALL,
+                                         t.manipulators)) for seed in range(seeds)]
     table("Tying from the straight rope (crossing operations), plan 1", rows)
 
 
@@ -198,7 +233,7 @@ def random_group(n: int) -> None:
                          fixed=fixed, rank_time=10)
         p = r.plans[0]
         rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, 0,
-                     p.N_t, (p.states, p.steps, fixed, 0)))
+                     p.N_t, (p.states, p.steps, fixed, SEED, ("raveling",), None)))
     table(f"{n} random raveling plans of 3 to 6 crossings", rows)
 
 
@@ -209,17 +244,25 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=4, help="seeds per case-study plan")
     ap.add_argument("--random", type=int, default=50, help="random plans")
     ap.add_argument("--jobs", type=int, default=0, help="processes (0: one per core)")
+    ap.add_argument("--mode", choices=("rule", "search", "closed"), default="rule",
+                    help="each step by its rule, its motion searched first, or searched "
+                         "and replanned (closed loop)")
+    ap.add_argument("--budget", type=int, default=6, help="replans (closed loop)")
+    ap.add_argument("--random-seed", type=int, default=0,
+                    help="the seed of the random group's runs (0: the model as drawn; "
+                         "else the initial rope perturbed and its parameters drawn)")
     a = ap.parse_args()
-    global EXECUTOR
+    global EXECUTOR, MODE, BUDGET, SEED
     EXECUTOR = executor(jobs=a.jobs)
+    MODE, BUDGET, SEED = a.mode, a.budget, a.random_seed
     if a.group in ("case", "all"):
         case(a.seeds)
     if a.group in ("fig2", "all"):
         fig2(a.seeds)
     if a.group in ("untying", "all"):
-        untying()
+        untying(a.seeds)
     if a.group in ("tying", "all"):
-        tying()
+        tying(a.seeds)
     if a.group in ("random", "all"):
         random_group(a.random)
     tally()

@@ -118,18 +118,18 @@ def test_a_strand_cannot_be_pushed_through_another():
     """With self-contact (the default) the under strand carries the over strand up with
     it: the crossing state is unchanged, and no reading on the way shows a crossing
     change.  Without it, the same motion passes one strand through the other: the
-    reading shows it, and the pass-through is caught between two readings, at the
-    crossing whose under strand the hand lifted."""
+    reading shows it, and a pass-through is caught between two readings at the crossing
+    whose under strand the hand lifted (the soft rope lifted there may pass through
+    another strand on the way too)."""
     s, readings = _lift_under_strand(RopeParameters())
     assert readings[-1].state.same_as(s) and not _through(readings)
     s, readings = _lift_under_strand(RopeParameters(self_contact=False))
     assert not readings[-1].state.same_as(s)
     caught = _through(readings)
-    assert len(caught) == 1
-    over, under = caught[0]
     start = readings[0]
     k = next(i for i, q in enumerate(start.state.passages) if q.crossing == 1)
-    assert min(abs(over - start.passages[k]), abs(under - start.passages[k])) < 0.02
+    assert any(min(abs(over - start.passages[k]), abs(under - start.passages[k])) < 0.02
+               for over, under in caught)
 
 
 def test_simulate_writes_waypoints_of_the_documented_schema(cli, tmp_path):
@@ -146,7 +146,10 @@ def test_simulate_writes_waypoints_of_the_documented_schema(cli, tmp_path):
     assert "every step reached" in r.out
     # the same run again: deterministic
     r2 = cli("simulate", str(task), "--format", "json", "-q")
-    assert json.loads(r2.out)["steps"] == doc["steps"]
+
+    def timeless(steps):  # the motion search's seconds are the machine's
+        return [{**s, "search": {**s["search"], "seconds": None}} for s in steps]
+    assert timeless(json.loads(r2.out)["steps"]) == timeless(doc["steps"])
 
 
 def test_a_plan_of_another_file_is_bad_input(cli, tmp_path):

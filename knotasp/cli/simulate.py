@@ -37,7 +37,19 @@ def add_simulate(sub) -> None:
                          ".mp4, with ffmpeg): the hands, the fixtures and each step's "
                          "operation on every frame")
     sp.add_argument("--seed", type=number(int, 0, 2 ** 31 - 1), default=0, metavar="S",
-                    help="perturb the initial rope by this seed (0: as drawn; default: 0)")
+                    help="the rope run: 0, the model as drawn (default); else the initial "
+                         "rope perturbed and its friction, stiffness and damping drawn "
+                         "within 25%% of the model's by this seed, unknown to the motion "
+                         "search")
+    sp.add_argument("--motion", choices=("search", "rule"), default="search",
+                    help="search: each step's motion (grasp point, reach, direction, "
+                         "height, an anchoring hand where one is free) is searched on "
+                         "model variants before it runs (default); rule: each step by "
+                         "its motion rule")
+    sp.add_argument("--replans", type=number(int, 0, 1000), default=6, metavar="N",
+                    help="closed loop: after a step the rope did not execute, plan again "
+                         "from the state it reached, at most N times (0: open loop; "
+                         "default: 6)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     add_format(sp)
     sp.set_defaults(func=cmd_simulate)
@@ -87,8 +99,14 @@ def cmd_simulate(args) -> int:
     states, steps = _plan_of(args, task)
     tell = progress.reporter(not args.quiet,
                              lambda i, n, op: f"step {i + 1} of {n}: {op}")
-    run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell,
-                   frames=bool(args.movie))
+    search, replan = _closed_loop(args, task, states, steps)
+    try:
+        run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell,
+                       frames=bool(args.movie), search=search, replan=replan,
+                       budget=args.replans)
+    finally:
+        if search is not None:
+            search.executor.close()
     progress.clear(args)
     if args.movie:
         from ..sim.movie import movie
@@ -102,7 +120,25 @@ def cmd_simulate(args) -> int:
         emit_json(doc)
     else:
         _print_run(task, run, len(steps))
-    return 0 if run.reached and len(run.steps) == len(steps) else 1
+    return 0 if run.goal_reached else 1
+
+
+def _closed_loop(args, task, states, steps):
+    """The motion search (``--motion search``) and the replanner (``--replans N``)."""
+    search = replan = None
+    if args.motion == "search":
+        from ..rules.executor import executor
+        from ..sim.search import MotionSearch
+        most = max((len(s.grasps) for s in steps), default=0)
+        free = 1 if task.manipulators is None else max(0, task.manipulators - most)
+        search = MotionSearch(free_hands=min(free, 1), executor=executor(jobs=0))
+    if args.replans:
+        from ..rules.encoding import KINDS, Encoding
+        from ..search.options import Limits
+        from ..search.replan import replanner
+        replan = replanner(states[-1], task.fixed, encoding=Encoding(KINDS),
+                           limits=Limits(manipulators=task.manipulators))
+    return search, replan
 
 
 def _print_run(task, run, planned: int) -> None:
@@ -110,15 +146,29 @@ def _print_run(task, run, planned: int) -> None:
           f"{_rope_length(run):.2f} m")
     print(f"  S1  {run.initial.notation()}  (the rope as drawn, settled)")
     for s in run.steps:
-        grasps = ", ".join(f"{h.motion or 'hold'} of {h.segment}" for h in s.hands)
-        print(f"        {s.operation}: {grasps}   (max tension {s.tension:.2f} N)")
+        grasps = ", ".join(f"{h.motion or 'hold'} of {h.segment}" for h in s.hands
+                           if not h.anchor)
+        anchor = "".join(f", anchor on {h.segment}" for h in s.hands if h.anchor)
+        if s.refused:
+            print(f"        {s.operation}: not run, {s.reason}")
+            continue
+        print(f"        {s.operation}: {grasps}{anchor}   (max tension {s.tension:.2f} N)")
         if s.ok:
             print(f"  S{s.index + 1}  {s.reached.notation()}  reached")
         else:
             print(f"  S{s.index + 1}  {s.planned.notation()}  NOT reached: {s.reason}")
-    done = sum(s.ok for s in run.steps)
-    print(f"{done} of {count(planned, 'step')} reached" if done < planned
-          else "every step reached")
+    run_steps = sum(not s.refused for s in run.steps)
+    if run.replans or run.failures:
+        print(f"{count(run_steps, 'step')} run, {count(run.replans, 'replan')}, "
+              f"{count(len(run.failures), 'failure')}")
+    if run.stopped:
+        print(f"the closed loop stopped: {run.stopped}")
+    if run.goal_reached:
+        print("every step reached" if not run.failures else "the goal reached")
+    else:
+        done = sum(s.ok for s in run.steps)
+        print(f"the goal not reached: {done} of {count(max(planned, len(run.steps)), 'step')}"
+              " reached")
     if run.fault:
         print("the run stopped at a simulation fault: the physical rope did what no rope "
               "can, so its result is not a result about the plan")

@@ -91,6 +91,11 @@ class Step:
         vals = [g.realizability for g in self.moving]
         return min(vals) if vals else None
 
+    @property
+    def signature(self) -> str:
+        """The step as a closed loop tells steps apart: its operation and its grasps."""
+        return self.operation + " by " + ", ".join(map(str, self.grasps))
+
     def __repr__(self) -> str:
         how = ", ".join(map(str, self.grasps)) or ("no grasp data" if self.no_grasp_data
                                                    else "no grasps planned")

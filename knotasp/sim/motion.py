@@ -49,6 +49,8 @@ class HandPath:
     s: float
     point: np.ndarray
     poses: list[tuple[float, np.ndarray, np.ndarray]] = field(default_factory=list)
+    #: a hand the motion search added, which holds the rope while the others move
+    anchor: bool = False
 
     @property
     def duration(self) -> float:
@@ -74,7 +76,8 @@ class HandPath:
         self.poses = [p for p in self.poses if p[0] < t] + [(t, pos, quat)]
 
     def to_json(self) -> dict:
-        return {"segment": self.segment, "motion": self.motion, "arc_length": round(self.s, 5),
+        return {"segment": self.segment, "motion": self.motion, "anchor": self.anchor,
+                "arc_length": round(self.s, 5),
                 "grasp_point": [round(float(x), 5) for x in self.point],
                 "poses": [{"t": round(t, 4), "position": [round(float(x), 5) for x in p],
                            "quaternion": [round(float(x), 6) for x in q]}
@@ -188,10 +191,72 @@ def grasp_point(ctx: Context, segment: str) -> float:
     return (lo + hi) / 2
 
 
-def path(ctx: Context, segment: str, motion: str | None, q0) -> HandPath:
-    """The trajectory of one hand: the rule of its unit motion, with the distances and
-    targets of its operation type and role (docs/simulation.md, "Motion rules")."""
+@dataclass(frozen=True)
+class Tuning:
+    """The quantitative parameters of a step's motion, which a motion search varies
+    (:mod:`.search`; docs/simulation.md, "Motion search"): each moving hand's
+    trajectory by its rule, changed by them.  ``Tuning()`` is the rule itself."""
+
+    #: the grasp point moved along its segment, in the segment's length (+: towards E_r)
+    shift: float = 0.0
+    #: the hand's displacement in the table's plane scaled by this
+    reach: float = 1.0
+    #: its height above the grasp point scaled by this
+    lift: float = 1.0
+    #: its displacement in the table's plane turned by this angle (rad, anticlockwise
+    #: seen from above)
+    angle: float = 0.0
+    #: a free hand holds the rope at this arc length (m) while the others move
+    #: (None: no anchor)
+    anchor: float | None = None
+
+    def to_json(self) -> dict:
+        return {"shift": round(self.shift, 4), "reach": round(self.reach, 4),
+                "lift": round(self.lift, 4), "angle": round(self.angle, 4),
+                "anchor": None if self.anchor is None else round(self.anchor, 5)}
+
+
+def tuned_point(ctx: Context, segment: str, tuning: Tuning) -> float:
+    """The grasp point of :func:`grasp_point` moved by ``tuning.shift``, kept inside
+    the segment (a tenth of its length from its ends)."""
     s = grasp_point(ctx, segment)
+    if not tuning.shift:
+        return s
+    lo, hi = ctx.interval(segment)
+    margin = 0.1 * (hi - lo)
+    return float(np.clip(s + tuning.shift * (hi - lo), lo + margin, hi - margin))
+
+
+def path(ctx: Context, segment: str, motion: str | None, q0, tuning: Tuning = Tuning()
+         ) -> HandPath:
+    """The trajectory of one hand: the rule of its unit motion, with the distances and
+    targets of its operation type and role (docs/simulation.md, "Motion rules"),
+    changed by ``tuning``."""
+    hp = _rule(ctx, segment, motion, q0, tuned_point(ctx, segment, tuning))
+    if tuning != Tuning(anchor=tuning.anchor):
+        _tune(hp, tuning)
+    return hp
+
+
+def _tune(hp: HandPath, tuning: Tuning) -> None:
+    """Every pose's displacement from the grasp point turned by ``tuning.angle`` and
+    scaled by ``tuning.reach`` in the table's plane and by ``tuning.lift`` in height;
+    the times stretched with the distances, so that the hand keeps its speed."""
+    c, s = np.cos(tuning.angle), np.sin(tuning.angle)
+    p0 = hp.point
+    poses, t_new = [hp.poses[0]], 0.0
+    for (t0, a, _), (t1, b, q) in zip(hp.poses, hp.poses[1:]):
+        d = b - p0
+        x = p0 + np.array([tuning.reach * (c * d[0] - s * d[1]),
+                           tuning.reach * (s * d[0] + c * d[1]), tuning.lift * d[2]])
+        old = float(np.linalg.norm(b - a))
+        new = float(np.linalg.norm(x - poses[-1][1]))
+        t_new += (t1 - t0) * (new / old) if old > 1e-9 else (t1 - t0)
+        poses.append((t_new, x, q))
+    hp.poses = poses
+
+
+def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float) -> HandPath:
     p0 = ctx.shape.at(s)
     hp = HandPath(segment, motion, s, p0, [(0.0, p0, q0)])
     if motion is None:

@@ -20,7 +20,7 @@ modulus for bending, the shear modulus for twisting (docs/simulation.md).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -31,6 +31,11 @@ class SimulationFault(KnotaspError):
     """The simulation itself failed (positions that are not finite, or a rope that
     passed through itself): not a result about the plan, but a fault of the model,
     named by the step."""
+
+
+#: how far a rope's friction, stiffness and damping may lie from the model's: the
+#: executed rope of a seed, and the model variants a motion search tries
+VARIATION = 0.25
 
 
 @dataclass(frozen=True)
@@ -44,9 +49,9 @@ class RopeParameters:
     #: the length of one body of the cable (m), about
     segment: float = 0.02
     #: Young's modulus (Pa): bending stiffness E * pi r^4 / 4
-    bend: float = 1e6
+    bend: float = 1e5
     #: shear modulus (Pa): twisting stiffness G * pi r^4 / 2
-    twist: float = 4e5
+    twist: float = 4e4
     #: the rope's density (kg/m^3)
     density: float = 1100.0
     #: damping of every joint of the cable (N m s / rad)
@@ -64,6 +69,19 @@ class RopeParameters:
     gravity: float = 9.81
     #: the time constant of a hand's grip (s, MuJoCo's solref): smaller holds stiffer
     grip_time: float = 0.02
+    #: the rope is straight at rest (the cable plugin's ``flat``): a rope has no memory
+    #: of the shape it was laid in.  False makes the laid shape the rest shape
+    straight: bool = True
+
+    def varied(self, rng, spread: float = VARIATION) -> "RopeParameters":
+        """Another rope of the same make: friction (on the table and on itself),
+        bending and twisting stiffness and damping each scaled by a factor drawn
+        uniformly within ``1 +- spread`` from ``rng`` (a numpy Generator)."""
+        def f() -> float:
+            return float(rng.uniform(1.0 - spread, 1.0 + spread))
+        return replace(self, friction=self.friction * f(),
+                       self_friction=self.self_friction * f(), bend=self.bend * f(),
+                       twist=self.twist * f(), damping=self.damping * f())
 
     @property
     def bending_stiffness(self) -> float:
@@ -121,6 +139,7 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
         <config key="twist" value="{params.twist:g}"/>
         <config key="bend" value="{params.bend:g}"/>
         <config key="vmax" value="0"/>
+        <config key="flat" value="{'true' if params.straight else 'false'}"/>
       </plugin>
       <joint kind="main" damping="{params.damping:g}" armature="1e-6"/>
       <geom type="capsule" size="{r:g}" density="{params.density:g}" condim="3"
@@ -132,16 +151,28 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
 </mujoco>"""
 
 
+@dataclass(frozen=True)
+class Snapshot:
+    """A rope's state between steps: its bodies (the laid-out vertices and fixed ends
+    it was built from) and MuJoCo's positions, velocities and time."""
+
+    vertices: np.ndarray
+    fixed: tuple
+    qpos: np.ndarray
+    qvel: np.ndarray
+    time: float
+
+
 class Rope:
     """A rope in MuJoCo: built from a drawing, stepped, grasped and read back."""
 
     def __init__(self, points, fixed=(), hands: int = 2,
-                 params: RopeParameters = RopeParameters()):
+                 params: RopeParameters = RopeParameters(), *, vertices=None):
         import mujoco
         self.mujoco = mujoco
         self.params = params
         self.fixed = tuple(fixed)
-        self.vertices = laid_out(points, params)
+        self.vertices = laid_out(points, params) if vertices is None else vertices
         self.spec = mujoco.MjSpec.from_string(mjcf(self.vertices, self.fixed, hands, params))
         self.model = self.spec.compile()
         self.data = mujoco.MjData(self.model)
@@ -153,6 +184,25 @@ class Rope:
         self.seglen = np.linalg.norm(np.diff(self.vertices, axis=0), axis=1)
         self.tension = 0.0
         mujoco.mj_forward(self.model, self.data)
+
+    # -- copies ---------------------------------------------------------------------
+    def snapshot(self) -> "Snapshot":
+        """The rope's state now, from which :meth:`restore` makes a copy (the hands let
+        go: a snapshot is taken between steps)."""
+        d = self.data
+        return Snapshot(self.vertices, self.fixed, d.qpos.copy(), d.qvel.copy(),
+                        float(d.time))
+
+    @classmethod
+    def restore(cls, snap: "Snapshot", hands: int, params: RopeParameters) -> "Rope":
+        """A rope of ``params`` in the state of ``snap``, with ``hands`` free hands: the
+        same bodies, positions and velocities (a model variant of the same rope)."""
+        rope = cls(None, snap.fixed, hands, params, vertices=snap.vertices)
+        rope.data.qpos[:] = snap.qpos
+        rope.data.qvel[:] = snap.qvel
+        rope.data.time = snap.time
+        rope.mujoco.mj_forward(rope.model, rope.data)
+        return rope
 
     # -- reading the rope -----------------------------------------------------------
     def curve(self) -> np.ndarray:

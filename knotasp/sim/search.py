@@ -1,0 +1,185 @@
+"""The motion search: for one step of a plan, the quantitative motion that the rope
+model executes, found by simulating candidates from the rope's state now
+(docs/simulation.md, "Motion search").
+
+The qualitative plan names the operation, the grasped segments and each hand's unit
+motion; the rules of :mod:`.motion` turn them into one trajectory.  The search varies
+that trajectory by a :class:`~.motion.Tuning` (the grasp point along its segment, the
+reach and the direction in the table's plane, the height, and an anchoring hand where
+the plan leaves a manipulator free), simulates each candidate on copies of the rope
+(:meth:`~.rope.Rope.restore`) and keeps the first whose settled reading is the
+planned next state on every model variant.
+
+**The model searched is not the rope run.**  The variants are ropes of the model's
+make whose friction, stiffness and damping are drawn within
+:data:`~.rope.VARIATION` by the search's own generator, which knows nothing of the
+executed rope's parameters (:func:`.run.executed_parameters`).  A motion that
+succeeds on all of them is the one run.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .motion import Context, Tuning
+from .rope import Rope, RopeParameters, Snapshot, SimulationFault
+
+
+@dataclass(frozen=True)
+class MotionSearch:
+    """How a step's motion is searched."""
+
+    #: model variants each candidate must succeed on (the first is the model itself)
+    variants: int = 3
+    #: candidates tried at most, the rule itself first
+    candidates: int = 16
+    #: wall-clock seconds after which no new batch of candidates is started
+    seconds: float = 60.0
+    #: free hands an anchor may use (the plan's manipulators less the step's grasps)
+    free_hands: int = 0
+    #: the search's own generator seed (never the executed rope's)
+    seed: int = 0
+    #: where the candidates' simulations run (an Executor; None: this process)
+    executor: object = None
+
+
+@dataclass
+class Found:
+    """What the search found for a step."""
+
+    #: the best candidate (the rule itself when none succeeded)
+    tuning: Tuning
+    #: on how many variants it succeeded, of ``variants``
+    score: int
+    variants: int
+    #: candidates simulated, and the seconds the search took
+    tried: int
+    seconds: float
+    #: per candidate tried: its tuning, the variants it succeeded on, and what the
+    #: first variant read back (a notation, or None)
+    log: list = field(default_factory=list)
+
+    @property
+    def found(self) -> bool:
+        return self.score == self.variants
+
+    def to_json(self) -> dict:
+        return {"tuning": self.tuning.to_json(), "score": self.score,
+                "variants": self.variants, "tried": self.tried,
+                "seconds": round(self.seconds, 2)}
+
+
+#: the values each knob of a candidate is drawn from (the rule's own value first)
+SHIFTS = (0.0, -0.3, 0.3, -0.15, 0.15)
+REACHES = (1.0, 0.6, 1.5, 0.8, 2.0)
+LIFTS = (1.0, 2.0, 0.5)
+ANGLES = (0.0, -0.35, 0.35)
+
+
+def anchors(ctx: Context) -> list[float]:
+    """Where a free hand may hold the rope: the middle of each segment of the step's
+    region that no hand takes, and of the segments just outside the region (the rope
+    on the far side of what the moving hands pull)."""
+    names = ctx.before.segments()
+    region = [g for _, g in ctx.step.region if g in names]
+    taken = {g.segment for g in ctx.step.grasps}
+    ks = sorted({names.index(g) for g in region})
+    near = set(ks) | ({ks[0] - 1, ks[-1] + 1} if ks else set())
+    out = []
+    for k in sorted(near):
+        if 0 <= k < len(names) and names[k] not in taken:
+            lo, hi = ctx.shape.segment(k)
+            out.append(float((lo + hi) / 2))
+    return out
+
+
+def candidates(ctx: Context, how: MotionSearch, rng) -> list[Tuning]:
+    """The rule itself, then ``how.candidates - 1`` tunings drawn from the knobs'
+    values (an anchor among :func:`anchors` where a hand is free), no two alike."""
+    spots = [None] + (anchors(ctx) if how.free_hands > 0 else [])
+    out, seen = [Tuning()], {Tuning()}
+    for _ in range(50 * how.candidates):
+        if len(out) >= how.candidates:
+            break
+        t = Tuning(shift=float(rng.choice(SHIFTS)), reach=float(rng.choice(REACHES)),
+                   lift=float(rng.choice(LIFTS)), angle=float(rng.choice(ANGLES)),
+                   anchor=spots[int(rng.integers(len(spots)))])
+        if t not in seen:
+            seen.add(t)
+            out.append(t)
+    return out
+
+
+def variants(params: RopeParameters, n: int, rng) -> list[RopeParameters]:
+    """The model itself and ``n - 1`` ropes of its make drawn from ``rng``."""
+    return [params] + [params.varied(rng) for _ in range(n - 1)]
+
+
+def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step,
+         index: int, how: MotionSearch) -> Found:
+    """The motion for step ``index`` (``before`` to ``after`` by ``step``) from the rope
+    ``snap``: each candidate simulated on the model first, and on the other variants
+    only when it succeeded there; the first to succeed on all of them is kept, else
+    the one that succeeded on most (the rule itself when none did)."""
+    from ..rules.executor import SERIAL
+    start = time.perf_counter()
+    rng = np.random.default_rng([how.seed, index])
+    models = variants(params, how.variants, rng)
+    ctx = Context(_shape(snap, hands, params), before, after, step, params.radius)
+    pool = candidates(ctx, how, rng)
+    ex = how.executor or SERIAL
+    width = max(1, ex.jobs)
+    score: dict[Tuning, int] = {}
+    log, tried = [], 0
+    best = Found(Tuning(), 0, how.variants, 0, 0.0)
+    for lo in range(0, len(pool), width):
+        if time.perf_counter() - start > how.seconds:
+            break
+        batch = pool[lo:lo + width]
+        jobs = [(snap, hands, models[0], before, after, step, t, index) for t in batch]
+        passed = []
+        for t, (ok, read) in zip(batch, ex.each(trial, jobs)):
+            tried += 1
+            score[t] = int(ok)
+            log.append((t, int(ok), read))
+            if ok:
+                passed.append(t)
+        if passed and how.variants > 1:
+            jobs = [(snap, hands, m, before, after, step, t, index)
+                    for t in passed for m in models[1:]]
+            results = list(ex.each(trial, jobs))
+            for k, t in enumerate(passed):
+                got = results[k * (how.variants - 1):(k + 1) * (how.variants - 1)]
+                score[t] += sum(ok for ok, _ in got)
+        for t in batch:   # in the candidates' order: the rule first
+            if score[t] > best.score:
+                best = Found(t, score[t], how.variants, 0, 0.0)
+        if best.found:
+            break
+    best.tried, best.log = tried, log
+    best.seconds = time.perf_counter() - start
+    return best
+
+
+def _shape(snap: Snapshot, hands: int, params: RopeParameters):
+    from .shape import Shape
+    return Shape.of(Rope.restore(snap, hands, params).curve())
+
+
+def trial(job) -> tuple[bool, str | None]:
+    """One candidate on one model variant: whether the step was reached, and what the
+    rope read back as (a module-level function, so that it runs in a worker)."""
+    from .run import do_step
+    snap, hands, params, before, after, step, tuning, index = job
+    rope = Rope.restore(snap, hands, params)
+    from .shape import Shape
+    shape = Shape.of(rope.curve())
+    try:
+        record = do_step(rope, shape, before, after, step, index, None, tuning)
+    except SimulationFault:
+        return False, None
+    read = record.reached.notation() if record.reached is not None else None
+    return record.ok, read
