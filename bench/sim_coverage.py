@@ -44,6 +44,7 @@ import knotasp  # noqa: E402
 from knotasp.errors import KnotaspError  # noqa: E402
 from knotasp.resources import bundled_knots  # noqa: E402
 from knotasp.rules.executor import Executor, executor  # noqa: E402
+from knotasp.sim.rope import RopeParameters  # noqa: E402
 from knotasp.sim.run import simulate  # noqa: E402
 
 
@@ -70,25 +71,28 @@ TALLY: dict = {}
 
 #: how a run is made (main() sets it from --mode): ``rule`` (each step by its motion
 #: rule), ``search`` (each step's motion searched on model variants first, open loop),
-#: ``closed`` (searched, and replanned from what the rope reached, within BUDGET)
+#: ``closed`` (searched, and replanned from what the rope reached, within BUDGET); and
+#: the rope model's parameters (--bend, --rest).  Each trial takes them with its job,
+#: since a worker process does not run main()
 MODE = "rule"
 BUDGET = 6
+PARAMS = RopeParameters()
 
 
 def trial(job) -> tuple[bool, str | None, float, int, dict]:
     """One simulation, ``job = (states, steps, fixed, seed, kinds, manipulators)``:
     followed (closed loop: the goal reached), why not, seconds, steps reached, per
     (operation, motion) the steps [reached, tried], and the replans."""
-    states, steps, fixed, seed, kinds, manipulators = job
+    (states, steps, fixed, seed, kinds, manipulators), (mode, budget, params) = job
     t0 = time.perf_counter()
     search = replan = None
-    if MODE in ("search", "closed"):
+    if mode in ("search", "closed"):
         from knotasp.sim.search import MotionSearch
         most = max((len(s.grasps) for s in steps), default=0)
         # a hand for an anchor, where the manipulator limit leaves one free
         free = 1 if manipulators is None else max(0, manipulators - most)
         search = MotionSearch(free_hands=min(free, 1))
-    if MODE == "closed":
+    if mode == "closed":
         from knotasp.rules.encoding import Encoding
         from knotasp.search.options import Limits
         from knotasp.search.replan import replanner
@@ -96,7 +100,7 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
                            limits=Limits(manipulators=manipulators, rank_time=10))
     try:
         run = simulate(states, steps, fixed, seed=seed, search=search, replan=replan,
-                       budget=BUDGET)
+                       budget=budget, params=params)
     except KnotaspError as e:
         return (False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}, 0)
     tried: dict = {}
@@ -108,9 +112,9 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         tried[key][0] += s.ok
         tried[key][1] += 1
     done = sum(s.ok for s in run.steps)
-    ok = run.goal_reached if MODE == "closed" else run.reached and len(run.steps) == len(steps)
+    ok = run.goal_reached if mode == "closed" else run.reached and len(run.steps) == len(steps)
     why = None if ok else (run.fault or run.stopped or reason(run, states)
-                           if MODE != "closed" or run.failures else "budget")
+                           if mode != "closed" or run.failures else "budget")
     return ok, why, time.perf_counter() - t0, done, tried, run.replans
 
 
@@ -127,7 +131,8 @@ def trials(rows: list[tuple]) -> list[tuple]:
     """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
     trials run on EXECUTOR, and TALLY counted."""
     out = []
-    for row, result in zip(rows, EXECUTOR.each(trial, [r[4] for r in rows])):
+    how = (MODE, BUDGET, PARAMS)
+    for row, result in zip(rows, EXECUTOR.each(trial, [(r[4], how) for r in rows])):
         for key, (ok, n) in result[4].items():
             TALLY.setdefault(key, [0, 0])
             TALLY[key][0] += ok
@@ -152,7 +157,8 @@ def tally() -> None:
 def table(title: str, rows: list[tuple]) -> None:
     rows = trials(rows)
     print(f"\n### {title}\n")
-    print(f"mode: {MODE}" + (f", budget {BUDGET} replans" if MODE == "closed" else ""))
+    print(f"mode: {MODE}" + (f", budget {BUDGET} replans" if MODE == "closed" else "")
+          + f"; rope: E {PARAMS.bend:g} Pa, rest {'straight' if PARAMS.straight else 'drawn'}")
     print()
     print("| task | plan | seed | steps reached | followed | replans | seconds | why not |")
     print("|---|---|---|---|---|---|---|---|")
@@ -251,10 +257,15 @@ def main() -> None:
     ap.add_argument("--random-seed", type=int, default=0,
                     help="the seed of the random group's runs (0: the model as drawn; "
                          "else the initial rope perturbed and its parameters drawn)")
+    ap.add_argument("--bend", type=float, default=RopeParameters.bend,
+                    help="the model's Young's modulus (Pa); the shear modulus is 0.4 of it")
+    ap.add_argument("--rest", choices=("straight", "drawn"), default="straight",
+                    help="the rope's rest shape: straight, or the drawing it is built in")
     a = ap.parse_args()
-    global EXECUTOR, MODE, BUDGET, SEED
+    global EXECUTOR, MODE, BUDGET, SEED, PARAMS
     EXECUTOR = executor(jobs=a.jobs)
     MODE, BUDGET, SEED = a.mode, a.budget, a.random_seed
+    PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)
     if a.group in ("fig2", "all"):

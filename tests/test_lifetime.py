@@ -124,3 +124,15 @@ def test_ctrl_c_stops_a_large_crossing_network_within_seconds():
     err = proc.stderr.read().decode().strip().splitlines()
     assert err[-1] == "knotasp: interrupted" and all("warning" in e for e in err[:-1])
     assert took < 30  # far above the second it takes, far below the pool's calls
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_the_motion_search_s_workers_end_with_a_killed_simulate(sig):
+    """simulate's motion search runs its candidates in worker processes; killed while
+    they simulate, none of them outlives it."""
+    pytest.importorskip("mujoco")
+    proc, started = start_with_pool(["simulate", "figure-eight", "-q"])
+    assert len(started) >= 3
+    os.kill(proc.pid, sig)
+    proc.wait(timeout=10)
+    assert ended_within(started, 5.0) == set()

@@ -309,3 +309,79 @@ def test_a_storyboard_of_the_simulated_rope_from_the_command_line(cli, tmp_path)
     r = cli("draw-plan", str(task), str(tmp_path / "plan.json"), "-o", str(out), "-q",
             "--rope", "simulated")
     assert r.code == 0 and out.read_bytes().startswith(b"\x89PNG"), r.err
+
+
+# -- the motion search, the executed rope, the closed loop (docs/simulation.md) --------
+
+def test_the_rope_of_a_seed_differs_from_the_model_within_the_variation():
+    """Seed 0 runs the model itself; any other seed runs a rope whose friction,
+    stiffness and damping are each drawn within 25 % of the model's, the same for the
+    same seed, and unknown to the motion search (which draws its variants from its own
+    generator)."""
+    from knotasp.sim.rope import VARIATION
+    from knotasp.sim.run import executed_parameters
+    from knotasp.sim.search import variants
+    import numpy as np
+    model = RopeParameters()
+    assert executed_parameters(model, 0) == model
+    keys = ("friction", "self_friction", "bend", "twist", "damping")
+    ropes = [executed_parameters(model, seed) for seed in range(1, 21)]
+    for rope in ropes:
+        ratios = [getattr(rope, k) / getattr(model, k) for k in keys]
+        assert all(abs(r - 1) <= VARIATION for r in ratios) and any(r != 1 for r in ratios)
+        assert replace(rope, **{k: getattr(model, k) for k in keys}) == model
+    assert executed_parameters(model, 7) == ropes[6]
+    searched = variants(model, 3, np.random.default_rng([0, 1]))
+    assert searched[0] == model and not set(searched[1:]) & set(ropes)
+
+
+def test_a_tuning_changes_the_rule_s_trajectory_as_documented():
+    """Tuning() is the rule itself; ``reach`` scales the hand's way in the table's plane,
+    ``lift`` its height, ``angle`` turns it, and the hand keeps its speed."""
+    import numpy as np
+    from knotasp.manipulation.plans import Grasp, Step
+    from knotasp.sim.motion import Context, Tuning, path
+    s = knotasp.parse(LOOP)
+    shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
+    step = Step("RO_I(C1)", "I", "raveling", region=(("before", "L_{l,1a}"),
+                ("loop", "L_{1a,1b}"), ("after", "L_{1b,r}")),
+                grasps=(Grasp("L_{1b,r}", "T_c+", 1.0),))
+    ctx = Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+    q = np.array([1.0, 0, 0, 0])
+    rule = path(ctx, "L_{1b,r}", "T_c+", q)
+    same = path(ctx, "L_{1b,r}", "T_c+", q, Tuning())
+    assert [(t, list(p)) for t, p, _ in rule.poses] == [(t, list(p)) for t, p, _ in same.poses]
+    far = path(ctx, "L_{1b,r}", "T_c+", q, Tuning(reach=2.0, lift=0.5, angle=np.pi / 2))
+    d_rule, d_far = rule.poses[-1][1] - rule.point, far.poses[-1][1] - far.point
+    turned = np.array([-d_rule[1], d_rule[0]])   # a quarter turn anticlockwise
+    assert np.allclose(d_far[:2], 2.0 * turned) and np.isclose(d_far[2], 0.5 * d_rule[2])
+    speed = [np.linalg.norm(b[1] - a[1]) / (b[0] - a[0])
+             for a, b in zip(far.poses, far.poses[1:]) if b[0] > a[0]]
+    assert max(speed) <= 0.15 + 1e-9
+
+
+@pytest.mark.slow
+def test_the_motion_search_finds_a_motion_where_the_rule_fails():
+    """A random state's first step (RO_II by T_p+ of a side) is not reached by its rule
+    on the model; the motion search finds a tuning that reaches it on every model
+    variant, and the step run with it on a copy of the model is reached."""
+    from knotasp.rules.encoding import Encoding
+    from knotasp.sim.motion import Tuning
+    from knotasp.sim.run import SETTLE, do_step, initial_points
+    from knotasp.sim.search import MotionSearch, find
+    s = knotasp.parse("E_l-C1-a-C2+a-C3+b-C3+a-C2+b-C1-b-C4-b-C5+b-C4-a-C5+a-E_r")
+    p = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",)),
+                     rank_time=10).plans[0]
+    before, after, step = p.states[0], p.states[1], p.steps[0]
+    rope = Rope(initial_points(p.states), hands=4)
+    rope.settle(SETTLE)
+    snap, shape = rope.snapshot(), Shape.of(rope.curve())
+    model = RopeParameters()
+    by_rule = do_step(Rope.restore(snap, 4, model), shape, before, after, step, 1, None)
+    assert not by_rule.ok
+    found = find(snap, 4, model, before, after, step, 1, MotionSearch(free_hands=1))
+    assert found.found and found.score == found.variants == 3
+    assert found.tuning != Tuning() and found.log[0][1] == 0   # the rule was tried first
+    again = do_step(Rope.restore(snap, 4, model), shape, before, after, step, 1, None,
+                    found.tuning)
+    assert again.ok and again.reached.same_as(after)

@@ -99,14 +99,14 @@ def cmd_simulate(args) -> int:
     states, steps = _plan_of(args, task)
     tell = progress.reporter(not args.quiet,
                              lambda i, n, op: f"step {i + 1} of {n}: {op}")
-    search, replan = _closed_loop(args, task, states, steps)
-    try:
+    from ..rules.executor import executor
+    # the motion search's workers: closed after the run, killed if it is interrupted
+    with executor(jobs=0 if args.motion == "search" else 1) as ex:
+        search, replan = _closed_loop(args, task, steps, ex)
         run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell,
                        frames=bool(args.movie), search=search, replan=replan,
-                       budget=args.replans)
-    finally:
-        if search is not None:
-            search.executor.close()
+                       budget=args.replans,
+                       goal=task.task.goal if args.plan_file is None else None)
     progress.clear(args)
     if args.movie:
         from ..sim.movie import movie
@@ -123,20 +123,20 @@ def cmd_simulate(args) -> int:
     return 0 if run.goal_reached else 1
 
 
-def _closed_loop(args, task, states, steps):
-    """The motion search (``--motion search``) and the replanner (``--replans N``)."""
+def _closed_loop(args, task, steps, ex):
+    """The motion search (``--motion search``, its candidates run on ``ex``) and the
+    replanner (``--replans N``)."""
     search = replan = None
     if args.motion == "search":
-        from ..rules.executor import executor
         from ..sim.search import MotionSearch
         most = max((len(s.grasps) for s in steps), default=0)
         free = 1 if task.manipulators is None else max(0, task.manipulators - most)
-        search = MotionSearch(free_hands=min(free, 1), executor=executor(jobs=0))
+        search = MotionSearch(free_hands=min(free, 1), executor=ex)
     if args.replans:
         from ..rules.encoding import KINDS, Encoding
         from ..search.options import Limits
         from ..search.replan import replanner
-        replan = replanner(states[-1], task.fixed, encoding=Encoding(KINDS),
+        replan = replanner(task.task.goal, task.fixed, encoding=Encoding(KINDS),
                            limits=Limits(manipulators=task.manipulators))
     return search, replan
 

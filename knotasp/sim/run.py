@@ -81,8 +81,9 @@ class Run:
     seed: int = 0
     #: (time, operation, curve, hand positions) every :data:`FRAME` seconds
     frames: list = field(default_factory=list)
-    #: the plan's goal, and how many times the closed loop planned again
-    goal: State | None = None
+    #: the plan's goal (a state, or a tuple of alternatives), and how many times the
+    #: closed loop planned again
+    goal: State | tuple | None = None
     replans: int = 0
     #: why the closed loop stopped before the goal, in words (None: it did not)
     stopped: str | None = None
@@ -101,7 +102,8 @@ class Run:
             return False
         last = next((s.shape.state for s in reversed(self.steps) if s.shape is not None),
                     self.initial)
-        return last.same_as(self.goal)
+        goals = self.goal if isinstance(self.goal, tuple) else (self.goal,)
+        return any(last.same_as(g) for g in goals)
 
     @property
     def failures(self) -> list[StepRecord]:
@@ -142,7 +144,7 @@ def executed_parameters(params: RopeParameters, seed: int) -> RopeParameters:
 def simulate(states: list[State], steps: list, fixed=(), *,
              params: RopeParameters = RopeParameters(), seed: int = 0,
              progress=None, frames: bool = False, search=None, replan=None,
-             budget: int = 0) -> Run:
+             budget: int = 0, goal=None) -> Run:
     """Execute the plan ``states``/``steps`` (:class:`~knotasp.manipulation.plans.Step`
     with their grasps) on a rope with ``fixed`` ends.  ``progress(i, n, what)`` is
     called before each step.
@@ -153,7 +155,9 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     closed: a step that is not reached (or that no motion of the search executes on the
     model) is followed by ``replan(state, avoid)``, the plan from the state the rope
     reached to the goal avoiding the ``(state notation, step)`` pairs that already
-    failed, as ``(states, steps)`` or None; at most ``budget`` times."""
+    failed, as ``(states, steps)`` or None; at most ``budget`` times.  ``goal`` (a
+    state, or a tuple of alternatives: the openings of a knot type) is what the run
+    must reach; default the plan's last state."""
     if any(not s.grasps for s in steps):
         raise KnotaspInputError("a plan to simulate needs the grasps of every step, as "
                                 "knotasp solve --format json writes them", kind="bad-plan")
@@ -167,7 +171,8 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     executed = executed_parameters(params, seed)
     rope = Rope(points, fixed=fixed, hands=hands, params=executed)
     rope.settle(SETTLE, where="the initial rope")
-    run = Run(states[0], rope.curve(), params=executed, seed=seed, goal=states[-1])
+    run = Run(states[0], rope.curve(), params=executed, seed=seed,
+              goal=states[-1] if goal is None else goal)
     keep = _recorder(rope, run, "start") if frames else None
     shape = Shape.of(run.initial_curve)  # settle has checked that it is finite
     if not shape.state.same_as(states[0]):
