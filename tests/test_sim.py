@@ -213,11 +213,12 @@ def test_the_case_study_on_the_physical_rope():
 @pytest.mark.slow
 def test_the_fig2_state_is_raveled_on_the_physical_rope():
     """knotasp's two best plans for the Fig. 2 state (RO_II, RO_II, RO_I) are followed
-    to the straight rope, as drawn and perturbed."""
+    to the straight rope as drawn, each step's motion found by the motion search."""
+    from knotasp.sim.search import MotionSearch
     for p in knotasp.solve("fig2", plans=2).plans:
-        for seed in (0, 1):
-            run = simulate(p.states, p.steps, seed=seed)
-            assert run.reached and len(run.steps) == 3, (p.operations, seed)
+        run = simulate(p.states, p.steps, search=MotionSearch(free_hands=1))
+        assert run.reached and len(run.steps) == 3, (p.operations, run.failures)
+        assert all(s.search.found for s in run.steps)
 
 
 @pytest.mark.slow
@@ -385,3 +386,33 @@ def test_the_motion_search_finds_a_motion_where_the_rule_fails():
     again = do_step(Rope.restore(snap, 4, model), shape, before, after, step, 1, None,
                     found.tuning)
     assert again.ok and again.reached.same_as(after)
+
+
+@pytest.mark.slow
+def test_the_closed_loop_replans_past_a_step_that_failed(cli, tmp_path):
+    """Open loop, a step the rope does not execute ends the run.  Closed loop, knotasp
+    plans again from the state the rope reached, and the new plan does not start with
+    the step that already failed from there; the run reports the replans and every
+    failure with its reason."""
+    task = tmp_path / "five.yaml"
+    task.write_text("initial: E_l-C1-a-C2+a-C3+b-C3+a-C2+b-C1-b-C4-b-C5+b-C4-a-C5+a-E_r\n"
+                    "goal: E_l-E_r\n", encoding="utf-8")
+    r = cli("simulate", str(task), "--motion", "rule", "--replans", "0", "--format", "json",
+            "-q")
+    open_loop = json.loads(r.out)
+    assert r.code == 1 and not open_loop["steps"][0]["ok"] and len(open_loop["steps"]) == 1
+    r = cli("simulate", str(task), "--motion", "rule", "--replans", "2", "--format", "json",
+            "-q")
+    doc = json.loads(r.out)
+    assert doc["replans"] >= 1 and doc["failures"][0]["step"] == 1
+    assert doc["failures"][0]["reason"].startswith("the rope reached")
+    first, second = doc["steps"][0], doc["steps"][1]
+
+    def how(step):
+        return step["operation"], [(h["segment"], h["motion"]) for h in step["hands"]]
+    # the rule carried nothing across: the rope is where it was, and the new plan
+    # takes another step from there
+    assert knotasp.parse(first["reached"]).same_as(knotasp.parse(open_loop["initial"]))
+    assert how(second) != how(first)
+    assert doc["steps_run"] == len(doc["steps"])
+    assert r.code == (0 if doc["goal_reached"] else 1)

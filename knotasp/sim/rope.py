@@ -49,9 +49,9 @@ class RopeParameters:
     #: the length of one body of the cable (m), about
     segment: float = 0.02
     #: Young's modulus (Pa): bending stiffness E * pi r^4 / 4
-    bend: float = 1e5
+    bend: float = 5e4
     #: shear modulus (Pa): twisting stiffness G * pi r^4 / 2
-    twist: float = 4e4
+    twist: float = 2e4
     #: the rope's density (kg/m^3)
     density: float = 1100.0
     #: damping of every joint of the cable (N m s / rad)

@@ -51,12 +51,13 @@ def greenhill(params: RopeParameters) -> float:
 
 def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.6,
                  turns: float = 5.0, params: RopeParameters | None = None,
-                 beyond: float = 0.0) -> TwistedLoop:
+                 beyond: float = 0.0, hold: float = 0.3) -> TwistedLoop:
     """Twist a clamped rope ``direction`` (``+``: left-handed, as the crossing type) with
     its ends ``slack`` of its length nearer than straight, until a loop appears or
     ``turns`` full turns have been given.  With ``beyond``, the hand goes on twisting by
     that many radians after the loop appeared, so that it opens (for a picture); the
-    curve is then the rope's at the end."""
+    curve is then the rope's at the end.  The hand turns by 0.05 rad every ``hold``
+    seconds."""
     params = params or RopeParameters(scale=length, timestep=0.001, damping=0.001,
                                       gravity=0.0, grip_time=0.002)
     n = max(8, int(round(length / params.segment)) + 1)
@@ -76,7 +77,7 @@ def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.
     while phi < turns * 2 * np.pi:
         phi += dphi
         rope.set_hand(0, near, qmul(axis_angle(axis, sense * phi), q0))
-        rope.step(int(round(0.1 / params.timestep)))
+        rope.step(int(round(hold / params.timestep)))
         rope.check_finite("twisting the rope")
         curve = rope.curve()
         view = np.linalg.svd(curve - curve.mean(axis=0))[2][2]
@@ -87,7 +88,7 @@ def twisted_loop(direction: str = "+", *, slack: float = 0.3, length: float = 0.
         if state.n:
             for k in range(1, int(round(beyond / dphi)) + 1):
                 rope.set_hand(0, near, qmul(axis_angle(axis, sense * (phi + k * dphi)), q0))
-                rope.step(int(round(0.1 / params.timestep)))
+                rope.step(int(round(hold / params.timestep)))
             rope.check_finite("twisting the rope")
             return TwistedLoop(state, phi, greenhill(params), rope.curve())
     return TwistedLoop(None, phi, greenhill(params), rope.curve())
@@ -106,16 +107,20 @@ class Buckling:
 
 
 def greenhill_onset(*, length: float = 0.6, segment: float = 0.02, step: float = 0.02,
-                    hold: float = 0.1, bow: float = 1e-4, upto: float = 1.6,
+                    hold: float = 0.3, bow: float = 1e-4, upto: float = 1.6,
                     params: RopeParameters | None = None) -> Buckling:
     """Twist a straight rope of ``length`` (m), clamped at both ends with no slack and
     no gravity, by ``step`` radians every ``hold`` seconds, up to ``upto`` times
     Greenhill's twist; ``bow`` (m) is the small bow it starts with, so that it knows
-    which way to bend.  The onset is the first twist at which the centre line's largest
-    distance from the axis is twice the least it has had (it shrinks while the twist
-    stiffens the rod, and grows once the rod buckles)."""
+    which way to bend; it is the rod's rest shape (an imperfect rod, as in the
+    theory of buckling: a rod straight at rest would straighten itself first, and its
+    distance from the axis would shrink towards nothing).  The onset is the first twist
+    at which the centre line's largest distance from the axis is twice the least it has
+    had (it shrinks while the twist stiffens the rod, and grows once the rod
+    buckles)."""
     params = params or RopeParameters(scale=length, timestep=0.001, damping=0.001,
-                                      gravity=0.0, grip_time=0.002, segment=segment)
+                                      gravity=0.0, grip_time=0.002, segment=segment,
+                                      straight=False)
     n = max(8, int(round(length / params.segment)) + 1)
     s = np.linspace(0.0, 1.0, n)
     points = np.column_stack([s, bow / length * np.sin(np.pi * s), np.zeros(n)])
