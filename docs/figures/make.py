@@ -73,6 +73,38 @@ def simulated():
     fig.savefig(HERE / "simulated.png", dpi=100)
 
 
+#: the random raveling task of bench/sim_coverage.py's random group (its index k, seed 1)
+#: whose closed loop the README shows: a step failed, and the new plan reached the goal
+REPLANNED = REPLANNED_K
+
+
+def replanned():
+    """A random raveling task run closed loop on a rope of its own (seed 1): the motion
+    search on the model, a step the rope did not execute, the new plan from what it
+    reached, to the straight rope."""
+    from network_bench import random_state
+    from knotasp.rules.encoding import Encoding
+    from knotasp.search.options import Limits
+    from knotasp.search.replan import replanner
+    from knotasp.sim.movie import storyboard
+    from knotasp.sim.run import simulate
+    from knotasp.sim.search import MotionSearch
+    k = REPLANNED
+    s = random_state(3 + k % 4, 1000 + k)
+    fixed = ("left",) if k % 2 else ()
+    kinds = Encoding(("raveling",))
+    p = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=kinds, fixed=fixed,
+                     rank_time=10).plans[0]
+    run = simulate(p.states, p.steps, fixed, seed=1, search=MotionSearch(free_hands=1),
+                   replan=replanner(p.states[-1], fixed, encoding=kinds,
+                                    limits=Limits(rank_time=10)), budget=6)
+    assert run.replans and run.goal_reached, "the README's closed loop no longer replans"
+    fig = storyboard(run, fixed, title=f"a random {s.n}-crossing state raveled closed loop "
+                                       f"on a rope of its own (seed 1): {run.replans} "
+                                       "replan(s), the goal reached")
+    fig.savefig(HERE / "replanned.png", dpi=100)
+
+
 def twisted():
     """The paper's Fig. 10 on the physical rope: the loop a twisted rope makes, seen
     along the axis the loop opens about, in both twist directions."""
@@ -157,5 +189,6 @@ if __name__ == "__main__":
     data["network"] = network_record
     (HERE / "figures.json").write_text(json.dumps(data, indent=1) + "\n")
     simulated()
+    replanned()
     twisted()
     classroom()

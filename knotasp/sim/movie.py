@@ -102,8 +102,13 @@ def storyboard(run, fixed=(), title: str | None = None, planned=None):
         else:
             s = run.steps[k - 1]
             got = s.reached.notation() if s.reached is not None else "unreadable"
-            label = (f"S{k + 1} after {s.operation}: {'reached' if s.ok else 'NOT reached'}"
-                     f"\n{_wrapped(got)}")
+            then = ", replanned" if not s.ok and k < len(run.steps) else ""
+            if s.refused:
+                label = (f"S{k + 1}: {s.operation} not run (the model\nexecutes no motion "
+                         f"of it){then}")
+            else:
+                label = (f"S{k + 1} after {s.operation}: "
+                         f"{'reached' if s.ok else 'NOT reached'}{then}\n{_wrapped(got)}")
         draw_rope(ax, c, fixed, radius=run.params.radius)
         ax.set_title(label, fontsize=7)
         ax.set_xlim(*view[:2])
