@@ -75,7 +75,7 @@ def simulated():
 
 #: the random raveling task of bench/sim_coverage.py's random group (its index k, seed 1)
 #: whose closed loop the README shows: a step failed, and the new plan reached the goal
-REPLANNED = REPLANNED_K
+REPLANNED = 0
 
 
 def replanned():
