@@ -172,7 +172,7 @@ def _shape(snap: Snapshot, hands: int, params: RopeParameters):
 def trial(job) -> tuple[bool, str | None]:
     """One candidate on one model variant: whether the step was reached, and what the
     rope read back as (a module-level function, so that it runs in a worker)."""
-    from .run import do_step
+    from .step import do_step
     snap, hands, params, before, after, step, tuning, index = job
     rope = Rope.restore(snap, hands, params)
     from .shape import Shape
