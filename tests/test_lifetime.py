@@ -136,3 +136,25 @@ def test_the_motion_search_s_workers_end_with_a_killed_simulate(sig):
     os.kill(proc.pid, sig)
     proc.wait(timeout=10)
     assert ended_within(started, 5.0) == set()
+
+
+def test_a_ctrl_c_inside_a_finaliser_still_ends_the_program():
+    """A Ctrl-C that lands while a finaliser runs (clingo's Control.__del__ freeing a
+    grounding) is one Python cannot raise: it would print it and go on searching.
+    The program's hook ends it as an interrupt does: status 130, one line."""
+    script = (
+        "import sys\n"
+        "from knotasp.cli import program\n"
+        "sys.argv = ['knotasp', 'show', '--state', 'E_l-E_r']\n"
+        "program.main()\n"
+        "assert sys.unraisablehook is program._interrupted_in_a_finaliser\n"
+        "class Finaliser:\n"
+        "    def __del__(self):\n"
+        "        raise KeyboardInterrupt\n"
+        "Finaliser()\n"
+        "print('the program went on')\n")
+    r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 130, r.stderr
+    assert r.stderr.strip() == "knotasp: interrupted"
+    assert "went on" not in r.stdout

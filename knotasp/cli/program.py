@@ -103,6 +103,8 @@ def main(argv: list[str] | None = None, extra=()) -> int:
         print("knotasp: interrupted", file=sys.stderr)
         return 130
     _ARGV = argv
+    if argv is None:
+        sys.unraisablehook = _interrupted_in_a_finaliser
     args = _parse(parser, argv)
     as_json = getattr(args, "format", "text") == "json"
     try:
@@ -133,6 +135,19 @@ def main(argv: list[str] | None = None, extra=()) -> int:
             _release_pool_resources()  # or waiting for a grounding left in its thread
             os._exit(130)              # (control.py)
         return 130
+
+
+def _interrupted_in_a_finaliser(unraisable) -> None:
+    """Python's hook for an exception it cannot raise: a Ctrl-C that lands while a
+    finaliser runs (clingo's ``Control.__del__`` freeing a grounding) would be printed
+    and dropped, and the search would go on.  It ends the program as an interrupt
+    does; any other such exception is reported as Python would."""
+    if issubclass(unraisable.exc_type, KeyboardInterrupt):
+        print("knotasp: interrupted", file=sys.stderr)
+        sys.stderr.flush()
+        _release_pool_resources()
+        os._exit(130)
+    sys.__unraisablehook__(unraisable)
 
 
 def _release_pool_resources() -> None:
