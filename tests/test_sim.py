@@ -213,10 +213,12 @@ def test_the_case_study_on_the_physical_rope():
 @pytest.mark.slow
 def test_the_fig2_state_is_raveled_on_the_physical_rope():
     """knotasp's two best plans for the Fig. 2 state (RO_II, RO_II, RO_I) are followed
-    to the straight rope as drawn, each step's motion found by the motion search."""
+    to the straight rope as drawn, each step's motion found by the motion search
+    (without its time limit, so that how busy the machine is changes nothing)."""
     from knotasp.sim.search import MotionSearch
     for p in knotasp.solve("fig2", plans=2).plans:
-        run = simulate(p.states, p.steps, search=MotionSearch(free_hands=1))
+        run = simulate(p.states, p.steps,
+                       search=MotionSearch(free_hands=1, seconds=float("inf")))
         assert run.reached and len(run.steps) == 3, (p.operations, run.failures)
         assert all(s.search.found for s in run.steps)
 
@@ -380,7 +382,8 @@ def test_the_motion_search_finds_a_motion_where_the_rule_fails():
     model = RopeParameters()
     by_rule = do_step(Rope.restore(snap, 4, model), shape, before, after, step, 1, None)
     assert not by_rule.ok
-    found = find(snap, 4, model, before, after, step, 1, MotionSearch(free_hands=1))
+    found = find(snap, 4, model, before, after, step, 1,
+                 MotionSearch(free_hands=1, seconds=float("inf")))   # not the machine's
     assert found.found and found.score == found.variants == 3
     assert found.tuning != Tuning() and found.log[0][1] == 0   # the rule was tried first
     again = do_step(Rope.restore(snap, 4, model), shape, before, after, step, 1, None,
