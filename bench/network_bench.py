@@ -14,7 +14,6 @@ network (the rest: identifying states, building the graph).
 
 from __future__ import annotations
 
-import random
 import sys
 import time
 from pathlib import Path
@@ -24,24 +23,14 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 import reference as ref  # noqa: E402
 
-from knotasp import parse  # noqa: E402
 from knotasp.rules.encoding import Encoding  # noqa: E402
 from knotasp.model.knotfile import load  # noqa: E402
 from knotasp.search.networks import network  # noqa: E402
 from knotasp.model.state import State  # noqa: E402
-from knotasp.rules.successors import STATS, successors  # noqa: E402
+from knotasp.rules.successors import STATS  # noqa: E402
+from knotasp.search.sampling import random_state  # noqa: E402,F401  (the benchmarks' states)
 
 ENC = Encoding(("raveling", "arranging"))
-
-
-def random_state(n: int, seed: int) -> State:
-    rng = random.Random(seed)
-    s = parse("E_l-E_r")
-    enc = Encoding(("crossing",))
-    while s.n < n:
-        moves = [m for m in successors([s], enc)[0] if m.target.n <= n]
-        s = rng.choice(moves).target
-    return s
 
 
 def baseline(start: State) -> tuple[int, int]:

@@ -3,6 +3,7 @@
     python bench/sim_coverage.py                  # every group, Markdown tables
     python bench/sim_coverage.py --group case --seeds 4
     python bench/sim_coverage.py --group random --random 50
+    python bench/sim_coverage.py --group random --random 10 --first 20 --mode closed
 
 Groups:
 
@@ -127,18 +128,17 @@ ALL = ("raveling", "arranging", "crossing")
 EXECUTOR = Executor()
 
 
-def trials(rows: list[tuple]) -> list[tuple]:
+def trials(rows: list[tuple]):
     """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
-    trials run on EXECUTOR, and TALLY counted."""
-    out = []
+    trials run on EXECUTOR, each yielded as soon as it and those before it are done,
+    and TALLY counted."""
     how = (MODE, BUDGET, PARAMS)
     for row, result in zip(rows, EXECUTOR.each(trial, [(r[4], how) for r in rows])):
         for key, (ok, n) in result[4].items():
             TALLY.setdefault(key, [0, 0])
             TALLY[key][0] += ok
             TALLY[key][1] += n
-        out.append((*row[:4], result[:4] + (result[5],)))
-    return out
+        yield (*row[:4], result[:4] + (result[5],))
 
 
 def planned_role(step, segment: str) -> str:
@@ -155,19 +155,25 @@ def tally() -> None:
 
 
 def table(title: str, rows: list[tuple]) -> None:
-    rows = trials(rows)
+    """A group's table, each row printed as soon as its run is done (a long group can
+    be read while it runs, and what ran is kept if it is stopped)."""
     print(f"\n### {title}\n")
     print(f"mode: {MODE}" + (f", budget {BUDGET} replans" if MODE == "closed" else "")
           + f"; rope: E {PARAMS.bend:g} Pa, rest {'straight' if PARAMS.straight else 'drawn'}")
     print()
     print("| task | plan | seed | steps reached | followed | replans | seconds | why not |")
     print("|---|---|---|---|---|---|---|---|")
-    for name, plan, seed, n, (ok, why, secs, done, replans) in rows:
+    sys.stdout.flush()
+    done_rows = []
+    for row in trials(rows):
+        name, plan, seed, n, (ok, why, secs, done, replans) = row
         print(f"| {name} | {plan} | {seed} | {done} of {n} | {'yes' if ok else 'no'} | "
               f"{replans} | {secs:.1f} | {why or ''} |")
-    followed = sum(r[4][0] for r in rows)
-    print(f"\n{followed} of {len(rows)} followed.")
-    why = Counter(r[4][1] for r in rows if not r[4][0])
+        sys.stdout.flush()
+        done_rows.append(row)
+    followed = sum(r[4][0] for r in done_rows)
+    print(f"\n{followed} of {len(done_rows)} followed.")
+    why = Counter(r[4][1] for r in done_rows if not r[4][0])
     for w, k in why.most_common():
         print(f"- {k} x {w}")
     sys.stdout.flush()
@@ -227,20 +233,23 @@ def tying(seeds: int) -> None:
     table("Tying from the straight rope (crossing operations), plan 1", rows)
 
 
-def random_group(n: int) -> None:
+def random_group(n: int, first: int = 0) -> None:
+    """Tasks ``first .. first + n - 1`` of the random group (task k is the same in
+    every split, so the group can be run in parts)."""
     from network_bench import random_state
     from knotasp.rules.encoding import Encoding
     rows = []
-    for k in range(n):
+    for k in range(first, first + n):
         crossings = 3 + k % 4
         s = random_state(crossings, 1000 + k)
         fixed = ("left",) if k % 2 else ()
         r = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",)),
                          fixed=fixed, rank_time=10)
         p = r.plans[0]
-        rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, 0,
+        rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, SEED,
                      p.N_t, (p.states, p.steps, fixed, SEED, ("raveling",), None)))
-    table(f"{n} random raveling plans of 3 to 6 crossings", rows)
+    part = f" (tasks {first} to {first + n - 1})" if first else ""
+    table(f"{n} random raveling plans of 3 to 6 crossings{part}", rows)
 
 
 def main() -> None:
@@ -249,6 +258,8 @@ def main() -> None:
                     default="all")
     ap.add_argument("--seeds", type=int, default=4, help="seeds per case-study plan")
     ap.add_argument("--random", type=int, default=50, help="random plans")
+    ap.add_argument("--first", type=int, default=0,
+                    help="the random group's first task (run the group in parts)")
     ap.add_argument("--jobs", type=int, default=0, help="processes (0: one per core)")
     ap.add_argument("--mode", choices=("rule", "search", "closed"), default="rule",
                     help="each step by its rule, its motion searched first, or searched "
@@ -275,7 +286,7 @@ def main() -> None:
     if a.group in ("tying", "all"):
         tying(a.seeds)
     if a.group in ("random", "all"):
-        random_group(a.random)
+        random_group(a.random, a.first)
     tally()
     EXECUTOR.close()
 

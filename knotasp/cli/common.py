@@ -92,6 +92,11 @@ def add_ops_options(sp, default: str) -> None:
     sp.add_argument("--encoding", action="append", metavar="FILE.lp",
                     help="load more ASP rules beside the built-in ones (repeatable); an "
                          "operation type defined there is used under its own name")
+    sp.add_argument("--realizability", default="paper", metavar="TABLE",
+                    help="the realizability table grasps are ranked by: paper (the "
+                         "paper's, grasp/realizability.lp), measured (on the rope model, "
+                         "knotasp calibrate), or a file of realizability/6 facts "
+                         "(default: paper)")
     sp.add_argument("--strict", action="store_true",
                     help="treat the warnings about --encoding files (a predicate nothing "
                          "defines, a misspelt head, a wrong arity) as errors: exit 2")
@@ -116,7 +121,8 @@ def encoding(args) -> Encoding:
                 raise KnotaspInputError(f"{w.message} (--strict)", kind="lint",
                                         source=w.source, line=w.line)
             print(f"knotasp: {w}", file=sys.stderr)
-    return Encoding(kinds, tuple(args.encoding or ()))
+    return Encoding(kinds, tuple(args.encoding or ()),
+                    realizability=getattr(args, "realizability", "paper"))
 
 
 def load(path):

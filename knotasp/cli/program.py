@@ -23,7 +23,8 @@ from .common import emit_json
 COMMANDS = (states.add_show, states.add_convert, explain.add_explain, explain.add_ground,
             states.add_identify, pictures.add_draw, pictures.add_draw_plan,
             pictures.add_from_curve, network.add_network, solve.add_solve,
-            check.add_check_plan, simulate.add_simulate, states.add_knots)
+            check.add_check_plan, simulate.add_simulate, simulate.add_calibrate,
+            states.add_knots)
 
 
 class _Version(argparse.Action):

@@ -50,6 +50,10 @@ def add_simulate(sub) -> None:
                     help="closed loop: after a step the rope did not execute, plan again "
                          "from the state it reached, at most N times (0: open loop; "
                          "default: 6)")
+    sp.add_argument("--realizability", default="paper", metavar="TABLE",
+                    help="the realizability table the plan and its replans are ranked "
+                         "by: paper, measured (on the rope model, knotasp calibrate) or a "
+                         "file of realizability/6 facts (default: paper)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     add_format(sp)
     sp.set_defaults(func=cmd_simulate)
@@ -61,7 +65,7 @@ def _plan_of(args, task):
     from ..model.notation import parse
     if args.plan_file is None:
         from ..search.planner import solve
-        best = solve(task).plans[0]
+        best = solve(task, realizability=args.realizability).plans[0]
         return best.states, best.steps
     from ..check.validate import check_plan, load_plans
     plans = load_plans(read_plan_file(args.plan_file), args.plan_file)
@@ -136,7 +140,8 @@ def _closed_loop(args, task, steps, ex):
         from ..rules.encoding import KINDS, Encoding
         from ..search.options import Limits
         from ..search.replan import replanner
-        replan = replanner(task.task.goal, task.fixed, encoding=Encoding(KINDS),
+        replan = replanner(task.task.goal, task.fixed,
+                           encoding=Encoding(KINDS, realizability=args.realizability),
                            limits=Limits(manipulators=task.manipulators))
     return search, replan
 
@@ -178,3 +183,87 @@ def _print_run(task, run, planned: int) -> None:
 def _rope_length(run) -> float:
     from ..sim.shape import Shape
     return Shape.of(run.initial_curve).length
+
+
+def add_calibrate(sub) -> None:
+    from ..sim.calibrate import Calibration
+    d = Calibration()
+    sp = sub.add_parser("calibrate", help="measure the realizability table on the rope model",
+                        description="Try the realizability table's grasps on the rope model "
+                                    "(the sim extra): random states laid on ropes of "
+                                    "several seeds, every operation the rules find there "
+                                    "performed by the grasp sets the table has an entry "
+                                    "for, alone and with a hand anchoring the rope; write "
+                                    "the measured table as ASP facts in the format of "
+                                    "grasp/realizability.lp, for --realizability FILE "
+                                    "(docs/criteria.md).")
+    sp.add_argument("--states", type=number(int, 1, 10000), default=d.states, metavar="N",
+                    help=f"random states (default: {d.states})")
+    sp.add_argument("--crossings", default=f"{d.crossings[0]}-{d.crossings[1]}",
+                    metavar="LO-HI", help="their crossings, in turn (default: "
+                                          f"{d.crossings[0]}-{d.crossings[1]})")
+    sp.add_argument("--seeds", type=number(int, 1, 1000), default=d.seeds, metavar="S",
+                    help=f"ropes per state, seeds 1 to S (default: {d.seeds})")
+    sp.add_argument("--trials", type=number(int, 1, 10000), default=d.trials, metavar="K",
+                    help="grasp sets tried per rope, chosen at random, each alone and "
+                         f"anchored (default: {d.trials})")
+    sp.add_argument("--ops", default="raveling",
+                    help="operation kinds tried: a comma list of raveling, arranging, "
+                         "crossing, or all (default: raveling)")
+    sp.add_argument("--every", action="store_true",
+                    help="try the entries of value 0 too (default: only the grasp sets "
+                         "the table allows)")
+    sp.add_argument("--jobs", type=number(int, 0, 1024), default=0, metavar="N",
+                    help="processes (default: 0, one per core)")
+    sp.add_argument("-o", "--output", metavar="TABLE.lp",
+                    help="write the table there (default: standard output)")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
+    add_format(sp)
+    sp.set_defaults(func=cmd_calibrate)
+
+
+def _crossings(text: str) -> tuple[int, int]:
+    lo, sep, hi = text.partition("-")
+    try:
+        pair = (int(lo), int(hi if sep else lo))
+    except ValueError:
+        pair = None
+    if pair is None or not 1 <= pair[0] <= pair[1] <= 12:
+        raise KnotaspInputError(f"--crossings {text}: expected LO-HI, 1 <= LO <= HI <= 12, "
+                                "e.g. 3-6", kind="usage", token=text)
+    return pair
+
+
+def cmd_calibrate(args) -> int:
+    from ..sim import available
+    if not available():
+        raise KnotaspInputError("calibrate needs the sim extra: pip install 'knotasp[sim]'",
+                                kind="missing-extra")
+    from ..rules.encoding import parse_kinds
+    from ..rules.executor import executor
+    from ..sim.calibrate import Calibration, calibrate, table_text
+    if args.output:
+        output_path(args.output, "-o", (".lp",))
+    cal = Calibration(states=args.states, crossings=_crossings(args.crossings),
+                      seeds=args.seeds, trials=args.trials, kinds=parse_kinds(args.ops),
+                      every=args.every)
+    tell = progress.reporter(not args.quiet, lambda i, n: f"rope {i} of {n}")
+    with executor(jobs=args.jobs) as ex:
+        tally = calibrate(cal, ex, tell)
+    progress.clear(args)
+    command = "knotasp calibrate " + " ".join(
+        f"--{k} {v}" for k, v in (("states", cal.states), ("crossings", args.crossings),
+                                  ("seeds", cal.seeds), ("trials", cal.trials),
+                                  ("ops", args.ops))) + (" --every" if cal.every else "")
+    text = table_text(tally, cal, command)
+    if args.output:
+        from ..output import atomic_write
+        with atomic_write(args.output) as f:
+            f.write(text)
+    if args.format == "json":
+        emit_json({"command": command, **tally.to_json()})
+    elif not args.output:
+        sys.stdout.write(text)
+    else:
+        print(f"{tally.trials} trials; the table is in {args.output}")
+    return 0

@@ -30,6 +30,10 @@ NETWORK_PLAN_FILES = ("network.lp", "effects.lp", "grasps.lp", "criteria.lp", "s
 #: the grasp files (encodings/grasp/): unit motions, the realizability table, and the
 #: grasp sets of the operation chosen at a step (program part options(t))
 GRASP_FILES = ("motions.lp", "realizability.lp", "options.lp")
+#: the realizability tables by name (``--realizability``): the paper's, and the one
+#: measured on the rope model (``knotasp calibrate``, docs/criteria.md)
+REALIZABILITY = {"paper": "grasp/realizability.lp",
+                 "measured": "grasp/realizability_measured.lp"}
 _PREFIX = {"raveling": "ravel_", "arranging": "arrange_", "crossing": "cross_"}
 
 
@@ -57,6 +61,9 @@ class Encoding:
     #: kinds); a bounded search leaves out the files whose results it does not want
     #: (:func:`knotasp.rules.bound.ops_for`)
     ops: tuple[str, ...] | None = None
+    #: the realizability table: ``"paper"``, ``"measured"`` (:data:`REALIZABILITY`),
+    #: or the path of a file of ``realizability/6`` facts (``knotasp calibrate --out``)
+    realizability: str = "paper"
 
     def op_files(self) -> tuple[str, ...]:
         """The built-in operation files loaded (names in ``encodings/ops/``)."""
@@ -90,7 +97,7 @@ class Encoding:
             out.append(("faces.lp", _builtin("faces.lp"), None))
         out.extend((f"ops/{name}", _builtin(f"ops/{name}"), None) for name in ops)
         if plan if grasps is None else grasps:
-            out.extend((f"grasp/{n}", _builtin(f"grasp/{n}"), None) for n in GRASP_FILES)
+            out.extend(self._grasp_file(n) for n in GRASP_FILES)
         for name in self.extra:
             path = Path(name)
             if path.is_file():
@@ -115,6 +122,21 @@ class Encoding:
             name = "window.lp" if window else "show.lp"
             out.append((name, _builtin(name), None))
         return out
+
+    def _grasp_file(self, name: str) -> tuple:
+        """A grasp file's ``(name, text, path)``: the realizability table chosen."""
+        if name != "realizability.lp" or self.realizability == "paper":
+            return (f"grasp/{name}", _builtin(f"grasp/{name}"), None)
+        if self.realizability in REALIZABILITY:
+            rel = REALIZABILITY[self.realizability]
+            return (rel, _builtin(rel), None)
+        path = Path(self.realizability)
+        if not path.is_file():
+            raise KnotaspInputError(f"no such realizability table: {self.realizability} "
+                                    f"(expected {' or '.join(REALIZABILITY)}, or a file "
+                                    "of realizability/6 facts)", kind="missing-file",
+                                    source=self.realizability)
+        return (str(path), None, path)
 
     def add_to(self, ctl, plan: bool = False, grasps: bool | None = None,
                window: bool = False) -> None:

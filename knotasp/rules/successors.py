@@ -600,6 +600,37 @@ def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
             for t, o in enumerate(out)]
 
 
+def grasp_entries(items: list[tuple[State, str]], encoding: Encoding, fixed=()
+                  ) -> list[list[tuple[tuple, frozenset, int]]]:
+    """For each ``(state, operation term)``, every grasp set the realizability table
+    has an entry for, value 0 too (``entry/3`` of grasp/options.lp): ``(entry,
+    grasps, value)``, where ``entry`` is the table's own key, ``("one", Ty, Ki, R, M,
+    D)`` or ``("two", Ty, Ki, R1, M1, D1, R2, M2, D2)``, ``grasps`` as in
+    :func:`grasp_sets` and ``value`` the set's realizability in percent (0 when it
+    is no option).  One clingo call for all; what ``knotasp calibrate`` tries."""
+    facts = fixed_facts(fixed)
+    for t, (s, term) in enumerate(items):
+        state_facts(t, s, facts)
+        facts.append(f"chosen({t},{term}).")
+    ctl = _control(encoding, facts, list(range(len(items))), ("state", "step", "region", "options"))
+    entries: list[dict] = [dict() for _ in items]
+    values: list[dict] = [dict() for _ in items]
+    with ctl.solve(yield_=True) as handle:
+        model = next(iter(handle), None)
+        for sym in model.symbols(atoms=True) if model else ():
+            if sym.name == "entry" and len(sym.arguments) == 3:
+                t, opt, e = sym.arguments
+                key = (e.name, *(a.string if a.type == clingo.SymbolType.String else a.name
+                                 for a in e.arguments))
+                entries[t.number][_grasps_of(opt)] = key
+            elif sym.name == "option" and len(sym.arguments) == 3:
+                t, opt, v = sym.arguments
+                values[t.number][_grasps_of(opt)] = v.number
+    return [sorted(((key, g, values[t].get(g, 0)) for g, key in e.items()),
+                   key=lambda x: (x[0], sorted(x[1])))
+            for t, e in enumerate(entries)]
+
+
 @contextmanager
 def no_cyclic_gc():
     """Pause Python's cyclic garbage collector while successors are read in bulk.  A

@@ -22,6 +22,8 @@ the steps can be (:func:`naming_encoding`).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..errors import KnotaspError
 from ..manipulation.plans import Plan, Step, with_grasps
 from ..model.state import State
@@ -69,7 +71,7 @@ def naming_encoding(encoding: Encoding, sequences) -> Encoding:
     for states in sequences:
         for a, b in zip(states, states[1:]):
             needed.add("raveling" if b.n < a.n else "arranging" if b.n == a.n else "crossing")
-    return Encoding(tuple(k for k in encoding.kinds if k in needed), encoding.extra)
+    return replace(encoding, kinds=tuple(k for k in encoding.kinds if k in needed), ops=None)
 
 
 def name_all(found: list, encoding: Encoding, fixed) -> list[Plan]:

@@ -130,6 +130,8 @@ class Context:
     after: State
     step: object
     radius: float
+    #: the rope's fixed ends ("left", "right")
+    fixed: tuple = ()
 
     @property
     def by_role(self) -> dict[str, str]:
@@ -180,7 +182,8 @@ def grasp_point(ctx: Context, segment: str) -> float:
     from its end (or a third of the way), so that the hand leads it."""
     lo, hi = ctx.interval(segment)
     role = ctx.role(segment) or ""
-    if ctx.step.kind == "crossing" and ctx.by_role.get("tail") == segment:
+    if ctx.step.kind == "crossing" and (ctx.by_role.get("tail") == segment
+                                        or _lays_a_loop(ctx, segment)):
         # a tail to be carried across: taken near its end, so that the hand leads it
         tip = min(TIP, (hi - lo) / 3)
         return hi - tip if hi >= ctx.shape.length - 1e-9 else lo + tip
@@ -269,6 +272,8 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float) -> HandP
     elif kind == "T_p" and ctx.step.kind == "crossing" and \
             ctx.by_role.get("tail") == segment and "crossed" in ctx.by_role:
         _cross_with_tail(ctx, hp, segment, s, q0)
+    elif kind == "R_p" and _lays_a_loop(ctx, segment):
+        _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment)
     elif kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
@@ -282,8 +287,10 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float) -> HandP
             end = p0 + (ACROSS_FACTOR * dist + MARGIN) * toward
         else:             # away from it
             end = p0 - (dist + MARGIN) * toward
-        high = (np.array([0.0, 0.0, CARRY * ctx.radius]) if _over(ctx, segment)
-                else np.zeros(3))                                 # an under strand slides
+        # an over strand is carried; an under strand slides (CO_II's by its role)
+        over = ctx.role(segment) == "over" if ctx.step.type == "II" and \
+            ctx.step.kind == "crossing" else _over(ctx, segment)
+        high = np.array([0.0, 0.0, CARRY * ctx.radius]) if over else np.zeros(3)
         _go(hp, [p0 + high, end + high, end], q0)
     elif kind == "R_c":
         # a full turn of torsion, towards the region's side of the hand, while the hand
@@ -335,7 +342,18 @@ def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
     _go(hp, pts, q0)
 
 
-def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
+def _lays_a_loop(ctx: Context, segment: str) -> bool:
+    """CO_I of the segment ending at E_r, when that end is free: the loop is laid by swinging the end
+    round (``R_p`` about the vertical) and across the rope behind it, as CO_IV lays a
+    tail across a segment; the loop's crossing is the one the step makes."""
+    if ctx.step.kind != "crossing" or ctx.step.type != "I" or ctx.role(segment) != "twisted":
+        return False
+    # the loop is laid by the end E_r (the tail's rule): that end must be free
+    return ctx.index(segment) == len(ctx.before.passages) and "right" not in ctx.fixed
+
+
+def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
+                     crossed: str | None = None) -> None:
     """CO_IV: the tail, taken near its end, carried across the crossed segment, so
     that the rope the hand draws after it comes down across that segment: high above
     it when the tail is to pass over, at the table when under.  The hand crosses at
@@ -350,7 +368,7 @@ def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> 
     tail_k = at[1] if at_right else at[0]
     planned = ctx.after.passages[tail_k]
     sigma = KNOT_SIGN[planned.sign]
-    crossed = ctx.by_role["crossed"]
+    crossed = crossed or ctx.by_role["crossed"]
     if crossed == segment:  # the straight rope: half of it back from the grasp
         x_s = s - ctx.shape.length / 2 if at_right else s + ctx.shape.length / 2
     else:

@@ -120,20 +120,10 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     hands = max([len(s.grasps) for s in steps] or [1]) + (1 if search else 0)
     if replan:   # a replanned step may take more hands (mocap bodies cost nothing)
         hands = max(hands, REPLAN_HANDS)
-    points = initial_points(states)
-    if seed:
-        points = points + np.random.default_rng(seed).normal(0.0, 2e-3, points.shape) \
-            * np.array([1.0, 1.0, 0.0])
-    executed = executed_parameters(params, seed)
-    rope = Rope(points, fixed=fixed, hands=hands, params=executed)
-    rope.settle(SETTLE, where="the initial rope")
-    run = Run(states[0], rope.curve(), params=executed, seed=seed,
+    rope, shape = initial_rope(states, fixed, hands, params, seed)
+    run = Run(states[0], rope.curve(), params=rope.params, seed=seed,
               goal=states[-1] if goal is None else goal)
     keep = _recorder(rope, run, "start") if frames else None
-    shape = Shape.of(run.initial_curve)  # settle has checked that it is finite
-    if not shape.state.same_as(states[0]):
-        raise SimulationFault(f"the initial rope settled as {shape.state.notation()}, not as "
-                              f"drawn ({states[0].notation()})")
     plan_states, plan_steps, i = list(states), list(steps), 0
     avoid: set = set()
     tried_at: list[State] = []   # the states steps were tried from, as the plan names them
@@ -174,6 +164,24 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         if not plan_steps:
             break
     return run
+
+
+def initial_rope(states: list[State], fixed, hands: int, params: RopeParameters,
+                 seed: int = 0) -> tuple[Rope, Shape]:
+    """The rope of a run, laid as ``states[0]`` is drawn (perturbed by ``seed``), with
+    :func:`executed_parameters`, settled, and its reading; a
+    :class:`~.rope.SimulationFault` when it settles as another state."""
+    points = initial_points(states)
+    if seed:
+        points = points + np.random.default_rng(seed).normal(0.0, 2e-3, points.shape) \
+            * np.array([1.0, 1.0, 0.0])
+    rope = Rope(points, fixed=fixed, hands=hands, params=executed_parameters(params, seed))
+    rope.settle(SETTLE, where="the initial rope")
+    shape = Shape.of(rope.curve())  # settle has checked that it is finite
+    if not shape.state.same_as(states[0]):
+        raise SimulationFault(f"the initial rope settled as {shape.state.notation()}, not as "
+                              f"drawn ({states[0].notation()})")
+    return rope, shape
 
 
 def _search(how, rope: Rope, hands: int, params: RopeParameters, before, after, step,

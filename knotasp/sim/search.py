@@ -128,7 +128,8 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
     start = time.perf_counter()
     rng = np.random.default_rng([how.seed, index])
     models = variants(params, how.variants, rng)
-    ctx = Context(_shape(snap, hands, params), before, after, step, params.radius)
+    ctx = Context(_shape(snap, hands, params), before, after, step, params.radius,
+                  snap.fixed)
     pool = candidates(ctx, how, rng)
     ex = how.executor or SERIAL
     width = max(1, ex.jobs)

@@ -68,7 +68,7 @@ def do_step(rope: Rope, shape: Shape, before: State, after: State, step, index: 
     """Step ``index`` on ``rope`` (read as ``shape``): the hands take the step's grasps
     and follow their trajectories changed by ``tuning`` (an anchoring hand holds the
     rope at ``tuning.anchor``), let go, and the rope settles."""
-    ctx = Context(shape, before, after, step, rope.params.radius)
+    ctx = Context(shape, before, after, step, rope.params.radius, rope.fixed)
     rope.tension = 0.0
     paths = []
     for k, g in enumerate(step.grasps):
