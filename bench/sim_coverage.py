@@ -13,8 +13,8 @@ Groups:
   perturbed by seeds 1 .. S-1;
 * ``fig2``: the paper's Fig. 2 state raveled, knotasp's three best plans, the same way;
 * ``untying``: every bundled knot file whose goal is the straight rope, plan 1;
-* ``tying``: the overhand and the figure-eight tied from the straight rope (crossing
-  operations), plan 1;
+* ``tying``: the overhand (3_1) and the figure-eight (4_1) tied from the straight rope
+  by knot type (any opening of the knot is the goal), plan 1;
 * ``random``: N random states of 3 to 6 crossings (seeded), each raveled to the
   straight rope with raveling operations, both ends free and, for every other one, the
   left end fixed.
@@ -84,7 +84,8 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
     """One simulation, ``job = (states, steps, fixed, seed, kinds, manipulators)``:
     followed (closed loop: the goal reached), why not, seconds, steps reached, per
     (operation, motion) the steps [reached, tried], and the replans."""
-    (states, steps, fixed, seed, kinds, manipulators), (mode, budget, params) = job
+    (states, steps, fixed, seed, kinds, manipulators, *goal), (mode, budget, params) = job
+    goal = goal[0] if goal else None   # a knot type's openings (tying by knot type)
     t0 = time.perf_counter()
     search = replan = None
     if mode in ("search", "closed"):
@@ -97,11 +98,11 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         from knotasp.rules.encoding import Encoding
         from knotasp.search.options import Limits
         from knotasp.search.replan import replanner
-        replan = replanner(states[-1], fixed, encoding=Encoding(kinds),
+        replan = replanner(goal or states[-1], fixed, encoding=Encoding(kinds),
                            limits=Limits(manipulators=manipulators, rank_time=10))
     try:
         run = simulate(states, steps, fixed, seed=seed, search=search, replan=replan,
-                       budget=budget, params=params)
+                       budget=budget, params=params, goal=goal)
     except KnotaspError as e:
         return (False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}, 0)
     tried: dict = {}
@@ -113,7 +114,8 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         tried[key][0] += s.ok
         tried[key][1] += 1
     done = sum(s.ok for s in run.steps)
-    ok = run.goal_reached if mode == "closed" else run.reached and len(run.steps) == len(steps)
+    ok = run.goal_reached if mode == "closed" or goal else \
+        run.reached and len(run.steps) == len(steps)
     why = None if ok else (run.fault or run.stopped or reason(run, states)
                            if mode != "closed" or run.failures else "budget")
     return ok, why, time.perf_counter() - t0, done, tried, run.replans
@@ -218,19 +220,19 @@ def untying(seeds: int) -> None:
 
 
 def tying(seeds: int) -> None:
+    """The overhand (3_1, either hand) and the figure-eight (4_1) tied from the straight
+    rope, by knot type: the goal is any opening of the knot (knotasp.openings), the
+    left end fixed, three manipulators; the run counts when the rope reads as one."""
+    from knotasp.model.knot_names import openings
     rows = []
-    for name, goal in (("tie-overhand", None), ("figure-eight", "figure-eight")):
-        t = knotasp.load(name)
-        if goal:  # the figure-eight tied: its goal state from the straight rope
-            r = knotasp.plan(knotasp.parse("E_l-E_r"), t.initial, fixed=t.fixed,
-                             manipulators=t.manipulators, encoding=None)
-            p, fixed = r.plans[0], t.fixed
-            name = "tie figure-eight"
-        else:
-            p, fixed = knotasp.solve(t).plans[0], t.fixed
-        rows += [(name, 1, seed, p.N_t, (p.states, p.steps, fixed, seed, ALL,
-                                         t.manipulators)) for seed in range(seeds)]
-    table("Tying from the straight rope (crossing operations), plan 1", rows)
+    for knot in ("3_1 any", "4_1"):
+        goal = tuple(openings(knot))
+        p = knotasp.plan(knotasp.parse("E_l-E_r"), goal, fixed=("left",), manipulators=3,
+                         encoding=None).plans[0]
+        rows += [(f"tie {knot.split()[0]}", 1, seed, p.N_t,
+                  (p.states, p.steps, ("left",), seed, ALL, 3, goal))
+                 for seed in range(seeds)]
+    table("Tying from the straight rope by knot type (crossing operations), plan 1", rows)
 
 
 def random_group(n: int, first: int = 0) -> None:

@@ -289,6 +289,44 @@ def test_the_network_and_a_plan_in_a_browser(server, browser):
     page.click("#network-button")
     page.wait_for_selector("#network g.node")
     assert page.inner_text("#network-summary").startswith("14 states")
+    # Fig. 6's layout: rows by crossing count, every edge an arrow coloured by its
+    # operation's type, routed around the boxes it does not join, and a legend
+    layout = page.evaluate("""() => {
+        const box = (g) => { const r = g.querySelector('rect');
+            return {x: +r.getAttribute('x'), y: +r.getAttribute('y'),
+                    w: +r.getAttribute('width'), h: +r.getAttribute('height'),
+                    n: +g.querySelector('text.name').textContent.match(/\\((\\d+)\\)/)[1],
+                    id: g.querySelector('text.name').textContent.split(' ')[0]}; };
+        const nodes = [...document.querySelectorAll('#network g.node')].map(box);
+        const edges = [...document.querySelectorAll('#network polyline.edge')].map((e) => ({
+            pts: e.getAttribute('points').split(' ').map((p) => p.split(',').map(Number)),
+            stroke: e.getAttribute('stroke'), marker: e.getAttribute('marker-end'),
+            ends: e.querySelector('title').textContent.split(':')[0].split(' → ')}));
+        const legend = [...document.querySelectorAll('#network-legend li')].map((l) => l.textContent);
+        const labels = document.querySelectorAll('#network text.edge-label').length;
+        return {nodes, edges, legend, labels};
+    }""")
+    rows = {}
+    for n in layout["nodes"]:
+        rows.setdefault(n["n"], set()).add(n["y"])
+    assert all(len(ys) == 1 for ys in rows.values()), rows          # one row per count
+    ys = [min(rows[n]) for n in sorted(rows, reverse=True)]
+    assert ys == sorted(ys)                                          # more crossings higher
+    assert len(layout["edges"]) >= 13 and layout["labels"] >= 13
+    assert all(e["marker"] and e["marker"].startswith("url(#arrow-") for e in layout["edges"])
+    assert len({e["stroke"] for e in layout["edges"]}) >= 2
+    assert any("type II" in x for x in layout["legend"]) and \
+        any("type IV" in x for x in layout["legend"])
+
+    def crosses(p, q, b):   # an axis-parallel piece of an edge through a box's inside
+        (x1, y1), (x2, y2) = p, q
+        return (min(x1, x2) < b["x"] + b["w"] - 1 and max(x1, x2) > b["x"] + 1
+                and min(y1, y2) < b["y"] + b["h"] - 1 and max(y1, y2) > b["y"] + 1)
+    for e in layout["edges"]:
+        for b in layout["nodes"]:
+            if b["id"] in e["ends"]:
+                continue
+            assert not any(crosses(p, q, b) for p, q in zip(e["pts"], e["pts"][1:])), (e, b)
     node = page.locator("#network g.node").nth(3)
     target = node.get_attribute("data-state")
     node.click()
@@ -395,6 +433,14 @@ def test_a_network_without_a_bound_is_told_in_the_page_s_words(server, browser):
     page.goto(server + "network?knot=fig2&ops=raveling")
     page.wait_for_selector("#network g.node")
     page.select_option("#net-ops", "all")
+    # first a warning of the size; declined, nothing is asked of the server
+    asked = []
+    page.on("request", lambda r: asked.append(r.url) if "/api/network" in r.url else None)
+    page.once("dialog", lambda d: (asked.append(d.message), d.dismiss()))
+    page.click("#network-button")
+    page.wait_for_timeout(500)
+    assert len(asked) == 1 and "can take minutes" in asked[0]
+    page.once("dialog", lambda d: d.accept())
     page.click("#network-button")
     page.wait_for_function("document.getElementById('message').textContent.length > 0")
     message = page.inner_text("#message")
@@ -404,6 +450,19 @@ def test_a_network_without_a_bound_is_told_in_the_page_s_words(server, browser):
     page.click("#network-button")
     page.wait_for_selector("#network g.node")
     assert "depth=1" in page.url and page.inner_text("#message") == ""
+    # a long network shows the time gone by, and Cancel ends it
+    page.fill("#net-depth", "")
+    page.fill("#net-max", "7")
+    page.once("dialog", lambda d: d.accept())
+    page.click("#network-button")
+    page.wait_for_function("document.getElementById('network-progress').textContent"
+                           ".includes('working out')")
+    assert page.is_disabled("#network-button") and page.is_enabled("#network-cancel")
+    page.click("#network-cancel")
+    page.wait_for_function("document.getElementById('network-progress').textContent"
+                           " == 'cancelled'")
+    assert page.is_enabled("#network-button") and page.is_disabled("#network-cancel")
+    assert page.inner_text("#message") == ""
     page.close()
 
 

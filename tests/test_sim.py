@@ -237,6 +237,20 @@ def test_the_first_crossing_of_the_overhand_is_laid_on_the_physical_rope():
     assert Shape.of(run.initial_curve).length > 0.5   # as long as the knot it ties
 
 
+def test_co_i_lays_a_loop_by_swinging_the_free_end():
+    """CO_I of the straight rope by R_p+ (the tie-overhand's plan 1, its first step)
+    has its own rule: the free end swung across the rope behind it lays the loop, and
+    the rope reads back as the planned state; the end is taken near its tip."""
+    t = knotasp.load("tie-overhand")
+    p = next(q for q in knotasp.solve(t, plans=2).plans if q.steps[0].type == "I")
+    assert str(p.steps[0].grasps[0]).startswith("R_p+")
+    run = simulate(p.states[:2], p.steps[:1], t.fixed)
+    assert run.steps[0].ok, run.steps[0].reason
+    hand = run.steps[0].hands[0]
+    assert Shape.of(run.initial_curve).length - hand.s < 0.06
+    assert max(x[2] for _, x, _ in hand.poses) > 0.05   # carried over, not dragged
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("direction", ["+", "-"])
 def test_the_fig10_loop(direction):

@@ -75,16 +75,16 @@ def simulated():
 
 #: the random raveling task of bench/sim_coverage.py's random group (its index k, seed 1)
 #: whose closed loop the README shows: a step failed, and the new plan reached the goal
-REPLANNED = 0
+REPLANNED = 4
 
 
 def replanned():
     """A random raveling task run closed loop on a rope of its own (seed 1): the motion
     search on the model, a step the rope did not execute, the new plan from what it
     reached, to the straight rope."""
-    from network_bench import random_state
     from knotasp.rules.encoding import Encoding
     from knotasp.search.options import Limits
+    from knotasp.search.sampling import random_state
     from knotasp.search.replan import replanner
     from knotasp.sim.movie import storyboard
     from knotasp.sim.run import simulate
@@ -95,7 +95,9 @@ def replanned():
     kinds = Encoding(("raveling",))
     p = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=kinds, fixed=fixed,
                      rank_time=10).plans[0]
-    run = simulate(p.states, p.steps, fixed, seed=1, search=MotionSearch(free_hands=1),
+    # no time limit on the search: the same candidates are tried on any machine
+    how = MotionSearch(free_hands=1, seconds=float("inf"))
+    run = simulate(p.states, p.steps, fixed, seed=1, search=how,
                    replan=replanner(p.states[-1], fixed, encoding=kinds,
                                     limits=Limits(rank_time=10)), budget=6)
     assert run.replans and run.goal_reached, "the README's closed loop no longer replans"

@@ -84,19 +84,21 @@ def add_state_options(sp) -> None:
                          "'X[1,5,2,4] X[3,1,4,6] X[5,3,6,2]'")
 
 
-def add_ops_options(sp, default: str) -> None:
-    """``--ops`` and ``--encoding``: the rules a command uses (:func:`encoding`)."""
+def add_ops_options(sp, default: str, grasps: bool = True) -> None:
+    """``--ops`` and ``--encoding``: the rules a command uses (:func:`encoding`); and,
+    for a command that ranks grasps, ``--realizability``."""
     sp.add_argument("--ops", default=default,
                     help="operation kinds: a comma list of raveling, arranging, crossing, "
                          f"or all (default: {default})")
     sp.add_argument("--encoding", action="append", metavar="FILE.lp",
                     help="load more ASP rules beside the built-in ones (repeatable); an "
                          "operation type defined there is used under its own name")
-    sp.add_argument("--realizability", default="paper", metavar="TABLE",
-                    help="the realizability table grasps are ranked by: paper (the "
-                         "paper's, grasp/realizability.lp), measured (on the rope model, "
-                         "knotasp calibrate), or a file of realizability/6 facts "
-                         "(default: paper)")
+    if grasps:
+        sp.add_argument("--realizability", default="paper", metavar="TABLE",
+                        help="the realizability table grasps are ranked by: paper (the "
+                             "paper's, grasp/realizability.lp), measured (on the rope "
+                             "model, knotasp calibrate), or a file of realizability/6 "
+                             "facts (default: paper)")
     sp.add_argument("--strict", action="store_true",
                     help="treat the warnings about --encoding files (a predicate nothing "
                          "defines, a misspelt head, a wrong arity) as errors: exit 2")

@@ -22,7 +22,7 @@ def add_network(sub) -> None:
     add_state_options(sp)
     sp.add_argument("--from", dest="start", choices=("initial", "goal"), default="initial",
                     help="the knot file's state to start from (default: initial)")
-    add_ops_options(sp, "raveling")
+    add_ops_options(sp, "raveling", grasps=False)
     sp.add_argument("--max-crossings", type=CROSSINGS, metavar="N",
                     help="keep states of at most N crossings (crossing operations need "
                          "it, or --depth)")

@@ -134,7 +134,9 @@ def simulate(states: list[State], steps: list, fixed=(), *,
             progress(len(run.steps), len(run.steps) + len(plan_steps) - i, step.operation)
         found = None
         if search:
-            found = _search(search, rope, hands, params, before, after, step, index)
+            from .search import find
+            found = find(rope.snapshot(), hands, params, before, after, step, index,
+                         search, shape)
         if found is not None and not found.score and replan:
             # the model executes no motion of this step: it is not run
             record = StepRecord(index, step.operation, after, None, False, [], 0.0,
@@ -182,12 +184,6 @@ def initial_rope(states: list[State], fixed, hands: int, params: RopeParameters,
         raise SimulationFault(f"the initial rope settled as {shape.state.notation()}, not as "
                               f"drawn ({states[0].notation()})")
     return rope, shape
-
-
-def _search(how, rope: Rope, hands: int, params: RopeParameters, before, after, step,
-            index: int):
-    from .search import find
-    return find(rope.snapshot(), hands, params, before, after, step, index, how)
 
 
 def initial_points(states: list[State]) -> np.ndarray:

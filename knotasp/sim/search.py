@@ -58,8 +58,9 @@ class Found:
     #: candidates simulated, and the seconds the search took
     tried: int
     seconds: float
-    #: per candidate tried: its tuning, the variants it succeeded on, and what the
-    #: first variant read back (a notation, or None)
+    #: per candidate tried: its tuning, whether it succeeded on the model itself (1 or
+    #: 0; the other variants are tried only after it did), and what the model read
+    #: back (a notation, or None)
     log: list = field(default_factory=list)
 
     @property
@@ -119,16 +120,17 @@ def variants(params: RopeParameters, n: int, rng) -> list[RopeParameters]:
 
 
 def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step,
-         index: int, how: MotionSearch) -> Found:
+         index: int, how: MotionSearch, shape=None) -> Found:
     """The motion for step ``index`` (``before`` to ``after`` by ``step``) from the rope
     ``snap``: each candidate simulated on the model first, and on the other variants
     only when it succeeded there; the first to succeed on all of them is kept, else
-    the one that succeeded on most (the rule itself when none did)."""
+    the one that succeeded on most (the rule itself when none did).  ``shape`` is the
+    rope's reading, if the caller has it (else it is read from ``snap``)."""
     from ..rules.executor import SERIAL
     start = time.perf_counter()
     rng = np.random.default_rng([how.seed, index])
     models = variants(params, how.variants, rng)
-    ctx = Context(_shape(snap, hands, params), before, after, step, params.radius,
+    ctx = Context(shape or _shape(snap, hands, params), before, after, step, params.radius,
                   snap.fixed)
     pool = candidates(ctx, how, rng)
     ex = how.executor or SERIAL

@@ -275,44 +275,137 @@ function svgElement(tag, attrs) {
   return e;
 }
 
+//: the colour of each operation type's edges, and the legend's words (types.lp's types;
+//: an extension's own type is grey)
+const TYPE_COLOURS = {I: "#1b7e5f", II: "#c4470b", III: "#5a4fa3", IV: "#c2185b"};
+const TYPE_WORDS = {I: "type I: a loop (RO_I, CO_I)", II: "type II: two strands (RO_II, CO_II)",
+                    III: "type III: a triangle (AO_III)", IV: "type IV: an end (RO_IV, CO_IV)"};
+let netAbort = null;   // the network request under way, to cancel it
+
+function netWarning(params) {
+  // a network of every kind without a bound on its size can run for minutes
+  const big = params.ops !== "raveling" && params.ops !== "raveling,arranging";
+  if (big && !params.depth && (!params.max_crossings || Number(params.max_crossings) > 4)) {
+    return "with every kind of operation the network grows fast: more than 4 crossings, " +
+           "or no limit on how many operations away, can take minutes; draw it anyway?";
+  }
+  return null;
+}
+
 async function drawNetwork() {
   if (!current()) { say("show a state first"); return; }
   const params = {...stateOf(current()), ops: $("net-ops").value};
   if ($("net-max").value) params.max_crossings = $("net-max").value;
   if ($("net-depth").value) params.depth = $("net-depth").value;
+  const warning = netWarning(params);
+  if (warning && !window.confirm(warning)) return;
   say("");
   $("network-summary").textContent = "";
   $("network").replaceChildren();
+  $("network-legend").hidden = true;
+  if (netAbort) netAbort.abort();
+  const abort = new AbortController();
+  netAbort = abort;
+  const t0 = Date.now();
+  $("network-button").disabled = true;
+  $("network-cancel").disabled = false;
+  const tick = () => { $("network-progress").textContent =
+    `working out the network (${Math.round((Date.now() - t0) / 1000)} s)`; };
+  tick();
+  const timer = setInterval(tick, 1000);
   let net;
-  try { net = await api("network", params); } catch (e) { say(pageWords(e.message)); return; }
-  const rows = [...new Set(net.states.map((s) => s.crossings))].sort((a, b) => b - a);
-  const pictures = net.states.length <= 40;   // small drawings while the network is small
-  const w = pictures ? 130 : 60, h = pictures ? 120 : 34, gapX = 24, gapY = 50;
-  const place = {};
-  let width = 0;
-  rows.forEach((n, r) => {
-    const row = net.states.filter((s) => s.crossings === n);
-    row.forEach((s, i) => { place[s.id] = {x: 10 + i * (w + gapX), y: 10 + r * (h + gapY)}; });
-    width = Math.max(width, 10 + row.length * (w + gapX));
-  });
-  const height = 10 + rows.length * (h + gapY);
-  const svg = svgElement("svg", {width, height, viewBox: `0 0 ${width} ${height}`});
-  for (const t of net.transitions) {
-    const a = place[t.source], b = place[t.target];
-    svg.append(svgElement("line", {x1: a.x + w / 2, y1: a.y + h / 2, x2: b.x + w / 2,
-                                   y2: b.y + h / 2}));
+  try {
+    const response = await fetch(`/api/network?${query(params)}`, {signal: abort.signal});
+    net = await response.json();
+    if (!response.ok) throw new Error(net && net.error ? net.error.message : response.statusText);
+  } catch (e) {
+    if (e.name !== "AbortError") say(pageWords(e.message));
+    net = null;
+  } finally {
+    clearInterval(timer);
+    if (netAbort === abort) netAbort = null;
+    $("network-button").disabled = false;
+    $("network-cancel").disabled = true;
+    $("network-progress").textContent = abort.signal.aborted ? "cancelled" : "";
   }
-  for (const s of net.states) {
-    const {x, y} = place[s.id];
+  if (!net) return;
+  await layOut(net, params);
+}
+
+async function layOut(net, params) {
+  // ELK's layered layout (elk.bundled.js): one partition per crossing count, so the
+  // rows go by crossings as in Fig. 6, and the edges routed between the boxes
+  const pictures = net.states.length <= 40;   // small drawings while the network is small
+  const labelled = net.transitions.length <= 60;
+  const w = pictures ? 150 : 64, h = pictures ? 130 : 34;
+  const most = Math.max(...net.states.map((s) => s.crossings));
+  const graph = {
+    id: "network",
+    layoutOptions: {"elk.algorithm": "layered", "elk.direction": "DOWN",
+                    "elk.partitioning.activate": "true", "elk.edgeRouting": "ORTHOGONAL",
+                    "elk.spacing.nodeNode": "36",
+                    "elk.layered.spacing.nodeNodeBetweenLayers": "70",
+                    "elk.spacing.edgeLabel": "4", "elk.edgeLabels.inline": "false"},
+    children: net.states.map((s) => ({
+      id: `S${s.id}`, width: w, height: h,
+      layoutOptions: {"elk.partitioning.partition": String(most - s.crossings)}})),
+    edges: net.transitions.map((t, i) => ({
+      id: `e${i}`, sources: [`S${t.source}`], targets: [`S${t.target}`],
+      labels: labelled ? [{text: t.operations.join(", "),
+                           width: 7 * t.operations.join(", ").length, height: 14}] : []})),
+  };
+  const done = await new ELK().layout(graph);
+  const width = done.width + 20, height = done.height + 20;
+  const svg = svgElement("svg", {width, height, viewBox: `-10 -10 ${width} ${height}`,
+                                 role: "img",
+                                 "aria-label": `${net.states.length} states in rows by ` +
+                                               "their crossings, and the transitions"});
+  const defs = svgElement("defs", {});
+  const types = [...new Set(net.transitions.map((t) => t.type))].sort();
+  for (const ty of types) {
+    const m = svgElement("marker", {id: `arrow-${ty}`, viewBox: "0 0 10 10", refX: 9, refY: 5,
+                                    markerWidth: 7, markerHeight: 7, orient: "auto-start-reverse"});
+    m.append(svgElement("path", {d: "M0,0 L10,5 L0,10 z", fill: TYPE_COLOURS[ty] || "#666"}));
+    defs.append(m);
+  }
+  svg.append(defs);
+  done.edges.forEach((e, i) => {
+    const t = net.transitions[i], colour = TYPE_COLOURS[t.type] || "#666";
+    for (const sec of e.sections || []) {
+      const pts = [sec.startPoint, ...(sec.bendPoints || []), sec.endPoint];
+      const line = svgElement("polyline", {points: pts.map((p) => `${p.x},${p.y}`).join(" "),
+                                           class: "edge", stroke: colour,
+                                           "marker-end": `url(#arrow-${t.type})`});
+      const title = svgElement("title", {});
+      title.textContent = `S${t.source} → S${t.target}: ${t.operations.join(", ")}`;
+      line.append(title);
+      svg.append(line);
+    }
+    for (const l of e.labels || []) {
+      const text = svgElement("text", {x: l.x, y: l.y + 11, class: "edge-label", fill: colour});
+      text.textContent = l.text;
+      svg.append(text);
+    }
+  });
+  for (const node of done.children) {
+    const s = net.states.find((x) => `S${x.id}` === node.id);
+    const {x, y} = node;
     const g = svgElement("g", {class: "node", tabindex: 0, role: "button",
                                "data-state": s.notation,
                                "aria-label": `open S${s.id}: ${s.notation}`});
     g.append(svgElement("rect", {x, y, width: w, height: h, rx: 6}));
     if (pictures) {
-      g.append(svgElement("image", {x: x + 5, y: y + 16, width: w - 10, height: h - 20,
-                                    href: `/api/draw.svg?${query({state: s.notation})}`}));
+      // a placeholder until the drawing has come
+      const wait = svgElement("text", {x: x + w / 2, y: y + h / 2 + 8, class: "waiting",
+                                       "text-anchor": "middle"});
+      wait.textContent = "drawing…";
+      const img = svgElement("image", {x: x + 4, y: y + 18, width: w - 8, height: h - 22,
+                                       href: `/api/draw.svg?${query({state: s.notation})}`});
+      img.addEventListener("load", () => wait.remove());
+      img.addEventListener("error", () => { wait.textContent = "no drawing"; });
+      g.append(wait, img);
     }
-    const label = svgElement("text", {x: x + 6, y: y + 13});
+    const label = svgElement("text", {x: x + 6, y: y + 14, class: "name"});
     label.textContent = `S${s.id} (${s.crossings})`;
     const title = svgElement("title", {});
     title.textContent = s.notation;
@@ -323,8 +416,18 @@ async function drawNetwork() {
     svg.append(g);
   }
   $("network").replaceChildren(svg);
+  const legend = $("network-legend");
+  legend.replaceChildren(...types.map((ty) => {
+    const item = element("li");
+    const swatch = element("span", "", {class: "swatch"});
+    swatch.style.background = TYPE_COLOURS[ty] || "#666";
+    item.append(swatch, document.createTextNode(TYPE_WORDS[ty] || `type ${ty}`));
+    return item;
+  }));
+  legend.hidden = !types.length;
   $("network-summary").textContent =
-    `${net.states.length} states, ${net.transitions.length} transitions (${params.ops})`;
+    `${net.states.length} states, ${net.transitions.length} transitions (${params.ops})` +
+    (labelled ? "" : "; hover over an edge for its operations");
 }
 
 // -- plans ------------------------------------------------------------------------------------
@@ -446,6 +549,7 @@ async function start() {
   $("network-form").addEventListener("submit", (e) => {
     e.preventDefault(); remember("network", false); drawNetwork();
   });
+  $("network-cancel").addEventListener("click", () => { if (netAbort) netAbort.abort(); });
   $("plan-form").addEventListener("submit", (e) => {
     e.preventDefault(); remember("plan", false); plan();
   });
