@@ -197,6 +197,16 @@ def test_many_plans_end_within_the_rank_time(cli):
     assert time.perf_counter() - start < 60
 
 
+def test_a_time_limit_on_the_whole_command_stops_the_ranking(cli):
+    """--time-limit 1 with no --rank-time: ranking stops a second after the command
+    started, and the plans ranked by then are given, said to be so."""
+    r = cli("solve", "overhand", "--plans", "1000", "--rank-time", "0", "--time-limit", "1",
+            "-q", "--format", "json")
+    assert r.code == 0
+    doc = r.json()
+    assert doc["ranking_stopped"] and 1 <= len(doc["plans"]) < 1000
+
+
 # -- one spelling of an operation's name --------------------------------------------------
 
 @pytest.mark.parametrize("name", ["RO_IV(C3)", "ro_iv(c3)", "Ro_Iv(C3)", " RO_IV ( C3 ) "])

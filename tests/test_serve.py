@@ -495,3 +495,4 @@ def test_the_tab_list_takes_the_arrow_keys(server, browser):
     page.keyboard.press("ArrowRight")  # round to the first
     assert page.get_attribute("#tab-state", "aria-selected") == "true"
     page.close()
+

@@ -289,3 +289,17 @@ def test_a_client_that_goes_away_stops_its_command(tmp_path):
         assert ended_within(workers, 30.0) == set()
         assert get(url, "show", {"knot": "kink"})[0] == 200
     no_traceback(log)
+
+
+def test_past_the_limit_a_proof_gives_the_best_plans_ranked_by_then(tmp_path):
+    """A proof whose ranking by grasps outlasts the server's limit (a 14-crossing state,
+    20 plans, a 40 s limit: ranking it takes more than a minute): the ranking stops at
+    half the limit, and the answer is the plans ranked by then, marked so (the page
+    says "not proven best"), not an error."""
+    from knotasp.search.sampling import random_state
+    state = random_state(14, 2).notation()
+    with serving("--solve-time", "40") as url:
+        events = _sse(url, {"state": state, "ops": "raveling", "plans": 20})
+    kind, doc = events[-1]
+    assert kind == "result", doc
+    assert doc["ranking_stopped"] and 1 <= len(doc["plans"]) < 20

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+import time
 from dataclasses import replace
 
 from ..errors import KnotaspInputError, NoPlanError, cli_spelling
@@ -77,6 +78,11 @@ def _add_limits(sp) -> None:
                     help="seconds for ranking plans by their grasps; past it the best "
                          "plan found is printed, marked as not proven (default: "
                          f"{RANK_TIME:g}; 0: no limit)")
+    sp.add_argument("--time-limit", type=SECONDS, metavar="SEC",
+                    help="a limit on the whole command: ranking stops SEC seconds after "
+                         "the command started (or at --rank-time, if sooner) and the best "
+                         "plan found by then is printed, marked as not proven; the proof "
+                         "of N_t itself is not cut short (default: none)")
 
 
 def _check_bounds(args, task) -> None:
@@ -116,6 +122,7 @@ def _task(args):
 
 
 def cmd_solve(args) -> int:
+    started = time.perf_counter()
     if args.draw:
         output_path(args.draw, "--draw")
     task = _task(args)
@@ -123,7 +130,8 @@ def cmd_solve(args) -> int:
     enc = encoding(args)
     limits = Limits(args.max_steps, args.max_crossings,
                     args.manipulators if args.manipulators is not None else task.manipulators,
-                    args.rank_time or None)
+                    args.rank_time or None,
+                    until=started + args.time_limit if args.time_limit else None)
     try:
         planned = task.task
         if args.goal_knot:

@@ -43,11 +43,11 @@ def search(task: Task, encoding: Encoding, limits: Limits, mode: str, progress, 
     plans are taken best first (clingo optimization, each found plan then excluded)
     until ``plans`` are found or the horizon has no more.  Ranking stops at
     ``deadline`` (a :func:`time.perf_counter` time), else ``limits.rank_time`` seconds
-    after it starts, over all horizons: a horizon is not grounded past it, and the last
+    after it starts or at ``limits.until``, over all horizons: a horizon is not grounded past it, and the last
     entry of the log then has ``"stopped": True``.  Returns the found plans as
     ``(states, done, grasps, cost)`` and the log of horizons."""
     initial, goals = task.initial, task.goals
-    max_steps, manipulators, rank_time = limits.max_steps, limits.manipulators, limits.rank_time
+    max_steps, manipulators = limits.max_steps, limits.manipulators
     facts = problem_facts(initial, task.targets(), task.fixed, limits.max_crossings,
                           grasped_segments(initial.renumbered(), task.grasped), manipulators)
     facts += bound.facts()
@@ -115,8 +115,8 @@ def search(task: Task, encoding: Encoding, limits: Limits, mode: str, progress, 
                 progress(f"ranking the plans of {count(h, 'transition')} by their grasps",
                          time.perf_counter() - start)
             t2 = time.perf_counter()
-            if deadline is None and rank_time is not None:
-                deadline = t2 + rank_time  # one time limit for every horizon ranked
+            if deadline is None:   # one time limit for every horizon ranked
+                deadline = limits.ranking_deadline(t2)
             before = len(found)
             more, stopped = ranked(ctl, h, query, plans - len(found), deadline, tick)
             found += more

@@ -29,12 +29,21 @@ class Limits:
     """The bounds of a search: at most ``max_steps`` transitions, no state of more
     than ``max_crossings`` crossings (None: the most of the task's own states), at
     most ``manipulators`` at once (None: no limit), and ``rank_time`` seconds for
-    ranking plans by their grasps (None: no limit)."""
+    ranking plans by their grasps (None: no limit), and no ranking past ``until`` (a
+    :func:`time.perf_counter` time: a whole command's limit, ``solve --time-limit``)."""
 
     max_steps: int = MAX_STEPS
     max_crossings: int | None = None
     manipulators: int | None = None
     rank_time: float | None = RANK_TIME
+    until: float | None = None
+
+    def ranking_deadline(self, start: float) -> float | None:
+        """When ranking that starts at ``start`` must stop: ``rank_time`` after it, or
+        at ``until``, whichever comes first (None: never)."""
+        ends = [t for t in (None if self.rank_time is None else start + self.rank_time,
+                            self.until) if t is not None]
+        return min(ends) if ends else None
 
 
 @dataclass(frozen=True)

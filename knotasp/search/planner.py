@@ -274,7 +274,7 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
 
         def tick():
             progress(None, time.perf_counter() - start)
-    deadline = None if limits.rank_time is None else time.perf_counter() + limits.rank_time
+    deadline = limits.ranking_deadline(time.perf_counter())
     found, stopped, times = rank(net, encoding, task, limits, plans=plans,
                                  deadline=deadline, tick=tick)
     log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],

@@ -175,6 +175,11 @@ def _event(kind: str, data) -> bytes:
 LIGHT_TEXT = 400
 
 
+#: the share of a proof's time limit after which its ranking by grasps stops (the rest
+#: names, checks and draws the plans found)
+RANKING_SHARE = 0.5
+
+
 def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                solve_seconds: float = 120.0, knots_dir: str | None = None,
                limits: Limits = Limits(), light_workers: int = 2) -> FastAPI:
@@ -362,8 +367,11 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         with open(path, "w", encoding="utf-8") as f:
             f.write(text)
         board = os.path.join(folder, "storyboard.svg")
+        # ranking stops short of the server's limit, so that the page gets the best
+        # plan found by then (marked as not proven) rather than nothing
         argv = ["solve", *solve_argv(path, goal_knot, ops, plans, rules), "--draw", board,
-                "--rope", "drawn", "--format", "json"]
+                "--rope", "drawn", "--format", "json",
+                "--time-limit", f"{RANKING_SHARE * solve_seconds:g}"]
         return StreamingResponse(_stream(request, argv, folder, path, board),
                                  media_type="text/event-stream",
                                  headers={"Cache-Control": "no-cache"})

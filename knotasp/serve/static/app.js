@@ -505,7 +505,9 @@ function plan() {
     done();
     if (!doc.plans.length) { $("plan-progress").textContent = `no plan: ${doc.message}`; return; }
     $("plan-progress").textContent =
-      `N_t = ${doc.N_t}${doc.optimal ? ", proven optimal" : ""}, in ${doc.seconds} s`;
+      `N_t = ${doc.N_t}${doc.optimal ? ", proven optimal" : ""}, in ${doc.seconds} s` +
+      (doc.ranking_stopped ? "; the time limit stopped the ranking by grasps: the best " +
+                             "plans found by then, not proven best" : "");
     renderPlans(doc);
     $("plan-result").hidden = false;
     $("why-optimal").textContent = "…";
