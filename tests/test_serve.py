@@ -274,6 +274,36 @@ def test_the_tutorial_in_a_browser(server, browser, size, tmp_path):
     marked = page.locator("#rules .rule.derives").all_inner_texts()
     assert any(m.startswith("ops/ravel_iv.lp:13") and "ro_iv(right,3)" in m for m in marked)
     assert any(m.startswith("ops/ravel_ii.lp:16") and "ro_ii(4,8)" in m for m in marked)
+    # each file opens with its own comment, which says what it defines
+    headers = page.locator("#rules pre.header").all_inner_texts()
+    assert any(h.startswith("ravel_ii.lp -- RO_II") for h in headers)
+    page.close()
+
+
+def test_the_rules_of_one_operation(server, browser):
+    """From an operation on the State page to the rules that derive it: the Rules page
+    keeps those alone, its address names the operation, and an operation that does
+    not apply shows the rules whose preconditions fail."""
+    page = browser.new_page()
+    page.set_default_timeout(60_000)
+    page.goto(server)
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")  # Fig. 2
+    page.click("button[aria-label='the rules that derive RO_II(C4,C5)']")
+    page.wait_for_function("document.getElementById('rules-summary').textContent"
+                           ".includes('RO_II(C4,C5)')")
+    assert page.url.split("?")[0].endswith("/rules") and "op=RO_II" in page.url
+    assert "applies, by the rules below" in page.inner_text("#rules-summary")
+    shown = page.locator("#rules .rule").all_inner_texts()
+    assert shown and all(r.startswith("ops/ravel_ii.lp:") for r in shown), shown
+    assert any(r.startswith("ops/ravel_ii.lp:16") and "ro_ii(4,8)" in r for r in shown)
+    page.fill("#rules-op", "RO_II(C3,C4)")
+    page.press("#rules-op", "Enter")
+    page.wait_for_function("document.getElementById('rules-summary').textContent"
+                           ".includes('RO_II(C3,C4)')")
+    assert "does not apply" in page.inner_text("#rules-summary")
+    assert page.locator("#rules .rule").count() >= 1
+    page.go_back()
+    page.wait_for_function("document.getElementById('rules-op').value == 'RO_II(C4,C5)'")
     page.close()
 
 

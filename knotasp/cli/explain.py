@@ -124,14 +124,17 @@ def add_ground(sub) -> None:
 
 
 def cmd_ground(args) -> int:
-    from ..explanation.operation import ground_instances
+    from ..explanation.operation import file_headers, ground_instances
     state, task, _ = given_state(args, "ground")
-    rules = ground_instances(state, encoding(args), task.fixed if task is not None else (),
-                             args.op_file)
+    enc = encoding(args)
+    rules = ground_instances(state, enc, task.fixed if task is not None else (), args.op_file)
     if args.format == "json":
+        used = list(dict.fromkeys(info.source for info, _ in rules))
+        headers = file_headers(enc)
         emit_json({"state": state.notation(), "step": 0, "rules": [
             {"rule": f"{info.source}:{info.line}", "text": info.text, "ground": ground_rules}
-            for info, ground_rules in rules]})
+            for info, ground_rules in rules],
+            "files": [{"file": f, "header": headers.get(f, "")} for f in used]})
         return 0
     print(f"% the ground rules of the operation files for {state.notation()} as step t = 0:")
     print("% each rule, then its instances whose body holds")

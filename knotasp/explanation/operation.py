@@ -137,6 +137,21 @@ def _op_files(encoding: Encoding) -> tuple[list, list]:
     return ops, texts
 
 
+def file_headers(encoding: Encoding | None = None) -> dict[str, str]:
+    """Each operation file's opening comment (what it defines, as every rule file
+    says at its top), by the file's name as rules name it, the ``%`` marks taken off."""
+    ops, _ = _op_files(encoding or Encoding(KINDS))
+    out = {}
+    for name, text in ops:
+        lines = []
+        for line in text.splitlines():
+            if not line.startswith("%"):
+                break
+            lines.append(line[1:].removeprefix(" ").rstrip())
+        out[name] = "\n".join(lines).strip()
+    return out
+
+
 def ground_instances(state: State, encoding: Encoding | None = None, fixed=(),
                      files=None) -> list[tuple]:
     """The ground program of the operation files for ``state`` (as step 0): for each

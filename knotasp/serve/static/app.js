@@ -76,7 +76,10 @@ function renderOperations(next) {
     const why = element("button", "why", {type: "button", class: "secondary",
                                           "aria-label": `why ${op} applies`});
     why.addEventListener("click", () => explain(op));
-    li.append(apply, why, element("span", `${kind} → ${target}`, {class: "result"}));
+    const rules = element("button", "rules", {type: "button", class: "secondary",
+                                              "aria-label": `the rules that derive ${op}`});
+    rules.addEventListener("click", () => { $("rules-op").value = op; showTab("rules"); });
+    li.append(apply, why, rules, element("span", `${kind} → ${target}`, {class: "result"}));
     list.append(li);
   }
 }
@@ -138,6 +141,7 @@ function address(tab, extra = {}) {
   if (tab === "plan") {
     for (const [k, v] of planParams()) if (k !== "state" && k !== "name") q.append(k, v);
   }
+  if (tab === "rules" && $("rules-op").value.trim()) q.set("op", $("rules-op").value.trim());
   const path = tab === "state" ? "/" : `/${tab}`;
   return `${path}?${q}`;
 }
@@ -183,6 +187,7 @@ async function restore() {
     $("net-max").value = q.get("max_crossings") || "";
     $("net-depth").value = q.get("depth") || "";
   }
+  if (tab === "rules") $("rules-op").value = q.get("op") || "";
   if (tab === "plan") {
     planFormFor(state);
     for (const end of ["left", "right"]) {
@@ -243,27 +248,53 @@ function showTab(name, push = true) {
 }
 
 // -- the rules and their ground instances ----------------------------------------------
+function rulesOf(node, out = new Set()) {
+  // every file:line an explanation names (the rule that derives the operation and those
+  // below it, or the rules whose preconditions fail)
+  if (Array.isArray(node)) { for (const x of node) rulesOf(x, out); return out; }
+  if (node && typeof node === "object") {
+    if (typeof node.rule === "string") out.add(node.rule);
+    for (const v of Object.values(node)) rulesOf(v, out);
+  }
+  return out;
+}
+
 async function showRules() {
   if (!current()) { $("rules-summary").textContent = "show a state first"; return; }
-  let doc;
-  try { doc = await api("ground", {...current(), ops: $("ops-select").value}); }
-  catch (e) { say(e.message); return; }
+  const op = $("rules-op").value.trim();
+  let doc, why = null;
+  try {
+    [doc, why] = await Promise.all([
+      api("ground", {...current(), ops: $("ops-select").value}),
+      op ? api("explain", {...stateOf(current()), op}) : null]);
+  } catch (e) { say(e.message); return; }
+  const keep = why ? rulesOf(why.reasons) : null;
   const box = $("rules");
   box.replaceChildren();
-  let file = null, derives = 0;
+  const headers = Object.fromEntries((doc.files || []).map((f) => [f.file, f.header]));
+  let file = null, derives = 0, shown = 0;
   for (const r of doc.rules) {
+    if (keep && !keep.has(r.rule)) continue;
     const [name] = r.rule.split(":");
-    if (name !== file) { file = name; box.append(element("h3", name, {class: "file"})); }
+    if (name !== file) {
+      file = name;
+      box.append(element("h3", name, {class: "file"}));
+      if (headers[name]) box.append(element("pre", headers[name], {class: "header"}));
+    }
     const operation = r.text.startsWith("op(") && r.ground.length > 0;
     derives += operation;
+    shown += 1;
     const div = element("div", `${r.rule}  ${r.text}`,
                         {class: operation ? "rule derives" : "rule"});
     if (operation) div.setAttribute("aria-label", `${r.rule}, derives an operation`);
     for (const g of r.ground) div.append(element("div", g, {class: "ground"}));
     box.append(div);
   }
-  $("rules-summary").textContent =
-    `${doc.rules.length} rules for ${doc.state}; ${derives} derive an operation that applies`;
+  $("rules-summary").textContent = why
+    ? `${shown} rules for ${why.operation} in ${doc.state}: it ` +
+      (why.applies ? "applies, by the rules below" : "does not apply; the rules below " +
+                     "are those whose preconditions fail")
+    : `${doc.rules.length} rules for ${doc.state}; ${derives} derive an operation that applies`;
 }
 
 // -- the network (paper Fig. 6) ------------------------------------------------------------
@@ -552,6 +583,9 @@ async function start() {
     e.preventDefault(); remember("network", false); drawNetwork();
   });
   $("network-cancel").addEventListener("click", () => { if (netAbort) netAbort.abort(); });
+  $("rules-form").addEventListener("submit", (e) => {
+    e.preventDefault(); remember("rules", true); showRules();
+  });
   $("plan-form").addEventListener("submit", (e) => {
     e.preventDefault(); remember("plan", false); plan();
   });
