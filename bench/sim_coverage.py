@@ -93,7 +93,7 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         most = max((len(s.grasps) for s in steps), default=0)
         # a hand for an anchor, where the manipulator limit leaves one free
         free = 1 if manipulators is None else max(0, manipulators - most)
-        search = MotionSearch(free_hands=min(free, 1))
+        search = MotionSearch(free_hands=min(free, 2))
     if mode == "closed":
         from knotasp.rules.encoding import Encoding
         from knotasp.search.options import Limits
@@ -106,7 +106,10 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
     except KnotaspError as e:
         return (False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}, 0)
     tried: dict = {}
-    for s, planned in zip(run.steps, steps):
+    # the steps of the plan as given: up to its first failure (a closed loop's steps
+    # after it are those of another plan)
+    first = next((k for k, s in enumerate(run.steps) if not s.ok), len(run.steps))
+    for s, planned in zip(run.steps[:first + 1], steps):
         key = (planned.operation.split("(")[0],
                " + ".join(f"{g.motion} ({planned_role(planned, g.segment)})"
                           for g in planned.moving))
@@ -148,7 +151,8 @@ def planned_role(step, segment: str) -> str:
 
 
 def tally() -> None:
-    """Every step tried, by operation type and the moving hands' motions and roles."""
+    """Every step of the given plans tried (to a run's first failure), by operation type
+    and the moving hands' motions and roles."""
     print("\n### Steps tried, by operation and motion\n")
     print("| operation | motion (role) | reached | tried |")
     print("|---|---|---|---|")

@@ -135,7 +135,7 @@ def _closed_loop(args, task, steps, ex):
         from ..sim.search import MotionSearch
         most = max((len(s.grasps) for s in steps), default=0)
         free = 1 if task.manipulators is None else max(0, task.manipulators - most)
-        search = MotionSearch(free_hands=min(free, 1), executor=ex)
+        search = MotionSearch(free_hands=min(free, 2), executor=ex)
     if args.replans:
         from ..rules.encoding import KINDS, Encoding
         from ..search.options import Limits

@@ -51,6 +51,9 @@ class HandPath:
     poses: list[tuple[float, np.ndarray, np.ndarray]] = field(default_factory=list)
     #: a hand the motion search added, which holds the rope while the others move
     anchor: bool = False
+    #: a second hand this one's rule asks for (CO_IV's tail passing under a strand: the
+    #: hand that lifts that strand), run beside it as an anchor is
+    helper: "HandPath | None" = None
 
     @property
     def duration(self) -> float:
@@ -172,6 +175,11 @@ class Context:
 NEAR = 0.03
 #: how near its end a crossing operation's tail is taken (m)
 TIP = 0.05
+#: CO_I's loop laid by the free end (:func:`_lays_a_loop`): the end crosses the rope this
+#: share of its length back from the grasp, and goes on this far past it (m), so that
+#: the tail left beyond the loop is long enough for the steps that follow
+LOOP_BACK = 0.5
+LOOP_PAST = LAY
 
 
 def grasp_point(ctx: Context, segment: str) -> float:
@@ -212,11 +220,15 @@ class Tuning:
     #: a free hand holds the rope at this arc length (m) while the others move
     #: (None: no anchor)
     anchor: float | None = None
+    #: a free hand lifts the strand that a crossing operation's tail is to pass under,
+    #: while the tail goes under it (CO_IV)
+    helper: bool = False
 
     def to_json(self) -> dict:
         return {"shift": round(self.shift, 4), "reach": round(self.reach, 4),
                 "lift": round(self.lift, 4), "angle": round(self.angle, 4),
-                "anchor": None if self.anchor is None else round(self.anchor, 5)}
+                "anchor": None if self.anchor is None else round(self.anchor, 5),
+                "helper": self.helper}
 
 
 def tuned_point(ctx: Context, segment: str, tuning: Tuning) -> float:
@@ -235,10 +247,18 @@ def path(ctx: Context, segment: str, motion: str | None, q0, tuning: Tuning = Tu
     """The trajectory of one hand: the rule of its unit motion, with the distances and
     targets of its operation type and role (docs/simulation.md, "Motion rules"),
     changed by ``tuning``."""
-    hp = _rule(ctx, segment, motion, q0, tuned_point(ctx, segment, tuning))
-    if tuning != Tuning(anchor=tuning.anchor):
+    hp = _rule(ctx, segment, motion, q0, tuned_point(ctx, segment, tuning), tuning.helper)
+    if tuning != Tuning(anchor=tuning.anchor, helper=tuning.helper):
         _tune(hp, tuning)
+        if hp.helper is not None:   # it keeps pace with the hand it helps
+            _retime(hp.helper, hp)
     return hp
+
+
+def _retime(helper: HandPath, hp: HandPath) -> None:
+    """The helper's poses at the same fractions of the (tuned) hand's duration."""
+    old = helper.poses[-1][0] or 1.0
+    helper.poses = [(t / old * hp.duration, x, q) for t, x, q in helper.poses]
 
 
 def _tune(hp: HandPath, tuning: Tuning) -> None:
@@ -259,7 +279,8 @@ def _tune(hp: HandPath, tuning: Tuning) -> None:
     hp.poses = poses
 
 
-def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float) -> HandPath:
+def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
+          helper: bool = False) -> HandPath:
     p0 = ctx.shape.at(s)
     hp = HandPath(segment, motion, s, p0, [(0.0, p0, q0)])
     if motion is None:
@@ -271,9 +292,9 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float) -> HandP
         _retrace(ctx, hp, segment, s, q0)
     elif kind == "T_p" and ctx.step.kind == "crossing" and \
             ctx.by_role.get("tail") == segment and "crossed" in ctx.by_role:
-        _cross_with_tail(ctx, hp, segment, s, q0)
+        _cross_with_tail(ctx, hp, segment, s, q0, helper=helper)
     elif kind == "R_p" and _lays_a_loop(ctx, segment):
-        _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment)
+        _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment, loop=True)
     elif kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
@@ -353,7 +374,8 @@ def _lays_a_loop(ctx: Context, segment: str) -> bool:
 
 
 def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
-                     crossed: str | None = None) -> None:
+                     crossed: str | None = None, helper: bool = False,
+                     loop: bool = False) -> None:
     """CO_IV: the tail, taken near its end, carried across the crossed segment, so
     that the rope the hand draws after it comes down across that segment: high above
     it when the tail is to pass over, at the table when under.  The hand crosses at
@@ -370,7 +392,8 @@ def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
     sigma = KNOT_SIGN[planned.sign]
     crossed = crossed or ctx.by_role["crossed"]
     if crossed == segment:  # the straight rope: half of it back from the grasp
-        x_s = s - ctx.shape.length / 2 if at_right else s + ctx.shape.length / 2
+        back = ctx.shape.length * (LOOP_BACK if loop else 0.5)
+        x_s = s - back if at_right else s + back
     else:
         lo, hi = ctx.interval(crossed)
         x_s = (lo + hi) / 2
@@ -393,8 +416,17 @@ def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
     width = max(0.03, 0.5 * float(np.linalg.norm((p0 - x)[:2])))
     height = np.array([0.0, 0.0, LAY if over else ctx.radius])
     a = x - width * v + height
-    b = x + LAY * v + height
+    b = x + (LOOP_PAST if loop else LAY) * v + height
     _go(hp, [p0 + height, a, b, b - height + np.array([0.0, 0.0, ctx.radius])], q0)
+    if helper and not over and crossed != segment:
+        # a second hand lifts the crossed segment's middle while the tail goes under it:
+        # up by the time the hand reaches the near side, down once it is past
+        (t_a, _, _), (t_b, _, _) = hp.poses[2], hp.poses[3]
+        up = x + np.array([0.0, 0.0, LAY])
+        at = ctx.shape.at(x_s)
+        hp.helper = HandPath(crossed, None, float(x_s), at,
+                             [(0.0, at, q0), (t_a, up, q0), (t_b, up, q0),
+                              (hp.duration, at, q0)], anchor=True)
 
 
 def _go(hp: HandPath, points, q) -> None:

@@ -117,7 +117,8 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     if any(not s.grasps for s in steps):
         raise KnotaspInputError("a plan to simulate needs the grasps of every step, as "
                                 "knotasp solve --format json writes them", kind="bad-plan")
-    hands = max([len(s.grasps) for s in steps] or [1]) + (1 if search else 0)
+    hands = max([len(s.grasps) for s in steps] or [1]) + \
+        (min(search.free_hands, 2) if search else 0)
     if replan:   # a replanned step may take more hands (mocap bodies cost nothing)
         hands = max(hands, REPLAN_HANDS)
     rope, shape = initial_rope(states, fixed, hands, params, seed)

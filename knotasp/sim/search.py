@@ -38,7 +38,8 @@ class MotionSearch:
     candidates: int = 16
     #: wall-clock seconds after which no new batch of candidates is started
     seconds: float = 60.0
-    #: free hands an anchor may use (the plan's manipulators less the step's grasps)
+    #: free hands an anchor, and a crossing operation's lifting hand, may use (the
+    #: plan's manipulators less the step's grasps; two at most are used)
     free_hands: int = 0
     #: the search's own generator seed (never the executed rope's)
     seed: int = 0
@@ -99,15 +100,25 @@ def anchors(ctx: Context) -> list[float]:
 
 def candidates(ctx: Context, how: MotionSearch, rng) -> list[Tuning]:
     """The rule itself, then ``how.candidates - 1`` tunings drawn from the knobs'
-    values (an anchor among :func:`anchors` where a hand is free), no two alike."""
+    values (an anchor among :func:`anchors` where a hand is free, or, for a crossing
+    operation, a hand lifting the strand its tail passes under), no two alike."""
     spots = [None] + (anchors(ctx) if how.free_hands > 0 else [])
+    # a free hand may instead lift the strand a crossing operation's tail passes under
+    lifts = how.free_hands > 0 and ctx.step.kind == "crossing" and "crossed" in ctx.by_role
     out, seen = [Tuning()], {Tuning()}
+    if lifts:   # the rule with the lifting hand comes second
+        out.append(Tuning(helper=True))
+        seen.add(out[-1])
     for _ in range(50 * how.candidates):
         if len(out) >= how.candidates:
             break
+        helper = lifts and bool(rng.integers(2))
+        # one free hand anchors or lifts; two may do both
+        anchor = spots[int(rng.integers(len(spots)))] \
+            if not helper or how.free_hands >= 2 else None
         t = Tuning(shift=float(rng.choice(SHIFTS)), reach=float(rng.choice(REACHES)),
                    lift=float(rng.choice(LIFTS)), angle=float(rng.choice(ANGLES)),
-                   anchor=spots[int(rng.integers(len(spots)))])
+                   anchor=anchor, helper=helper)
         if t not in seen:
             seen.add(t)
             out.append(t)

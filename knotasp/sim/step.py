@@ -76,6 +76,12 @@ def do_step(rope: Rope, shape: Shape, before: State, after: State, step, index: 
         rope.grasp(k, body)
         q0 = rope.data.xquat[rope.bodies[body]].copy()
         paths.append(path(ctx, g.segment, g.motion, q0, tuning))
+    for helper in [p.helper for p in paths if p.helper is not None]:
+        body = rope.body_at(helper.s)
+        rope.grasp(len(paths), body)
+        helper.poses = [(t, x, rope.data.xquat[rope.bodies[body]].copy())
+                        for t, x, _ in helper.poses]
+        paths.append(helper)
     if tuning.anchor is not None:
         body = rope.body_at(tuning.anchor)
         rope.grasp(len(paths), body)
