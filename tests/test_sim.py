@@ -433,3 +433,34 @@ def test_the_closed_loop_replans_past_a_step_that_failed(cli, tmp_path):
     assert how(second) != how(first)
     assert doc["steps_run"] == len(doc["steps"])
     assert r.code == (0 if doc["goal_reached"] else 1)
+
+
+@pytest.mark.slow
+def test_a_hand_lifting_the_strand_lets_the_tail_pass_under_it():
+    """The tie-overhand's second step, CO_IV: its tail must pass under the loop the first
+    step laid.  With a hand anchoring the rope before the loop and the reach shortened,
+    the tail alone drags the loop along and no crossing is made; with a second free
+    hand lifting the loop's middle while the tail goes under, the step is reached."""
+    from knotasp.sim.motion import Context, Tuning
+    from knotasp.sim.run import initial_rope
+    from knotasp.sim.search import anchors
+    from knotasp.sim.step import do_step
+    t = knotasp.load("tie-overhand")
+    p = knotasp.solve(t).plans[0]
+    assert [s.operation.split("(")[0] for s in p.steps] == ["CO_I", "CO_IV", "CO_IV"]
+    rope, shape = initial_rope(p.states, t.fixed, 4, RopeParameters())
+    first = do_step(rope, shape, p.states[0], p.states[1], p.steps[0], 1, None)
+    assert first.ok
+    snap = rope.snapshot()
+    ctx = Context(first.shape, p.states[1], p.states[2], p.steps[1], rope.params.radius,
+                  t.fixed)
+    anchor = anchors(ctx)[0]
+    got = {}
+    for helper in (False, True):
+        r = Rope.restore(snap, 4, rope.params)
+        rec = do_step(r, first.shape, p.states[1], p.states[2], p.steps[1], 2, None,
+                      Tuning(anchor=anchor, helper=helper, reach=0.6))
+        got[helper] = rec
+    assert not got[False].ok and got[True].ok, (got[False].reason, got[True].reason)
+    lifted = [h for h in got[True].hands if h.anchor and h.segment == "L_{1a,1b}"]
+    assert lifted and max(x[2] for _, x, _ in lifted[0].poses) > 0.05
