@@ -52,20 +52,33 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
             ax.plot(xy[a:b + 1, 0], xy[a:b + 1, 1], color=HIGHLIGHT, lw=lw * 2.2,
                     alpha=0.8, zorder=1)
     # the over strand at each crossing: a white halo breaks the under strand
+    # (each run of over points drawn as one line: pieces drawn one by one leave seams
+    # between them where the halo crosses a strand beside it)
     over = pts[:, 2] > 0.5
-    for i in range(len(pts) - 1):
-        if over[i] and over[i + 1]:
-            seg = xy[i:i + 2]
-            ax.plot(seg[:, 0], seg[:, 1], color="white", lw=lw * 3.2, zorder=3,
-                    solid_capstyle="butt")
-            ax.plot(seg[:, 0], seg[:, 1], color=ROPE, lw=lw, zorder=4,
-                    solid_capstyle="round")
+    i = 0
+    while i < len(pts) - 1:
+        if not (over[i] and over[i + 1]):
+            i += 1
+            continue
+        j = i + 1
+        while j + 1 < len(pts) and over[j + 1]:
+            j += 1
+        seg = xy[i:j + 1]
+        ax.plot(seg[:, 0], seg[:, 1], color="white", lw=lw * 3.2, zorder=3,
+                solid_capstyle="butt", solid_joinstyle="round")
+        ax.plot(seg[:, 0], seg[:, 1], color=ROPE, lw=lw, zorder=4,
+                solid_capstyle="round", solid_joinstyle="round")
+        i = j
     if labels:
         sign = {p.crossing: p.sign for p in s.passages}
         place = _LabelPlacer(np, xy, list(g.crossings.values()), 0.045 * span)
         for c, (x, y) in sorted(g.crossings.items()):
-            ax.annotate(f"C{c}{sign[c]}", place((x, y)), fontsize=9, color="#444",
-                        ha="center", va="center", zorder=5)
+            # off the strands: a little farther than the placer's step, on a white ground
+            # so that a strand passing near does not run through the letters
+            ax.annotate(f"C{c}{sign[c]}", place((x, y), far=1.35), fontsize=9,
+                        color="#444", ha="center", va="center", zorder=5,
+                        bbox={"boxstyle": "round,pad=0.08", "fc": "white", "ec": "none",
+                              "alpha": 0.85})
         gap = float(np.linalg.norm(xy[0] - xy[-1]))  # the ends may lie side by side
         for end, p, inward in (("E_l", xy[0], xy[1]), ("E_r", xy[-1], xy[-2])):
             side = "left" if end == "E_l" else "right"
