@@ -526,3 +526,17 @@ def test_the_tab_list_takes_the_arrow_keys(server, browser):
     assert page.get_attribute("#tab-state", "aria-selected") == "true"
     page.close()
 
+
+
+def test_at_1024_by_768_the_operations_are_above_the_fold(server, browser):
+    """On a small projector the operations that apply, what a lesson clicks, are in
+    view beside the drawing when the page opens."""
+    page = browser.new_page(viewport={"width": 1024, "height": 768})
+    page.set_default_timeout(60_000)
+    page.goto(server)
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")  # Fig. 2
+    first = page.locator("#operations button").first.bounding_box()
+    drawing = page.locator("#drawing").bounding_box()
+    assert first["y"] + first["height"] <= 768, first
+    assert first["x"] > drawing["x"] + drawing["width"] / 2   # beside it, not below
+    page.close()
