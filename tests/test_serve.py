@@ -521,7 +521,7 @@ def test_the_tab_list_takes_the_arrow_keys(server, browser):
     assert page.get_attribute("#tab-network", "aria-selected") == "true"
     assert page.is_visible("#page-network") and page.url.split("?")[0].endswith("/network")
     page.keyboard.press("End")
-    assert page.get_attribute("#tab-rules", "aria-selected") == "true"
+    assert page.get_attribute("#tab-exercises", "aria-selected") == "true"
     page.keyboard.press("ArrowRight")  # round to the first
     assert page.get_attribute("#tab-state", "aria-selected") == "true"
     page.close()
@@ -540,3 +540,81 @@ def test_at_1024_by_768_the_operations_are_above_the_fold(server, browser):
     assert first["y"] + first["height"] <= 768, first
     assert first["x"] > drawing["x"] + drawing["width"] / 2   # beside it, not below
     page.close()
+
+
+@pytest.fixture(scope="module")
+def exercise_server():
+    from knotasp.serve.local import serving
+    with serving("--exercises", str(ROOT / "docs" / "examples" / "exercises.yaml")) as url:
+        yield url
+
+
+def _judged(page, k: int) -> None:
+    page.wait_for_function(f"document.body.dataset.judged == '{k}'")
+
+
+def test_an_exercise_in_a_browser(exercise_server, browser):
+    """The student plans the overhand's untying by hand: after each move the page gives
+    the optimum from there (proven); a move off every optimal plan is said to be so,
+    with the state the optimal plans go to instead; at the goal the plan is graded by
+    the paper's criteria against the best.  The address holds the moves, and a link
+    to it replays them."""
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.set_default_timeout(90_000)
+    page.goto(exercise_server + "exercises")
+    page.wait_for_selector("#exercise-list button[data-exercise='1']")
+    assert page.locator("#exercise-list li").count() == 4
+    page.click("#exercise-list button[data-exercise='1']")     # the overhand, left fixed
+    _judged(page, 0)
+    assert "From here the optimum takes 3 steps (proven" in page.inner_text("#exercise-status")
+    page.click("#hint-button")
+    assert "free" in page.inner_text("#hint")
+    # RO_IV(C3) is the first step of an optimal plan
+    page.click("button[data-move='RO_IV(C3)']")
+    _judged(page, 1)
+    status = page.inner_text("#exercise-status")
+    assert "takes 2 steps" in status and "kept an optimal plan possible" in status
+    assert "n=1" in page.url and "to=E_l" in page.url
+    # RO_I(C1) is not: it leaves a longer way to the goal
+    moves = page.locator("#exercise-ops button").all_inner_texts()
+    off = [m for m in moves if m.startswith("RO_I(")]
+    if off:
+        page.click(f"button[data-move='{off[0]}']")
+        _judged(page, 2)
+        status = page.inner_text("#exercise-status")
+        assert "did not keep an optimal plan possible" in status, status
+        page.click("#exercise-undo")
+        _judged(page, 1)
+    # on to the goal by the optimal plan's steps, each said to keep the optimum
+    while "You are at the goal" not in page.inner_text("#exercise-status"):
+        k = page.evaluate("ex.moves.length")
+        op = page.evaluate("ex.best[ex.path.length - 1].plans[0].operations[0]")
+        page.locator(f"button[data-move='{op}']").first.click()
+        _judged(page, k + 1)
+    page.wait_for_function("document.getElementById('exercise-verdict').textContent"
+                           ".includes('N_t (transitions): yours')")
+    verdict = page.inner_text("#exercise-verdict")
+    assert "N_t (transitions): yours 3, best 3" in verdict
+    url = page.url
+    page.close()
+    # the link replays the moves
+    page = browser.new_page()
+    page.set_default_timeout(90_000)
+    page.goto(url)
+    page.wait_for_function("document.getElementById('exercise-verdict').textContent"
+                           ".includes('N_t (transitions): yours 3')")
+    assert page.locator("#exercise-moves li").count() == 3
+    page.close()
+
+
+def test_an_exercise_file_that_is_wrong_stops_the_server_with_its_line(tmp_path):
+    bad = tmp_path / "lesson.yaml"
+    bad.write_text("exercises:\n  - name: x\n    initial: E_l-E_r\n    colour: red\n")
+    import subprocess
+    from knotasp.serve.local import free_port
+    r = subprocess.run([sys.executable, "-m", "knotasp", "serve", "--exercises", str(bad),
+                        "--port", str(free_port())], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 2
+    assert f"{bad}:4" in r.stderr and "unknown key 'colour'" in r.stderr
+    assert "Traceback" not in r.stderr

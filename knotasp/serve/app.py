@@ -151,7 +151,7 @@ ENDS = ("left", "right")
 
 def plan_task(state: str, goal: str | None, fixed: list[str] | None,
               grasped: list[str] | None, manipulators: int | None,
-              name: str | None = None) -> str:
+              name: str | None = None, via: list[str] | None = None) -> str:
     """A knot file for a plan the page asks for, as YAML text (the command line checks
     it as it checks any knot file)."""
     for which, ends in (("fixed", fixed), ("grasped", grasped)):
@@ -163,7 +163,15 @@ def plan_task(state: str, goal: str | None, fixed: list[str] | None,
            "grasped": list(grasped or [])}
     if manipulators is not None:
         doc["manipulators"] = manipulators
+    if via:
+        if len(via) > MAX_VIA:
+            raise BadRequest(f"via: at most {MAX_VIA} states")
+        doc["via"] = [_bounded("via", v) for v in via]
     return yaml.safe_dump(doc, sort_keys=False)
+
+
+#: the most via states a plan request may give (an exercise's moves so far)
+MAX_VIA = 40
 
 
 def _event(kind: str, data) -> bytes:
@@ -182,12 +190,14 @@ RANKING_SHARE = 0.5
 
 def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                solve_seconds: float = 120.0, knots_dir: str | None = None,
-               limits: Limits = Limits(), light_workers: int = 2) -> FastAPI:
+               limits: Limits = Limits(), light_workers: int = 2,
+               exercises=()) -> FastAPI:
     """The application; ``rules_dir`` holds the extension rules a request may name and
     ``knots_dir`` the knot files, beside the bundled ones; at most ``solves`` plans are
     proven at once, each for at most ``solve_seconds``; every other command runs on
     one of ``workers`` worker processes (``light_workers`` more for a small state's
-    facts and drawing) within ``limits``."""
+    facts and drawing) within ``limits``.  ``exercises`` are the Exercises page's
+    (:mod:`.exercises`)."""
     rules = Path(rules_dir).resolve() if rules_dir else None
     knot_files = Knots(knots_dir)
     runner: dict = {}
@@ -255,10 +265,18 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     @app.get("/network", include_in_schema=False)
     @app.get("/plan", include_in_schema=False)
     @app.get("/rules", include_in_schema=False)
+    @app.get("/exercises", include_in_schema=False)
     async def index():
         """The page, at the address of each of its tabs (the tab and its state are in
         the address: a link opens them)."""
         return FileResponse(STATIC / "index.html")
+
+    listed = [e.to_json() for e in exercises]
+
+    @app.get("/api/exercises", summary="the exercises the server was started with "
+                                       "(knotasp serve --exercises FILE)")
+    async def exercise_list():
+        return {"exercises": listed}
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
 
@@ -350,7 +368,9 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                 manipulators=Query(None, ge=1, le=10),
                 name=Query(None, max_length=40, pattern=r"^[A-Za-z0-9_ -]+$",
                            description="the task's name, as plans and storyboards show it "
-                                       "(default: state)"))
+                                       "(default: state)"),
+                via=Query(None, description="states the plan passes through, in order "
+                                            "(an exercise's moves, to grade them)"))
 
     @app.get("/api/solve", summary="a plan, proven and ranked, streamed as server-sent "
                                    "events: progress lines, then the result (knotasp solve)")
@@ -360,8 +380,9 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                     grasped: list[str] | None = Plan["grasped"],
                     manipulators: int | None = Plan["manipulators"], ops: str = "all",
                     plans: int = Query(3, ge=1, le=20), rules: list[str] | None = Query(None),
-                    name: str | None = Plan["name"]):
-        text = plan_task(state, goal, fixed, grasped, manipulators, name)
+                    name: str | None = Plan["name"], via: list[str] | None = Plan["via"],
+                    max_steps: int | None = Query(None, ge=0, le=60)):
+        text = plan_task(state, goal, fixed, grasped, manipulators, name, via)
         folder = tempfile.mkdtemp(prefix="knotasp-plan-")
         path = os.path.join(folder, "classroom.yaml")
         with open(path, "w", encoding="utf-8") as f:
@@ -372,6 +393,8 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         argv = ["solve", *solve_argv(path, goal_knot, ops, plans, rules), "--draw", board,
                 "--rope", "drawn", "--format", "json",
                 "--time-limit", f"{RANKING_SHARE * solve_seconds:g}"]
+        if max_steps is not None:
+            argv += ["--max-steps", str(max_steps)]
         return StreamingResponse(_stream(request, argv, folder, path, board),
                                  media_type="text/event-stream",
                                  headers={"Cache-Control": "no-cache"})

@@ -45,6 +45,10 @@ def add_serve(sub) -> None:
     sp.add_argument("--knots", metavar="DIR",
                     help="a directory of knot files (.yaml) that requests may name, beside "
                          "the bundled ones; no other file is read")
+    sp.add_argument("--exercises", metavar="FILE",
+                    help="a set of exercises for the Exercises page (YAML: each a start, "
+                         "a goal, the fixed ends, the manipulators, the operation kinds and "
+                         "a hint; docs/classroom.md)")
     sp.set_defaults(func=cmd_serve, format="text")
 
 
@@ -91,6 +95,10 @@ def cmd_serve(args) -> int:
                                 kind="missing-extra") from None
     _directory("--rules", args.rules)
     _directory("--knots", args.knots)
+    exercises = []
+    if args.exercises:
+        from .exercises import load_exercises
+        exercises = load_exercises(args.exercises)
     sock = listen(args.host, args.port)
     if args.host != LOCAL:
         print(f"knotasp: warning: serving on {args.host}, not {LOCAL}: anyone who can reach "
@@ -102,7 +110,8 @@ def cmd_serve(args) -> int:
         import webbrowser
         threading.Timer(1.0, webbrowser.open, (url,)).start()
     app = create_app(args.rules, args.workers, args.solves, args.solve_time,
-                     knots_dir=args.knots, limits=Limits(args.time, args.memory))
+                     knots_dir=args.knots, limits=Limits(args.time, args.memory),
+                     exercises=exercises)
     # a Ctrl-C stops the server at once: the open streams of plans are closed, not
     # waited for (their proofs are killed with the workers)
     config = uvicorn.Config(app, log_level="warning", timeout_graceful_shutdown=1)

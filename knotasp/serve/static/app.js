@@ -132,6 +132,7 @@ function stateOf(params) {
 }
 
 function address(tab, extra = {}) {
+  if (tab === "exercises") return exAddress();
   const q = new URLSearchParams(query({...stateOf(current() || FIRST), ...extra}));
   if (tab === "network") {
     q.set("ops", $("net-ops").value);
@@ -188,6 +189,12 @@ async function restore() {
     $("net-depth").value = q.get("depth") || "";
   }
   if (tab === "rules") $("rules-op").value = q.get("op") || "";
+  if (tab === "exercises") {   // the exercise and the moves its address names
+    if (!current()) await open(state, true, false);
+    showTab(tab, false);
+    await exFromAddress(q);
+    return;
+  }
   if (tab === "plan") {
     planFormFor(state);
     for (const end of ["left", "right"]) {
@@ -236,7 +243,7 @@ async function open(params, push, address = true) {
 }
 
 // -- tabs -------------------------------------------------------------------------------
-const TABS = ["state", "network", "plan", "rules"];
+const TABS = ["state", "network", "plan", "rules", "exercises"];
 
 function showTab(name, push = true) {
   for (const t of TABS) {
@@ -245,6 +252,7 @@ function showTab(name, push = true) {
   }
   if (push !== null) remember(name, push);
   if (name === "rules") showRules();
+  if (name === "exercises") listExercises();
 }
 
 // -- the rules and their ground instances ----------------------------------------------
@@ -461,6 +469,245 @@ async function layOut(net, params) {
     (labelled ? "" : "; hover over an edge for its operations");
 }
 
+// -- exercises: the student plans, the proof answers -----------------------------------------
+let exercises = null;  // the server's (knotasp serve --exercises FILE)
+let ex = null;         // the exercise under way
+
+const proofs = new Map();   // the proofs answered, by their question
+
+function solveOnce(params) {
+  // one proof (the /api/solve stream), resolved with its result; asked once per page
+  const key = JSON.stringify(params);
+  if (!proofs.has(key)) {
+    proofs.set(key, ask(params));
+    proofs.get(key).catch(() => proofs.delete(key));
+  }
+  return proofs.get(key);
+}
+
+function ask(params) {
+  const q = new URLSearchParams();
+  for (const [k, v] of Object.entries(params)) {
+    for (const x of Array.isArray(v) ? v : [v]) if (x !== undefined && x !== null) q.append(k, x);
+  }
+  return new Promise((resolve, reject) => {
+    const stream = new EventSource(`/api/solve?${q}`);
+    stream.addEventListener("result", (e) => { stream.close(); resolve(JSON.parse(e.data)); });
+    stream.addEventListener("error", (e) => {
+      stream.close();
+      reject(new Error(e.data ? JSON.parse(e.data).error.message : "the connection to the " +
+                                                                    "server was lost"));
+    });
+  });
+}
+
+async function listExercises() {
+  if (exercises === null) {
+    try { exercises = (await api("exercises", {})).exercises; } catch (e) { say(e.message); return; }
+  }
+  const list = $("exercise-list");
+  list.replaceChildren();
+  if (!exercises.length) {
+    list.append(element("li", "This server has no exercises: start it with knotasp serve " +
+                              "--exercises FILE, or open a link that names a start and a goal."));
+  }
+  exercises.forEach((x, i) => {
+    const b = element("button", `${i + 1}. ${x.name}`, {type: "button", class: "secondary",
+                                                         "data-exercise": String(i + 1)});
+    b.addEventListener("click", () => { startExercise(x, i + 1); exRemember(true); });
+    const li = element("li");
+    li.append(b, element("span", ` ${x.initial} → ${x.goal} (${x.ops})`, {class: "result"}));
+    list.append(li);
+  });
+}
+
+function exAddress() {
+  if (!ex) return "/exercises";
+  const q = new URLSearchParams();
+  if (ex.number) q.set("n", String(ex.number));
+  else {
+    const t = ex.task;
+    q.set("state", t.initial);
+    q.set("goal", t.goal);
+    q.set("ops", t.ops);
+    for (const e of t.fixed) q.append("fixed", e);
+    for (const e of t.grasped) q.append("grasped", e);
+    if (t.manipulators) q.set("manipulators", String(t.manipulators));
+  }
+  for (const to of ex.path.slice(1)) q.append("to", to);   // each move by the state it reached
+  return `/exercises?${q}`;
+}
+
+function exRemember(push) {
+  const url = exAddress();
+  if (url === location.pathname + location.search) return;
+  if (push) history.pushState({tab: "exercises"}, "", url);
+  else history.replaceState({tab: "exercises"}, "", url);
+}
+
+async function exFromAddress(q) {
+  await listExercises();
+  let task = null, number = null;
+  if (q.get("n") && exercises && exercises[Number(q.get("n")) - 1]) {
+    number = Number(q.get("n"));
+    task = exercises[number - 1];
+  } else if (q.get("state")) {
+    task = {name: "an exercise", initial: q.get("state"), goal: q.get("goal") || "E_l-E_r",
+            ops: q.get("ops") || "all", fixed: q.getAll("fixed"), grasped: q.getAll("grasped"),
+            manipulators: q.get("manipulators") ? Number(q.get("manipulators")) : null,
+            hint: "", description: ""};
+  }
+  if (!task) { $("exercise").hidden = true; ex = null; return; }
+  const reached = q.getAll("to");
+  startExercise(task, number, false);
+  // the moves replayed: each reaches a state by an operation of the state before it
+  for (const to of reached) {
+    const next = await api("next", {state: ex.path[ex.path.length - 1], ops: task.ops});
+    const s = next.states.find((x) => x.id !== 1 && x.notation === to);
+    const t = s && next.transitions.find((x) => x.source === 1 && x.target === s.id);
+    if (!t) { say(`no operation reaches ${to} from ${ex.path[ex.path.length - 1]}: ` +
+                  "the moves stop there"); break; }
+    ex.path.push(to);
+    ex.moves.push(t.operations[0]);
+  }
+  await exRender();
+}
+
+function startExercise(task, number, render = true) {
+  ex = {task, number, path: [task.initial], moves: [], optimum: [], best: []};
+  $("exercise").hidden = false;
+  $("exercise-heading").textContent = task.name;
+  const ends = task.fixed.length ? `, ${task.fixed.map((e) => `E_${e[0]}`).join(" and ")} fixed`
+                                 : "";
+  $("exercise-task").textContent =
+    `From ${task.initial} to ${task.goal}, by ${task.ops} operations${ends}` +
+    (task.manipulators ? `, at most ${task.manipulators} manipulators` : "") + ".";
+  $("hint").textContent = task.hint || "no hint for this one";
+  $("hint").hidden = true;
+  $("exercise-verdict").textContent = "";
+  if (render) exRender();
+}
+
+function exParams(state) {
+  const t = ex.task;
+  const p = {state, goal: t.goal, ops: t.ops, fixed: t.fixed, plans: 1};
+  if (t.manipulators) p.manipulators = t.manipulators;
+  if (state === t.initial) p.grasped = t.grasped;
+  return p;
+}
+
+async function exRender() {
+  const here = ex.path[ex.path.length - 1];
+  $("exercise-notation").textContent = here;
+  $("exercise-undo").disabled = !ex.moves.length;
+  const moves = $("exercise-moves");
+  moves.replaceChildren(...ex.moves.map((m, i) => element("li", `${m} → ${ex.path[i + 1]}`)));
+  if (!ex.moves.length) moves.append(element("li", "none yet", {class: "result"}));
+  const [drawing, next] = await Promise.all([api("draw", {state: here}),
+                                             api("next", {state: here, ops: ex.task.ops})]);
+  $("exercise-drawing").innerHTML = drawing.svg;
+  const ops = $("exercise-ops");
+  ops.replaceChildren();
+  const notation = Object.fromEntries(next.states.map((x) => [x.id, x.notation]));
+  const found = [];
+  for (const t of next.transitions) {
+    if (t.source !== 1) continue;
+    for (const op of t.operations) found.push({op, target: notation[t.target]});
+  }
+  found.sort((a, b) => a.op.localeCompare(b.op, "en", {numeric: true}));
+  for (const {op, target} of found) {
+    const b = element("button", op, {type: "button", "data-move": op, "data-to": target,
+                                     "aria-label": `move: ${op} to ${target}`});
+    b.addEventListener("click", () => exMove(op, target));
+    const li = element("li");
+    li.append(b, element("span", ` → ${target}`, {class: "result"}));
+    ops.append(li);
+  }
+  if (!found.length) ops.append(element("li", "none", {class: "result"}));
+  await exJudge();
+}
+
+async function exMove(op, target) {
+  ex.path.push(target);
+  ex.moves.push(op);
+  exRemember(true);
+  await exRender();
+}
+
+async function exJudge() {
+  // the optimum from here, and what the last move did to it
+  const k = ex.path.length - 1, here = ex.path[k];
+  $("exercise-status").textContent = "proving the optimum from here…";
+  $("exercise-verdict").textContent = "";
+  document.body.dataset.judged = "";
+  let doc;
+  try {
+    doc = ex.best[k] || await solveOnce(exParams(here));
+  } catch (e) {
+    $("exercise-status").textContent = `no plan from here to the goal: ${e.message}`;
+    document.body.dataset.judged = "no plan";
+    return;
+  }
+  ex.best[k] = doc;
+  const n = doc.N_t;
+  const lines = [n === 0 ? "You are at the goal."
+                         : `From here the optimum takes ${n} step${n === 1 ? "" : "s"}` +
+                           (doc.optimal ? " (proven: no plan takes fewer)." : ".")];
+  if (k > 0) {
+    // (a replayed link has not proven the state before: it is proven now)
+    try { ex.best[k - 1] = ex.best[k - 1] || await solveOnce(exParams(ex.path[k - 1])); }
+    catch (e) { ex.best[k - 1] = null; }
+  }
+  if (k > 0 && ex.best[k - 1]) {
+    const before = ex.best[k - 1], was = before.N_t, plan = before.plans[0];
+    if (n === was - 1) lines.push("Your last move kept an optimal plan possible.");
+    else {
+      lines.push(`Your last move did not keep an optimal plan possible: from the state ` +
+                 `before it the optimum was ${was} steps, and every plan of ${was} steps ` +
+                 `that is best by the criteria goes on by ${plan.operations[0]} to ` +
+                 `${plan.states[1]}; from the state you reached it is ${n} more, so your ` +
+                 `plan takes at least ${k + n} steps where ${k - 1 + was} were possible.`);
+    }
+  }
+  $("exercise-status").textContent = lines.join(" ");
+  if (n === 0 && k > 0) await exGrade();
+  document.body.dataset.judged = String(k);
+}
+
+function value(x) { return x === null || x === undefined ? "unknown" : String(x); }
+
+async function exGrade() {
+  // the student's plan, ranked by its grasps along the states it went through,
+  // against the best plan from the start
+  const t = ex.task;
+  $("exercise-verdict").textContent = "grading your plan…";
+  let mine, best;
+  try {
+    ex.best[0] = ex.best[0] || await solveOnce(exParams(t.initial));
+    best = ex.best[0].plans[0];
+    mine = (await solveOnce({...exParams(t.initial), via: ex.path.slice(1, -1),
+                             max_steps: ex.moves.length})).plans[0];
+  } catch (e) { $("exercise-verdict").textContent = e.message; return; }
+  const rows = [["N_t (transitions)", mine.N_t, best.N_t],
+                ["N_c (grasp changes)", mine.N_c, best.N_c],
+                ["realizability", mine.realizability, best.realizability]];
+  let verdict = "Your plan is as good as the best on every criterion.";
+  if (mine.N_t > best.N_t) {
+    verdict = `Your plan takes more transitions than the best (N_t ${mine.N_t} > ` +
+              `${best.N_t}); no plan takes fewer than ${best.N_t} (proven by the ` +
+              `${ex.best[0].method} search).`;
+  } else if (mine.N_c !== null && best.N_c !== null && mine.N_c > best.N_c) {
+    verdict = `Your plan takes as few transitions as the best, but changes grasps more ` +
+              `often (N_c ${mine.N_c} > ${best.N_c}).`;
+  } else if (mine.realizability !== null && best.realizability !== null &&
+             mine.realizability < best.realizability) {
+    verdict = `Your plan takes as few transitions and grasp changes as the best, but its ` +
+              `realizability is lower (${mine.realizability} < ${best.realizability}).`;
+  }
+  const table = rows.map(([c, a, b]) => `${c}: yours ${value(a)}, best ${value(b)}`).join("; ");
+  $("exercise-verdict").textContent = `${verdict} ${table}.`;
+}
+
 // -- plans ------------------------------------------------------------------------------------
 let source = null;   // the stream of the proof running, if one is
 
@@ -638,6 +885,19 @@ async function start() {
   } catch (e) {
     say(e.message);
   }
+  $("hint-button").addEventListener("click", () => { $("hint").hidden = !$("hint").hidden; });
+  $("exercise-undo").addEventListener("click", async () => {
+    if (!ex || !ex.moves.length) return;
+    ex.moves.pop(); ex.path.pop(); ex.best.length = ex.path.length;
+    exRemember(true);
+    await exRender();
+  });
+  $("exercise-restart").addEventListener("click", async () => {
+    if (!ex) return;
+    ex.moves = []; ex.path = [ex.task.initial]; ex.best.length = 1;
+    exRemember(true);
+    await exRender();
+  });
   window.addEventListener("popstate", () => { restore(); });
   await restore();
 }
