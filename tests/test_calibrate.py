@@ -32,7 +32,7 @@ def _facts(text: str) -> dict:
 
 
 def test_the_rules_say_which_table_entry_each_grasp_set_is():
-    """entry/3 of grasp/options.lp lists, for an operation, every grasp set the table
+    """entry/4 of grasp/options.lp lists, for an operation, every grasp set the table
     has an entry for, value 0 too; the sets of value above 0 are the operation's
     options, with the same values."""
     enc = Encoding(("raveling",))

@@ -61,13 +61,15 @@ option(t,S,V) :- can(t,S,V), not can_better(t,S,V).
 can_better(t,S,V) :- can(t,S,V), can(t,S,V2), V2 > V.
 
 % ---- Display: which table entry each grasp set comes from -------------------------
-% entry(t,S,E): grasp set S is the table's entry E, turned as above, where E is
-%   one(Ty,Ki,R,M,D)                  realizability(Ty,Ki,R,M,D,_)
-%   two(Ty,Ki,R1,M1,D1,R2,M2,D2)      realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,_)
+% entry(t,S,E,V): grasp set S is the table's entry E, of value V, turned as above,
+% where E is
+%   one(Ty,Ki,R,M,D)                  realizability(Ty,Ki,R,M,D,V)
+%   two(Ty,Ki,R1,M1,D1,R2,M2,D2)      realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,V)
 % for every entry, those of value 0 too: what a measured table (knotasp calibrate)
-% tallies, by the entry a motion of the rope tried.
-entry(t,one(K,M,D2),one(Ty,Ki,R,M,D)) :-
-    role(t,K,R), chosen_type(t,Ty,Ki), realizability(Ty,Ki,R,M,D,_), as_table(t,M,D,D2).
-entry(t,two(K1,M1,E1,K2,M2,E2),two(Ty,Ki,R1,M1,D1,R2,M2,D2)) :-
-    chosen_type(t,Ty,Ki), realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,_),
+% tallies, by the entry a motion of the rope tried (a set whose segment has two roles
+% is two entries; the one of the higher value is the set's option above).
+entry(t,one(K,M,D2),one(Ty,Ki,R,M,D),V) :-
+    role(t,K,R), chosen_type(t,Ty,Ki), realizability(Ty,Ki,R,M,D,V), as_table(t,M,D,D2).
+entry(t,two(K1,M1,E1,K2,M2,E2),two(Ty,Ki,R1,M1,D1,R2,M2,D2),V) :-
+    chosen_type(t,Ty,Ki), realizability_pair(Ty,Ki,R1,M1,D1,R2,M2,D2,V),
     role(t,K1,R1), role(t,K2,R2), K1 != K2, as_table(t,M1,D1,E1), as_table(t,M2,D2,E2).

@@ -603,7 +603,7 @@ def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
 def grasp_entries(items: list[tuple[State, str]], encoding: Encoding, fixed=()
                   ) -> list[list[tuple[tuple, frozenset, int]]]:
     """For each ``(state, operation term)``, every grasp set the realizability table
-    has an entry for, value 0 too (``entry/3`` of grasp/options.lp): ``(entry,
+    has an entry for, value 0 too (``entry/4`` of grasp/options.lp): ``(entry,
     grasps, value)``, where ``entry`` is the table's own key, ``("one", Ty, Ki, R, M,
     D)`` or ``("two", Ty, Ki, R1, M1, D1, R2, M2, D2)``, ``grasps`` as in
     :func:`grasp_sets` and ``value`` the set's realizability in percent (0 when it
@@ -618,15 +618,18 @@ def grasp_entries(items: list[tuple[State, str]], encoding: Encoding, fixed=()
     with ctl.solve(yield_=True) as handle:
         model = next(iter(handle), None)
         for sym in model.symbols(atoms=True) if model else ():
-            if sym.name == "entry" and len(sym.arguments) == 3:
-                t, opt, e = sym.arguments
+            if sym.name == "entry" and len(sym.arguments) == 4:
+                t, opt, e, v = sym.arguments
                 key = (e.name, *(a.string if a.type == clingo.SymbolType.String else a.name
                                  for a in e.arguments))
-                entries[t.number][_grasps_of(opt)] = key
+                # a set of two entries (its segment has two roles) is the higher one's
+                grasps, have = _grasps_of(opt), entries[t.number]
+                if grasps not in have or v.number > have[grasps][1]:
+                    have[grasps] = (key, v.number)
             elif sym.name == "option" and len(sym.arguments) == 3:
                 t, opt, v = sym.arguments
                 values[t.number][_grasps_of(opt)] = v.number
-    return [sorted(((key, g, values[t].get(g, 0)) for g, key in e.items()),
+    return [sorted(((key, g, values[t].get(g, 0)) for g, (key, _) in e.items()),
                    key=lambda x: (x[0], sorted(x[1])))
             for t, e in enumerate(entries)]
 

@@ -6,7 +6,7 @@ grasped segment, unit motion).  Here each entry is tried on the rope model inste
 Random states (tied from the straight rope, :func:`knotasp.search.sampling.random_state`)
 are laid on ropes of several seeds (their friction, stiffness and damping drawn as a
 run's are, :func:`.run.executed_parameters`); for every operation the rules find in
-a state, the grasp sets the table has an entry for (``entry/3`` of grasp/options.lp,
+a state, the grasp sets the table has an entry for (``entry/4`` of grasp/options.lp,
 so that the mirror and end rules of the table are the rules' own) are each run once
 by the motion rule alone and once with a second hand anchoring the rope beside the
 operation; a trial counts when the settled rope reads as the operation's result.
