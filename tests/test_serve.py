@@ -618,3 +618,35 @@ def test_an_exercise_file_that_is_wrong_stops_the_server_with_its_line(tmp_path)
     assert r.returncode == 2
     assert f"{bad}:4" in r.stderr and "unknown key 'colour'" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+#: the rules of WCAG 2.1, levels A and AA, that axe-core checks
+WCAG = {"runOnly": {"type": "tag", "values": ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]}}
+
+
+def test_every_page_has_no_wcag_a_or_aa_violation(exercise_server, browser):
+    """axe-core (Deque's engine) on each page, its content there: the State page, the
+    network of Fig. 2, a plan's result, the rules of an operation and an exercise."""
+    axe = pytest.importorskip("axe_playwright_python.sync_playwright").Axe()
+    page = browser.new_page(viewport={"width": 1280, "height": 900})
+    page.set_default_timeout(90_000)
+    pages = [
+        ("", "Number(document.body.dataset.opened || 0) > 0"),
+        ("network?knot=fig2&ops=raveling", "document.querySelector('#network g.node')"),
+        ("rules?knot=fig2&op=RO_II(C4,C5)",
+         "document.getElementById('rules-summary').textContent.includes('RO_II')"),
+        ("exercises?n=1", "document.body.dataset.judged == '0'"),
+    ]
+    found = {}
+    for path, ready in pages:
+        page.goto(exercise_server + path)
+        page.wait_for_function(ready)
+        found[path] = axe.run(page, options=WCAG).response["violations"]
+    page.goto(exercise_server + "plan?knot=overhand")
+    page.wait_for_function("Number(document.body.dataset.opened || 0) > 0")
+    page.click("#plan-button")
+    page.wait_for_selector("#plan-result:not([hidden])")
+    found["plan"] = axe.run(page, options=WCAG).response["violations"]
+    page.close()
+    bad = {p: [(v["id"], v["nodes"][0]["target"]) for v in vs] for p, vs in found.items() if vs}
+    assert not bad, bad

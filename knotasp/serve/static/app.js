@@ -396,7 +396,7 @@ async function layOut(net, params) {
   const done = await new ELK().layout(graph);
   const width = done.width + 20, height = done.height + 20;
   const svg = svgElement("svg", {width, height, viewBox: `-10 -10 ${width} ${height}`,
-                                 role: "img",
+                                 role: "group",
                                  "aria-label": `${net.states.length} states in rows by ` +
                                                "their crossings, and the transitions"});
   const defs = svgElement("defs", {});
