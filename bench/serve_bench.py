@@ -14,6 +14,9 @@
   the longest solve (a long proof does not block the others).
 * **Light beside heavy.**  show, draw and identify of bundled knots while a network and
   an explanation of 199 kinks run, against the same requests alone.
+* **Lesson.**  30 students at once, each opening a bundled knot, applying an operation,
+  planning the knot and opening the network: every request answered or counted lost,
+  and the light requests' median and 95th percentile.
 * **Stop.**  Ctrl-C while two heavy requests and a proof run: the seconds until the
   server has ended.
 """
@@ -133,6 +136,81 @@ def load(url: str, clients: int) -> None:
           f"({longest:.2f} s).")
 
 
+#: the light routes of a lesson (a state's facts, knot, drawing and next operations)
+LIGHT = ("show", "identify", "draw", "next")
+
+
+def lesson(url: str, clients: int) -> None:
+    """``clients`` students at once, each doing a lesson's mix: open a bundled knot (its
+    facts, knot, drawing and operations), apply an operation (the same for the state
+    it reaches), plan the knot (the streaming solve), then open the network of the
+    state reached.  Every request is counted, answered or not; the light ones' times
+    give the percentiles."""
+    names = ["overhand", "fig2", "figure-eight", "kink", "granny"]
+    light: list[float] = []
+    heavy_s: dict[str, list[float]] = {"solve": [], "network": []}
+    lost: list[str] = []
+    lock = threading.Lock()
+
+    def ask(route, params):
+        status, secs = _get(url, route, params)
+        with lock:
+            if status != 200:
+                lost.append(f"{route} {status}")
+            elif route in LIGHT:
+                light.append(secs)
+            else:
+                heavy_s[route].append(secs)
+        return status
+
+    def student(k):
+        name = names[k % len(names)]
+        for route in LIGHT:
+            ask(route, {"knot": name} if route != "next" else
+                {"knot": name, "ops": "raveling,arranging", "depth": 1})
+        q = urllib.parse.urlencode({"knot": name, "ops": "raveling,arranging"})
+        with urllib.request.urlopen(f"{url}api/next?{q}", timeout=600) as r:
+            net = json.loads(r.read())
+        target = next((s["notation"] for s in net["states"] if s["id"] != 1), None)
+        if target:
+            for route in LIGHT:
+                ask(route, {"state": target} if route != "next" else
+                    {"state": target, "ops": "raveling,arranging"})
+        t0 = time.perf_counter()
+        try:
+            solve_once(url, knotasp.load(name))
+            with lock:
+                heavy_s["solve"].append(time.perf_counter() - t0)
+        except (RuntimeError, OSError) as e:
+            with lock:
+                lost.append(f"solve {e}"[:80])
+        ask("network", {"state": target or knotasp.load(name).initial.notation(),
+                        "ops": "raveling"})
+
+    threads = [threading.Thread(target=student, args=(k,)) for k in range(clients)]
+    t0 = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    wall = time.perf_counter() - t0
+    light.sort()
+    q = statistics.quantiles(light, n=20)
+    print(f"\n### {clients} students at once, a lesson's mix each\n")
+    print("| | |\n|---|---|")
+    print(f"| requests answered / lost | {len(light) + sum(map(len, heavy_s.values()))} "
+          f"/ {len(lost)} |")
+    print(f"| light requests ({len(light)}): median / 95th percentile / longest (s) | "
+          f"{statistics.median(light):.2f} / {q[18]:.2f} / {light[-1]:.2f} |")
+    for route, xs in heavy_s.items():
+        if xs:
+            print(f"| {route} ({len(xs)}): median / longest (s) | "
+                  f"{statistics.median(xs):.2f} / {max(xs):.2f} |")
+    print(f"| wall time (s) | {wall:.1f} |")
+    for x in lost:
+        print(f"- lost: {x}")
+
+
 #: 199 kinks: a state of 2.6 KB whose network, explanation and drawing are heavy
 KINKS = "E_l-" + "".join(f"C{i}+a-C{i}+b-" for i in range(1, 200)) + "E_r"
 
@@ -217,8 +295,9 @@ def stop() -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--clients", type=int, default=20)
-    ap.add_argument("--part", choices=("first", "load", "heavy", "stop", "all"),
+    ap.add_argument("--part", choices=("first", "load", "lesson", "heavy", "stop", "all"),
                     default="all")
+    ap.add_argument("--students", type=int, default=30, help="students of --part lesson")
     a = ap.parse_args()
     with serving() as url:
         if a.part in ("first", "all"):
@@ -231,6 +310,8 @@ def main() -> None:
             print(f"\nLongest first answer: {max(r[1] for r in rows):.2f} s.")
         if a.part in ("load", "all"):
             load(url, a.clients)
+        if a.part in ("lesson", "all"):
+            lesson(url, a.students)
         if a.part in ("heavy", "all"):
             heavy(url)
     if a.part in ("stop", "all"):
