@@ -431,7 +431,19 @@ def test_every_page_s_state_is_in_its_address(server, browser, tmp_path):
                                                "grasped-right")] == [True, False, False, True]
     assert page.input_value("#manipulators") == "3"
     assert "fixed=left" in page.url and "grasped=right" in page.url
+    assert page.is_hidden("#plan-result")   # a link to the form does not plan by itself
     page.screenshot(path=str(tmp_path / "plan-link.png"))
+    # once planned, the address plans again when it is opened: "plan this"
+    page.click("#plan-button")
+    page.wait_for_selector("#plan-result:not([hidden])")
+    assert "go=1" in page.url
+    link = page.url
+    other = browser.new_page()
+    other.set_default_timeout(90_000)
+    other.goto(link)
+    other.wait_for_selector("#plan-result:not([hidden])")
+    assert "proven optimal" in other.inner_text("#plan-progress")
+    other.close()
     page.goto(server + "network?knot=fig2&ops=raveling")
     page.wait_for_selector("#network g.node")
     assert page.inner_text("#network-summary").startswith("14 states")

@@ -141,6 +141,7 @@ function address(tab, extra = {}) {
   }
   if (tab === "plan") {
     for (const [k, v] of planParams()) if (k !== "state" && k !== "name") q.append(k, v);
+    if (planned) q.set("go", "1");   // a link to it plans at once
   }
   if (tab === "rules" && $("rules-op").value.trim()) q.set("op", $("rules-op").value.trim());
   const path = tab === "state" ? "/" : `/${tab}`;
@@ -214,6 +215,7 @@ async function restore() {
   if (!same) await open(state, !current(), false);
   showTab(tab, false);
   if (tab === "network" && q.get("ops")) drawNetwork();
+  if (tab === "plan" && q.get("go")) { planned = true; plan(); }
 }
 
 async function open(params, push, address = true) {
@@ -710,6 +712,7 @@ async function exGrade() {
 
 // -- plans ------------------------------------------------------------------------------------
 let source = null;   // the stream of the proof running, if one is
+let planned = false; // a plan was asked for on this page (its address then plans again)
 
 function planParams() {
   const p = {state: current().label, manipulators: $("manipulators").value};
@@ -834,7 +837,7 @@ async function start() {
     e.preventDefault(); remember("rules", true); showRules();
   });
   $("plan-form").addEventListener("submit", (e) => {
-    e.preventDefault(); remember("plan", false); plan();
+    e.preventDefault(); planned = true; remember("plan", false); plan();
   });
   $("cancel-button").addEventListener("click", () => {
     if (source) { source.close(); source = null; }
