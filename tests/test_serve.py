@@ -587,16 +587,7 @@ def test_an_exercise_in_a_browser(exercise_server, browser):
     status = page.inner_text("#exercise-status")
     assert "takes 2 steps" in status and "kept an optimal plan possible" in status
     assert "n=1" in page.url and "to=E_l" in page.url
-    # RO_I(C1) is not: it leaves a longer way to the goal
-    moves = page.locator("#exercise-ops button").all_inner_texts()
-    off = [m for m in moves if m.startswith("RO_I(")]
-    if off:
-        page.click(f"button[data-move='{off[0]}']")
-        _judged(page, 2)
-        status = page.inner_text("#exercise-status")
-        assert "did not keep an optimal plan possible" in status, status
-        page.click("#exercise-undo")
-        _judged(page, 1)
+    assert page.is_enabled("#exercise-undo")
     # on to the goal by the optimal plan's steps, each said to keep the optimum
     while "You are at the goal" not in page.inner_text("#exercise-status"):
         k = page.evaluate("ex.moves.length")
@@ -616,6 +607,27 @@ def test_an_exercise_in_a_browser(exercise_server, browser):
     page.wait_for_function("document.getElementById('exercise-verdict').textContent"
                            ".includes('N_t (transitions): yours 3')")
     assert page.locator("#exercise-moves li").count() == 3
+    page.close()
+
+
+def test_a_move_off_every_optimal_plan_is_said_to_be_so(exercise_server, browser):
+    """Exercise 2 (three crossings, two steps to the straight rope): RO_I(C3) removes a
+    crossing but leaves two steps to go, and the page says the move lost the optimum,
+    where the optimal plans go instead, and how long the plan is now at least; taking
+    it back returns to the optimum."""
+    page = browser.new_page()
+    page.set_default_timeout(90_000)
+    page.goto(exercise_server + "exercises?n=2")
+    _judged(page, 0)
+    assert "takes 2 steps" in page.inner_text("#exercise-status")
+    page.click("button[data-move='RO_I(C3)']")
+    _judged(page, 1)
+    status = page.inner_text("#exercise-status")
+    assert "did not keep an optimal plan possible" in status, status
+    assert "the optimum was 2 steps" in status and "at least 3 steps where 2" in status
+    page.click("#exercise-undo")
+    _judged(page, 0)
+    assert page.locator("#exercise-moves li").all_inner_texts() == ["none yet"]
     page.close()
 
 

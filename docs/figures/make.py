@@ -133,7 +133,7 @@ def twisted():
 def classroom() -> None:
     """Screenshots of the classroom page (knotasp serve) in headless Chromium: the
     state page after RO_IV(C3) with why RO_II(C3,C4) applies, the network of Fig. 2,
-    the case study planned, and the rules for Fig. 2."""
+    the case study planned, the rules for Fig. 2 and an exercise."""
     import shutil
 
     from playwright.sync_api import sync_playwright
@@ -143,7 +143,8 @@ def classroom() -> None:
     if chromium is None:
         print("no Chromium: the classroom screenshots are not made", file=sys.stderr)
         return
-    with serving() as url, sync_playwright() as p:
+    lesson = str(HERE.parent / "examples" / "exercises.yaml")
+    with serving("--exercises", lesson) as url, sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
         page = browser.new_page(viewport={"width": 1280, "height": 800})
         page.set_default_timeout(120_000)
@@ -160,11 +161,21 @@ def classroom() -> None:
         page.click("#network-button")
         page.wait_for_selector("#network g.node image")
         page.wait_for_timeout(4000)  # the small drawings load one by one
-        page.screenshot(path=str(HERE / "classroom-network.png"))
+        # the whole network, as the page scrolls it
+        style = page.add_style_tag(content="#network { max-height: none; }")
+        page.screenshot(path=str(HERE / "classroom-network.png"), full_page=True)
+        style.evaluate("s => s.remove()")
         page.click("#tab-rules")
         page.wait_for_selector("#rules .rule.derives")
         page.locator("#rules .rule.derives").first.scroll_into_view_if_needed()
         page.screenshot(path=str(HERE / "classroom-rules.png"))
+        # an exercise: a move off every optimal plan (RO_I(C3) leaves two steps to go)
+        page.goto(url + "exercises?n=2")
+        page.wait_for_function("document.body.dataset.judged == '0'")
+        page.click("button[data-move='RO_I(C3)']")
+        page.wait_for_function("document.body.dataset.judged == '1'")
+        page.screenshot(path=str(HERE / "classroom-exercise.png"), full_page=True)
+        page.goto(url)
         page.click("#tab-state")
         show_knot(page, "overhand")
         plan_task(page, fixed="left", grasped="right", manipulators=3)

@@ -665,8 +665,8 @@ async function exJudge() {
     if (n === was - 1) lines.push("Your last move kept an optimal plan possible.");
     else {
       lines.push(`Your last move did not keep an optimal plan possible: from the state ` +
-                 `before it the optimum was ${was} steps, and every plan of ${was} steps ` +
-                 `that is best by the criteria goes on by ${plan.operations[0]} to ` +
+                 `before it the optimum was ${was} steps, and the best of those plans ` +
+                 `goes on by ${plan.operations[0]} to ` +
                  `${plan.states[1]}; from the state you reached it is ${n} more, so your ` +
                  `plan takes at least ${k + n} steps where ${k - 1 + was} were possible.`);
     }
