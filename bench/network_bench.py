@@ -28,7 +28,7 @@ from knotasp.model.knotfile import load  # noqa: E402
 from knotasp.search.networks import network  # noqa: E402
 from knotasp.model.state import State  # noqa: E402
 from knotasp.rules.successors import STATS  # noqa: E402
-from knotasp.search.sampling import random_state  # noqa: E402,F401  (the benchmarks' states)
+from knotasp.rules.sampling import random_state  # noqa: E402,F401  (the benchmarks' states)
 
 ENC = Encoding(("raveling", "arranging"))
 

@@ -296,7 +296,7 @@ def test_past_the_limit_a_proof_gives_the_best_plans_ranked_by_then(tmp_path):
     20 plans, a 40 s limit: ranking it takes more than a minute): the ranking stops at
     half the limit, and the answer is the plans ranked by then, marked so (the page
     says "not proven best"), not an error."""
-    from knotasp.search.sampling import random_state
+    from knotasp.rules.sampling import random_state
     state = random_state(14, 2).notation()
     with serving("--solve-time", "40") as url:
         events = _sse(url, {"state": state, "ops": "raveling", "plans": 20})

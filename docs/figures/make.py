@@ -84,7 +84,7 @@ def replanned():
     reached, to the straight rope."""
     from knotasp.rules.encoding import Encoding
     from knotasp.search.options import Limits
-    from knotasp.search.sampling import random_state
+    from knotasp.rules.sampling import random_state
     from knotasp.search.replan import replanner
     from knotasp.sim.movie import storyboard
     from knotasp.sim.run import simulate

@@ -3,7 +3,7 @@ docs/criteria.md, "Measured on the rope").
 
 The paper grades each grasp by hand: 1, 0.5 or 0 for each (operation type, role of the
 grasped segment, unit motion).  Here each entry is tried on the rope model instead.
-Random states (tied from the straight rope, :func:`knotasp.search.sampling.random_state`)
+Random states (tied from the straight rope, :func:`knotasp.rules.sampling.random_state`)
 are laid on ropes of several seeds (their friction, stiffness and damping drawn as a
 run's are, :func:`.run.executed_parameters`); for every operation the rules find in
 a state, the grasp sets the table has an entry for (``entry/4`` of grasp/options.lp,
@@ -32,7 +32,7 @@ from ..model.state import State
 from ..resources import encoding_text
 from ..rules.encoding import Encoding
 from ..rules.successors import grasp_entries, successors
-from ..search.sampling import random_state
+from ..rules.sampling import random_state
 from .rope import RopeParameters, SimulationFault
 
 #: the first random state's seed: the states measured are not those of the coverage

@@ -12,8 +12,8 @@ import random
 
 from ..model.notation import parse
 from ..model.state import State
-from ..rules.encoding import Encoding
-from ..rules.successors import successors
+from .encoding import Encoding
+from .successors import successors
 
 
 def random_state(n: int, seed: int) -> State:
