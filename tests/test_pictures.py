@@ -74,3 +74,14 @@ def test_a_dense_network_picture_comes_with_a_warning(cli, tmp_path):
     assert (tmp_path / "n.png").stat().st_size > 1000
     r = cli("network", "fig2", "--draw", tmp_path / "f.png")
     assert r.code == 0 and "warning" not in r.err
+
+
+@pytest.mark.parametrize("name", ["fig2", "triple-overhand", "stevedore", "square"])
+def test_every_label_lies_inside_the_picture(name):
+    """A label placed beyond the axes' limits is cut off: none is."""
+    fig = draw_state(load(name).initial, segments=True)
+    ax = fig.axes[0]
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    outside = [t.get_text() for t in ax.texts
+               if not (x0 <= t.xyann[0] <= x1 and y0 <= t.xyann[1] <= y1)]
+    assert outside == [], outside

@@ -61,6 +61,10 @@ option(t,S,V) :- can(t,S,V), not can_better(t,S,V).
 can_better(t,S,V) :- can(t,S,V), can(t,S,V2), V2 > V.
 
 % ---- Display: which table entry each grasp set comes from -------------------------
+% (a part of its own, entries(t), which only knotasp calibrate grounds: a plan's
+% program stays as it is without it)
+#program entries(t).
+
 % entry(t,S,E,V): grasp set S is the table's entry E, of value V, turned as above,
 % where E is
 %   one(Ty,Ki,R,M,D)                  realizability(Ty,Ki,R,M,D,V)

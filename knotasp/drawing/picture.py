@@ -98,6 +98,7 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                         va="center", zorder=5)
     if segments:
         centre = xy.mean(axis=0)
+        inside = (xy.min(axis=0) - 0.04 * span, xy.max(axis=0) + 0.04 * span)
         taken = list(place.taken) if labels else [np.asarray(c, float)
                                                   for c in g.crossings.values()]
         for k, (a, b) in g.segments.items():
@@ -115,15 +116,18 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                 normal /= np.linalg.norm(normal) or 1.0
                 if normal @ (mid - centre) < 0:  # outside the curve's bend first
                     normal = -normal
-                for side in (1.0, -1.0):
-                    q = mid + side * 0.075 * span * normal
+                for side, off in ((1.0, 0.075), (-1.0, 0.075), (1.0, 0.11), (-1.0, 0.11)):
+                    q = mid + side * off * span * normal
+                    if off > 0.1 and not (np.all(q > inside[0]) and np.all(q < inside[1])):
+                        continue   # the farther places only within the picture's frame
                     d_rope = float(np.min(np.linalg.norm(place.rope - q, axis=1))) \
                         if labels else 0.06 * span
                     # labels are wider than tall: apart when either gap is enough
                     d_taken = min((max(abs(float(t[0] - q[0])) / 2.4,
                                        abs(float(t[1] - q[1]))) for t in taken),
                                   default=span)
-                    sc = min(d_taken, 1.5 * d_rope) - (0.0 if side > 0 else 1e-6)
+                    sc = min(d_taken, 1.5 * d_rope) - (0.0 if side > 0 else 1e-6) \
+                        - (0.0 if off < 0.1 else 0.01 * span)   # the nearer first
                     if d_taken < 0.05 * span:  # it would cover a label placed before
                         sc -= span
                     if sc > score + 1e-9:

@@ -603,7 +603,8 @@ def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
 def grasp_entries(items: list[tuple[State, str]], encoding: Encoding, fixed=()
                   ) -> list[list[tuple[tuple, frozenset, int]]]:
     """For each ``(state, operation term)``, every grasp set the realizability table
-    has an entry for, value 0 too (``entry/4`` of grasp/options.lp): ``(entry,
+    has an entry for, value 0 too (``entry/4`` of grasp/options.lp, its part
+    ``entries(t)``): ``(entry,
     grasps, value)``, where ``entry`` is the table's own key, ``("one", Ty, Ki, R, M,
     D)`` or ``("two", Ty, Ki, R1, M1, D1, R2, M2, D2)``, ``grasps`` as in
     :func:`grasp_sets` and ``value`` the set's realizability in percent (0 when it
@@ -612,7 +613,8 @@ def grasp_entries(items: list[tuple[State, str]], encoding: Encoding, fixed=()
     for t, (s, term) in enumerate(items):
         state_facts(t, s, facts)
         facts.append(f"chosen({t},{term}).")
-    ctl = _control(encoding, facts, list(range(len(items))), ("state", "step", "region", "options"))
+    ctl = _control(encoding, facts, list(range(len(items))),
+                   ("state", "step", "region", "options", "entries"))
     entries: list[dict] = [dict() for _ in items]
     values: list[dict] = [dict() for _ in items]
     with ctl.solve(yield_=True) as handle:
