@@ -73,12 +73,10 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
         sign = {p.crossing: p.sign for p in s.passages}
         place = _LabelPlacer(np, xy, list(g.crossings.values()), 0.045 * span)
         for c, (x, y) in sorted(g.crossings.items()):
-            # off the strands: a little farther than the placer's step, on a white ground
-            # so that a strand passing near does not run through the letters
+            # off the strands: a little farther than the placer's step (no white ground:
+            # in a small picture it would cut a strand, which reads as a crossing)
             ax.annotate(f"C{c}{sign[c]}", place((x, y), far=1.35), fontsize=9,
-                        color="#444", ha="center", va="center", zorder=5,
-                        bbox={"boxstyle": "round,pad=0.08", "fc": "white", "ec": "none",
-                              "alpha": 0.85})
+                        color="#444", ha="center", va="center", zorder=5)
         gap = float(np.linalg.norm(xy[0] - xy[-1]))  # the ends may lie side by side
         for end, p, inward in (("E_l", xy[0], xy[1]), ("E_r", xy[-1], xy[-2])):
             side = "left" if end == "E_l" else "right"
