@@ -13,6 +13,7 @@ from ..model.state import State
 from ..model.task import Task
 from ..rules.encoding import Encoding
 from .options import Limits, Method
+from ..rules.successors import successors
 from .planner import NoPlanError, plan_task
 
 #: how many ranked plans a replanner looks through for one that avoids the failed steps
@@ -24,16 +25,34 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
     """``replan(start, avoid)`` for :func:`~knotasp.sim.run.simulate`: the best plan from
     ``start`` to ``goal`` (with ``fixed`` ends, nothing grasped) among the ``plans`` best
     whose first step, as ``(start notation, step signature)``, is not in ``avoid``; as
-    ``(states, steps)``, or None when every one of them starts so (or none exists)."""
+    ``(states, steps)``.  When every one of them starts so, the best plan through
+    another state one step from ``start`` (the fewest transitions of those); None when
+    there is none (or no plan at all)."""
     def replan(start: State, avoid: frozenset):
+        key = start.notation()
         try:
             result = plan_task(Task(start, goal, fixed=tuple(fixed)), encoding, limits,
                                method, plans=plans)
         except NoPlanError:
             return None
-        key = start.notation()
         for p in result.plans:
             if not p.steps or (key, p.steps[0].signature) not in avoid:
                 return p.states, p.steps
-        return None
+        # every ranked plan starts with a step that failed here: the best plan through
+        # each other state one step away, the nearest to the goal first
+        firsts = {p.states[1].key() for p in result.plans}
+        best = None
+        for move in successors([start], encoding, tuple(fixed))[0]:
+            if move.target.key() in firsts:
+                continue
+            try:
+                r = plan_task(Task(start, goal, via=(move.target,), fixed=tuple(fixed)),
+                              encoding, limits, method, plans=1)
+            except NoPlanError:
+                continue
+            p = r.plans[0]
+            if p.steps and (key, p.steps[0].signature) not in avoid and \
+                    (best is None or p.N_t < best.N_t):
+                best = p
+        return (best.states, best.steps) if best is not None else None
     return replan
