@@ -223,13 +223,13 @@ def untying(seeds: int) -> None:
     table("Every bundled untying task, plan 1", rows)
 
 
-def tying(seeds: int) -> None:
+def tying(seeds: int, knots=("3_1 any", "4_1")) -> None:
     """The overhand (3_1, either hand) and the figure-eight (4_1) tied from the straight
     rope, by knot type: the goal is any opening of the knot (knotasp.openings), the
     left end fixed, three manipulators; the run counts when the rope reads as one."""
     from knotasp.model.knot_names import openings
     rows = []
-    for knot in ("3_1 any", "4_1"):
+    for knot in knots:
         goal = tuple(openings(knot))
         p = knotasp.plan(knotasp.parse("E_l-E_r"), goal, fixed=("left",), manipulators=3,
                          encoding=None).plans[0]
@@ -264,6 +264,8 @@ def main() -> None:
                     default="all")
     ap.add_argument("--seeds", type=int, default=4, help="seeds per case-study plan")
     ap.add_argument("--random", type=int, default=50, help="random plans")
+    ap.add_argument("--tie", choices=("3_1", "4_1", "both"), default="both",
+                    help="the knots of the tying group")
     ap.add_argument("--first", type=int, default=0,
                     help="the random group's first task (run the group in parts)")
     ap.add_argument("--jobs", type=int, default=0, help="processes (0: one per core)")
@@ -290,7 +292,7 @@ def main() -> None:
     if a.group in ("untying", "all"):
         untying(a.seeds)
     if a.group in ("tying", "all"):
-        tying(a.seeds)
+        tying(a.seeds, {"3_1": ("3_1 any",), "4_1": ("4_1",)}.get(a.tie, ("3_1 any", "4_1")))
     if a.group in ("random", "all"):
         random_group(a.random, a.first)
     tally()
