@@ -136,6 +136,11 @@ def test_docs_show_the_two_tables_side_by_side():
     from knotasp.sim.calibrate import side_by_side
     doc = (ROOT / "docs" / "criteria.md").read_text()
     assert side_by_side() in doc
+    # and the fact it shows as an example is the bundled table's
+    measured = encoding_text("grasp/realizability_measured.lp")
+    shown = re.findall(r"^realizability\(.*$", doc.split("## Measured on the rope")[1],
+                       re.M)
+    assert shown and all(line in measured for line in shown), shown
 
 
 @pytest.mark.slow

@@ -199,7 +199,8 @@ def table_text(tally: Tally, cal: Calibration, command: str) -> str:
     """The measured table as an ASP fact file in the paper's table's format."""
     lines = [
         "% realizability_measured.lp -- the realizability table measured on the rope model",
-        f"% ({command}; docs/criteria.md).",
+        f"% ({command};",
+        "% docs/criteria.md).",
         "%",
         "% The facts of grasp/realizability.lp (its header says what they mean), with the",
         "% value of every entry that was tried replaced by the rule of succession",
