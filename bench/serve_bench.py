@@ -91,6 +91,18 @@ def solve_once(url: str, task) -> float:
     return time.perf_counter() - t0
 
 
+def at_once(fn, n: int) -> float:
+    """``fn(k)`` for k = 0 .. n-1, each in a thread of its own, all at once: the wall
+    time until every one has ended."""
+    threads = [threading.Thread(target=fn, args=(k,)) for k in range(n)]
+    t0 = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return time.perf_counter() - t0
+
+
 def load(url: str, clients: int) -> None:
     names = ["overhand", "fig2", "figure-eight", "kink"]
     tasks = [knotasp.load(names[k % len(names)]) for k in range(clients)]
@@ -114,13 +126,7 @@ def load(url: str, clients: int) -> None:
 
     probe = threading.Thread(target=prober)
     probe.start()
-    threads = [threading.Thread(target=client, args=(k,)) for k in range(clients)]
-    t0 = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    wall = time.perf_counter() - t0
+    wall = at_once(client, clients)
     stop.set()
     probe.join()
     print(f"\n### {clients} clients planning at once\n")
@@ -187,13 +193,7 @@ def lesson(url: str, clients: int) -> None:
         ask("network", {"state": target or knotasp.load(name).initial.notation(),
                         "ops": "raveling"})
 
-    threads = [threading.Thread(target=student, args=(k,)) for k in range(clients)]
-    t0 = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    wall = time.perf_counter() - t0
+    wall = at_once(student, clients)
     light.sort()
     q = statistics.quantiles(light, n=20)
     print(f"\n### {clients} students at once, a lesson's mix each\n")
