@@ -175,11 +175,6 @@ class Context:
 NEAR = 0.03
 #: how near its end a crossing operation's tail is taken (m)
 TIP = 0.05
-#: CO_I's loop laid by the free end (:func:`_lays_a_loop`): the end crosses the rope this
-#: share of its length back from the grasp, and goes on this far past it (m), so that
-#: the tail left beyond the loop is long enough for the steps that follow
-LOOP_BACK = 0.5
-LOOP_PAST = LAY
 
 
 def grasp_point(ctx: Context, segment: str) -> float:
@@ -294,7 +289,7 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
             ctx.by_role.get("tail") == segment and "crossed" in ctx.by_role:
         _cross_with_tail(ctx, hp, segment, s, q0, helper=helper)
     elif kind == "R_p" and _lays_a_loop(ctx, segment):
-        _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment, loop=True)
+        _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment)
     elif kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
@@ -374,8 +369,7 @@ def _lays_a_loop(ctx: Context, segment: str) -> bool:
 
 
 def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
-                     crossed: str | None = None, helper: bool = False,
-                     loop: bool = False) -> None:
+                     crossed: str | None = None, helper: bool = False) -> None:
     """CO_IV: the tail, taken near its end, carried across the crossed segment, so
     that the rope the hand draws after it comes down across that segment: high above
     it when the tail is to pass over, at the table when under.  The hand crosses at
@@ -392,8 +386,7 @@ def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
     sigma = KNOT_SIGN[planned.sign]
     crossed = crossed or ctx.by_role["crossed"]
     if crossed == segment:  # the straight rope: half of it back from the grasp
-        back = ctx.shape.length * (LOOP_BACK if loop else 0.5)
-        x_s = s - back if at_right else s + back
+        x_s = s - ctx.shape.length / 2 if at_right else s + ctx.shape.length / 2
     else:
         lo, hi = ctx.interval(crossed)
         x_s = (lo + hi) / 2
@@ -416,7 +409,7 @@ def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
     width = max(0.03, 0.5 * float(np.linalg.norm((p0 - x)[:2])))
     height = np.array([0.0, 0.0, LAY if over else ctx.radius])
     a = x - width * v + height
-    b = x + (LOOP_PAST if loop else LAY) * v + height
+    b = x + LAY * v + height
     _go(hp, [p0 + height, a, b, b - height + np.array([0.0, 0.0, ctx.radius])], q0)
     if helper and not over and crossed != segment:
         # a second hand lifts the crossed segment's middle while the tail goes under it:
