@@ -575,27 +575,43 @@ def _grasps_of(s: clingo.Symbol) -> frozenset:
                      for i in range(0, len(a), 3))
 
 
+def _chosen_model(items: list[tuple[State, str]], encoding: Encoding, fixed=(),
+                  more=()) -> list[clingo.Symbol]:
+    """The atoms of the one model of the grasp rules for each ``(state, operation
+    term)`` as the operation chosen at step t (program parts up to options(t), and
+    ``more``)."""
+    facts = fixed_facts(fixed)
+    for t, (s, term) in enumerate(items):
+        state_facts(t, s, facts)
+        facts.append(f"chosen({t},{term}).")
+    ctl = _control(encoding, facts, list(range(len(items))),
+                   ("state", "step", "region", "options", *more))
+    with ctl.solve(yield_=True) as handle:
+        model = next(iter(handle), None)
+        return list(model.symbols(atoms=True)) if model else []
+
+
+def table_key(kind: str, args) -> tuple:
+    """A realizability table's entry as a tuple: ``kind`` (``one`` or ``two``) and the
+    entry's arguments, strings as their text and constants as their names."""
+    return (kind, *(a.string if a.type == clingo.SymbolType.String else a.name
+                    for a in args))
+
+
 def grasp_sets(items: list[tuple[State, str]], encoding: Encoding, fixed=()
                ) -> list[list[tuple[int, frozenset]] | None]:
     """For each ``(state, operation term)``, the grasp sets that perform the
     operation (grasp/options.lp, program part options(t)): ``(realizability in
     percent, grasps)`` pairs, or ``None`` when its type has no realizability entries
     (not graded).  One clingo call for all."""
-    facts = fixed_facts(fixed)
-    for t, (s, term) in enumerate(items):
-        state_facts(t, s, facts)
-        facts.append(f"chosen({t},{term}).")
-    ctl = _control(encoding, facts, list(range(len(items))), ("state", "step", "region", "options"))
     out: list = [[] for _ in items]
     graded = set()
-    with ctl.solve(yield_=True) as handle:
-        model = next(iter(handle), None)
-        for sym in model.symbols(atoms=True) if model else ():
-            if sym.name == "option" and len(sym.arguments) == 3:
-                t, opt, v = sym.arguments
-                out[t.number].append((v.number, _grasps_of(opt)))
-            elif sym.name == "graded" and len(sym.arguments) == 1:
-                graded.add(sym.arguments[0].number)
+    for sym in _chosen_model(items, encoding, fixed):
+        if sym.name == "option" and len(sym.arguments) == 3:
+            t, opt, v = sym.arguments
+            out[t.number].append((v.number, _grasps_of(opt)))
+        elif sym.name == "graded" and len(sym.arguments) == 1:
+            graded.add(sym.arguments[0].number)
     return [sorted(o, key=lambda x: (-x[0], sorted(x[1]))) if t in graded else None
             for t, o in enumerate(out)]
 
@@ -609,28 +625,19 @@ def grasp_entries(items: list[tuple[State, str]], encoding: Encoding, fixed=()
     D)`` or ``("two", Ty, Ki, R1, M1, D1, R2, M2, D2)``, ``grasps`` as in
     :func:`grasp_sets` and ``value`` the set's realizability in percent (0 when it
     is no option).  One clingo call for all; what ``knotasp calibrate`` tries."""
-    facts = fixed_facts(fixed)
-    for t, (s, term) in enumerate(items):
-        state_facts(t, s, facts)
-        facts.append(f"chosen({t},{term}).")
-    ctl = _control(encoding, facts, list(range(len(items))),
-                   ("state", "step", "region", "options", "entries"))
     entries: list[dict] = [dict() for _ in items]
     values: list[dict] = [dict() for _ in items]
-    with ctl.solve(yield_=True) as handle:
-        model = next(iter(handle), None)
-        for sym in model.symbols(atoms=True) if model else ():
-            if sym.name == "entry" and len(sym.arguments) == 4:
-                t, opt, e, v = sym.arguments
-                key = (e.name, *(a.string if a.type == clingo.SymbolType.String else a.name
-                                 for a in e.arguments))
-                # a set of two entries (its segment has two roles) is the higher one's
-                grasps, have = _grasps_of(opt), entries[t.number]
-                if grasps not in have or v.number > have[grasps][1]:
-                    have[grasps] = (key, v.number)
-            elif sym.name == "option" and len(sym.arguments) == 3:
-                t, opt, v = sym.arguments
-                values[t.number][_grasps_of(opt)] = v.number
+    for sym in _chosen_model(items, encoding, fixed, ("entries",)):
+        if sym.name == "entry" and len(sym.arguments) == 4:
+            t, opt, e, v = sym.arguments
+            key = table_key(e.name, e.arguments)
+            # a set of two entries (its segment has two roles) is the higher one's
+            grasps, have = _grasps_of(opt), entries[t.number]
+            if grasps not in have or v.number > have[grasps][1]:
+                have[grasps] = (key, v.number)
+        elif sym.name == "option" and len(sym.arguments) == 3:
+            t, opt, v = sym.arguments
+            values[t.number][_grasps_of(opt)] = v.number
     return [sorted(((key, g, values[t].get(g, 0)) for g, (key, _) in e.items()),
                    key=lambda x: (x[0], sorted(x[1])))
             for t, e in enumerate(entries)]

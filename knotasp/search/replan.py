@@ -12,8 +12,8 @@ from __future__ import annotations
 from ..model.state import State
 from ..model.task import Task
 from ..rules.encoding import Encoding
-from .options import Limits, Method
 from ..rules.successors import successors
+from .options import Limits, Method
 from .planner import NoPlanError, plan_task
 
 #: how many ranked plans a replanner looks through for one that avoids the failed steps
@@ -38,8 +38,8 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
         for p in result.plans:
             if not p.steps or (key, p.steps[0].signature) not in avoid:
                 return p.states, p.steps
-        # every ranked plan starts with a step that failed here: the best plan through
-        # each other state one step away, the nearest to the goal first
+        # every ranked plan starts with a step that failed here: of the best plans
+        # through each other state one step away, the one of fewest transitions
         firsts = {p.states[1].key() for p in result.plans}
         best = None
         for move in successors([start], encoding, tuple(fixed))[0]:

@@ -107,11 +107,11 @@ def _exercise(node, k: int, lines: list[str], source: str) -> Exercise:
         except KnotaspInputError as e:
             raise _error(f"exercise {k}: task: {e.message}", source, fields["task"]) from None
     else:
-        task = _task(node, k, lines, source)
+        task = _task(node, k, lines, source, named="name" in fields)
     return Exercise(task.name, task, own.get("ops", "all"), own.get("hint", ""))
 
 
-def _task(node, k: int, lines: list[str], source: str) -> KnotTask:
+def _task(node, k: int, lines: list[str], source: str, named: bool) -> KnotTask:
     """The exercise's knot-file keys read as a knot file, its lines those of the
     exercise file (the item's own lines, the list's dash taken off)."""
     first, end = node.start_mark, node.end_mark
@@ -122,7 +122,7 @@ def _task(node, k: int, lines: list[str], source: str) -> KnotTask:
     own = {"ops", "hint"}
     text = textwrap.dedent("\n".join(
         "" if any(ln.strip().startswith(f"{key}:") for key in own) else ln for ln in body))
-    if "name:" not in text:
+    if not named:
         text += f"\nname: exercise {k}"
     try:
         task = loads(text, source)

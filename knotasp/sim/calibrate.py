@@ -31,7 +31,7 @@ from ..manipulation.plans import Grasp, Step, motion_name
 from ..model.state import State
 from ..resources import encoding_text
 from ..rules.encoding import Encoding
-from ..rules.successors import grasp_entries, successors
+from ..rules.successors import grasp_entries, successors, table_key
 from ..rules.sampling import random_state
 from .rope import RopeParameters, SimulationFault
 
@@ -181,9 +181,7 @@ def paper_entries() -> list[tuple[tuple, int]]:
         s = atom.symbol
         if s.name in ("realizability", "realizability_pair"):
             *args, v = s.arguments
-            key = ("one" if s.name == "realizability" else "two",
-                   *(a.string if a.type == clingo.SymbolType.String else a.name
-                     for a in args))
+            key = table_key("one" if s.name == "realizability" else "two", args)
             out.append((key, v.number))
     return out
 

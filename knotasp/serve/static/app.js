@@ -56,16 +56,22 @@ function renderFacts(show, knot) {
   for (const f of show.faces) faces.append(element("li", `${f.id}: ${f.segments.join(" ")}`));
 }
 
-function renderOperations(next) {
-  const list = $("operations");
-  list.replaceChildren();
+function movesOf(next) {
+  // the operations of a /api/next answer (the network of depth 1 from state 1), each
+  // with its kind and the state it reaches, sorted by name
   const notation = Object.fromEntries(next.states.map((s) => [s.id, s.notation]));
   const ops = [];
   for (const t of next.transitions) {
     if (t.source !== 1) continue;
     for (const op of t.operations) ops.push({op, kind: t.kind, target: notation[t.target]});
   }
-  ops.sort((a, b) => a.op.localeCompare(b.op, "en", {numeric: true}));
+  return ops.sort((a, b) => a.op.localeCompare(b.op, "en", {numeric: true}));
+}
+
+function renderOperations(next) {
+  const list = $("operations");
+  list.replaceChildren();
+  const ops = movesOf(next);
   $("ops-count").textContent = `(${ops.length}, ${$("ops-select").value})`;
   if (!ops.length) list.append(element("li", "none: no rule derives an operation here"));
   for (const {op, kind, target} of ops) {
@@ -610,13 +616,7 @@ async function exRender() {
   $("exercise-drawing").innerHTML = drawing.svg;
   const ops = $("exercise-ops");
   ops.replaceChildren();
-  const notation = Object.fromEntries(next.states.map((x) => [x.id, x.notation]));
-  const found = [];
-  for (const t of next.transitions) {
-    if (t.source !== 1) continue;
-    for (const op of t.operations) found.push({op, target: notation[t.target]});
-  }
-  found.sort((a, b) => a.op.localeCompare(b.op, "en", {numeric: true}));
+  const found = movesOf(next);
   for (const {op, target} of found) {
     const b = element("button", op, {type: "button", "data-move": op, "data-to": target,
                                      "aria-label": `move: ${op} to ${target}`});
