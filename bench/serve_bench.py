@@ -177,7 +177,9 @@ def lesson(url: str, clients: int) -> None:
         q = urllib.parse.urlencode({"knot": name, "ops": "raveling,arranging"})
         with urllib.request.urlopen(f"{url}api/next?{q}", timeout=600) as r:
             net = json.loads(r.read())
-        target = next((s["notation"] for s in net["states"] if s["id"] != 1), None)
+        others = [s["notation"] for s in net["states"] if s["id"] != 1]
+        # the students of one knot apply different operations, as far as there are
+        target = others[(k // len(names)) % len(others)] if others else None
         if target:
             for route in LIGHT:
                 ask(route, {"state": target} if route != "next" else

@@ -26,6 +26,8 @@ from fastapi import Depends, FastAPI, Query, Request
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from fastapi.staticfiles import StaticFiles
 
+from .answers import Answers
+from .answers import key as answer_key
 from .runner import Answer, Limits, Runner
 
 STATIC = Path(__file__).resolve().parent / "static"
@@ -178,8 +180,9 @@ def _event(kind: str, data) -> bytes:
     return f"event: {kind}\ndata: {json.dumps(data)}\n\n".encode()
 
 
-#: a light request (a state's facts or drawing) with a state of at most this many
-#: characters runs on the light workers (about 30 crossings); others on the heavy ones
+#: a light request (a state's facts, drawing or next states) with a state of at most
+#: this many characters runs on the light workers (about 30 crossings), its answer
+#: kept (:mod:`.answers`); others run on the heavy ones
 LIGHT_TEXT = 400
 
 
@@ -206,6 +209,7 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     async def lifespan(app):
         runner["run"] = Runner(workers, light_workers, limits)
         runner["solves"] = asyncio.Semaphore(solves)
+        runner["answers"] = Answers()
         try:
             yield
         finally:
@@ -248,8 +252,12 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
         """``knotasp ARGV`` on a worker: a light one for a light request of a small
         state, stopped when the client goes."""
         small = all(len(a) <= LIGHT_TEXT for a in argv)
-        pool = runner["run"].light if light and small else runner["run"].heavy
-        return await pool(argv, suffix, gone=request.is_disconnected)
+        if not (light and small):
+            return await runner["run"].heavy(argv, suffix, gone=request.is_disconnected)
+        pool = runner["run"].light
+        return await runner["answers"](answer_key(argv, suffix),
+                                       lambda gone: pool(argv, suffix, gone=gone),
+                                       gone=request.is_disconnected)
 
     def given(state: str | None = Query(None, description="a state in the paper's notation"),
               code: str | None = Query(None, description="a knot code (with code_format)"),
@@ -311,7 +319,7 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                           ops: str = "all", rules: list[str] | None = Query(None)):
         return _answer(await run(request, [
             "network", *given_state, "--depth", "1", value("--ops", _bounded("ops", ops)),
-            *encoding_args(rules), "--jobs", "1", "-q", "--format", "json"]))
+            *encoding_args(rules), "--jobs", "1", "-q", "--format", "json"], light=True))
 
     @app.get("/api/network", summary="the state transition network from the state "
                                      "(knotasp network)")

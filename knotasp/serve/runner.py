@@ -4,7 +4,9 @@ own.
 
 Workers come in pools: one for light requests (a small state's facts and drawing)
 and one for heavy ones (networks, explanations, ground programs), so that light
-requests are answered while heavy ones run.  Every command has a time limit and a
+requests are answered while heavy ones run; the heavy workers and the proofs run at a
+lower CPU priority (:data:`HEAVY_NICE`, :data:`PROOF_NICE`), so that on a busy
+machine a light request is not kept waiting for a core.  Every command has a time limit and a
 memory bound, and is stopped when its client has gone: the worker running it is
 killed with everything it started (it leads a session of its own), and another takes
 its place.  Workers end with the server, however it ends.
@@ -24,6 +26,11 @@ from .worker import Answer
 
 __all__ = ["Answer", "Limits", "Pool", "Runner", "kill_session", "reap"]
 
+#: how much nicer than the server a heavy worker runs (``nice(1)``'s increment)
+HEAVY_NICE = 5
+#: how much nicer than the server a proof runs, with every process it starts
+PROOF_NICE = 10
+
 
 @dataclass(frozen=True)
 class Limits:
@@ -39,6 +46,13 @@ def kill_session(pid: int) -> None:
     for kill in (lambda: os.killpg(pid, signal.SIGKILL), lambda: os.kill(pid, signal.SIGKILL)):
         with contextlib.suppress(ProcessLookupError, PermissionError, OSError):
             kill()
+
+
+def nicer(pid: int, steps: int) -> None:
+    """Make process ``pid`` ``steps`` nicer than this one (where the system lets it)."""
+    with contextlib.suppress(OSError, AttributeError):
+        os.setpriority(os.PRIO_PROCESS, pid,
+                       min(19, os.getpriority(os.PRIO_PROCESS, 0) + steps))
 
 
 async def reap(proc: asyncio.subprocess.Process) -> None:
@@ -58,10 +72,10 @@ class _Worker:
         self.proc = proc
 
     @classmethod
-    async def start(cls, memory: int) -> "_Worker":
+    async def start(cls, memory: int, nice: int = 0) -> "_Worker":
         proc = await asyncio.create_subprocess_exec(
             sys.executable, "-m", "knotasp.serve.worker", "--server", str(os.getpid()),
-            "--memory", str(memory), stdin=asyncio.subprocess.PIPE,
+            "--memory", str(memory), "--nice", str(nice), stdin=asyncio.subprocess.PIPE,
             stdout=asyncio.subprocess.PIPE, start_new_session=True,
             limit=64 * 1024 * 1024)  # one answer is one line: an SVG of megabytes
         ready = await proc.stdout.readline()
@@ -83,11 +97,11 @@ class _Worker:
 
 
 class Pool:
-    """At most ``size`` workers, started when first needed and kept warm: a command
-    waits for a free one."""
+    """At most ``size`` workers, started when first needed and kept warm, each
+    ``nice`` steps nicer than the server: a command waits for a free one."""
 
-    def __init__(self, size: int, limits: Limits):
-        self.size, self.limits = size, limits
+    def __init__(self, size: int, limits: Limits, nice: int = 0):
+        self.size, self.limits, self.nice = size, limits, nice
         #: set by :meth:`stop`: no command starts any more
         self.stopping = False
         self._idle: list[_Worker] = []
@@ -105,7 +119,7 @@ class Pool:
                 return Answer(2, "", "", limit="server-stopping")
             worker = self._idle.pop() if self._idle else None
             if worker is None or worker.proc.returncode is not None:
-                worker = await _Worker.start(self.limits.memory)
+                worker = await _Worker.start(self.limits.memory, self.nice)
                 self._all.add(worker)
             task = asyncio.ensure_future(worker.ask(argv, suffix))
             loop = asyncio.get_running_loop()
@@ -161,7 +175,7 @@ class Runner:
     solve`` process in a session of its own (:meth:`start_proof`)."""
 
     def __init__(self, workers: int = 2, light: int = 2, limits: Limits = Limits()):
-        self.heavy = Pool(workers, limits)
+        self.heavy = Pool(workers, limits, HEAVY_NICE)
         self.light = Pool(light, limits)
         #: set by :meth:`stop`: no command or proof starts any more
         self.stopping = False
@@ -171,11 +185,14 @@ class Runner:
     async def start_proof(self, argv: list[str], env: dict) -> asyncio.subprocess.Process:
         """``knotasp ARGV`` as a proof: its own process, in a session of its own, so that
         it and every process it starts (its pool) are ended together
-        (:meth:`end_proof`); its standard output and error are pipes."""
+        (:meth:`end_proof`); its standard output and error are pipes.  It runs
+        :data:`PROOF_NICE` steps nicer than the server, set before its interpreter has
+        started anything, so its pool inherits it."""
         proc = await asyncio.create_subprocess_exec(
             sys.executable, "-m", "knotasp", *argv, stdout=asyncio.subprocess.PIPE,
             stderr=asyncio.subprocess.PIPE, start_new_session=True, env=env)
         self._proofs.add(proc)
+        nicer(proc.pid, PROOF_NICE)
         return proc
 
     def end_proof(self, proc) -> None:

@@ -91,7 +91,10 @@ def main() -> None:
     p = argparse.ArgumentParser(prog="python -m knotasp.serve.worker")
     p.add_argument("--server", type=int, required=True, help="the server's process id")
     p.add_argument("--memory", type=int, default=0, help="address space bound (MB)")
+    p.add_argument("--nice", type=int, default=0, help="how much nicer to run")
     args = p.parse_args()
+    if args.nice:
+        os.nice(args.nice)
     from ..lifetime import end_with
     end_with(args.server)
     answers = os.fdopen(os.dup(1), "w", encoding="utf-8")
