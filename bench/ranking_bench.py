@@ -1,5 +1,5 @@
-"""Benchmark: ranking the grasps over the shortest-path network, at 8 to 20 crossings,
-beside the naive way.
+"""Benchmark: ranking the grasps over the shortest-path network, at 8 to 24 crossings,
+by the dynamic program beside clingo's #minimize, and beside the naive way.
 
     python bench/ranking_bench.py                 # the tables of docs/bench.md, "Ranking"
     python bench/ranking_bench.py --sizes 14 16   # some rows only
@@ -7,10 +7,13 @@ beside the naive way.
 Rows: random states (bench/network_bench.py, seeds 1 to 3) raveled to the straight
 rope under raveling and arranging, planned as ``knotasp solve`` plans them (explicit
 search, default --rank-time of 60 s) but in one process (``jobs=1``).  Each row runs
-in a child process: the network's states and transitions, N_t, the seconds to prove
-N_t, to ground the ranking and to solve it, whether the best plan was proven (else
-its bound), its N_c, max N_m and realizability, and the child's peak memory.  One
-run each, wall-clock seconds.
+twice, one child process after the other: ranked by the dynamic program
+(knotasp/search/grasp_paths.py, the default) and by clingo's #minimize over the whole
+network (``--ranking minimize``): the network's states and transitions, N_t, the
+seconds to prove N_t and to rank, the whole run and its peak memory each way, whether
+#minimize proved its best plan (else its bound), and the best plan's N_c, max N_m and
+realizability (asserted equal where both are proven).  One run each, wall-clock
+seconds.
 
 The second table runs, for the same rows, each in a child process of its own and in
 process (start-up not counted): knotasp's N_t alone (the explicit search, crossing
@@ -43,16 +46,16 @@ def rank(net, *a, **k):
     sizes["states"], sizes["transitions"] = len(net.nodes), len(net.edges)
     return over_network.rank(net, *a, **k)
 planner.rank = rank
-n, seed = int(sys.argv[2]), int(sys.argv[3])
+n, seed, ranking = int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 t0 = time.perf_counter()
 r = planner.plan(random_state(n, seed), parse("E_l-E_r"),
-                 encoding=Encoding(("raveling", "arranging")), jobs=1)
+                 encoding=Encoding(("raveling", "arranging")), jobs=1, ranking=ranking)
 total = time.perf_counter() - t0
 p, last = r.plans[0], r.log[-1]
 print(json.dumps({"N_t": r.horizon, **sizes, "total": total, "ground": last["ground"],
                   "solve": last["solve"], "graded": p.graded, "proven": p.proven,
                   "bound": p.bound, "N_c": p.N_c, "N_m": p.N_m,
-                  "realizability": p.realizability,
+                  "realizability": p.realizability, "ranking": r.ranking,
                   "MiB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024}))
 """
 
@@ -87,8 +90,8 @@ print(json.dumps([time.perf_counter() - t0, out]))
 LISTING_CAP = 100_000
 
 
-def row(n: int, seed: int) -> dict:
-    out = subprocess.run([sys.executable, "-c", CHILD, str(ROOT), str(n), str(seed)],
+def row(n: int, seed: int, ranking: str = "auto") -> dict:
+    out = subprocess.run([sys.executable, "-c", CHILD, str(ROOT), str(n), str(seed), ranking],
                          capture_output=True, text=True, check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -124,24 +127,38 @@ def naive_table(sizes) -> None:
 
 
 def main(sizes) -> None:
-    print("| state | network states (transitions) | N_t | N_t proven s | ranking: ground s "
-          "| ranking: solve s | best plan | N_c, max N_m, realizability | peak MiB |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    """Each row planned twice, one after the other, each in a child process: ranked by
+    the dynamic program (the default) and by clingo's #minimize over the whole network
+    (``--ranking minimize``, stopped at the default 60 s)."""
+    print("| state | network states (transitions) | N_t | N_t proven s | dynamic program: "
+          "ranking s | total s | peak MiB | #minimize: ranking s | total s | peak MiB "
+          "| #minimize: best plan | N_c, max N_m, realizability |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n in sizes:
         for seed in (1, 2, 3):
-            r = row(n, seed)
-            rank = r["ground"] + r["solve"]
-            how = "proven" if r["proven"] else (
-                f"not proven; N_c >= {r['bound']['N_c']}" if r["bound"] else "not proven")
-            print(f"| random{n} seed {seed} | {r.get('states', '-')} ({r.get('transitions', '-')}) "
-                  f"| {r['N_t']} | {r['total'] - rank:.2f} | {r['ground']:.2f} "
-                  f"| {r['solve']:.2f} | {how} | {r['N_c']}, {r['N_m']}, "
-                  f"{r['realizability']:g} | {r['MiB']} |", flush=True)
+            d = row(n, seed, "auto")
+            m = row(n, seed, "minimize")
+            assert d["ranking"]["method"] == "dynamic program" and d["proven"], d
+            assert d["N_t"] == m["N_t"]
+            if m["proven"]:  # both proven: the same optimum
+                assert (d["N_c"], d["N_m"], d["realizability"]) == \
+                    (m["N_c"], m["N_m"], m["realizability"]), (d, m)
+            how = "proven" if m["proven"] else (
+                f"not proven; N_c >= {m['bound']['N_c']}" if m["bound"] else "not proven")
+            values = (f"{d['N_c']}, {d['N_m']}, {d['realizability']:g}" if m["proven"] else
+                      f"{d['N_c']}, {d['N_m']}, {d['realizability']:g} (#minimize: "
+                      f"{m['N_c']}, {m['N_m']}, {m['realizability']:g})")
+            dr, mr = d["ground"] + d["solve"], m["ground"] + m["solve"]
+            print(f"| random{n} seed {seed} | {d.get('states', '-')} "
+                  f"({d.get('transitions', '-')}) | {d['N_t']} | {d['total'] - dr:.2f} "
+                  f"| {dr:.2f} | {d['total']:.2f} | {d['MiB']} | {mr:.2f} | {m['total']:.2f} "
+                  f"| {m['MiB']} | {how} | {values} |", flush=True)
 
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
-    ap.add_argument("--sizes", type=int, nargs="*", default=[8, 10, 12, 14, 16, 18, 20])
+    ap.add_argument("--sizes", type=int, nargs="*",
+                    default=[8, 10, 12, 14, 16, 18, 20, 22, 24])
     ap.add_argument("--naive", action="store_true", help="only the table beside the naive way")
     a = ap.parse_args()
     if not a.naive:

@@ -6,10 +6,13 @@ impossible rope is caught, and a plan through one is invalid for check-plan."""
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
+from knotasp import parse
 
 BAD = {
     "type": ('op(t,x,foo,raveling) :- len(t,_).', 2, "the type must be a string"),
@@ -45,8 +48,13 @@ def test_a_bad_extension_is_reported_with_its_rule(cli, tmp_path, case):
                                   "--max-crossings", "4")
     r = cli(*command)
     assert r.code == 2, (r.out, r.err)
-    assert f"{f}:{line}: " in r.err and expected in r.err
-    assert "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r" in r.err  # the state it came from
+    if case == "region":  # met on the state of the plan where the operation is done
+        state = re.search(r" on (E_l-\S*E_r): segment K must be 0 to (\d+)", r.err)
+        assert state and int(state.group(2)) == len(parse(state.group(1)).passages), r.err
+        assert f"{f}:{line}: " in r.err
+    else:
+        assert f"{f}:{line}: " in r.err and expected in r.err
+        assert "E_l-C1+a-C2+b-C3+a-C1+b-C2+a-C3+b-E_r" in r.err  # the state it came from
     assert "Traceback" not in r.err
 
 

@@ -328,8 +328,8 @@ def test_extension_without_grasp_data_is_planned_without_grasps(cli, tmp_path):
 @pytest.mark.parametrize("method, n, seed, compare", [("horizon", 8, 1, True),
                                                       ("explicit", 14, 2, False)])
 def test_no_rank_time_still_gives_a_grasp_plan_and_its_bound(method, n, seed, compare):
-    """Ranking these states takes seconds (docs/bench.md); with no time for it, the
-    plan is still graded: the best found, marked as not proven, which replays in
+    """Ranking these states by #minimize takes seconds (docs/bench.md); with no time
+    for it, the plan is still graded: the best found, marked as not proven, which replays in
     check-plan, and no better than the proven one.  N_t stays proven either way."""
     import sys
     from pathlib import Path
@@ -337,7 +337,8 @@ def test_no_rank_time_still_gives_a_grasp_plan_and_its_bound(method, n, seed, co
     from network_bench import random_state
 
     s, enc = random_state(n, seed), Encoding(("raveling", "arranging"))
-    r = plan(s, parse("E_l-E_r"), encoding=enc, rank_time=0.0, method=method)
+    r = plan(s, parse("E_l-E_r"), encoding=enc, rank_time=0.0, method=method,
+             ranking="minimize")
     p = r.plans[0]
     assert r.optimal and r.method == method
     assert p.graded and not p.proven and r.ranking_stopped

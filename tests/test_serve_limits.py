@@ -293,13 +293,19 @@ def test_a_client_that_goes_away_stops_its_command(tmp_path):
 
 def test_past_the_limit_a_proof_gives_the_best_plans_ranked_by_then(tmp_path):
     """A proof whose ranking by grasps outlasts the server's limit (a 14-crossing state,
-    20 plans, a 40 s limit: ranking it takes more than a minute): the ranking stops at
+    20 plans, a 40 s limit, and a rule on the grasps, so that #minimize ranks them: it
+    takes more than a minute): the ranking stops at
     half the limit, and the answer is the plans ranked by then, marked so (the page
     says "not proven best"), not an error."""
     from knotasp.rules.sampling import random_state
     state = random_state(14, 2).notation()
-    with serving("--solve-time", "40") as url:
-        events = _sse(url, {"state": state, "ops": "raveling", "plans": 20})
+    rules = tmp_path / "rules"
+    rules.mkdir()
+    # a rule on the grasps (that rules out nothing): the ranking is #minimize's
+    (rules / "grasp_rule.lp").write_text(":- use(S,one(K,_,_)), K < 0.\n")
+    with serving("--solve-time", "40", "--rules", str(rules)) as url:
+        events = _sse(url, {"state": state, "ops": "raveling", "plans": 20,
+                            "rules": "grasp_rule.lp"})
     kind, doc = events[-1]
     assert kind == "result", doc
     assert doc["ranking_stopped"] and 1 <= len(doc["plans"]) < 20

@@ -128,6 +128,12 @@ def _criteria(result, max_crossings: int | None) -> list[str]:
     if result.method == "explicit":
         lines.append("proven by the explicit search: every shorter plan refuted by "
                      "breadth-first search from both ends")
+    how = result.ranking if p.graded else None
+    if how is not None and how["method"] == "dynamic program":
+        lines.append("grasps ranked by a dynamic program over the network's states and "
+                     "grasps held, each plan graded by clingo's #minimize")
+    elif how is not None:
+        lines.append(f"grasps ranked by clingo's #minimize over the network ({how['why']})")
     if result.direction == "backward":
         lines.append("found backwards, as the paper plans knotting: the goal raveled down "
                      "to the initial state, then reversed")

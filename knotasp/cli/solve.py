@@ -50,6 +50,13 @@ def add_solve(sub) -> None:
                          "horizon (iterative deepening in clingo), or auto: explicit "
                          "(leg by leg between via states) unless it grows too large "
                          "(default: auto; docs/planning.md)")
+    sp.add_argument("--ranking", choices=("auto", "minimize"), default="auto",
+                    help="how the grasps are ranked over the explicit search's network: "
+                         "auto (a dynamic program over the states and the grasps held, "
+                         "each plan graded by clingo's #minimize; #minimize over the whole "
+                         "network where an extension changes the ranking's rules) or "
+                         "minimize (clingo's #minimize over the whole network) (default: "
+                         "auto; docs/criteria.md)")
     sp.add_argument("--state-limit", type=int, default=STATE_LIMIT, metavar="N",
                     help="with --method auto, the most states the explicit search holds "
                          "before the horizon search takes over (default: %(default)s; a "
@@ -139,7 +146,7 @@ def cmd_solve(args) -> int:
             task.goal_knot = args.goal_knot
             planned = replace(planned, goal=tuple(openings(args.goal_knot)))
         method = Method(args.method, state_limit=args.state_limit, jobs=args.jobs,
-                        executor=args.executor)
+                        executor=args.executor, ranking=args.ranking)
         result = plan(planned, encoding=enc, limits=limits, method=method,
                       plans=args.plans, progress=progress.search_progress(not args.quiet))
     except NoPlanError as e:

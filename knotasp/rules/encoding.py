@@ -25,8 +25,10 @@ KINDS = ("raveling", "arranging", "crossing")
 PLAN_FILES = ("horizon.lp", "effects.lp", "goal.lp", "bound.lp", "grasps.lp", "criteria.lp",
               "show.lp")
 #: the planning files for ranking over a known network (the explicit search):
-#: network.lp in place of the horizon, the goal and the bound
-NETWORK_PLAN_FILES = ("network.lp", "effects.lp", "grasps.lp", "criteria.lp", "show.lp")
+#: network.lp in place of the horizon, the goal and the bound, and edges.lp for the
+#: dynamic program (knotasp/search/grasp_paths.py)
+NETWORK_PLAN_FILES = ("network.lp", "effects.lp", "grasps.lp", "criteria.lp", "edges.lp",
+                      "show.lp")
 #: the grasp files (encodings/grasp/): unit motions, the realizability table, and the
 #: grasp sets of the operation chosen at a step (program part options(t))
 GRASP_FILES = ("motions.lp", "realizability.lp", "options.lp")

@@ -67,8 +67,16 @@ class Method:
     #: (``dask://HOST:PORT``), or an Executor the caller keeps
     jobs: int = 0
     executor: object = None
+    #: how the grasps are ranked over the explicit search's network: ``"auto"`` (a
+    #: dynamic program where it follows from the rule files, each plan checked by
+    #: clingo's ``#minimize``; else ``#minimize``) or ``"minimize"`` (clingo's
+    #: ``#minimize`` over the whole network); knotasp.search.grasp_paths
+    ranking: str = "auto"
 
     def __post_init__(self):
+        if self.ranking not in ("auto", "minimize"):
+            raise KnotaspInputError(f"unknown ranking {self.ranking!r}: expected auto or "
+                                    "minimize", kind="usage")
         if self.name not in METHODS:
             raise KnotaspInputError(f"unknown method {self.name!r}: expected auto, explicit "
                                     "or horizon", kind="usage")

@@ -28,7 +28,8 @@ from .explicit import Exhausted, TooLarge, fewest_transitions, inverse, join
 from .horizon import search
 from .naming import name_all, name_steps
 from .options import MAX_STEPS, RANK_TIME, Limits, Method
-from .over_network import oriented, rank, simplest_plan
+from .grasp_paths import rank
+from .over_network import oriented, simplest_plan
 from .problem import default_max_crossings, impossible_reason
 
 
@@ -53,6 +54,16 @@ class PlanResult:
     #: then the grasps ranked over the shortest-path network) or "horizon"
     #: (iterative deepening in clingo); see docs/planning.md
     method: str = "horizon"
+
+    @property
+    def ranking(self) -> dict | None:
+        """How the plans' grasps were ranked: ``{"method": "dynamic program" or
+        "#minimize", "why": ...}`` (why not by the dynamic program), or None when no
+        network was ranked (the horizon search ranks by ``#minimize`` as it goes)."""
+        for r in self.log:
+            if "ranking" in r:
+                return {"method": r["ranking"], **({"why": r["why"]} if "why" in r else {})}
+        return None
 
     @property
     def ranking_stopped(self) -> bool:
@@ -81,7 +92,7 @@ class PlanResult:
     def to_json(self) -> dict:
         return {"plans": [p.to_json() for p in self.plans], "optimal": self.optimal,
                 "N_t": self.horizon, "method": self.method, "direction": self.direction,
-                "ranking_stopped": self.ranking_stopped,
+                "ranking_stopped": self.ranking_stopped, "ranking": self.ranking,
                 "bound": self.bound.to_json() if self.bound else None,
                 "time": {"ground": round(sum(r["ground"] for r in self.log), 4),
                          "solve": round(sum(r["solve"] for r in self.log), 4)}}
@@ -107,7 +118,7 @@ def _rule_located(fn):
 #: the keywords of :func:`plan` that stand for a field of its objects
 _TASK_KEYS = ("via", "fixed", "grasped")
 _LIMIT_KEYS = ("max_steps", "max_crossings", "manipulators", "rank_time")
-_METHOD_KEYS = ("direction", "mode", "state_limit", "jobs", "executor")
+_METHOD_KEYS = ("direction", "mode", "state_limit", "jobs", "executor", "ranking")
 
 
 def plan(task: Task | State, goal=None, *, encoding: Encoding | None = None,
@@ -276,10 +287,11 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
             progress(None, time.perf_counter() - start)
     deadline = limits.ranking_deadline(time.perf_counter())
     found, stopped, times = rank(net, encoding, task, limits, plans=plans,
-                                 deadline=deadline, tick=tick)
+                                 deadline=deadline, tick=tick, ranking=method.ranking)
     log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],
                 "result": f"{len(found)} ranked" + (" (time limit)" if stopped else ""),
-                "stopped": stopped})
+                "stopped": stopped, "ranking": times["ranking"],
+                **({"why": times["why"]} if "why" in times else {})})
     if not found and stopped:
         return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
     if not found:

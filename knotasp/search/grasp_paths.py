@@ -1,0 +1,589 @@
+"""The best plans of a known network by their grasps, proven by a dynamic program
+over (state, grasps held), each checked by clingo's ``#minimize``.
+
+plan/criteria.lp defines the best plan: after N_t, the fewest new grasps (N_c), then
+the highest realizability (the product of the steps' values, rounded down at each
+step), then the fewest manipulators at once (max N_m).  Over the shortest-path network
+(:mod:`.over_network`) every plan is a path through layers, N_c a sum of new grasps
+along it, the realizability a product, max N_m a maximum; so the lexicographic best is
+a best path in the product of the network with the grasps held, and is found layer by
+layer in time linear in that product, where clasp sees a combinatorial search
+(docs/bench.md, "Ranking").
+
+Every weight comes from a ground program (plan/edges.lp): each transition's grasp
+sets and values (grasp/options.lp), its crossing region, the pieces of rope a grasp
+goes to (plan/grasps.lp's ``piece/3``), the operations outranked for the same edit
+(criteria.lp's tie-break), all of them facts.  What the dynamic program adds is how
+grasps.lp and criteria.lp combine them, and each plan it gives is then graded by
+clingo over that plan's states alone (plan/network.lp, the same criteria): clingo's
+cost must be the dynamic program's, so a plan is printed exactly as the
+``#minimize`` ranking prints it.  A differential test holds the optima equal to the
+``#minimize`` ranking's on random networks (tests/test_grasp_paths.py).
+
+The method follows from the built-in rule files only: with an extension file that
+defines any predicate of the ranking (or adds a criterion), or a weight that is not a
+fact, :func:`rank_by_paths` answers ``None`` with the reason, and the ranking is
+clingo's ``#minimize`` over the whole network (:func:`.over_network.rank`).
+"""
+
+from __future__ import annotations
+
+import bisect
+import itertools
+import time
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import clingo
+
+from ..manipulation.plans import GraspModel
+from ..rules.control import control, ground
+from ..rules.encoding import Encoding
+from .over_network import Network, network_facts, network_program
+from .over_network import rank as rank_by_minimize
+from .problem import grasped_segments
+
+__all__ = ["RANKINGS", "Weights", "best_paths", "follows", "rank", "rank_by_paths",
+           "read_weights"]
+
+#: how the best plans over a known network are proven: ``auto``, by the dynamic
+#: program where it follows from the rule files, else by clingo's ``#minimize`` over
+#: the whole network; ``minimize``, by ``#minimize`` always
+RANKINGS = ("auto", "minimize")
+
+#: the predicates the dynamic program reads (each must be a fact)
+READ = {("option", 3), ("graded", 1), ("role", 3), ("edge_piece", 3), ("outranked", 2),
+        ("realizability_unit", 1)}
+
+
+#: the rule files whose rules the dynamic program follows, each with a digest of its
+#: rules (comments and layout aside, :func:`rules_digest`): an edited file (a
+#: priority changed in criteria.lp, docs/criteria.md) is ranked by #minimize
+FOLLOWED = {
+    "plan/network.lp": "7fcbef1be9e61389",
+    "plan/effects.lp": "d65273eab32f2102",
+    "plan/grasps.lp": "5330d5edbab9d0a4",
+    "plan/criteria.lp": "e6d8a3d2a9a9e89d",
+    "plan/edges.lp": "140eb42287385f29",
+    "grasp/options.lp": "62b4ac4a4ee2410b",
+}
+
+
+def rules_digest(text: str) -> str:
+    """A digest of the rules of ``text`` as clingo reads them (not its comments)."""
+    import hashlib
+    from clingo import ast
+    rules: list = []
+    comment = getattr(ast.ASTType, "Comment", None)  # clingo 5.8 parses comments too
+    ast.parse_string(text, lambda stm: rules.append(str(stm))
+                     if stm.ast_type != comment else None)
+    return hashlib.sha256("\n".join(rules).encode()).hexdigest()[:16]
+
+
+@lru_cache(maxsize=None)
+def _edited() -> str | None:
+    """The first built-in rule file of :data:`FOLLOWED` whose rules differ."""
+    from ..resources import encoding_text
+    for name, digest in FOLLOWED.items():
+        if rules_digest(encoding_text(name)) != digest:
+            return name
+    return None
+
+
+@lru_cache(maxsize=None)
+def _ranking_predicates() -> frozenset:
+    """Every predicate that a head of the ranking's own rule files defines (plan/
+    network.lp, grasps.lp, criteria.lp, grasp/options.lp): an extension that
+    defines one of them, or constrains one, changes the ranking."""
+    from ..resources import encoding_text
+    names: set = set()
+    for f in ("plan/network.lp", "plan/grasps.lp", "plan/criteria.lp", "grasp/options.lp"):
+        for head, _, _ in _rules(encoding_text(f)):
+            names |= head
+    return frozenset(names)
+
+
+def _rules(text: str, minimize: list | None = None) -> list[tuple[set, set, bool]]:
+    """``(head predicates, body predicates, whether it is a constraint)`` of each rule
+    of ``text``; each optimization statement or weak constraint is added to
+    ``minimize``."""
+    from clingo import ast
+    out = []
+
+    def visit(stm):
+        if stm.ast_type == ast.ASTType.Rule:
+            head, body = set(), set()
+            _names_in(stm.head, head)
+            _names_in(stm.body, body)
+            out.append((head, body, not head))
+        elif stm.ast_type == ast.ASTType.Minimize and minimize is not None:
+            minimize.append(str(stm))
+    ast.parse_string(text, visit)
+    return out
+
+
+def _names_in(node, out: set) -> None:
+    from clingo import ast
+    if isinstance(node, ast.AST):
+        if node.ast_type == ast.ASTType.SymbolicAtom:
+            sym = node.symbol
+            if sym.ast_type == ast.ASTType.Function:
+                out.add(sym.name)
+            return
+        for key in node.child_keys:
+            _names_in(getattr(node, key), out)
+    elif isinstance(node, (list, tuple)) or type(node).__name__ == "ASTSequence":
+        for x in node:
+            _names_in(x, out)
+
+
+def follows(encoding: Encoding) -> str | None:
+    """Why the dynamic program does not follow from ``encoding``'s rule files, or
+    ``None`` when it does: an extension that adds a criterion, defines a predicate of
+    the ranking, or constrains one (or one it derives from them).  An extension that
+    adds operations, with their regions and realizability entries, is followed."""
+    from pathlib import Path
+    from ..resources import encoding_text, encodings_dir
+    edited = _edited()
+    if edited is not None:
+        return f"{edited} is not the rules the dynamic program follows"
+    ranking = _ranking_predicates()
+    for name in encoding.extra:
+        path = Path(name)
+        if path.is_file():
+            text = path.read_text(encoding="utf-8")
+        elif (encodings_dir() / "extensions" / path.name).is_file():
+            text = encoding_text(f"extensions/{path.name}")
+        else:
+            return f"{name} cannot be read"
+        minimize: list = []
+        try:
+            rules = _rules(text, minimize)
+        except RuntimeError:
+            return f"{path.name} cannot be parsed"
+        if minimize:
+            return f"{path.name} adds a criterion: {minimize[0].strip()[:60]}"
+        defined = sorted(set().union(*(h for h, _, _ in rules)) & ranking)
+        if defined:
+            return f"{path.name} defines {', '.join(defined[:3])}, as the ranking does"
+        derived = set(ranking)
+        grew = True
+        while grew:  # what the extension derives from the ranking's predicates
+            grew = False
+            for head, body, _ in rules:
+                if body & derived and not head <= derived:
+                    derived |= head
+                    grew = True
+        for head, body, constraint in rules:
+            if constraint and body & derived:
+                return (f"{path.name} constrains {', '.join(sorted(body & derived)[:3])}, "
+                        "which the ranking chooses")
+    return None
+
+
+@dataclass
+class Weights:
+    """What the dynamic program reads, by transition ``e`` (an index of
+    ``Network.edges``): ``options[e]`` the grasp sets of e's operation as ``(use term,
+    value in percent, segments moved)``, ``None`` when the table does not grade it;
+    ``region[e]`` the segments of its crossing region; ``pieces[e][K]`` the segments
+    of the next state that segment K's rope lies in; ``out[e]`` whether the operation
+    is outranked for its edit; and ``unit``, the realizability's fixed point."""
+
+    options: list = field(default_factory=list)
+    region: list = field(default_factory=list)
+    pieces: list = field(default_factory=list)
+    out: list = field(default_factory=list)
+    unit: int = 1
+
+
+def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
+                 grasped=()):
+    """The :class:`Weights` of ``net`` with the segments ``grasped`` of its initial
+    state held, from one ground program; or a string saying why they cannot be read
+    (a weight that is not a fact)."""
+    ctl = control()
+    encoding.add_to(ctl, plan="network")
+    ctl.add("base", [], "\n".join(network_facts(net, fixed, max_crossings, grasped)))
+    n = clingo.Number
+    parts = [("base", [])]
+    for i, (_, t) in enumerate(net.nodes):
+        parts.append(("state", [n(i)]))
+        if t < net.N_t:
+            parts += [(p, [n(i)]) for p in ("step", "region", "hands")]
+    for e in range(len(net.edges)):
+        x = clingo.Function("x", [n(e)])
+        parts += [("edit", [n(e)]), ("grasps", [n(e)]), ("edge_options", [n(e)]),
+                  ("options", [x])]
+    ground(ctl, parts)
+    E = len(net.edges)
+    w = Weights([None] * E, [set() for _ in range(E)], [{} for _ in range(E)],
+                [False] * E)
+    graded = [False] * E
+    options: list = [[] for _ in range(E)]
+    outranked = set()
+    atoms = ctl.symbolic_atoms
+    for name, arity in READ:
+        for a in atoms.by_signature(name, arity):
+            if not a.is_fact:
+                return f"{name}/{arity} is not a fact: {a.symbol}"
+            # read as text: one call into clingo per atom, not one per argument
+            text = str(a.symbol)[len(name) + 1:-1]
+            if name == "edge_piece":
+                e, k_, j = text.split(",")
+                w.pieces[int(e)].setdefault(int(k_), []).append(int(j))
+            elif name == "realizability_unit":
+                w.unit = int(text)
+            elif name == "outranked":
+                u, op = text.split(",", 1)
+                outranked.add((int(u), op))
+            elif text.startswith("x("):  # a state's own options(s) part is not ground
+                e_text, rest = text[2:].split(")", 1)
+                e = int(e_text)
+                if name == "graded":
+                    graded[e] = True
+                elif name == "role":
+                    w.region[e].add(int(rest[1:].split(",", 1)[0]))
+                else:
+                    term, value = rest[1:].rsplit(",", 1)
+                    args = term[term.index("(") + 1:-1].split(",")
+                    moved = frozenset(int(x) for x in args[0::3])
+                    options[e].append((term, int(value), moved))
+    for e, (u, m, _) in enumerate(net.edges):
+        w.out[e] = (u, m.term) in outranked
+        if graded[e]:
+            w.options[e] = sorted(options[e], key=lambda o: (-o[1], o[0]))
+    return w
+
+
+class Late(Exception):
+    """The dynamic program ran past its deadline."""
+
+
+def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = None,
+               k: int = 1, deadline: float | None = None) -> list[tuple[tuple, list]]:
+    """The ``k`` best plans of ``net`` by plan/criteria.lp's levels, each as ``(cost,
+    steps)``: ``cost`` as clingo gives it (N_t, N_c, unit minus the realizability,
+    max N_m less one) and ``steps`` the ``(transition, grasp set or None)`` of each
+    step.  Plans are told apart by their operations and grasp sets, as
+    :func:`.horizon.ranked` excludes them; of the ways to hold grasps, each plan has
+    its best.
+
+    max N_m is a maximum, so it is found as a bound: for each number of manipulators
+    M, the best plans by (N_c, realizability) with at most M at once
+    (:func:`_capped_paths`); a plan's cost is its best over M of (N_c, realizability, M).
+    M grows until its ``k`` best are as good as with the most manipulators allowed
+    (the limit; without one, every grasp that can be held still is held, which
+    never costs a new grasp).  Past ``deadline`` (a :func:`time.perf_counter` time),
+    checked at every step, it raises :class:`Late`."""
+    intern: dict = {}
+    edges = _edges(net, w, k)
+    top = _capped_paths(net, w, edges, grasped, manipulators, k, intern, deadline)
+    best: dict = {}
+    for cap in itertools.count(1):
+        if manipulators is not None and cap > manipulators:
+            break
+        at = top if cap == manipulators else _capped_paths(net, w, edges, grasped, cap, k,
+                                                           intern, deadline)
+        for lab in at:
+            cost = (net.N_t, lab[0], w.unit + lab[1], max(0, cap - 1))
+            if lab[3] not in best or cost < best[lab[3]][0]:
+                best[lab[3]] = (cost, lab)
+        if [x[:2] for x in at] == [x[:2] for x in top]:
+            break  # every plan of the k best is as good as it gets with M = cap
+    plans = []
+    for cost, lab in best.values():
+        steps = []
+        while lab[4] is not None:
+            lab, e, j = lab[4]
+            steps.append((e, j))
+        steps.reverse()
+        plans.append((cost, [_step_key(net, e, j) for e, j in steps], steps))
+    plans.sort(key=lambda p: p[:2])  # equally good: the first by operations, step by step
+    return [(cost, [(e, None if j is None else clingo.parse_term(w.options[e][j][0]))
+                    for e, j in steps]) for cost, _, steps in plans[:k]]
+
+
+def _step_key(net: Network, e: int, j) -> tuple:
+    """How a step is ordered among equally good ones: its operation's type rank and
+    name (as :func:`.over_network.simplest_plan` orders them), then its grasp set's
+    place in the table (highest value first)."""
+    m = net.edges[e][1]
+    return (m.rank, m.name, -1 if j is None else j)
+
+
+def _edges(net: Network, w: Weights, k: int) -> dict:
+    """The transitions out of each network state that a plan may take (not
+    outranked, and performed by some grasp set if graded), each as ``(e, target,
+    whether the target is a last state, crossing region, grasp sets as (index,
+    value, segments moved), pieces, the operation's order)``.  Of the grasp sets that move the same
+    segments, the ``k`` of the highest values: any other is a plan that ``k`` others
+    beat or tie, whatever follows."""
+    step_of = [t for _, t in net.nodes]
+    out: dict = {}
+    for e, (u, _, v) in enumerate(net.edges):
+        opts = w.options[e]
+        if w.out[e] or (opts is not None and not opts):
+            continue  # outranked, or graded with no grasp set that performs it
+        if opts is None:
+            choices = [(None, None, frozenset())]
+        else:
+            per: dict = {}
+            choices = []
+            for j, (_, value, moved) in enumerate(opts):  # highest value first
+                per[moved] = per.get(moved, 0) + 1
+                if per[moved] <= k:
+                    choices.append((j, value, moved))
+        out.setdefault(u, []).append((e, v, step_of[v] == net.N_t, frozenset(w.region[e]),
+                                      choices, w.pieces[e], _step_key(net, e, None)[:2]))
+    return out
+
+
+def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | None,
+                  k: int, intern: dict, deadline: float | None = None) -> list:
+    """The ``k`` best plans by (N_c, realizability) with at most ``cap`` manipulators
+    at once (``None``: no bound; every grasp that can be held still is), as labels
+    ``(N_c, -realizability, order, plan, back)``, best first, one per plan: ``order``
+    places its path among equally good ones (:func:`_ordered`), ``plan`` names its
+    operations and grasp sets (interned in ``intern``), ``back`` is ``(label before,
+    transition, grasp set index)``.
+
+    A product state is the network state with the segments held; it keeps its ``k``
+    best labels of different plans.  A grasp held still during a step need not be
+    used at the next (grasps.lp's rule that it is only removes plans that tie with
+    the same plan letting go at once), so holding more never costs a new grasp, and
+    a product state is dropped when another of the same network state holds a
+    superset with ``k`` labels of other plans at least as good (:func:`_undominated`)."""
+    layer = {(0, frozenset(grasped)): [(0, -w.unit, 0, 0, None)]}
+    if cap is not None and len(grasped) > cap:
+        layer = {}
+    keep = _keep_one if k == 1 else _keep_all
+    for t in range(net.N_t):
+        if deadline is not None and time.perf_counter() > deadline:
+            raise Late
+        nxt: dict = {}
+        for (u, held), labels in layer.items():
+            for e, v, last, region, choices, pieces, order in edges.get(u, ()):
+                single = all(len(p) == 1 for p in pieces.values())
+                for j, value, moved in choices:
+                    if cap is not None and len(moved) > cap:
+                        continue
+                    new = len(moved - held)
+                    step_labels = []
+                    for lab in labels:
+                        key = (lab[3], e, j)
+                        sig = intern.get(key)
+                        if sig is None:
+                            sig = intern[key] = len(intern) + 1
+                        R = lab[1] if value is None else -((-lab[1]) * value // 100)
+                        ok = (lab[2], *order, -1 if j is None else j)
+                        step_labels.append((lab[0] + new, R, ok, sig, (lab, e, j)))
+                    if last:  # nothing is held still into the last state
+                        keep(nxt, (v, _NONE), step_labels, k)
+                        continue
+                    free = sorted(held - moved - region)
+                    if cap is None:
+                        holds = [free]
+                    else:
+                        holds = _subsets(free, cap - len(moved))
+                    for extra in holds:
+                        grasping = moved.union(extra)
+                        if single:
+                            targets = [frozenset(pieces[x][0] for x in grasping)]
+                        else:
+                            targets = _carries(grasping, pieces)
+                        for after in targets:
+                            keep(nxt, (v, after), step_labels, k)
+        layer = _undominated(_ordered(nxt), k)
+    return _distinct(layer, k)
+
+
+def _ordered(layer: dict) -> dict:
+    """``layer`` with each label's order (its path's, step by step: the order before
+    and the step's) replaced by its place among the layer's, so that orders compare
+    as numbers at the next step."""
+    oks = sorted({lab[2] for labels in layer.values() for lab in labels})
+    place = {ok: i for i, ok in enumerate(oks)}
+    return {key: [(lab[0], lab[1], place[lab[2]], lab[3], lab[4]) for lab in labels]
+            for key, labels in layer.items()}
+
+
+def _distinct(layer: dict, k: int) -> list:
+    """The ``k`` best labels of different plans among a layer's."""
+    seen, out = set(), []
+    for lab in sorted((lab for labels in layer.values() for lab in labels), key=_rank):
+        if lab[3] not in seen:
+            seen.add(lab[3])
+            out.append(lab)
+            if len(out) == k:
+                break
+    return out
+
+
+_NONE: frozenset = frozenset()
+
+
+def _subsets(xs: list, most: int):
+    """The subsets of ``xs`` of at most ``most`` elements."""
+    for r in range(min(len(xs), most) + 1):
+        yield from itertools.combinations(xs, r)
+
+
+def _carries(grasping: frozenset, pieces: dict):
+    """Every set of segments the grasps on ``grasping`` can go to with their rope
+    (one piece each; none if one of them has no piece)."""
+    ks = sorted(grasping)
+    seen = set()
+    for combo in itertools.product(*(pieces.get(x, ()) for x in ks)):
+        after = frozenset(combo)
+        if after not in seen:
+            seen.add(after)
+            yield after
+
+
+def _keep_one(layer: dict, key: tuple, labels: list, k: int) -> None:
+    """:func:`_keep_all` for ``k`` = 1: the best label."""
+    lab = labels[0]
+    old = layer.get(key)
+    if old is None or lab[:3] < old[0][:3]:
+        layer[key] = [lab]
+
+
+def _keep_all(layer: dict, key: tuple, labels: list, k: int) -> None:
+    """Keep in ``layer[key]`` the ``k`` best labels of a product state, one per plan,
+    best first."""
+    bucket = layer.setdefault(key, [])
+    for lab in labels:
+        key = lab[:3]
+        same = next((i for i, old in enumerate(bucket) if old[3] == lab[3]), None)
+        if same is not None:
+            if bucket[same][:3] <= key:
+                continue
+            del bucket[same]
+        elif len(bucket) >= k and bucket[-1][:3] <= key:
+            continue
+        bisect.insort(bucket, lab, key=_rank)
+        del bucket[k:]
+
+
+def _rank(lab: tuple) -> tuple:
+    """A label's place: N_c, then realizability, then the order of its path."""
+    return lab[:3]
+
+
+def _undominated(layer: dict, k: int) -> dict:
+    """``layer`` without what another product state of the same network state
+    dominates: one that holds a superset holds, for each label dropped, ``k`` labels
+    of other plans at least as good (whatever
+    follows the one follows the other, at no more cost)."""
+    by_node: dict = {}
+    for key in layer:
+        by_node.setdefault(key[0], []).append(key)
+    out = {}
+    for keys in by_node.values():
+        if len(keys) == 1:
+            out[keys[0]] = layer[keys[0]]
+            continue
+        for b in keys:
+            hb = b[1]
+            doms = [layer[a] for a in keys if a != b and a[1] >= hb]
+            if not doms:
+                out[b] = layer[b]
+                continue
+            kept = []
+            for lab in layer[b]:
+                better = {x[3] for d in doms for x in d if x[:3] <= lab[:3]}
+                better.discard(lab[3])
+                if len(better) < k:
+                    kept.append(lab)
+            if kept:
+                out[b] = kept
+    return out
+
+
+def rank_by_paths(net: Network, encoding: Encoding, fixed, max_crossings: int,
+                  grasped=(), manipulators: int | None = None, plans: int = 1,
+                  deadline: float | None = None):
+    """Up to ``plans`` best plans of ``net``, each checked by clingo over its own
+    states, as :func:`.horizon.ranked` gives them: ``(states, Plan, GraspModel,
+    cost)``.  ``(None, reason)`` when the method does not follow from the rule files."""
+    why = follows(encoding)
+    if why is not None:
+        return None, why
+    w = read_weights(net, encoding, fixed, max_crossings, grasped)
+    if isinstance(w, str):
+        return None, w
+    found = []
+    try:
+        best = best_paths(net, w, grasped, manipulators, plans, deadline)
+    except Late:
+        return None, "the dynamic program ran past the time limit"
+    for cost, steps in best:
+        checked = _check(net, steps, encoding, fixed, max_crossings, grasped,
+                         manipulators)
+        if checked is None or checked[3] != cost:
+            got = "no model" if checked is None else f"cost {checked[3]}"
+            return None, (f"the dynamic program's plan of cost {cost} was graded {got} "
+                          "by clingo")
+        found.append(checked)
+    return found, None
+
+
+def _check(net: Network, steps: list, encoding: Encoding, fixed, max_crossings: int,
+           grasped, manipulators):
+    """The plan of ``steps`` graded by plan/network.lp over its own states (every
+    operation between two of its states kept, so that a step names the others making
+    it), its operations and grasp sets assumed: clingo's optimum, as
+    ``(states, Plan, GraspModel, cost)``, or ``None`` with no model."""
+    path = [0] + [net.edges[e][2] for e, _ in steps]
+    index = {u: i for i, u in enumerate(path)}
+    nodes = [(net.nodes[u][0], i) for i, u in enumerate(path)]
+    edges = [(index[a], m, index[b]) for a, m, b in net.edges
+             if a in index and b in index and index[b] == index[a] + 1]
+    sub = Network(nodes, edges, net.N_t)
+    ctl, read, query = network_program(sub, encoding, fixed, max_crossings, grasped,
+                                       manipulators)
+    n = clingo.Number
+    assume = []
+    for i, (e, use) in enumerate(steps):
+        assume.append(clingo.Function("do", [n(i), clingo.parse_term(net.edges[e][1].term)]))
+        if use is not None:
+            assume.append(clingo.Function("use", [n(i), use]))
+    lits = []
+    for sym in assume:
+        atom = ctl.symbolic_atoms[sym]
+        if atom is None:
+            return None
+        lits.append(atom.literal)
+    ctl.configuration.solve.opt_mode = "opt"
+    best: list = []
+    ctl.solve(assumptions=lits,
+              on_model=lambda m: best.append((m.symbols(shown=True), tuple(m.cost))))
+    if not best:
+        return None
+    symbols, cost = best[-1]
+    gm = GraspModel(proven=True)
+    states, plan = read(symbols, gm)
+    return states, plan, gm, cost
+
+
+def rank(net: Network, encoding: Encoding, task, limits, *, plans: int,
+         deadline: float | None = None, tick=None, ranking: str = "auto"):
+    """Up to ``plans`` plans of ``task`` through ``net``, best first, as
+    :func:`.over_network.rank` gives them (plans, whether a deadline stopped the
+    ranking, seconds), the seconds with ``"ranking"``: how the plans were proven,
+    ``"dynamic program"`` or ``"#minimize"``, and ``"why"`` the dynamic program was
+    not used, when it was not asked for (``ranking="minimize"``) or does not follow."""
+    why = "--ranking minimize"
+    if ranking != "minimize":
+        t0 = time.perf_counter()
+        grasped = grasped_segments(task.initial.renumbered(), task.grasped)
+        found, why = rank_by_paths(net, encoding, task.fixed, limits.max_crossings,
+                                   grasped, limits.manipulators, plans, deadline)
+        if found is not None:
+            return ([(p, gm, cost) for (_, p, gm, cost) in found], False,
+                    {"ground": 0.0, "solve": time.perf_counter() - t0,
+                     "ranking": "dynamic program"})
+    found, stopped, times = rank_by_minimize(net, encoding, task, limits, plans=plans,
+                                             deadline=deadline, tick=tick)
+    return found, stopped, {**times, "ranking": "#minimize", "why": why}
