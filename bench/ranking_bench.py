@@ -6,11 +6,13 @@ by the dynamic program beside clingo's #minimize, and beside the naive way.
 
 Rows: random states (bench/network_bench.py, seeds 1 to 3) raveled to the straight
 rope under raveling and arranging, planned as ``knotasp solve`` plans them (explicit
-search, default --rank-time of 60 s) but in one process (``jobs=1``).  Each row runs
+search with the default --jobs, one process per core, and --rank-time of 60 s).
+Each row runs
 twice, one child process after the other: ranked by the dynamic program
 (knotasp/search/grasp_paths.py, the default) and by clingo's #minimize over the whole
 network (``--ranking minimize``): the network's states and transitions, N_t, the
-seconds to prove N_t and to rank, the whole run and its peak memory each way, whether
+seconds to prove N_t and to rank, the whole run and its peak memory (the largest of
+the process and its pool's) each way, whether
 #minimize proved its best plan (else its bound), and the best plan's N_c, max N_m and
 realizability (asserted equal where both are proven).  One run each, wall-clock
 seconds.
@@ -40,23 +42,24 @@ sys.path.insert(0, sys.argv[1])
 from network_bench import random_state
 from knotasp import parse
 from knotasp.rules.encoding import Encoding
-from knotasp.search import over_network, planner
+from knotasp.search import grasp_paths, planner
 sizes = {}
 def rank(net, *a, **k):
     sizes["states"], sizes["transitions"] = len(net.nodes), len(net.edges)
-    return over_network.rank(net, *a, **k)
+    return grasp_paths.rank(net, *a, **k)
 planner.rank = rank
 n, seed, ranking = int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 t0 = time.perf_counter()
 r = planner.plan(random_state(n, seed), parse("E_l-E_r"),
-                 encoding=Encoding(("raveling", "arranging")), jobs=1, ranking=ranking)
+                 encoding=Encoding(("raveling", "arranging")), ranking=ranking)
 total = time.perf_counter() - t0
 p, last = r.plans[0], r.log[-1]
 print(json.dumps({"N_t": r.horizon, **sizes, "total": total, "ground": last["ground"],
                   "solve": last["solve"], "graded": p.graded, "proven": p.proven,
                   "bound": p.bound, "N_c": p.N_c, "N_m": p.N_m,
                   "realizability": p.realizability, "ranking": r.ranking,
-                  "MiB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024}))
+                  "MiB": max(resource.getrusage(w).ru_maxrss for w in
+                             (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)) // 1024}))
 """
 
 
@@ -160,7 +163,10 @@ if __name__ == "__main__":
     ap.add_argument("--sizes", type=int, nargs="*",
                     default=[8, 10, 12, 14, 16, 18, 20, 22, 24])
     ap.add_argument("--naive", action="store_true", help="only the table beside the naive way")
+    ap.add_argument("--ranking", action="store_true",
+                    help="only the table of the two rankings")
     a = ap.parse_args()
     if not a.naive:
         main(a.sizes)
-    naive_table(a.sizes)
+    if not a.ranking:
+        naive_table(a.sizes)

@@ -154,6 +154,7 @@ def lesson(url: str, clients: int) -> None:
     give the percentiles."""
     names = ["overhand", "fig2", "figure-eight", "kink", "granny"]
     light: list[float] = []
+    by_route: dict[str, list[float]] = {r: [] for r in LIGHT}
     heavy_s: dict[str, list[float]] = {"solve": [], "network": []}
     lost: list[str] = []
     lock = threading.Lock()
@@ -165,6 +166,7 @@ def lesson(url: str, clients: int) -> None:
                 lost.append(f"{route} {status}")
             elif route in LIGHT:
                 light.append(secs)
+                by_route[route].append(secs)
             else:
                 heavy_s[route].append(secs)
         return status
@@ -204,6 +206,10 @@ def lesson(url: str, clients: int) -> None:
           f"/ {len(lost)} |")
     print(f"| light requests ({len(light)}): median / 95th percentile / longest (s) | "
           f"{statistics.median(light):.2f} / {q[18]:.2f} / {light[-1]:.2f} |")
+    for route, xs in by_route.items():
+        if len(xs) >= 2:
+            print(f"| {route} ({len(xs)}): median / 95th percentile (s) | "
+                  f"{statistics.median(xs):.2f} / {statistics.quantiles(xs, n=20)[18]:.2f} |")
     for route, xs in heavy_s.items():
         if xs:
             print(f"| {route} ({len(xs)}): median / longest (s) | "

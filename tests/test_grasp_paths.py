@@ -181,3 +181,27 @@ def test_the_followed_digests_are_the_shipped_files():
     from knotasp.resources import encoding_text
     for name, digest in grasp_paths.FOLLOWED.items():
         assert grasp_paths.rules_digest(encoding_text(name)) == digest, name
+
+
+def test_read_part_by_part_the_same(both, monkeypatch):
+    """The weights read five transitions at a time (a network of thousands is read
+    a thousand at a time): the same rankings."""
+    monkeypatch.setattr(grasp_paths, "CHUNK_EDGES", 5)
+    assert sum(run_case(both, i) for i in range(12)) >= 8
+
+
+def test_past_the_command_limit_the_crossing_states_are_given_alone(cli):
+    """The dynamic program is bounded by the command's limit (--time-limit), not by
+    --rank-time: with no time left it ranks nothing, and the plan of crossing states
+    is given, saying so; with --rank-time 0 alone it still proves the best plan."""
+    import time
+    from knotasp.search.options import Limits
+    s = random_state(10, 2)
+    gone = plan(s, parse("E_l-E_r"), encoding=Encoding(KINDS), method="explicit",
+                limits=Limits(until=time.perf_counter()))
+    assert not gone.plans[0].graded and gone.ranking_stopped
+    assert gone.ranking == {"method": "dynamic program", "why": grasp_paths.LATE}
+    r = cli("solve", "--state", s.notation(), "--goal", "E_l-E_r", "--ops",
+            "raveling,arranging", "--rank-time", "0", "-q")
+    assert r.code == 0 and "grasps ranked by a dynamic program" in r.out, r.out
+    assert "not proven" not in r.out

@@ -31,7 +31,7 @@ plan_value(T,R) :- taken(e), transition(e,S,T), plan_value(S,R0), step_value(S,V
                    R = R0*V/100.
 plan_value(T,R) :- taken(e), transition(e,S,T), plan_value(S,R), do(S,_), not graded(S).
 
-#program hands(s).
+#program tiebreak(s).
 
 % ---- Test: a tie-break, the operation of lower type for the same edit -------------
 % RO_I(C1) and RO_IV(C1) delete the same loop at a free end: the same edit, so the
@@ -51,6 +51,8 @@ deletes_one(s,O,C) :- del(s,O,C), not deletes_more(s,O), not swap(s,O,_),
 outranked(s,O) :- deletes_one(s,O,C), deletes_one(s,O2,C), rank_of(s,O,R),
                   rank_of(s,O2,R2), R2 < R.
 :- do(s,O), outranked(s,O).
+
+#program hands(s).
 
 % ---- Optimize ----------------------------------------------------------------------
 #minimize { 1@4,s : do(s,_) }.

@@ -96,7 +96,7 @@ def _criteria(result, max_crossings: int | None) -> list[str]:
     lines.append(f"N_t = {p.N_t}" + (f" (optimal: no plan has fewer transitions{bound})"
                                      if result.optimal else ""))
     if not p.graded and result.grasps_requested:
-        lines.append("grasps: no grasp plan found within --rank-time; the plan of "
+        lines.append("grasps: no grasp plan found within the time limit; the plan of "
                      "crossing states is given alone")
     blind = sorted({st.type for st in p.steps if st.no_grasp_data})
     if p.graded and blind:

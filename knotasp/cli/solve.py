@@ -26,7 +26,9 @@ def add_solve(sub) -> None:
                                     "goal, and rank the plans by their grasps; N_t is "
                                     "proven by breadth-first search over the states "
                                     "the rules in encodings/ give (or clingo's horizon "
-                                    "search), the ranking by clingo's optimization.  Exit status 1 when there is no plan.")
+                                    "search), the ranking's best plans by a dynamic program over the states and "
+                                    "grasps held, each graded by clingo's #minimize (or by "
+                                    "#minimize alone).  Exit status 1 when there is no plan.")
     sp.add_argument("file", nargs="?", help="knot file, or the name of a bundled knot")
     sp.add_argument("--state", metavar="NOTATION",
                     help="plan from this state instead of a knot file's (no end fixed or "

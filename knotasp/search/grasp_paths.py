@@ -39,7 +39,8 @@ import clingo
 from ..manipulation.plans import GraspModel
 from ..rules.control import control, ground
 from ..rules.encoding import Encoding
-from .over_network import Network, network_facts, network_program
+from ..rules.encoding import fixed_facts, state_facts
+from .over_network import Network, network_program
 from .over_network import rank as rank_by_minimize
 from .problem import grasped_segments
 
@@ -63,7 +64,7 @@ FOLLOWED = {
     "plan/network.lp": "7fcbef1be9e61389",
     "plan/effects.lp": "d65273eab32f2102",
     "plan/grasps.lp": "5330d5edbab9d0a4",
-    "plan/criteria.lp": "e6d8a3d2a9a9e89d",
+    "plan/criteria.lp": "f8ff12c5694cf5b8",
     "plan/edges.lp": "140eb42287385f29",
     "grasp/options.lp": "62b4ac4a4ee2410b",
 }
@@ -197,31 +198,77 @@ class Weights:
     unit: int = 1
 
 
+class Late(Exception):
+    """The dynamic program ran past its deadline."""
+
+
+#: why a ranking by the dynamic program gave no plan: the command's time limit
+LATE = "the dynamic program ran past the time limit (--time-limit)"
+
+
+#: the transitions grounded in one program by :func:`read_weights`: the network's
+#: weights are read part by part, so that its memory stays that of one part
+CHUNK_EDGES = 1000
+
+
 def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
-                 grasped=()):
+                 grasped=(), deadline: float | None = None):
     """The :class:`Weights` of ``net`` with the segments ``grasped`` of its initial
-    state held, from one ground program; or a string saying why they cannot be read
-    (a weight that is not a fact)."""
-    ctl = control()
-    encoding.add_to(ctl, plan="network")
-    ctl.add("base", [], "\n".join(network_facts(net, fixed, max_crossings, grasped)))
-    n = clingo.Number
-    parts = [("base", [])]
-    for i, (_, t) in enumerate(net.nodes):
-        parts.append(("state", [n(i)]))
-        if t < net.N_t:
-            parts += [(p, [n(i)]) for p in ("step", "region", "hands")]
-    for e in range(len(net.edges)):
-        x = clingo.Function("x", [n(e)])
-        parts += [("edit", [n(e)]), ("grasps", [n(e)]), ("edge_options", [n(e)]),
-                  ("options", [x])]
-    ground(ctl, parts)
+    state held, from ground programs of at most :data:`CHUNK_EDGES` transitions each
+    (in the order of the steps, the segments a grasp may be held on carried from one
+    to the next as ``may_hold/2`` facts); or a string saying why they cannot be read
+    (a weight that is not a fact).  Past ``deadline``, checked between parts, it
+    raises :class:`Late`."""
     E = len(net.edges)
     w = Weights([None] * E, [set() for _ in range(E)], [{} for _ in range(E)],
                 [False] * E)
     graded = [False] * E
     options: list = [[] for _ in range(E)]
-    outranked = set()
+    outranked: set = set()
+    order = sorted(range(E), key=lambda e: net.nodes[net.edges[e][0]][1])
+    may_hold = [f"grasped({k})." for k in grasped]
+    for start in range(0, E, CHUNK_EDGES):
+        if deadline is not None and time.perf_counter() > deadline:
+            raise Late
+        chunk = order[start:start + CHUNK_EDGES]
+        fault = _read_chunk(net, chunk, encoding, fixed, max_crossings, may_hold, w,
+                            graded, options, outranked)
+        if fault is not None:
+            return fault
+    for e, (u, m, _) in enumerate(net.edges):
+        w.out[e] = (u, m.term) in outranked
+        if graded[e]:
+            w.options[e] = sorted(options[e], key=lambda o: (-o[1], o[0]))
+    return w
+
+
+def _read_chunk(net: Network, chunk: list, encoding: Encoding, fixed, max_crossings,
+                may_hold: list, w: Weights, graded, options, outranked) -> str | None:
+    """Ground the transitions ``chunk`` (and the states they leave) and read their
+    weights into ``w``, ``graded``, ``options`` and ``outranked``; ``may_hold`` (facts)
+    gets the ``may_hold/2`` atoms derived for the states they reach."""
+    facts = fixed_facts(fixed) + [f"max_len({2 * max_crossings}).", f"query({net.N_t})."]
+    facts += may_hold
+    sources = sorted({net.edges[e][0] for e in chunk})
+    targets = {net.edges[e][2] for e in chunk}
+    for i in sources:
+        state_facts(i, net.nodes[i][0], facts)
+        facts.append(f"node({i},{net.nodes[i][1]}).")
+    for e in chunk:
+        u, m, v = net.edges[e]
+        facts.append(f"transition({e},{u},{v}).")
+        facts.append(f"applied({e},{m.term}).")
+    ctl = control()
+    encoding.add_to(ctl, plan="network")
+    ctl.add("base", [], "\n".join(facts))
+    n = clingo.Number
+    parts = [("base", [])]
+    for i in sources:
+        parts += [(p, [n(i)]) for p in ("state", "step", "region", "tiebreak")]
+    for e in chunk:
+        parts += [("edit", [n(e)]), ("grasps", [n(e)]), ("edge_options", [n(e)]),
+                  ("options", [clingo.Function("x", [n(e)])])]
+    ground(ctl, parts)
     atoms = ctl.symbolic_atoms
     for name, arity in READ:
         for a in atoms.by_signature(name, arity):
@@ -249,15 +296,10 @@ def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
                     args = term[term.index("(") + 1:-1].split(",")
                     moved = frozenset(int(x) for x in args[0::3])
                     options[e].append((term, int(value), moved))
-    for e, (u, m, _) in enumerate(net.edges):
-        w.out[e] = (u, m.term) in outranked
-        if graded[e]:
-            w.options[e] = sorted(options[e], key=lambda o: (-o[1], o[0]))
-    return w
-
-
-class Late(Exception):
-    """The dynamic program ran past its deadline."""
+    for a in atoms.by_signature("may_hold", 2):
+        if a.symbol.arguments[0].number in targets:
+            may_hold.append(f"{a.symbol}.")
+    return None
 
 
 def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = None,
@@ -276,32 +318,38 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     (the limit; without one, every grasp that can be held still is held, which
     never costs a new grasp).  Past ``deadline`` (a :func:`time.perf_counter` time),
     checked at every step, it raises :class:`Late`."""
-    intern: dict = {}
     edges = _edges(net, w, k)
-    top = _capped_paths(net, w, edges, grasped, manipulators, k, intern, deadline)
-    best: dict = {}
+    top = _capped_paths(net, w, edges, grasped, manipulators, k, deadline)
+    # with fewer manipulators a plan is no better: one worse than the k-th best of
+    # the most allowed is never among the k best
+    bound = top[-1][:2] if len(top) == k else None
+    best: dict = {}  # by plan: its (transition, grasp set) steps
     for cap in itertools.count(1):
         if manipulators is not None and cap > manipulators:
             break
         at = top if cap == manipulators else _capped_paths(net, w, edges, grasped, cap, k,
-                                                           intern, deadline)
+                                                           deadline, bound)
         for lab in at:
             cost = (net.N_t, lab[0], w.unit + lab[1], max(0, cap - 1))
-            if lab[3] not in best or cost < best[lab[3]][0]:
-                best[lab[3]] = (cost, lab)
+            steps = _steps(lab)
+            if steps not in best or cost < best[steps]:
+                best[steps] = cost
         if [x[:2] for x in at] == [x[:2] for x in top]:
             break  # every plan of the k best is as good as it gets with M = cap
-    plans = []
-    for cost, lab in best.values():
-        steps = []
-        while lab[4] is not None:
-            lab, e, j = lab[4]
-            steps.append((e, j))
-        steps.reverse()
-        plans.append((cost, [_step_key(net, e, j) for e, j in steps], steps))
+    plans = [(cost, [_step_key(net, e, j) for e, j in steps], steps)
+             for steps, cost in best.items()]
     plans.sort(key=lambda p: p[:2])  # equally good: the first by operations, step by step
     return [(cost, [(e, None if j is None else clingo.parse_term(w.options[e][j][0]))
                     for e, j in steps]) for cost, _, steps in plans[:k]]
+
+
+def _steps(lab: tuple) -> tuple:
+    """The ``(transition, grasp set index)`` of each step of a label's plan."""
+    steps = []
+    while lab[4] is not None:
+        lab, e, j = lab[4]
+        steps.append((e, j))
+    return tuple(reversed(steps))
 
 
 def _step_key(net: Network, e: int, j) -> tuple:
@@ -340,12 +388,14 @@ def _edges(net: Network, w: Weights, k: int) -> dict:
 
 
 def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | None,
-                  k: int, intern: dict, deadline: float | None = None) -> list:
+                  k: int, deadline: float | None = None, bound: tuple | None = None
+                  ) -> list:
     """The ``k`` best plans by (N_c, realizability) with at most ``cap`` manipulators
     at once (``None``: no bound; every grasp that can be held still is), as labels
     ``(N_c, -realizability, order, plan, back)``, best first, one per plan: ``order``
     places its path among equally good ones (:func:`_ordered`), ``plan`` names its
-    operations and grasp sets (interned in ``intern``), ``back`` is ``(label before,
+    operations and grasp sets (a number, the same for the same plan within a step),
+    ``back`` is ``(label before,
     transition, grasp set index)``.
 
     A product state is the network state with the segments held; it keeps its ``k``
@@ -353,15 +403,19 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
     used at the next (grasps.lp's rule that it is only removes plans that tie with
     the same plan letting go at once), so holding more never costs a new grasp, and
     a product state is dropped when another of the same network state holds a
-    superset with ``k`` labels of other plans at least as good (:func:`_undominated`)."""
+    superset with ``k`` labels of other plans at least as good (:func:`_undominated`).
+    A label worse than ``bound`` (N_c, -realizability) is dropped: N_c only grows
+    along a plan and the realizability only falls."""
     layer = {(0, frozenset(grasped)): [(0, -w.unit, 0, 0, None)]}
     if cap is not None and len(grasped) > cap:
         layer = {}
     keep = _keep_one if k == 1 else _keep_all
+    numbers = itertools.count(1)
     for t in range(net.N_t):
         if deadline is not None and time.perf_counter() > deadline:
             raise Late
         nxt: dict = {}
+        intern: dict = {}  # plans by (plan at the step before, transition, grasp set)
         for (u, held), labels in layer.items():
             for e, v, last, region, choices, pieces, order in edges.get(u, ()):
                 single = all(len(p) == 1 for p in pieces.values())
@@ -371,13 +425,17 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
                     new = len(moved - held)
                     step_labels = []
                     for lab in labels:
+                        R = lab[1] if value is None else -((-lab[1]) * value // 100)
+                        if bound is not None and (lab[0] + new, R) > bound:
+                            continue
                         key = (lab[3], e, j)
                         sig = intern.get(key)
                         if sig is None:
-                            sig = intern[key] = len(intern) + 1
-                        R = lab[1] if value is None else -((-lab[1]) * value // 100)
+                            sig = intern[key] = next(numbers)
                         ok = (lab[2], *order, -1 if j is None else j)
                         step_labels.append((lab[0] + new, R, ok, sig, (lab, e, j)))
+                    if not step_labels:
+                        continue
                     if last:  # nothing is held still into the last state
                         keep(nxt, (v, _NONE), step_labels, k)
                         continue
@@ -388,7 +446,7 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
                         holds = _subsets(free, cap - len(moved))
                     for extra in holds:
                         grasping = moved.union(extra)
-                        if single:
+                        if single and grasping <= pieces.keys():
                             targets = [frozenset(pieces[x][0] for x in grasping)]
                         else:
                             targets = _carries(grasping, pieces)
@@ -517,7 +575,7 @@ def rank_by_paths(net: Network, encoding: Encoding, fixed, max_crossings: int,
     try:
         best = best_paths(net, w, grasped, manipulators, plans, deadline)
     except Late:
-        return None, "the dynamic program ran past the time limit"
+        return None, LATE
     for cost, steps in best:
         checked = _check(net, steps, encoding, fixed, max_crossings, grasped,
                          manipulators)
@@ -570,20 +628,29 @@ def _check(net: Network, steps: list, encoding: Encoding, fixed, max_crossings: 
 def rank(net: Network, encoding: Encoding, task, limits, *, plans: int,
          deadline: float | None = None, tick=None, ranking: str = "auto"):
     """Up to ``plans`` plans of ``task`` through ``net``, best first, as
-    :func:`.over_network.rank` gives them (plans, whether a deadline stopped the
+    :func:`.over_network.rank` gives them (plans, whether a time limit stopped the
     ranking, seconds), the seconds with ``"ranking"``: how the plans were proven,
     ``"dynamic program"`` or ``"#minimize"``, and ``"why"`` the dynamic program was
-    not used, when it was not asked for (``ranking="minimize"``) or does not follow."""
+    not used, when it was not asked for (``ranking="minimize"``) or does not follow.
+
+    ``deadline`` bounds ``#minimize`` (``--rank-time``, and the command's limit).  The
+    dynamic program, whose time grows with the network and not with its plans, is
+    bounded by the command's limit alone (``limits.until``, ``--time-limit``): past
+    it, no plan is ranked (the planner gives the plan of crossing states alone),
+    rather than ground ``#minimize``'s program of the whole network with no time left
+    to solve it."""
     why = "--ranking minimize"
     if ranking != "minimize":
         t0 = time.perf_counter()
         grasped = grasped_segments(task.initial.renumbered(), task.grasped)
         found, why = rank_by_paths(net, encoding, task.fixed, limits.max_crossings,
-                                   grasped, limits.manipulators, plans, deadline)
+                                   grasped, limits.manipulators, plans, limits.until)
+        seconds = {"ground": 0.0, "solve": time.perf_counter() - t0,
+                   "ranking": "dynamic program"}
         if found is not None:
-            return ([(p, gm, cost) for (_, p, gm, cost) in found], False,
-                    {"ground": 0.0, "solve": time.perf_counter() - t0,
-                     "ranking": "dynamic program"})
+            return [(p, gm, cost) for (_, p, gm, cost) in found], False, seconds
+        if why == LATE:
+            return [], True, {**seconds, "why": why}
     found, stopped, times = rank_by_minimize(net, encoding, task, limits, plans=plans,
                                              deadline=deadline, tick=tick)
     return found, stopped, {**times, "ranking": "#minimize", "why": why}

@@ -197,7 +197,8 @@ def network_program(net: Network, encoding: Encoding, fixed, max_crossings: int,
     for i, (_, t) in enumerate(net.nodes):
         parts.append(("state", [n(i)]))
         if t < net.N_t:
-            parts += [(p, [n(i)]) for p in ("step", "region", "options", "hands")]
+            parts += [(p, [n(i)]) for p in ("step", "region", "options", "hands",
+                                            "tiebreak")]
     for e in range(len(net.edges)):
         parts += [("edit", [n(e)]), ("grasps", [n(e)])]
     ground(ctl, parts)

@@ -17,9 +17,11 @@ def horizon_parts(t: int) -> list:
 
 def grasp_parts(t: int) -> list:
     """The program parts that plan the grasps of transition t-1 -> t (plan/grasps.lp):
-    the crossing regions and grasp sets of the state at t-1, and the grasps."""
+    the crossing regions and grasp sets of the state at t-1, the grasps, and the
+    tie-break between operations of the same edit (plan/criteria.lp)."""
     n = clingo.Number
     return ([("region", [n(t - 1)]), ("options", [n(t - 1)]), ("hands", [n(t - 1)]),
+             ("tiebreak", [n(t - 1)]),
              ("grasps", [n(t)])] if t > 0 else [])
 
 
