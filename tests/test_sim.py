@@ -230,8 +230,10 @@ def test_the_first_crossing_of_the_overhand_is_laid_on_the_physical_rope():
     crossing.  (Its second step pulls that loop out: docs/simulation.md, "Coverage".)"""
     t = knotasp.load("tie-overhand")
     # the first step is CO_I(C1) or CO_IV(C1), the same edit, in plans that tie on
-    # every criterion (the solver orders them); this is CO_IV's motion rule
-    p = next(q for q in knotasp.solve(t, plans=2).plans if q.steps[0].type == "IV")
+    # every criterion; the ranking puts CO_I first, #minimize's solver orders them as
+    # it finds them, CO_IV among its first two: this is CO_IV's motion rule
+    p = next(q for q in knotasp.solve(t, plans=2, ranking="minimize").plans
+             if q.steps[0].type == "IV")
     run = simulate(p.states[:2], p.steps[:1], t.fixed)
     assert run.steps[0].ok and run.steps[0].reached.same_as(p.states[1])
     assert Shape.of(run.initial_curve).length > 0.5   # as long as the knot it ties

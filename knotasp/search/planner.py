@@ -417,17 +417,19 @@ def network(task, ops="raveling", *, start: str = "initial", encodings=(),
 def solve(task, ops="all", *, encodings=(), manipulators: int | None = None,
           plans: int = 1, max_steps: int = MAX_STEPS, max_crossings: int | None = None,
           rank_time: float | None = RANK_TIME, method: str = "auto",
-          realizability: str = "paper") -> PlanResult:
+          realizability: str = "paper", ranking: str = "auto") -> PlanResult:
     """Plan a knot file's task (a :class:`~knotasp.model.knotfile.KnotTask` or a
     file/bundled name) under ``ops`` (``"all"``, ``"raveling,arranging"`` or a tuple of
     kinds): the ``plans`` best plans, with at most ``manipulators`` (default: the
     file's).  ``method`` is how N_t is proven (``"auto"``, ``"explicit"``,
     ``"horizon"``, see :func:`plan`).  ``realizability`` is the table the grasps are
     ranked by: ``"paper"``, ``"measured"`` (on the rope model, ``knotasp calibrate``)
-    or a file of ``realizability/6`` facts."""
+    or a file of ``realizability/6`` facts.  ``ranking`` is how the grasps' ranking
+    is proven: ``"auto"`` (a dynamic program where it follows from the rule files) or
+    ``"minimize"`` (clingo's ``#minimize`` over the whole network)."""
     task = as_task(task)
     kinds = parse_kinds(ops) if isinstance(ops, str) else tuple(ops)
     limits = Limits(max_steps, max_crossings,
                     task.manipulators if manipulators is None else manipulators, rank_time)
     return plan_task(task.task, Encoding(kinds, tuple(encodings), realizability=realizability),
-                     limits, Method(method), plans=plans)
+                     limits, Method(method, ranking=ranking), plans=plans)
