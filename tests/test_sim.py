@@ -212,11 +212,13 @@ def test_the_case_study_on_the_physical_rope():
 
 @pytest.mark.slow
 def test_the_fig2_state_is_raveled_on_the_physical_rope():
-    """knotasp's two best plans for the Fig. 2 state (RO_II, RO_II, RO_I) are followed
-    to the straight rope as drawn, each step's motion found by the motion search
-    (without its time limit, so that how busy the machine is changes nothing)."""
+    """The two best plans for the Fig. 2 state (RO_II, RO_II, RO_I) as #minimize ranks
+    them are followed to the straight rope as drawn, each step's motion found by the
+    motion search (without its time limit, so that how busy the machine is changes
+    nothing).  (The dynamic program's two best, equally good, grasp other segments:
+    docs/simulation.md, "This version".)"""
     from knotasp.sim.search import MotionSearch
-    for p in knotasp.solve("fig2", plans=2).plans:
+    for p in knotasp.solve("fig2", plans=2, ranking="minimize").plans:
         run = simulate(p.states, p.steps,
                        search=MotionSearch(free_hands=1, seconds=float("inf")))
         assert run.reached and len(run.steps) == 3, (p.operations, run.failures)
@@ -381,16 +383,18 @@ def test_a_tuning_changes_the_rule_s_trajectory_as_documented():
 
 @pytest.mark.slow
 def test_the_motion_search_finds_a_motion_where_the_rule_fails():
-    """A random state's first step (RO_II by T_p+ of a side) is not reached by its rule
-    on the model; the motion search finds a tuning that reaches it on every model
+    """A random state's first step (RO_II by T_p+ of a side, in #minimize's best plan)
+    is not reached by its rule on the model; the motion search finds a tuning that reaches it on every model
     variant, and the step run with it on a copy of the model is reached."""
     from knotasp.rules.encoding import Encoding
     from knotasp.sim.motion import Tuning
     from knotasp.sim.run import SETTLE, do_step, initial_points
     from knotasp.sim.search import MotionSearch, find
     s = knotasp.parse("E_l-C1-a-C2+a-C3+b-C3+a-C2+b-C1-b-C4-b-C5+b-C4-a-C5+a-E_r")
+    # the best plan as #minimize ranks it (the dynamic program's, equally good,
+    # starts with a step its rule reaches)
     p = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",)),
-                     rank_time=10).plans[0]
+                     rank_time=10, ranking="minimize").plans[0]
     before, after, step = p.states[0], p.states[1], p.steps[0]
     rope = Rope(initial_points(p.states), hands=4)
     rope.settle(SETTLE)
@@ -416,12 +420,19 @@ def test_the_closed_loop_replans_past_a_step_that_failed(cli, tmp_path):
     task = tmp_path / "five.yaml"
     task.write_text("initial: E_l-C1-a-C2+a-C3+b-C3+a-C2+b-C1-b-C4-b-C5+b-C4-a-C5+a-E_r\n"
                     "goal: E_l-E_r\n", encoding="utf-8")
-    r = cli("simulate", str(task), "--motion", "rule", "--replans", "0", "--format", "json",
-            "-q")
+    # the plan run is #minimize's best, whose first step its rule does not reach (the
+    # dynamic program's, equally good, starts with one it reaches); replans are the
+    # default ranking's
+    r = cli("solve", str(task), "--ranking", "minimize", "--format", "json", "-q")
+    assert r.code == 0, r.err
+    planned = tmp_path / "plan.json"
+    planned.write_text(r.out, encoding="utf-8")
+    r = cli("simulate", str(task), str(planned), "--motion", "rule", "--replans", "0",
+            "--format", "json", "-q")
     open_loop = json.loads(r.out)
     assert r.code == 1 and not open_loop["steps"][0]["ok"] and len(open_loop["steps"]) == 1
-    r = cli("simulate", str(task), "--motion", "rule", "--replans", "2", "--format", "json",
-            "-q")
+    r = cli("simulate", str(task), str(planned), "--motion", "rule", "--replans", "2",
+            "--format", "json", "-q")
     doc = json.loads(r.out)
     assert doc["replans"] >= 1 and doc["failures"][0]["step"] == 1
     assert doc["failures"][0]["reason"].startswith("the rope reached")
