@@ -364,8 +364,9 @@ def _edges(net: Network, w: Weights, k: int) -> dict:
     """The transitions out of each network state that a plan may take (not
     outranked, and performed by some grasp set if graded), each as ``(e, target,
     whether the target is a last state, crossing region, grasp sets as (index,
-    value, segments moved), pieces, the operation's order)``.  Of the grasp sets that move the same
-    segments, the ``k`` of the highest values: any other is a plan that ``k`` others
+    value, segments moved), pieces, whether every segment has one piece, the
+    operation's order)``.  Of the grasp sets that move the same segments, the ``k``
+    of the highest values: any other is a plan that ``k`` others
     beat or tie, whatever follows."""
     step_of = [t for _, t in net.nodes]
     out: dict = {}
@@ -382,8 +383,11 @@ def _edges(net: Network, w: Weights, k: int) -> dict:
                 per[moved] = per.get(moved, 0) + 1
                 if per[moved] <= k:
                     choices.append((j, value, moved))
+        pieces = w.pieces[e]
         out.setdefault(u, []).append((e, v, step_of[v] == net.N_t, frozenset(w.region[e]),
-                                      choices, w.pieces[e], _step_key(net, e, None)[:2]))
+                                      choices, pieces,
+                                      all(len(p) == 1 for p in pieces.values()),
+                                      _step_key(net, e, None)[:2]))
     return out
 
 
@@ -417,8 +421,7 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
         nxt: dict = {}
         intern: dict = {}  # plans by (plan at the step before, transition, grasp set)
         for (u, held), labels in layer.items():
-            for e, v, last, region, choices, pieces, order in edges.get(u, ()):
-                single = all(len(p) == 1 for p in pieces.values())
+            for e, v, last, region, choices, pieces, single, order in edges.get(u, ()):
                 for j, value, moved in choices:
                     if cap is not None and len(moved) > cap:
                         continue
