@@ -42,6 +42,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import knotasp  # noqa: E402
+from knotasp.check.ties import order_ties  # noqa: E402
 from knotasp.errors import KnotaspError  # noqa: E402
 from knotasp.resources import bundled_knots  # noqa: E402
 from knotasp.rules.executor import Executor, executor  # noqa: E402
@@ -78,13 +79,15 @@ TALLY: dict = {}
 MODE = "rule"
 BUDGET = 6
 PARAMS = RopeParameters()
+#: the table equally good plans are ordered by (--ties; "none": the ranking's order)
+TIES = "measured"
 
 
 def trial(job) -> tuple[bool, str | None, float, int, dict]:
     """One simulation, ``job = (states, steps, fixed, seed, kinds, manipulators)``:
     followed (closed loop: the goal reached), why not, seconds, steps reached, per
     (operation, motion) the steps [reached, tried], and the replans."""
-    (states, steps, fixed, seed, kinds, manipulators, *goal), (mode, budget, params) = job
+    (states, steps, fixed, seed, kinds, manipulators, *goal), (mode, budget, params, ties) = job
     goal = goal[0] if goal else None   # a knot type's openings (tying by knot type)
     t0 = time.perf_counter()
     search = replan = None
@@ -99,7 +102,10 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         from knotasp.search.options import Limits
         from knotasp.search.replan import replanner
         replan = replanner(goal or states[-1], fixed, encoding=Encoding(kinds),
-                           limits=Limits(manipulators=manipulators, rank_time=10))
+                           limits=Limits(manipulators=manipulators, rank_time=10),
+                           order=None if ties == "none" else
+                           lambda plans: order_ties(plans, ties, fixed, (), manipulators,
+                                                    kinds))
     try:
         run = simulate(states, steps, fixed, seed=seed, search=search, replan=replan,
                        budget=budget, params=params, goal=goal)
@@ -137,7 +143,7 @@ def trials(rows: list[tuple]):
     """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
     trials run on EXECUTOR, each yielded as soon as it and those before it are done,
     and TALLY counted."""
-    how = (MODE, BUDGET, PARAMS)
+    how = (MODE, BUDGET, PARAMS, TIES)
     for row, result in zip(rows, EXECUTOR.each(trial, [(r[4], how) for r in rows])):
         for key, (ok, n) in result[4].items():
             TALLY.setdefault(key, [0, 0])
@@ -191,6 +197,16 @@ TABLE_2 = (("T_c- of L_{3b,r}", "T_c- of L_{2a,r}", "T_c+ of L_{1b,r}"),
            ("T_c- of L_{3b,r}", "T_c- of L_{1b,2a}", "T_c+ of L_{1b,r}"))
 
 
+def ordered(plans, task=None, fixed=(), manipulators=None, kinds=ALL, groups=None):
+    """``plans`` with equally good ones ordered by the --ties table."""
+    if TIES == "none":
+        return plans
+    if task is not None:
+        fixed, manipulators = task.fixed, task.manipulators
+    return order_ties(plans, TIES, fixed, task.grasped if task is not None else (),
+                      manipulators, kinds, groups=groups)
+
+
 def case(seeds: int) -> None:
     t = knotasp.load("overhand")
     ranked = knotasp.solve(t, plans=20, manipulators=3).plans
@@ -205,7 +221,7 @@ def case(seeds: int) -> None:
 
 def fig2(seeds: int) -> None:
     t = knotasp.load("fig2")
-    plans = knotasp.solve(t, plans=3).plans
+    plans = ordered(knotasp.solve(t, plans=20).plans, t)[:3]
     rows = [("fig2", i, seed, p.N_t, (p.states, p.steps, t.fixed, seed, ALL, t.manipulators))
             for i, p in enumerate(plans, 1) for seed in range(seeds)]
     table("The Fig. 2 state raveled, knotasp's plans 1 to 3", rows)
@@ -217,7 +233,7 @@ def untying(seeds: int) -> None:
         t = knotasp.load(name)
         if t.goal.n or not t.initial.n:
             continue
-        p = knotasp.solve(t).plans[0]
+        p = ordered(knotasp.solve(t, plans=20).plans, t, groups=1)[0]
         rows += [(name, 1, seed, p.N_t, (p.states, p.steps, t.fixed, seed, ALL,
                                          t.manipulators)) for seed in range(seeds)]
     table("Every bundled untying task, plan 1", rows)
@@ -231,8 +247,9 @@ def tying(seeds: int, knots=("3_1 any", "4_1")) -> None:
     rows = []
     for knot in knots:
         goal = tuple(openings(knot))
-        p = knotasp.plan(knotasp.parse("E_l-E_r"), goal, fixed=("left",), manipulators=3,
-                         encoding=None).plans[0]
+        p = ordered(knotasp.plan(knotasp.parse("E_l-E_r"), goal, fixed=("left",),
+                                 manipulators=3, encoding=None, plans=20).plans,
+                    fixed=("left",), manipulators=3, groups=1)[0]
         rows += [(f"tie {knot.split()[0]}", 1, seed, p.N_t,
                   (p.states, p.steps, ("left",), seed, ALL, 3, goal))
                  for seed in range(seeds)]
@@ -250,8 +267,8 @@ def random_group(n: int, first: int = 0) -> None:
         s = random_state(crossings, 1000 + k)
         fixed = ("left",) if k % 2 else ()
         r = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",)),
-                         fixed=fixed, rank_time=10)
-        p = r.plans[0]
+                         fixed=fixed, rank_time=10, plans=20)
+        p = ordered(r.plans, fixed=fixed, kinds=("raveling",), groups=1)[0]
         rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, SEED,
                      p.N_t, (p.states, p.steps, fixed, SEED, ("raveling",), None)))
     part = f" (tasks {first} to {first + n - 1})" if first else ""
@@ -280,10 +297,13 @@ def main() -> None:
                     help="the model's Young's modulus (Pa); the shear modulus is 0.4 of it")
     ap.add_argument("--rest", choices=("straight", "drawn"), default="straight",
                     help="the rope's rest shape: straight, or the drawing it is built in")
+    ap.add_argument("--ties", default="measured",
+                    help="the table equally good plans are ordered by, the plans' and the "
+                         "replans' (default: measured; none: the ranking's own order)")
     a = ap.parse_args()
-    global EXECUTOR, MODE, BUDGET, SEED, PARAMS
+    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES
     EXECUTOR = executor(jobs=a.jobs)
-    MODE, BUDGET, SEED = a.mode, a.budget, a.random_seed
+    MODE, BUDGET, SEED, TIES = a.mode, a.budget, a.random_seed, a.ties
     PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)

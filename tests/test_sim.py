@@ -212,13 +212,17 @@ def test_the_case_study_on_the_physical_rope():
 
 @pytest.mark.slow
 def test_the_fig2_state_is_raveled_on_the_physical_rope():
-    """The two best plans for the Fig. 2 state (RO_II, RO_II, RO_I) as #minimize ranks
-    them are followed to the straight rope as drawn, each step's motion found by the
-    motion search (without its time limit, so that how busy the machine is changes
-    nothing).  (The dynamic program's two best, equally good, grasp other segments:
-    docs/simulation.md, "This version".)"""
+    """The two best plans for the Fig. 2 state (RO_II, RO_II, RO_I), equally good ones
+    ordered by the table measured on the rope as simulate orders them, are followed to
+    the straight rope as drawn, each step's motion found by the motion search (without
+    its time limit, so that how busy the machine is changes nothing)."""
+    from knotasp.check.ties import order_ties
+    from knotasp.search.replan import RANKED
     from knotasp.sim.search import MotionSearch
-    for p in knotasp.solve("fig2", plans=2, ranking="minimize").plans:
+    t = knotasp.load("fig2")
+    ranked = order_ties(knotasp.solve(t, plans=RANKED).plans, "measured", t.fixed,
+                        t.grasped, t.manipulators)
+    for p in ranked[:2]:
         run = simulate(p.states, p.steps,
                        search=MotionSearch(free_hands=1, seconds=float("inf")))
         assert run.reached and len(run.steps) == 3, (p.operations, run.failures)

@@ -54,6 +54,11 @@ def add_simulate(sub) -> None:
                     help="the realizability table the plan and its replans are ranked "
                          "by: paper, measured (on the rope model, knotasp calibrate) or a "
                          "file of realizability/6 facts (default: paper)")
+    sp.add_argument("--ties", default="measured", metavar="TABLE",
+                    help="the order among equally good plans, the plan's and the "
+                         "replans': by their realizability under this table, as the "
+                         "grasp rules grade it (default: measured, the table measured "
+                         "on the rope model; none: the ranking's own order)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress indication")
     add_format(sp)
     sp.set_defaults(func=cmd_simulate)
@@ -65,7 +70,10 @@ def _plan_of(args, task):
     from ..model.notation import parse
     if args.plan_file is None:
         from ..search.planner import solve
-        best = solve(task, realizability=args.realizability).plans[0]
+        from ..search.replan import RANKED
+        ranked = solve(task, realizability=args.realizability,
+                       plans=1 if args.ties == "none" else RANKED).plans
+        best = _ordered(args, task, ranked, groups=1)[0]
         return best.states, best.steps
     from ..check.validate import check_plan, load_plans
     plans = load_plans(read_plan_file(args.plan_file), args.plan_file)
@@ -100,6 +108,9 @@ def cmd_simulate(args) -> int:
     if args.movie:
         output_path(args.movie, "--movie", (".gif", ".mp4"))
     task = load(args.file)
+    if args.ties != "none":
+        from ..rules.encoding import Encoding
+        Encoding(realizability=args.ties).table()   # a table that is not one: bad input
     states, steps = _plan_of(args, task)
     tell = progress.reporter(not args.quiet,
                              lambda i, n, op: f"step {i + 1} of {n}: {op}")
@@ -127,6 +138,16 @@ def cmd_simulate(args) -> int:
     return 0 if run.goal_reached else 1
 
 
+def _ordered(args, task, plans, groups=None, grasped=None):
+    """``plans`` with equally good ones ordered by ``--ties`` (``none``: as ranked)."""
+    if args.ties == "none":
+        return plans
+    from ..check.ties import order_ties
+    return order_ties(plans, args.ties, task.fixed,
+                      task.grasped if grasped is None else grasped, task.manipulators,
+                      groups=groups)
+
+
 def _closed_loop(args, task, steps, ex):
     """The motion search (``--motion search``, its candidates run on ``ex``) and the
     replanner (``--replans N``)."""
@@ -142,7 +163,8 @@ def _closed_loop(args, task, steps, ex):
         from ..search.replan import replanner
         replan = replanner(task.task.goal, task.fixed,
                            encoding=Encoding(KINDS, realizability=args.realizability),
-                           limits=Limits(manipulators=task.manipulators))
+                           limits=Limits(manipulators=task.manipulators),
+                           order=lambda plans: _ordered(args, task, plans, grasped=()))
     return search, replan
 
 

@@ -125,6 +125,11 @@ class Encoding:
             out.append((name, _builtin(name), None))
         return out
 
+    def table(self) -> str:
+        """The realizability table's file name (bad input, naming it, when a table
+        that is neither built in nor a file is asked for)."""
+        return self._grasp_file("realizability.lp")[0]
+
     def _grasp_file(self, name: str) -> tuple:
         """A grasp file's ``(name, text, path)``: the realizability table chosen."""
         if name != "realizability.lp" or self.realizability == "paper":

@@ -21,13 +21,15 @@ RANKED = 20
 
 
 def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Limits(),
-              method: Method = Method(), plans: int = RANKED):
+              method: Method = Method(), plans: int = RANKED, order=None):
     """``replan(start, avoid)`` for :func:`~knotasp.sim.run.simulate`: the best plan from
     ``start`` to ``goal`` (with ``fixed`` ends, nothing grasped) among the ``plans`` best
     whose first step, as ``(start notation, step signature)``, is not in ``avoid``; as
     ``(states, steps)``.  When every one of them starts so, the best plan through
     another state one step from ``start`` (the fewest transitions of those); None when
-    there is none (or no plan at all)."""
+    there is none (or no plan at all).  ``order``, if given, reorders the ranked plans
+    (best first) before they are looked through: equally good ones by a table
+    measured on the rope (:func:`knotasp.check.ties.order_ties`)."""
     def replan(start: State, avoid: frozenset):
         key = start.notation()
         try:
@@ -35,12 +37,13 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
                                method, plans=plans)
         except NoPlanError:
             return None
-        for p in result.plans:
+        ranked = order(result.plans) if order is not None else result.plans
+        for p in ranked:
             if not p.steps or (key, p.steps[0].signature) not in avoid:
                 return p.states, p.steps
         # every ranked plan starts with a step that failed here: of the best plans
         # through each other state one step away, the one of fewest transitions
-        firsts = {p.states[1].key() for p in result.plans}
+        firsts = {p.states[1].key() for p in ranked}
         best = None
         for move in successors([start], encoding, tuple(fixed))[0]:
             if move.target.key() in firsts:
