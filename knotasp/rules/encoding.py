@@ -100,6 +100,21 @@ class Encoding:
         out.extend((f"ops/{name}", _builtin(f"ops/{name}"), None) for name in ops)
         if plan if grasps is None else grasps:
             out.extend(self._grasp_file(n) for n in GRASP_FILES)
+        out.extend(self.extension_files())
+        if plan:
+            names = NETWORK_PLAN_FILES if plan == "network" else PLAN_FILES
+            out.extend((f"plan/{n}", _builtin(f"plan/{n}"), None) for n in names)
+        else:
+            name = "window.lp" if window else "show.lp"
+            out.append((name, _builtin(name), None))
+        return out
+
+    def extension_files(self) -> list[tuple]:
+        """``(name, text, path)`` of each extension file, as :meth:`files` loads them: a
+        file on disk with its ``path`` (and no text), else a bundled extension of
+        ``encodings/extensions/`` by that name with its text; a name that is neither,
+        or a file that is not UTF-8 text, is bad input."""
+        out = []
         for name in self.extra:
             path = Path(name)
             if path.is_file():
@@ -117,12 +132,6 @@ class Encoding:
             else:
                 raise KnotaspInputError(f"no such encoding file: {name}", kind="missing-file",
                                         source=name)
-        if plan:
-            names = NETWORK_PLAN_FILES if plan == "network" else PLAN_FILES
-            out.extend((f"plan/{n}", _builtin(f"plan/{n}"), None) for n in names)
-        else:
-            name = "window.lp" if window else "show.lp"
-            out.append((name, _builtin(name), None))
         return out
 
     def table(self) -> str:

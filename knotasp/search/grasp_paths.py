@@ -144,19 +144,19 @@ def follows(encoding: Encoding) -> str | None:
     the ranking, or constrains one (or one it derives from them).  An extension that
     adds operations, with their regions and realizability entries, is followed."""
     from pathlib import Path
-    from ..resources import encoding_text, encodings_dir
+    from ..errors import KnotaspInputError
     edited = _edited()
     if edited is not None:
         return f"{edited} is not the rules the dynamic program follows"
     ranking = _ranking_predicates()
-    for name in encoding.extra:
+    try:
+        extensions = encoding.extension_files()
+    except KnotaspInputError as e:
+        return f"{e.source} cannot be read"
+    for name, text, file in extensions:
         path = Path(name)
-        if path.is_file():
-            text = path.read_text(encoding="utf-8")
-        elif (encodings_dir() / "extensions" / path.name).is_file():
-            text = encoding_text(f"extensions/{path.name}")
-        else:
-            return f"{name} cannot be read"
+        if text is None:
+            text = file.read_text(encoding="utf-8")
         minimize: list = []
         try:
             rules = _rules(text, minimize)
