@@ -24,6 +24,7 @@
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import shutil
 import statistics
@@ -306,8 +307,13 @@ def main() -> None:
     ap.add_argument("--part", choices=("first", "load", "lesson", "heavy", "stop", "all"),
                     default="all")
     ap.add_argument("--students", type=int, default=30, help="students of --part lesson")
+    ap.add_argument("--no-warm", action="store_true",
+                    help="start the server --no-warm (by default it makes the page's first "
+                         "answers as it starts, and the bench begins once they are made)")
     a = ap.parse_args()
-    with serving() as url:
+    # a server of an earlier version (PYTHONPATH) has no warm-up to wait for
+    warm = {"warm": not a.no_warm} if "warm" in inspect.signature(serving).parameters else {}
+    with serving(**warm) as url:
         if a.part in ("first", "all"):
             rows = first_answers(url)
             print("\n### The first answer of the state page, per bundled knot\n")

@@ -173,3 +173,59 @@ def test_heavy_work_runs_nicer_than_the_light_workers():
     assert niceness["light"] == {base}
     assert niceness["heavy"] == {min(19, base + 5)}
     assert niceness["proof"] == {min(19, base + 10)}
+
+
+def _opened(c, params: dict) -> list[dict]:
+    """What the page asks on opening a state (its four light questions), each answer
+    checked; the states one operation makes from it."""
+    for route in ("show", "identify", "draw"):
+        assert c.get(f"/api/{route}", params=params).status_code == 200, route
+    r = c.get("/api/next", params={**params, "ops": "raveling,arranging"})
+    assert r.status_code == 200
+    return [s for s in r.json()["states"] if s["id"] != 1]
+
+
+def test_a_warm_server_has_the_first_answers_of_every_knot_file_before_a_class(tmp_path):
+    """Started warm (as knotasp serve starts), the server makes the page's first answers
+    of every knot file, the bundled ones and its folder's, and of every state one
+    operation makes from each: once they are made (/api/status), a class opening any
+    of them, and applying any operation the page offers, runs no command at all."""
+    from starlette.testclient import TestClient
+
+    from knotasp.resources import bundled_knots
+    from knotasp.serve.app import create_app
+    (tmp_path / "mine.yaml").write_text("initial: E_l-C1+a-C1+b-E_r\ngoal: E_l-E_r\n",
+                                        encoding="utf-8")
+    app = create_app(workers=1, light_workers=1, knots_dir=str(tmp_path), warm=True)
+    with TestClient(app) as c:
+        end = time.monotonic() + 600
+        while c.get("/api/status").json()["first_answers"] == "being made":
+            assert time.monotonic() < end, "the first answers were not made"
+            time.sleep(0.2)
+        status = c.get("/api/status").json()
+        assert status["first_answers"] == "made" and status["asked"] > 4 * len(bundled_knots())
+        runs = app.state.answers.runs
+        assert runs == status["asked"]
+        for name in [*bundled_knots(), "mine"]:
+            for s in _opened(c, {"knot": name}):
+                _opened(c, {"state": s["notation"]})
+        assert app.state.answers.runs == runs
+
+
+def test_a_server_started_cold_makes_each_answer_when_it_is_first_asked():
+    from starlette.testclient import TestClient
+
+    from knotasp.serve.app import create_app
+    app = create_app(workers=1, light_workers=1)
+    with TestClient(app) as c:
+        assert c.get("/api/status").json() == {"first_answers": "not made ahead"}
+        assert app.state.answers.runs == 0
+        _opened(c, {"knot": "kink"})
+        assert app.state.answers.runs == 4
+
+
+def test_serve_is_warm_unless_told_not_to_be():
+    import subprocess
+    r = subprocess.run([sys.executable, "-m", "knotasp", "serve", "--help"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "--no-warm" in r.stdout

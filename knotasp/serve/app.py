@@ -28,6 +28,7 @@ from fastapi.staticfiles import StaticFiles
 
 from .answers import Answers
 from .answers import key as answer_key
+from .first import draw_argv, identify_argv, next_argv, show_argv, warm_up
 from .runner import Answer, Limits, Runner
 
 STATIC = Path(__file__).resolve().parent / "static"
@@ -73,6 +74,12 @@ class Knots:
 
     def __init__(self, folder: str | None = None):
         self.folder = Path(folder).resolve() if folder else None
+
+    def names(self) -> list[str]:
+        """The knot files of the folder (not the bundled ones), by name."""
+        if self.folder is None:
+            return []
+        return sorted(p.stem for p in self.folder.glob("*.yaml") if p.is_file())
 
     def path(self, name: str) -> str:
         """The command-line argument of the knot file ``name`` (a bare name, with or
@@ -194,13 +201,15 @@ RANKING_SHARE = 0.5
 def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                solve_seconds: float = 120.0, knots_dir: str | None = None,
                limits: Limits = Limits(), light_workers: int = 2,
-               exercises=()) -> FastAPI:
+               exercises=(), warm: bool = False) -> FastAPI:
     """The application; ``rules_dir`` holds the extension rules a request may name and
     ``knots_dir`` the knot files, beside the bundled ones; at most ``solves`` plans are
     proven at once, each for at most ``solve_seconds``; every other command runs on
     one of ``workers`` worker processes (``light_workers`` more for a small state's
     facts and drawing) within ``limits``.  ``exercises`` are the Exercises page's
-    (:mod:`.exercises`)."""
+    (:mod:`.exercises`).  With ``warm``, the page's first answers of every knot file
+    and of the states one operation makes from each are made when the server starts
+    (:mod:`.first`; ``/api/status`` says when they are)."""
     rules = Path(rules_dir).resolve() if rules_dir else None
     knot_files = Knots(knots_dir)
     runner: dict = {}
@@ -209,11 +218,28 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
     async def lifespan(app):
         runner["run"] = Runner(workers, light_workers, limits)
         runner["solves"] = asyncio.Semaphore(solves)
-        runner["answers"] = Answers()
+        runner["answers"] = app.state.answers = Answers()
+        if warm:
+            runner["warm"] = asyncio.ensure_future(warm_up(_ask, _starts(), _state_given))
         try:
             yield
         finally:
+            if "warm" in runner:
+                runner["warm"].cancel()
             await runner["run"].aclose()
+
+    def _ask(argv: list[str], suffix: str | None):
+        pool = runner["run"].light
+        return runner["answers"](answer_key(argv, suffix),
+                                 lambda gone: pool(argv, suffix, gone=gone))
+
+    def _starts() -> list[list[str]]:
+        from ..resources import bundled_knots
+        return [state_args(None, None, None, name, knot_files)
+                for name in [*bundled_knots(), *knot_files.names()]]
+
+    def _state_given(notation: str) -> list[str]:
+        return state_args(notation, None, None, None)
 
     app = FastAPI(title="knotasp", description=__doc__, lifespan=lifespan,
                   openapi_url="/api/openapi.json", docs_url=None, redoc_url=None)
@@ -288,23 +314,32 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
 
+    @app.get("/api/status", summary="whether the page's first answers of the knot files "
+                                    "are made yet (knotasp serve makes them as it starts)")
+    async def status():
+        task = runner.get("warm")
+        if task is None:
+            return {"first_answers": "not made ahead"}
+        if not task.done():
+            return {"first_answers": "being made"}
+        if task.cancelled() or task.exception() is not None:
+            return {"first_answers": "stopped"}
+        return {"first_answers": "made", "asked": task.result()}
+
     @app.get("/api/knots", summary="the bundled knot files (knotasp knots)")
     async def knots(request: Request):
         return _answer(await run(request, ["knots", "--format", "json"], light=True))
 
     @app.get("/api/show", summary="a state's segments, faces and closure (knotasp show)")
     async def show(request: Request, given_state: list[str] = Given):
-        return _answer(await run(request, ["show", *given_state, "--format", "json"],
-                                 light=True))
+        return _answer(await run(request, show_argv(given_state), light=True))
 
     @app.get("/api/identify", summary="the knot of the rope's closure (knotasp identify)")
     async def identify(request: Request, given_state: list[str] = Given):
-        return _answer(await run(request, ["identify", *given_state, "--format", "json"],
-                                 light=True))
+        return _answer(await run(request, identify_argv(given_state), light=True))
 
     async def drawing(request: Request, given_state: list[str], segments: bool) -> Answer:
-        argv = ["draw", *given_state, *(["--segments"] if segments else [])]
-        return await run(request, argv, ".svg", light=True)
+        return await run(request, draw_argv(given_state, segments), ".svg", light=True)
 
     @app.get("/api/draw", summary="the drawing as SVG (knotasp draw -o OUT.svg)")
     async def draw(request: Request, given_state: list[str] = Given, segments: bool = True):
@@ -317,9 +352,8 @@ def create_app(rules_dir: str | None = None, workers: int = 2, solves: int = 2,
                                   "(knotasp network --depth 1)")
     async def next_states(request: Request, given_state: list[str] = Given,
                           ops: str = "all", rules: list[str] | None = Query(None)):
-        return _answer(await run(request, [
-            "network", *given_state, "--depth", "1", value("--ops", _bounded("ops", ops)),
-            *encoding_args(rules), "--jobs", "1", "-q", "--format", "json"], light=True))
+        return _answer(await run(request, next_argv(given_state, value(
+            "--ops", _bounded("ops", ops)), encoding_args(rules)), light=True))
 
     @app.get("/api/network", summary="the state transition network from the state "
                                      "(knotasp network)")

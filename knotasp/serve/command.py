@@ -49,6 +49,10 @@ def add_serve(sub) -> None:
                     help="a set of exercises for the Exercises page (YAML: each a start, "
                          "a goal, the fixed ends, the manipulators, the operation kinds and "
                          "a hint; docs/classroom.md)")
+    sp.add_argument("--no-warm", action="store_true",
+                    help="do not make the page's first answers of every knot file (and of "
+                         "the states one operation makes from each) as the server starts; "
+                         "by default they are made, one at a time, before a class arrives")
     sp.set_defaults(func=cmd_serve, format="text")
 
 
@@ -111,7 +115,7 @@ def cmd_serve(args) -> int:
         threading.Timer(1.0, webbrowser.open, (url,)).start()
     app = create_app(args.rules, args.workers, args.solves, args.solve_time,
                      knots_dir=args.knots, limits=Limits(args.time, args.memory),
-                     exercises=exercises)
+                     exercises=exercises, warm=not args.no_warm)
     # a Ctrl-C stops the server at once: the open streams of plans are closed, not
     # waited for (their proofs are killed with the workers)
     config = uvicorn.Config(app, log_level="warning", timeout_graceful_shutdown=1)

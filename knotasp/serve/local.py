@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import socket
 import subprocess
@@ -19,13 +20,18 @@ def free_port() -> int:
 
 
 @contextlib.contextmanager
-def serving(*args: str, wait: float = 120.0, log=None, cwd=None, env=None, server=None):
+def serving(*args: str, wait: float = 120.0, log=None, cwd=None, env=None, server=None,
+            warm: bool = False):
     """``knotasp serve`` with ``args`` on a free port of 127.0.0.1: yields its URL once it
     answers, and stops it after.  ``log``: a file for what the server writes to
-    standard error; ``server``: a dict that gets the server's process (``"proc"``)."""
+    standard error; ``server``: a dict that gets the server's process (``"proc"``).
+    Without ``warm``, the server is started ``--no-warm`` (a test then sees every
+    answer made when it is asked); with it, the URL is yielded once the page's first
+    answers are made (``/api/status``)."""
     port = free_port()
+    flags = [] if warm else ["--no-warm"]
     proc = subprocess.Popen([sys.executable, "-m", "knotasp", "serve", "--port", str(port),
-                             *args], stdout=subprocess.DEVNULL,
+                             *flags, *args], stdout=subprocess.DEVNULL,
                             stderr=log if log is not None else subprocess.PIPE, cwd=cwd,
                             env={**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})},
                             start_new_session=True)
@@ -46,6 +52,11 @@ def serving(*args: str, wait: float = 120.0, log=None, cwd=None, env=None, serve
                     raise RuntimeError(f"knotasp serve did not answer within {wait:.0f} s") \
                         from None
                 time.sleep(0.2)
+        while warm and time.monotonic() < end and proc.poll() is None:
+            with urllib.request.urlopen(url + "api/status", timeout=5) as r:
+                if json.loads(r.read()).get("first_answers") != "being made":
+                    break
+            time.sleep(0.2)
         yield url
     finally:
         proc.terminate()
