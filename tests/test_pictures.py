@@ -85,3 +85,44 @@ def test_every_label_lies_inside_the_picture(name):
     outside = [t.get_text() for t in ax.texts
                if not (x0 <= t.xyann[0] <= x1 and y0 <= t.xyann[1] <= y1)]
     assert outside == [], outside
+
+
+@pytest.mark.parametrize("name", ["overhand", "fig2"])
+def test_a_storyboards_labels_are_clear_of_the_rope_and_inside_their_panel(name):
+    """In a storyboard's small panels the labels are large against the rope: they are
+    made smaller where crossings lie close on the page, and wherever that leaves them
+    above the least size, each crossing's and end's label lies off every strand (its
+    box, the rope's half width around, holds no point of the rope); every one lies
+    inside its panel (a label outside would not be drawn).  (Not every drawing has
+    room: the square knot's first panels, drawn at the scale of the whole plan, have
+    strands too close for a label between them.)"""
+    from knotasp.drawing.picture import LABEL_LEAST
+    import numpy as np
+    result = solve(name, plans=1)
+    p = result.plans[0]
+    fig = draw_plan(p.states, p.steps, fixed=load(name).fixed)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    checked = clear = 0
+    for ax, state in zip(fig.axes, p.states):
+        rope = ax.lines[0]
+        xy = ax.transData.transform(np.column_stack(rope.get_data()))
+        # the rope's curve between its points, finely: a strand between two far points
+        dense = np.concatenate([np.linspace(a, b, 8) for a, b in zip(xy, xy[1:])])
+        half = rope.get_linewidth() * fig.dpi / 72 / 2
+        frame = ax.get_window_extent(renderer)
+        for t in ax.texts:
+            text = t.get_text()
+            if not (text[:1] == "C" and text[1:2].isdigit()) and text not in ("E_l", "E_r"):
+                continue
+            box = t.get_window_extent(renderer)
+            assert frame.x0 <= box.x0 and box.x1 <= frame.x1 + 1 and \
+                frame.y0 - 1 <= box.y0 and box.y1 <= frame.y1 + 1, (name, text)
+            checked += 1
+            if t.get_fontsize() <= LABEL_LEAST:
+                continue   # no room for the labels: at the least size, as near as it goes
+            inside = ((dense[:, 0] > box.x0 - half) & (dense[:, 0] < box.x1 + half)
+                      & (dense[:, 1] > box.y0 - half) & (dense[:, 1] < box.y1 + half))
+            assert not inside.any(), (name, state.notation(), text)
+            clear += 1
+    assert checked >= len(p.states) * 2 and clear >= len(p.states)

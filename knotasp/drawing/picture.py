@@ -28,14 +28,16 @@ def _plt():
 
 def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                grasp=(), fixed=(), title: str | None = None, labels: bool = True,
-               lw: float = 2.6):
+               lw: float = 2.6, frame=None):
     """Draw a state (or its :class:`Geometry`) on ``ax`` (a new figure if None);
     returns the figure.  ``segments`` labels every segment ``L_{x,y}``; ``grasp``
-    names segments to highlight; ``fixed`` the ends held by a fixture."""
+    names segments to highlight; ``fixed`` the ends held by a fixture; ``frame``, the
+    ``(low, high)`` corners of the view (default: the drawing's own, padded)."""
     plt = _plt()
     import numpy as np
     g = state if isinstance(state, Geometry) else geometry(state)
     s = g.state
+    panel = ax is not None   # a panel of a larger figure (a storyboard's)
     if ax is None:
         side = 4.0 + 0.3 * max(0, s.n - 4)   # more crossings, a larger picture
         fig, ax = plt.subplots(figsize=(side, side))
@@ -69,13 +71,35 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
         ax.plot(seg[:, 0], seg[:, 1], color=ROPE, lw=lw, zorder=4,
                 solid_capstyle="round", solid_joinstyle="round")
         i = j
+    pad = 0.08 * span
+    view = (np.asarray(frame[0], float), np.asarray(frame[1], float)) if frame is not None \
+        else (xy.min(axis=0) - pad, xy.max(axis=0) + pad)
     if labels:
         sign = {p.crossing: p.sign for p in s.passages}
-        place = _LabelPlacer(np, xy, list(g.crossings.values()), 0.045 * span)
+        # a label's distance from its point is a share of the picture; in a panel (a
+        # storyboard's) at least a length in points: there the text is large against
+        # the rope, and a share alone puts it on the strands
+        step, size = 0.045 * span, 9.0
+        if panel:
+            unit = _points_per_unit(ax, *(view[1] - view[0]))
+            # where crossings lie close together on the page, the labels are smaller
+            cs = np.array(list(g.crossings.values()), float).reshape(-1, 2)
+            gaps = np.linalg.norm(cs[:, None, :] - cs[None, :, :], axis=2)
+            if (gaps > 1e-9).any():
+                room = float(gaps[gaps > 1e-9].min()) * unit
+                size = float(np.clip(room * LABEL_ROOM, LABEL_LEAST, 9.0))
+            step = max(step, LABEL_POINTS * size / 9.0 / unit)
+
+        def extent(text):   # a label's half width and height, in the drawing's units
+            return (None if not panel else
+                    (0.3 * size * len(text) / unit, 0.5 * size / unit))
+        place = _LabelPlacer(np, xy, list(g.crossings.values()), step,
+                             (view[0] + 0.5 * step, view[1] - 0.5 * step))
         for c, (x, y) in sorted(g.crossings.items()):
             # off the strands: a little farther than the placer's step (no white ground:
             # in a small picture it would cut a strand, which reads as a crossing)
-            ax.annotate(f"C{c}{sign[c]}", place((x, y), far=1.35), fontsize=9,
+            text = f"C{c}{sign[c]}"
+            ax.annotate(text, place((x, y), far=1.35, half=extent(text)), fontsize=size,
                         color="#444", ha="center", va="center", zorder=5)
         gap = float(np.linalg.norm(xy[0] - xy[-1]))  # the ends may lie side by side
         for end, p, inward in (("E_l", xy[0], xy[1]), ("E_r", xy[-1], xy[-2])):
@@ -92,7 +116,8 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                                            2 * half, 2 * half, hatch="////",
                                            fill=False, color="#666", zorder=5))
                 place.taken.append(np.asarray(centre, float))
-            ax.annotate(end, place(p, far=1.3), fontsize=9, color="#222", ha="center",
+            ax.annotate(end, place(p, far=1.3, half=extent(end)), fontsize=size,
+                        color="#222", ha="center",
                         va="center", zorder=5)
     if segments:
         centre = xy.mean(axis=0)
@@ -138,12 +163,29 @@ def draw_state(state: State | Geometry, *, ax=None, segments: bool = False,
                               "alpha": 0.8})
     ax.set_aspect("equal")
     ax.axis("off")
-    pad = 0.08 * span
-    ax.set_xlim(xy[:, 0].min() - pad, xy[:, 0].max() + pad)
-    ax.set_ylim(xy[:, 1].min() - pad, xy[:, 1].max() + pad)
+    ax.set_xlim(view[0][0], view[1][0])
+    ax.set_ylim(view[0][1], view[1][1])
     if title:
         ax.set_title(title, fontsize=9)
     return fig
+
+
+#: how far (in points) a crossing's or an end's label in a panel is placed from its
+#: point, at the least: a 9-point label such as ``C3+`` then clears both strands of a
+#: crossing
+LABEL_POINTS = 11.0
+#: a panel's label size, in points, is at most this share of the least distance
+#: between two of its crossings on the page (between LABEL_LEAST and 9 points)
+LABEL_ROOM, LABEL_LEAST = 0.4, 5.5
+
+
+def _points_per_unit(ax, width: float, height: float) -> float:
+    """Points per unit of the drawing's coordinates on ``ax``, for a drawing of that
+    width and height drawn with an equal aspect (the smaller of the two scales)."""
+    fig, box = ax.figure, ax.get_position()
+    w = box.width * fig.get_figwidth() * 72
+    h = box.height * fig.get_figheight() * 72
+    return max(1e-9, min(w / max(width, 1e-9), h / max(height, 1e-9)))
 
 
 class _LabelPlacer:
@@ -151,13 +193,18 @@ class _LabelPlacer:
     diagonals, then the four sides), the one farthest from the rope, the crossings
     and the labels placed so far."""
 
-    def __init__(self, np, rope, crossings, step: float):
+    def __init__(self, np, rope, crossings, step: float, frame=None):
         self.np = np
         self.rope = rope[:: max(1, len(rope) // 600)]
         self.taken = [np.asarray(c, float) for c in crossings]
         self.step = step
+        #: ``(low, high)`` corners of the picture: a place outside it is taken last
+        #: (a label there would not be drawn)
+        self.frame = frame
 
-    def __call__(self, point, far: float = 1.0):
+    def __call__(self, point, far: float = 1.0, half=None):
+        """``half``: the label's half width and half height, when known; the rope's
+        distance is then to the label's box, not to its centre."""
         np = self.np
         p = np.asarray(point, float)
         r = self.step * far
@@ -165,10 +212,17 @@ class _LabelPlacer:
         best, score = None, -1.0
         for dx, dy in dirs:
             q = p + r * np.array([dx, dy])
-            near_rope = float(np.min(np.linalg.norm(self.rope - q, axis=1)))
+            if half is None:
+                near_rope = float(np.min(np.linalg.norm(self.rope - q, axis=1)))
+            else:   # to the box, and half a step more: a box's distance is the smaller
+                out = np.maximum(np.abs(self.rope - q) - np.asarray(half), 0.0)
+                near_rope = float(np.min(np.linalg.norm(out, axis=1))) + 0.5 * self.step
             others = [float(np.linalg.norm(t - q)) for t in self.taken
                       if float(np.linalg.norm(t - p)) > 1e-9]
             s = min([near_rope * 2, *others]) if others else near_rope * 2
+            if self.frame is not None and not (np.all(q >= self.frame[0]) and
+                                               np.all(q <= self.frame[1])):
+                s -= 1e6
             if s > score + 1e-9:
                 best, score = q, s
         self.taken.append(best)
@@ -264,11 +318,15 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
     fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 3.4 * rows), squeeze=False)
     for ax in axes.flat:
         ax.axis("off")
+    xy = np.vstack([np.asarray(g.points)[:, :2] for g in geoms])
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    pad = 0.08 * float(max(hi - lo) or 1.0)
+    view = (lo - pad, hi + pad)   # one view of the table for every panel
     for i, s in enumerate(states):
         ax = axes.flat[i]
         grasps = _grasps_of(steps[i]) if i < len(steps) else []
         g = geoms[i]
-        draw_state(g, ax=ax, fixed=fixed, labels=True)
+        draw_state(g, ax=ax, fixed=fixed, labels=True, frame=view)
         for segment, motion, new in grasps:
             colour = NEW_GRASP if new else KEPT_GRASP
             names = g.state.segments()
@@ -287,12 +345,6 @@ def draw_plan(states, steps, *, fixed=(), columns: int = 4, title: str | None = 
             head += "\n" + ", ".join((f"{m} of {sg}" if m else f"hold {sg}")
                                      + (" (new)" if new else "") for sg, m, new in grasps)
         ax.set_title(head, fontsize=8)
-    xy = np.vstack([np.asarray(g.points)[:, :2] for g in geoms])
-    lo, hi = xy.min(axis=0), xy.max(axis=0)
-    pad = 0.08 * float(max(hi - lo) or 1.0)
-    for ax in axes.flat[:n]:  # one view of the table for every panel
-        ax.set_xlim(lo[0] - pad, hi[0] + pad)
-        ax.set_ylim(lo[1] - pad, hi[1] + pad)
     kinds = {new for step in steps for _, _, new in _grasps_of(step)}
     if kinds:  # a legend for the two colours, below the panels
         handles = [plt.Line2D([], [], color=NEW_GRASP, lw=5, alpha=0.75,
