@@ -69,3 +69,59 @@ def test_a_fresh_install_sees_an_edit_to_the_realizability_table(tmp_path):
     out = run("solve", "overhand", "--verbose")
     assert "grasp: T_p- of L_{3b,r}   (realizability 0.5)" in out
     assert f"encodings: {copy / 'encodings'}" in out
+
+
+#: the core planner's dependencies (pyproject.toml's dependencies, and theirs), by the
+#: names they are imported under
+CORE = ("clingo", "networkx", "yaml", "_yaml", "cffi", "_cffi_backend", "pycparser")
+
+
+@pytest.mark.slow
+def test_the_core_install_runs_without_the_extras(tmp_path):
+    """knotasp installed with its core dependencies alone (clingo, networkx, pyyaml: no
+    numpy, no matplotlib, no MuJoCo), in a new virtual environment that sees only
+    those of this one: the planner's commands run, and a command that needs an extra
+    says which, in one line, with exit status 2 and no traceback."""
+    import importlib.util
+    deps = tmp_path / "core"
+    deps.mkdir()
+    for name in CORE:   # each package (or module) and its metadata, linked
+        spec = importlib.util.find_spec(name)
+        if spec is None or spec.origin is None:
+            continue
+        origin = Path(spec.origin)
+        path = origin.parent if origin.name == "__init__.py" else origin
+        (deps / path.name).symlink_to(path)
+        for meta in path.parent.glob(f"{name}-*.dist-info"):
+            (deps / meta.name).symlink_to(meta)
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    py = venv / "bin" / "python"
+    site = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()"
+                           "['purelib'])"], check=True, capture_output=True,
+                          text=True).stdout.strip()
+    Path(site, "core.pth").write_text(str(deps) + "\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    copy = tmp_path / "knotasp"   # a copy: a build leaves files in the tree it builds
+    shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(
+        ".git", "*.egg-info", "__pycache__", "build", ".hypothesis"))
+    subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--no-deps", str(copy)],
+                   check=True, env=env, cwd=tmp_path)
+    gone = subprocess.run([str(py), "-c", "import numpy"], capture_output=True, env=env)
+    assert gone.returncode != 0, "numpy is importable: not a core install"
+
+    def run(*a):
+        return subprocess.run([str(py), "-m", "knotasp", *a], cwd=tmp_path,
+                              capture_output=True, text=True, env=env, timeout=300)
+
+    for args in (("show", "kink"), ("identify", "overhand"),
+                 ("solve", "overhand", "--manipulators", "3"), ("network", "fig2", "-q"),
+                 ("calibrate", "--help")):
+        r = run(*args)
+        assert r.returncode == 0 and "Traceback" not in r.stderr, (args, r.stderr[-800:])
+    for args, extra in ((("draw", "kink", "-o", str(tmp_path / "k.png")), "draw"),
+                        (("simulate", "kink"), "sim"), (("calibrate",), "sim")):
+        r = run(*args)
+        assert r.returncode == 2 and "Traceback" not in r.stderr, (args, r.stderr[-800:])
+        assert r.stderr.strip().count("\n") == 0 and f"knotasp[{extra}]" in r.stderr, \
+            (args, r.stderr)

@@ -208,7 +208,15 @@ def _rope_length(run) -> float:
 
 
 def add_calibrate(sub) -> None:
-    from ..sim.calibrate import Calibration
+    try:
+        from ..sim.calibrate import Calibration
+    except ImportError:   # no sim extra: the command is there, and says what it needs
+        sp = sub.add_parser("calibrate", help="measure the realizability table on the rope "
+                                              "model (needs the sim extra)",
+                            description="Needs the sim extra: pip install 'knotasp[sim]'.")
+        add_format(sp)
+        sp.set_defaults(func=cmd_calibrate)   # which says that the sim extra is missing
+        return
     d = Calibration()
     sp = sub.add_parser("calibrate", help="measure the realizability table on the rope model",
                         description="Try the realizability table's grasps on the rope model "

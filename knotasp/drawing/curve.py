@@ -39,11 +39,12 @@ from ..model.state import Passage, State
 FORMATS = {".csv": "csv", ".txt": "csv", ".json": "json", ".npy": "npy"}
 
 
-def numpy_module():
+def numpy_module(what: str = "reading a curve"):
+    """numpy, or bad input saying that ``what`` needs the draw extra."""
     try:
         import numpy
     except ImportError:
-        raise KnotaspInputError("reading a curve needs numpy: pip install 'knotasp[draw]'",
+        raise KnotaspInputError(f"{what} needs numpy: pip install 'knotasp[draw]'",
                                 kind="missing-extra") from None
     return numpy
 

@@ -86,7 +86,7 @@ def _positions(state: State, method: str = "tutte") -> dict:
     """Positions of the diagram's vertices: Tutte's barycentric embedding inside a
     frame (``"tutte"``), or networkx's straight-line grid drawing (``"grid"``:
     Chrobak and Payne's algorithm, exact on a grid, never degenerate)."""
-    np = numpy_module()
+    np = numpy_module("drawing a state")
     emb = embedding(state)
     if state.n == 0:  # the straight rope
         line = [("E", "l"), ("h", 0, 0), *(("m", 0, i) for i in range(1, EXTRA + 1)),
@@ -234,7 +234,7 @@ def _open_crossings(state: State, pos: dict) -> dict:
     """Tutte's rule may put a crossing's four neighbours nearly on one line; here
     they are moved onto a small circle around it, a quarter turn apart, in the order
     they had (so the rotation is kept), turned as little as possible."""
-    np = numpy_module()
+    np = numpy_module("drawing a state")
     pos = dict(pos)
     for c, (p1, p2) in state.positions().items():
         centre = np.array(pos[("C", c)])
@@ -293,7 +293,7 @@ def _curve(state: State, pos: dict, smoothing: int, straight: str,
     guide points before and after, ``"guided"``, or without) or cutting its corner
     (``"corner"``), the strands turned apart to MIN_ANGLE with ``widen``; None if it
     does not read back as ``state``."""
-    np = numpy_module()
+    np = numpy_module("drawing a state")
     m = len(state.passages)
     directions = _directions(np, state, pos, widen)
 
@@ -345,7 +345,7 @@ def _finish(state: State, base, flags, smoothing: int, crossing_at: dict) -> Geo
     """The polyline ``base`` (N x 3; ``flags``: points corner cutting keeps) rounded
     by ``smoothing`` rounds of corner cutting, or fewer, as far as it still reads back
     as ``state``; None if not even the polyline does."""
-    np = numpy_module()
+    np = numpy_module("drawing a state")
     from .curve import state_from_curve
     for rounds in sorted({smoothing, 0}, reverse=True):  # rounded, else as laid out
         curve, _ = _chaikin(np, base, flags, rounds)

@@ -105,7 +105,7 @@ def _walk(verts, arrows, crossings, labels):
     """The closed curve as a list of points in walk order, with the crossing
     passages met on it: ``(point, None)`` for a corner, ``((x, y), (crossing,
     over?))`` for a passage."""
-    np = numpy_module()
+    np = numpy_module("drawing a state")
     nxt = {a: (i, b) for i, (a, b) in enumerate(arrows)}
     on_arrow: dict = {}
     for under, over, _, label in crossings:
@@ -146,7 +146,7 @@ def polyline(state: State):
     point; None when spherogram is missing or its drawing does not fit the state."""
     if state.n == 0 or not available():
         return None
-    np = numpy_module()
+    np = numpy_module("drawing a state")
     closed = closed_rope(state)
     try:
         (verts, arrows, crossings), labels = _diagram(closed)

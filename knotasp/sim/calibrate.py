@@ -33,7 +33,6 @@ from ..resources import encoding_text
 from ..rules.encoding import Encoding
 from ..rules.successors import grasp_entries, successors, table_key
 from ..rules.sampling import random_state
-from .rope import RopeParameters, SimulationFault
 
 #: the first random state's seed: the states measured are not those of the coverage
 #: benchmark (bench/sim_coverage.py, seeds from 1000), which measures plans with them
@@ -58,8 +57,10 @@ class Calibration:
     kinds: tuple[str, ...] = ("raveling",)
     #: entries of value 0 are tried too (else only the grasp sets the table allows)
     every: bool = False
-    #: the rope model
-    params: RopeParameters = field(default_factory=RopeParameters)
+    #: the rope model (None: :class:`~.rope.RopeParameters`' defaults); this module
+    #: leaves MuJoCo's rope and numpy unimported until a calibration runs, so that the
+    #: command line reads these defaults cheaply
+    params: object = None
 
 
 @dataclass
@@ -129,10 +130,12 @@ def trial(job) -> tuple[bool, list[tuple[tuple, bool, bool]]]:
     settled as drawn, and ``(entry, anchored, reached)`` per trial."""
     from .motion import Context, Tuning
     from .rope import Rope
+    from .rope import RopeParameters, SimulationFault
     from .run import initial_rope
     from .search import anchors
     from .step import do_step
     state, fixed, tries, seed, params = job
+    params = params if params is not None else RopeParameters()
     try:
         rope, shape = initial_rope([state], fixed, HANDS, params, seed)
     except SimulationFault:
