@@ -27,9 +27,10 @@ MAX_SECONDS = 7 * 24 * 3600.0
 #: the most crossings of a state whose layers are inferred by planarity: every one of
 #: the 2^(n-1) assignments is tested (about 1 s at 10 crossings)
 INFER_CROSSINGS = 10
-#: the most crossings of a closure whose Jones polynomial is computed: a state sum
-#: over 2^n states (about 1 s at 14 crossings)
-IDENTIFY_CROSSINGS = 14
+#: the most crossings of a closure whose Jones polynomial is computed: the Kauffman
+#: bracket summed crossing by crossing, whose cost grows with the arcs left open
+#: (random closures of 40 crossings: 0.1 to 0.4 s)
+IDENTIFY_CROSSINGS = 40
 #: the most crossings of a state whose ground rules ``knotasp ground`` prints
 GROUND_CROSSINGS = 16
 #: the most digits of a number in a code or notation (Python's own limit is 4300)

@@ -244,3 +244,81 @@ def test_no_ranked_plan_passes_a_goal_before_its_end():
     for p in result.plans:
         assert p.states[-1].key() in goals
         assert not any(s.key() in goals for s in p.states[:-1]), p.operations
+
+
+def _bracket_by_definition(pd) -> dict:
+    """The Kauffman bracket as its definition reads: the sum over all 2^n states of
+    A^(#A - #B) d^(loops - 1), loops counted by joining each state's smoothings."""
+    from itertools import product
+
+    from knotasp.model.invariants import multiply
+    total: dict = {}
+    for state in product((0, 1), repeat=len(pd)):
+        parent: dict = {}
+
+        def find(a):
+            while parent.setdefault(a, a) != a:
+                a = parent[a]
+            return a
+        for (i, j, k, l), s in zip(pd, state):
+            for a, b in (((i, j), (k, l)) if s == 0 else ((i, l), (j, k))):
+                parent[find(a)] = find(b)
+        loops = len({find(a) for x in pd for a in x})
+        term = {state.count(0) - state.count(1): 1}
+        for _ in range(loops - 1):
+            term = multiply(term, {2: -1, -2: -1})
+        for e, c in term.items():
+            total[e] = total.get(e, 0) + c
+    return {e: c for e, c in total.items() if c}
+
+
+def test_the_bracket_taken_crossing_by_crossing_is_the_state_sum():
+    """The Kauffman bracket summed one crossing at a time equals the sum over every
+    state, on the closures of 40 random states of 1 to 9 crossings and on two
+    one-crossing diagrams whose arcs return to their crossing."""
+    from knotasp.model.formats import closed, pd_tuples
+    from knotasp.model.invariants import bracket
+    from knotasp.rules.sampling import random_state
+    pds = [[(1, 1, 2, 2)], [(1, 2, 2, 1)]]
+    for seed in range(40):
+        s = closed(random_state(1 + seed % 9, 700 + seed).renumbered())
+        if s.n:
+            pds.append(pd_tuples(s))
+    for pd in pds:
+        assert bracket(pd) == _bracket_by_definition(pd), pd
+
+
+def _torus_2(n: int) -> str:
+    """The PD code of the torus knot T(2, n), the closed braid of n like crossings."""
+    spherogram = pytest.importorskip("spherogram")
+    pd = spherogram.Link(braid_closure=[1] * n).PD_code()
+    return " ".join("X[%s]" % ",".join(str(a + 1) for a in x) for x in pd)
+
+
+def test_a_closure_of_up_to_40_crossings_is_identified_and_one_of_41_is_too_large(cli):
+    """T(2, 39) is reduced and alternating, so no diagram of it has fewer than its 39
+    crossings: identify computes both polynomials, names nothing past the table's 13
+    crossings, and says so (and follows no connected sum of trefoils that the
+    polynomials do not divide); T(2, 41) is past the limit, a one-line error."""
+    r = cli("identify", "--code", "pd", _torus_2(39), "--format", "json")
+    assert r.code == 0, r.err
+    doc = r.json()
+    assert doc["knot"] is None and doc["candidates"] == [] and doc["beyond_table"]
+    r = cli("identify", "--code", "pd", _torus_2(41))
+    assert r.code == 2 and "at most 40 crossings" in r.err and "has 41" in r.err
+    assert r.err.strip().count("\n") == 0
+
+
+def test_sums_are_found_by_dividing_the_polynomials():
+    """The granny and the square knot, and a sum of three: the summands' polynomials
+    divide the knot's, and the quotient leaves the next summand."""
+    from knotasp.model.invariants import multiply
+    from knotasp.model.knot_names import divide
+    trefoil = {1: 1, 3: 1, 4: -1}
+    figure_eight = {-2: 1, -1: -1, 0: 1, 1: -1, 2: 1}
+    three = multiply(multiply(trefoil, trefoil), figure_eight)
+    assert divide(three, figure_eight) == multiply(trefoil, trefoil)
+    assert divide(divide(three, trefoil), trefoil) == figure_eight
+    assert divide(trefoil, figure_eight) is None
+    assert divide({0: 2}, {0: 3}) is None          # not over the integers
+    assert divide({5: 1}, {2: 1}) == {3: 1}

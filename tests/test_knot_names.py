@@ -188,18 +188,19 @@ def test_the_shipped_tables_are_knotinfo_s_polynomials():
     from database_knotinfo import link_list
 
     from knotasp.model.invariants import alexander_normal, evaluate, evaluate_text, parse_laurent
-    from knotasp.model.knot_names import knotinfo_knots, table
+    from knotasp.model.knot_names import knotinfo_knots, polynomial, table
     theirs = {k["name"]: k for k in link_list()}
     shipped = [*table()["knots"], *knotinfo_knots()]
     assert len(shipped) > 12900 and {k["crossings"] for k in shipped} == set(range(14)) - {1, 2}
     rng = random.Random(13)
     for k in shipped:
         ki = theirs[k["name"]]
-        assert k["jones"] == parse_laurent(ki["jones_polynomial"]), k["name"]
-        assert k["alexander"] == alexander_normal(parse_laurent(ki["alexander_polynomial"]))
+        jones, alexander = polynomial(k, "jones"), polynomial(k, "alexander")
+        assert jones == parse_laurent(ki["jones_polynomial"]), k["name"]
+        assert alexander == alexander_normal(parse_laurent(ki["alexander_polynomial"]))
         if rng.random() < 0.05 or k["name"] in ("13n_2041", "13a_4305"):
             for t in (Fraction(2), Fraction(-1, 3)):
-                assert evaluate(k["jones"], t) == evaluate_text(ki["jones_polynomial"], t)
+                assert evaluate(jones, t) == evaluate_text(ki["jones_polynomial"], t)
 
 
 def test_the_knots_of_11_to_13_crossings_are_shipped():

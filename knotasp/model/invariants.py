@@ -7,8 +7,10 @@ and k with l, the B-smoothing i with l and j with k; with d = -A^2 - A^-2,
     <K> = sum over states of A^(#A - #B) d^(loops - 1),
     V(t) = (-A^3)^(-writhe) <K>  at  A = t^(-1/4).
 
-2^n states: fine up to about 16 crossings.  A polynomial is a dict from exponent to
-coefficient (exponents of t are integers for knots).
+The sum is taken one crossing at a time, the smoothings' paths joined as it goes
+(:func:`bracket`), so it grows with the arcs left open, not with the 2^n states.  A
+polynomial is a dict from exponent to coefficient (exponents of t are integers for
+knots).
 
 The Alexander polynomial from the Alexander matrix of the closure's diagram (Fox
 calculus on its Wirtinger presentation): the arcs run from one under-passage to the
@@ -24,8 +26,6 @@ from __future__ import annotations
 
 import re
 from fractions import Fraction
-
-from itertools import product
 
 from .formats import closed, pd_tuples
 from .planarity import KNOT_SIGN
@@ -43,34 +43,62 @@ def multiply(p: Poly, q: Poly) -> Poly:
     return {e: c for e, c in out.items() if c}
 
 
-def _loops(pd, state) -> int:
-    parent: dict = {}
-
-    def find(a):
-        while parent.setdefault(a, a) != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-
-    for (i, j, k, l), s in zip(pd, state):
-        pairs = ((i, j), (k, l)) if s == 0 else ((i, l), (j, k))
-        for a, b in pairs:
-            parent[find(a)] = find(b)
-    return len({find(a) for t in pd for a in t})
+def _join(open_: dict, a, b) -> int:
+    """Join the ends ``a`` and ``b`` of one smoothing in ``open_`` (each label that has
+    been met once, mapped to the label at the other end of its path); the number of
+    loops it closes (0 or 1)."""
+    if a == b:                      # an arc from the crossing back to itself
+        return 1
+    pa, pb = open_.pop(a, None), open_.pop(b, None)
+    if pa is None and pb is None:   # both met for the first time: a new path
+        open_[a], open_[b] = b, a
+    elif pb is None:                # the path from pa goes on to b
+        open_[pa], open_[b] = b, pa
+    elif pa is None:
+        open_[pb], open_[a] = a, pb
+    elif pa == b:                   # the path from b came back to a: a loop
+        return 1
+    else:                           # two paths become one, from pa to pb
+        open_[pa], open_[pb] = pb, pa
+    return 0
 
 
 def bracket(pd) -> Poly:
-    """The Kauffman bracket <K> as a polynomial in A."""
+    """The Kauffman bracket <K> as a polynomial in A.
+
+    The state sum taken one crossing at a time, in an order that keeps few arcs
+    open (the next crossing is the one with the most arcs already met): each partial
+    state is the pairing of the open arcs' ends by the paths of the smoothings so
+    far, with the loops closed, and states of the same pairing and loops are added up.
+    The same sum as over all 2^n states, in far fewer terms."""
+    left = list(range(len(pd)))
+    states: dict = {((), 0): {0: 1}}   # (pairing, loops) -> polynomial in A
+    met: set = set()
+    while left:
+        c = max(left, key=lambda x: (sum(a in met for a in pd[x]), -x))
+        left.remove(c)
+        i, j, k, l = pd[c]
+        met.update(pd[c])
+        out: dict = {}
+        for (pairs, loops), poly in states.items():
+            for smoothing, power in ((((i, j), (k, l)), 1), (((i, l), (j, k)), -1)):
+                open_ = {}
+                for x, y in pairs:
+                    open_[x], open_[y] = y, x
+                closed_ = loops + sum(_join(open_, a, b) for a, b in smoothing)
+                key = (tuple(sorted((x, y) for x, y in open_.items() if x < y)), closed_)
+                acc = out.setdefault(key, {})
+                for e, v in poly.items():
+                    acc[e + power] = acc.get(e + power, 0) + v
+        states = {key: {e: v for e, v in p.items() if v} for key, p in out.items()}
     d = {2: -1, -2: -1}
-    powers = {0: {0: 1}}
     total: Poly = {}
-    for state in product((0, 1), repeat=len(pd)):
-        loops = _loops(pd, state)
-        while loops - 1 not in powers:
-            powers[len(powers)] = multiply(powers[len(powers) - 1], d)
-        a = state.count(0) - state.count(1)
-        for e, c in powers[loops - 1].items():
-            total[e + a] = total.get(e + a, 0) + c
+    for (pairs, loops), poly in states.items():
+        term = poly
+        for _ in range(loops - 1):
+            term = multiply(term, d)
+        for e, v in term.items():
+            total[e] = total.get(e, 0) + v
     return {e: c for e, c in total.items() if c}
 
 

@@ -35,26 +35,41 @@ from .invariants import (
     alexander,
     jones,
     mirror,
-    multiply,
     to_text,
 )
 from .state import State
 
-#: the most crossings of a closure whose Jones polynomial is computed (2^n states)
+#: the most crossings of a closure whose Jones polynomial is computed
 MAX_CROSSINGS = limits.IDENTIFY_CROSSINGS
+
+
+def polynomial(entry: dict, which: str) -> dict:
+    """A table knot's ``"jones"`` or ``"alexander"`` polynomial, ``{exponent:
+    coefficient}``, read from the table's text (:func:`compact`), which a comparison
+    can use as it is."""
+    return dict(_read_compact(entry[which]))   # a copy: the read one is shared
+
+
+def compact(poly: dict) -> str:
+    """A polynomial as the shipped tables write it: ``"LOW:c,...,c"``, its lowest
+    exponent and every coefficient from there to the highest."""
+    low, high = min(poly), max(poly)
+    return f"{low}:" + ",".join(str(poly.get(e, 0)) for e in range(low, high + 1))
+
+
+@lru_cache(maxsize=4096)
+def _read_compact(text: str) -> dict:
+    low, coefficients = text.split(":")
+    return {int(low) + i: int(c) for i, c in enumerate(coefficients.split(",")) if c != "0"}
 
 
 def _shipped(name: str) -> dict:
     """A shipped table (knotasp/model/data/NAME, gzip-compressed where it ends in
-    ``.gz``), its polynomials' exponents read back as numbers."""
+    ``.gz``); its polynomials as the table writes them (:func:`polynomial` reads one)."""
     import gzip
     from importlib import resources
     raw = resources.files("knotasp.model.data").joinpath(name).read_bytes()
-    data = json.loads(gzip.decompress(raw) if name.endswith(".gz") else raw)
-    for k in data["knots"]:
-        k["jones"] = {int(e): c for e, c in k["jones"].items()}
-        k["alexander"] = {int(e): c for e, c in k["alexander"].items()}
-    return data
+    return json.loads(gzip.decompress(raw) if name.endswith(".gz") else raw)
 
 
 @lru_cache(maxsize=1)
@@ -179,7 +194,8 @@ def _summands(bound: int) -> list:
 
 
 def _poly(entry, mirrored: bool) -> dict:
-    return mirror(entry["jones"]) if mirrored else entry["jones"]
+    v = polynomial(entry, "jones")
+    return mirror(v) if mirrored else v
 
 
 def _determinant(alex: dict) -> int:
@@ -196,33 +212,64 @@ def _candidates(v: dict, delta: dict, bound: int) -> list[str]:
     if v == {0: 1} and delta == {0: 1}:
         out.append("unknot")
     primes = _summands(bound)
+    # compared by the tables' text, so that only the knots that may be it are read
+    want = {False: compact(v), True: compact(mirror(v))}
+    alex = compact(delta)
     for k, m in primes:
-        if k["alexander"] == delta and _poly(k, m) == v:
+        if k["alexander"] == alex and k["jones"] == want[m]:
             name = _name(k, m)
             if name not in out:
                 out.append(name)
     det = _determinant(delta)
     # summands: their determinants divide the knot's, and each leaves room for another
-    parts = [(k, m) for k, m in primes if det % max(1, _determinant(k["alexander"])) == 0
-             and k["crossings"] <= bound - 3]
+    parts = [(k, m) for k, m in primes if k["crossings"] <= bound - 3
+             and det % max(1, _determinant(polynomial(k, "alexander"))) == 0]
 
-    def grow(start: int, crossings: int, v_so_far, a_so_far, names: list) -> None:
+    def grow(start: int, crossings: int, v_rest, a_rest, names: list) -> None:
+        # both polynomials multiply under connected sum: a summand's must divide what
+        # is left of the knot's, so only sums that may be it are followed
         for i in range(start, len(parts)):
             k, m = parts[i]
             n = crossings + k["crossings"]
             if n > bound:
                 continue
-            vv, aa = multiply(v_so_far, _poly(k, m)), multiply(a_so_far, k["alexander"])
+            aa = divide(a_rest, polynomial(k, "alexander"))
+            vv = divide(v_rest, _poly(k, m)) if aa is not None else None
+            if vv is None:
+                continue
             here = [*names, _name(k, m)]
-            if len(here) >= 2 and vv == v and aa == delta:
+            if len(here) >= 2 and vv == {0: 1} and aa == {0: 1}:
                 name = " # ".join(sorted(here))
                 if name not in out:
                     out.append(name)
             if n + 3 <= bound:  # room for one more summand
                 grow(i, n, vv, aa, here)
 
-    grow(0, 0, {0: 1}, {0: 1}, [])
+    grow(0, 0, v, delta, [])
     return out
+
+
+def divide(p: dict, d: dict) -> dict | None:
+    """``p / d`` when ``d`` divides ``p`` in the Laurent polynomials with integer
+    coefficients, else None."""
+    from fractions import Fraction
+    if not d:
+        return None
+    lo_p, lo_d = min(p), min(d)
+    num = [Fraction(p.get(e, 0)) for e in range(lo_p, max(p) + 1)]
+    den = [d.get(e, 0) for e in range(lo_d, max(d) + 1)]
+    if len(den) > len(num):
+        return None
+    quotient = [Fraction(0)] * (len(num) - len(den) + 1)
+    for i in range(len(quotient) - 1, -1, -1):   # from the highest power down
+        c = num[i + len(den) - 1] / den[-1]
+        quotient[i] = c
+        if c:
+            for j, x in enumerate(den):
+                num[i + j] -= c * x
+    if any(num) or any(c.denominator != 1 for c in quotient):
+        return None
+    return {lo_p - lo_d + i: int(c) for i, c in enumerate(quotient) if c}
 
 
 #: the words of a chirality after a knot's name: KnotInfo's diagram, its mirror

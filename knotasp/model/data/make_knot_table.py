@@ -9,8 +9,9 @@ prime knot of at most MAX_CROSSINGS crossings (knots.json), and of MAX_CROSSINGS
 MORE_CROSSINGS crossings (knots-11-13.json.gz, compressed: 0.6 MB that load in a tenth
 of a second, where KnotInfo's own tables take seconds): its name, its crossing number, whether
 it is amphicheiral (the same as its mirror image), its PD code, the Jones
-polynomial of KnotInfo's diagram, as {exponent of t: coefficient}, and its Alexander
-polynomial, made symmetric with Delta(1) = 1 (knotasp.model.invariants.alexander_normal).
+polynomial of KnotInfo's diagram and its Alexander polynomial, made symmetric with
+Delta(1) = 1 (knotasp.model.invariants.alexander_normal), each as the text
+"LOWEST EXPONENT:COEFFICIENTS" (:func:`compact`: read only for the knots it may be).
 Every polynomial read is checked against KnotInfo's text, evaluated independently at a
 few points (:func:`checked`): a table is not written if one differs.
 """
@@ -49,9 +50,16 @@ def entry(k: dict) -> dict:
     return {"name": k["name"], "crossings": int(k["crossing_number"]),
             "amphicheiral": "amphicheiral" in symmetry,
             "pd": k["pd_notation"],
-            "jones": {str(e): c for e, c in sorted(checked(k["name"],
-                                                           k["jones_polynomial"]).items())},
-            "alexander": {str(e): c for e, c in sorted(alexander.items())}}
+            "jones": compact(checked(k["name"], k["jones_polynomial"])),
+            "alexander": compact(alexander)}
+
+
+def compact(poly: dict) -> str:
+    """A polynomial as the tables write it: ``"LOW:c,c,...,c"``, its lowest exponent
+    and every coefficient from there to the highest (knotasp.model.knot_names reads
+    it, and compares two by their text without reading either)."""
+    low, high = min(poly), max(poly)
+    return f"{low}:" + ",".join(str(poly.get(e, 0)) for e in range(low, high + 1))
 
 
 def main() -> None:
