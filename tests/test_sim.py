@@ -481,3 +481,20 @@ def test_a_hand_lifting_the_strand_lets_the_tail_pass_under_it():
     assert not got[False].ok and got[True].ok, (got[False].reason, got[True].reason)
     lifted = [h for h in got[True].hands if h.anchor and h.segment == "L_{1a,1b}"]
     assert lifted and max(x[2] for _, x, _ in lifted[0].poses) > 0.05
+
+
+def test_an_unstable_simulation_is_a_fault_not_a_reset_rope():
+    """A hand yanked a few metres in one long time step makes MuJoCo's accelerations
+    not finite; MuJoCo then resets the rope to its model's state and goes on, its
+    positions finite again.  The rope reports it as a simulation fault instead."""
+    import numpy as np
+
+    from knotasp.sim.rope import SimulationFault
+    points = np.array([[x, 0.0, 0.0] for x in np.linspace(0.0, 0.4, 21)])
+    rope = Rope(points, hands=1, params=replace(RopeParameters(), timestep=0.05))
+    rope.grasp(0, 5)
+    rope.set_hand(0, np.array([5.0, 5.0, 5.0]), rope.data.xquat[rope.bodies[5]].copy())
+    with pytest.raises(SimulationFault, match="became unstable"):
+        for _ in range(200):
+            rope.step()
+    assert np.isfinite(rope.data.qpos).all()   # what a check of finite values alone sees

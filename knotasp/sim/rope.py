@@ -171,6 +171,10 @@ class Rope:
         import mujoco
         self.mujoco = mujoco
         self.params = params
+        #: MuJoCo's warnings of an unstable simulation, and how many were seen
+        self._unstable = (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                          mujoco.mjtWarning.mjWARN_BADQACC)
+        self._bad_seen = 0
         self.fixed = tuple(fixed)
         self.vertices = laid_out(points, params) if vertices is None else vertices
         self.spec = mujoco.MjSpec.from_string(mjcf(self.vertices, self.fixed, hands, params))
@@ -228,6 +232,15 @@ class Rope:
         for _ in range(n):
             self.mujoco.mj_step(m, d)
         self.tension = max(self.tension, self.hand_force())
+        # MuJoCo meets positions, velocities or accelerations that are not finite by
+        # printing a warning and resetting the state to the model's own: the rope
+        # would go on from there as if nothing had happened
+        bad = sum(d.warning[int(w)].number for w in self._unstable)
+        if bad > self._bad_seen:
+            self._bad_seen = bad
+            raise SimulationFault("simulation fault: the simulation became unstable "
+                                  "(MuJoCo found values that are not finite, at time "
+                                  f"{d.time:.2f} s, and reset the rope)")
 
     def settle(self, seconds: float = 1.0, speed: float = 2e-3, where: str = "settling"
                ) -> None:
