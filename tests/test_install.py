@@ -29,6 +29,20 @@ def test_the_readme_installs_editable():
     assert cmd.startswith("pip install -e ") or cmd.startswith("pip install --editable ")
 
 
+def _venv(tmp_path: Path, packages: str) -> tuple[Path, dict]:
+    """A new virtual environment under ``tmp_path`` that also sees the folder
+    ``packages`` (a path file): its python, and the environment to run it in."""
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    py = venv / "bin" / "python"
+    site = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()"
+                           "['purelib'])"], check=True, capture_output=True,
+                          text=True).stdout.strip()
+    Path(site, "outer.pth").write_text(packages + "\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    return py, env
+
+
 @pytest.mark.slow
 def test_a_fresh_install_sees_an_edit_to_the_realizability_table(tmp_path):
     """A copy of the checkout, installed as the README says (editable, in a new
@@ -38,15 +52,8 @@ def test_a_fresh_install_sees_an_edit_to_the_realizability_table(tmp_path):
     copy = tmp_path / "knotasp"
     shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(
         ".git", "*.egg-info", "__pycache__", "build", ".hypothesis"))
-    venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
-    py = venv / "bin" / "python"
-    site = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()"
-                           "['purelib'])"], check=True, capture_output=True,
-                          text=True).stdout.strip()
     # the dependencies (clingo, networkx, pyyaml) from this environment, after its own
-    Path(site, "outer.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    py, env = _venv(tmp_path, sysconfig.get_paths()["purelib"])
     install = _readme_install_command().split()[1:]  # ["install", "-e", "'.[test]'"]
     args = [a.strip("'\"").replace(".[test]", ".") for a in install]
     subprocess.run([str(py), "-m", "pip", "install", "--quiet", "--no-deps", *args],
@@ -94,14 +101,7 @@ def test_the_core_install_runs_without_the_extras(tmp_path):
         (deps / path.name).symlink_to(path)
         for meta in path.parent.glob(f"{name}-*.dist-info"):
             (deps / meta.name).symlink_to(meta)
-    venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
-    py = venv / "bin" / "python"
-    site = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()"
-                           "['purelib'])"], check=True, capture_output=True,
-                          text=True).stdout.strip()
-    Path(site, "core.pth").write_text(str(deps) + "\n")
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    py, env = _venv(tmp_path, str(deps))
     copy = tmp_path / "knotasp"   # a copy: a build leaves files in the tree it builds
     shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(
         ".git", "*.egg-info", "__pycache__", "build", ".hypothesis"))
