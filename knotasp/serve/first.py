@@ -55,7 +55,7 @@ async def warm_up(ask: Ask, starts: list[list[str]],
     them (``state_given(notation)``), one question at a time through ``ask(argv,
     suffix)``; the number of questions asked.  A question that fails is passed over
     (its answer is not kept, and the student who asks it gets its error then)."""
-    asked, seen, reached = 0, set(), []
+    asked, reached = 0, {}   # the states one operation away, each once, in order
     for given in starts:
         for argv, suffix in opening(given):
             answer = await ask(argv, suffix)
@@ -65,9 +65,8 @@ async def warm_up(ask: Ask, starts: list[list[str]],
                     doc = json.loads(answer.out)
                 except (ValueError, AttributeError):
                     continue
-                reached += [s["notation"] for s in doc.get("states", [])
-                            if s.get("id") != 1 and s.get("notation") not in seen]
-                seen.update(reached)
+                reached.update((s["notation"], None) for s in doc.get("states", [])
+                               if s.get("id") != 1)
     for notation in reached:
         for argv, suffix in opening(state_given(notation)):
             await ask(argv, suffix)

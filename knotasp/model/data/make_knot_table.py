@@ -11,7 +11,8 @@ of a second, where KnotInfo's own tables take seconds): its name, its crossing n
 it is amphicheiral (the same as its mirror image), its PD code, the Jones
 polynomial of KnotInfo's diagram and its Alexander polynomial, made symmetric with
 Delta(1) = 1 (knotasp.model.invariants.alexander_normal), each as the text
-"LOWEST EXPONENT:COEFFICIENTS" (:func:`compact`: read only for the knots it may be).
+"LOWEST EXPONENT:COEFFICIENTS" (knotasp.model.knot_names.compact: read only for the knots
+it may be).
 Every polynomial read is checked against KnotInfo's text, evaluated independently at a
 few points (:func:`checked`): a table is not written if one differs.
 """
@@ -26,6 +27,7 @@ from pathlib import Path
 import database_knotinfo
 
 from knotasp.model.invariants import alexander_normal, evaluate, evaluate_text, parse_laurent
+from knotasp.model.knot_names import compact
 
 MAX_CROSSINGS = 10
 MORE_CROSSINGS = 13
@@ -52,14 +54,6 @@ def entry(k: dict) -> dict:
             "pd": k["pd_notation"],
             "jones": compact(checked(k["name"], k["jones_polynomial"])),
             "alexander": compact(alexander)}
-
-
-def compact(poly: dict) -> str:
-    """A polynomial as the tables write it: ``"LOW:c,c,...,c"``, its lowest exponent
-    and every coefficient from there to the highest (knotasp.model.knot_names reads
-    it, and compares two by their text without reading either)."""
-    low, high = min(poly), max(poly)
-    return f"{low}:" + ",".join(str(poly.get(e, 0)) for e in range(low, high + 1))
 
 
 def main() -> None:
