@@ -3,13 +3,15 @@
     python bench/tie_bench.py                  # 30 knots of 9 and 10 crossings (seed 1)
     python bench/tie_bench.py --seed 2 --count 10
     python bench/tie_bench.py --all            # every knot of the table (hours)
+    python bench/tie_bench.py --all --crossings 3 4 5 6 7 8   # those of up to 8
 
 Each row is ``knotasp solve straight --goal-knot K -q --format json`` in a child
 process (every kind of operation, the default limits): N_t proven, the grasps ranked.
 Knots are tied one after the other unless --jobs says otherwise (the executor of
 knotasp.rules.executor).  The sample is drawn with ``random.Random(seed)`` from the
 table's knots of 9 and 10 crossings, each in a chirality drawn the same way (an
-amphichiral knot has one).  A row is stopped at --limit seconds (60); its wall-clock seconds and the child's peak
+amphichiral knot has one); --all ties every knot of the table (of --crossings, if
+given) in both chiralities where it is chiral.  A row is stopped at --limit seconds (60); its wall-clock seconds and the child's peak
 memory (its own maximum resident set size, which it prints last) are printed with
 the plan's N_t, N_c and whether the ranking was proven.
 """
@@ -27,12 +29,23 @@ from knotasp.model.knot_names import table
 from knotasp.rules.executor import executor
 
 
-def sample(seed: int, count: int, everything: bool) -> list[str]:
+def sample(seed: int, count: int, everything: bool, crossings=None) -> list[str]:
     """The knots to tie, as --goal-knot names."""
     rng = random.Random(seed)
     knots = [k for k in table()["knots"] if k["name"] != "0_1"]
-    if not everything:
-        knots = rng.sample([k for k in knots if k["crossings"] in (9, 10)], count)
+    if everything:
+        out = []
+        for k in knots:
+            if crossings and k["crossings"] not in crossings:
+                continue
+            if k["amphicheiral"]:
+                out.append(k["name"])
+            elif k["name"] == "3_1":
+                out += ["3_1 right", "3_1 left"]
+            else:
+                out += [k["name"], k["name"] + " mirror"]
+        return out
+    knots = rng.sample([k for k in knots if k["crossings"] in (9, 10)], count)
     out = []
     for k in knots:
         word = "" if k["amphicheiral"] or not rng.random() < 0.5 else " mirror"
@@ -81,13 +94,16 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--count", type=int, default=30)
-    ap.add_argument("--all", action="store_true", help="every knot of the table")
+    ap.add_argument("--all", action="store_true",
+                    help="every knot of the table, in both chiralities where chiral")
+    ap.add_argument("--crossings", type=int, nargs="*",
+                    help="with --all: only the knots of these crossing numbers")
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--jobs", type=int, default=1,
                     help="knots tied at once (0: one per core; the times are then those "
                          "of a loaded machine)")
     a = ap.parse_args()
-    knots = sample(a.seed, a.count, a.all)
+    knots = sample(a.seed, a.count, a.all, a.crossings)
     print("| knot | N_t | N_c | ranking | s | peak MiB |")
     print("|---|---|---|---|---|---|")
     done = 0

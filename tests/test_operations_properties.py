@@ -147,7 +147,7 @@ def test_model_read_from_text_is_the_model_read_through_symbols(batch, fixed):
                 for per in result]
 
     by_text = successors(batch, ALL, fixed, regions=True)
-    with mock.patch.object(successors_module, "_read_text", lambda *a: False):
+    with mock.patch.object(successors_module, "_record", lambda *a: False):
         by_symbol = successors(batch, ALL, fixed, regions=True)
     assert fields(by_text) == fields(by_symbol)
 

@@ -403,13 +403,21 @@ def test_the_replay_check_rejects_a_step_that_does_not_replay():
 
 def test_check_plan_and_the_cli_import_nothing_private():
     """Every stage is used through its public functions: no module imports a name
-    beginning with an underscore from another."""
+    beginning with an underscore from another.  Of other packages' private names,
+    only knotasp.rules.reading takes clingo's C library (as clingo's wrapper calls
+    it), with the wrapper as its fallback (tests/test_reading.py)."""
     import ast
     from pathlib import Path
     import knotasp
+    outside = set()
     for path in Path(knotasp.__file__).parent.rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.ImportFrom) and node.module != "__future__":
                 private = [a.name for a in node.names
                            if a.name.startswith("_") and not a.name.startswith("__")]
+                if node.level == 0 and not (node.module or "").startswith("knotasp"):
+                    if private:
+                        outside.add((path.name, node.module, tuple(private)))
+                    continue
                 assert not private, f"{path.name} imports {private} from {node.module}"
+    assert outside == {("reading.py", "clingo._internal", ("_ffi", "_lib"))}, outside

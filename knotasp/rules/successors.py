@@ -24,6 +24,7 @@ from ..errors import KnotaspInputError
 from ..model.state import State, passage, walk_key
 from .control import control, ground
 from .encoding import Encoding, fixed_facts, state_facts
+from .reading import model_text
 
 class _Unnamed:
     """The type of :data:`UNNAMED`: one object, which pickles as itself (a move may
@@ -159,19 +160,23 @@ def _apply(passages: tuple, e: _Edit, top: int) -> tuple[list, dict]:
     if e.ins:
         for x in sorted({x for _, _, x, _ in e.ins}):  # new crossings, as text: new(1)
             ids[x] = top + len(ids) + 1
-        # by_seg[k]: the passages inserted into segment k (after position k), by rank
-        by_seg: dict[int, list] = {}
+        # the inserted passages in walk order: by segment (after position k), then rank
+        inserted = []
         for k, r, x, layer in e.ins:
             if x not in e.signs:  # only an extension's rule can leave one out
                 raise KnotaspInputError(
                     f"an operation inserts the new crossing {x} and gives it no type: "
                     f"show new_sign(t,O,{x},G) with its ins/6 (docs/extending.md)",
                     kind="bad-extension", token="new_sign")
-            by_seg.setdefault(k, []).append((r, (ids[x], e.signs[x], layer)))
-        walk = [p for _, p in sorted(by_seg.get(0, []), key=lambda a: a[0])]
-        for i, p in enumerate(ps, start=1):
+            inserted.append((k, r, (ids[x], e.signs[x], layer)))
+        inserted.sort(key=lambda a: (a[0], a[1]))
+        walk, done = [], 0
+        for k, _, p in inserted:
+            if k > done:
+                walk.extend(ps[done:k])
+                done = k
             walk.append(p)
-            walk.extend(q for _, q in sorted(by_seg.get(i, []), key=lambda a: a[0]))
+        walk.extend(ps[done:])
         ps = walk
     return ps, ids
 
@@ -282,12 +287,15 @@ _ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\((?:[^()"]|"[^"(),\\]*")*\))?),(.*)\)$
 _LABEL = re.compile(r'\w+(?:\((?:[^()"]|new\(\d+\)|"[^"(),\\]*")*\))?$')
 
 
-def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
+def _read_text(text: str, edits: list[dict]) -> bool:
     """Record the atom written ``text``; False if it needs the Symbol API."""
     m = _ATOM.match(text)
-    if m is None:
-        return False
-    name, t, key, rest = m.groups()
+    return m is not None and _record(*m.groups(), edits)
+
+
+def _record(name: str, t: str, key: str, rest: str, edits: list[dict]) -> bool:
+    """Record an atom read from its text as ``name(t,key,rest)``; False if it needs
+    the Symbol API."""
     try:
         if name == "op":
             ty, kind = rest.split(",")
@@ -296,8 +304,9 @@ def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
             e = _edit(edits, int(t), key)
             e.type, e.kind, e.term = ty[1:-1], kind, key
         elif name == "label":
-            e = _edit(edits, int(t), key)
-            e.label = rest if _LABEL.match(rest) else sym.arguments[2]
+            if not _LABEL.match(rest):
+                return False
+            _edit(edits, int(t), key).label = rest
         elif name == "del":
             _edit(edits, int(t), key).dels.add(int(rest))
         elif name == "swap":
@@ -316,6 +325,26 @@ def _read_text(text: str, edits: list[dict], sym: clingo.Symbol) -> bool:
     except ValueError:
         return False
     return True
+
+
+#: :data:`_ATOM` over many lines, one atom a line
+_ATOMS = re.compile(r'^(\w+)\((\d+),(\w+(?:\((?:[^()"\n]|"[^"(),\\\n]*")*\))?),([^\n]*)\)$',
+                    re.M)
+
+
+def _read_model(shown, edits: list[dict]) -> None:
+    """Record every shown atom: all from one text where each is read from its text
+    (the built-in operations' atoms), else one by one, as text or through the Symbol
+    API."""
+    found = _ATOMS.findall(model_text(shown)) if shown else []
+    if len(found) != len(shown):  # some atom has another form: one by one
+        for sym in shown:
+            if not _read_text(str(sym), edits):
+                _read_symbol(sym, edits)
+        return
+    for i, groups in enumerate(found):
+        if not _record(*groups, edits):
+            _read_symbol(shown[i], edits)
 
 
 def _read_symbol(sym: clingo.Symbol, edits: list[dict]) -> None:
@@ -384,12 +413,14 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
                                     or None)
         shown = model.symbols(shown=True)
         checked = _Checker(encoding, states) if encoding.extra else None
-        for sym in shown:
+        if checked is None:
+            _read_model(shown, edits)
+        for sym in shown if checked is not None else ():
             text = str(sym)
-            if checked is not None and checked.wants(text):
+            if checked.wants(text):
                 checked.atom(sym)
                 _read_symbol(sym, edits)
-            elif not _read_text(text, edits, sym):
+            elif not _read_text(text, edits):
                 _read_symbol(sym, edits)
     result = []
     for t, (s, per) in enumerate(zip(states, edits)):

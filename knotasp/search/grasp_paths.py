@@ -40,6 +40,7 @@ from ..manipulation.plans import GraspModel
 from ..rules.control import control, ground
 from ..rules.encoding import Encoding
 from ..rules.encoding import fixed_facts, state_facts
+from ..rules.reading import atom_texts
 from .over_network import Network, network_program
 from .over_network import rank as rank_by_minimize
 from .problem import grasped_segments
@@ -269,13 +270,13 @@ def _read_chunk(net: Network, chunk: list, encoding: Encoding, fixed, max_crossi
         parts += [("edit", [n(e)]), ("grasps", [n(e)]), ("edge_options", [n(e)]),
                   ("options", [clingo.Function("x", [n(e)])])]
     ground(ctl, parts)
-    atoms = ctl.symbolic_atoms
     for name, arity in READ:
-        for a in atoms.by_signature(name, arity):
-            if not a.is_fact:
-                return f"{name}/{arity} is not a fact: {a.symbol}"
-            # read as text: one call into clingo per atom, not one per argument
-            text = str(a.symbol)[len(name) + 1:-1]
+        # read as text (knotasp.rules.reading), not argument by argument
+        texts, loose = atom_texts(ctl, name, arity)
+        if loose is not None:
+            return f"{name}/{arity} is not a fact: {loose}"
+        for text in texts:
+            text = text[len(name) + 1:-1]
             if name == "edge_piece":
                 e, k_, j = text.split(",")
                 w.pieces[int(e)].setdefault(int(k_), []).append(int(j))
@@ -296,9 +297,9 @@ def _read_chunk(net: Network, chunk: list, encoding: Encoding, fixed, max_crossi
                     args = term[term.index("(") + 1:-1].split(",")
                     moved = frozenset(int(x) for x in args[0::3])
                     options[e].append((term, int(value), moved))
-    for a in atoms.by_signature("may_hold", 2):
-        if a.symbol.arguments[0].number in targets:
-            may_hold.append(f"{a.symbol}.")
+    for text in atom_texts(ctl, "may_hold", 2)[0]:  # may_hold(S,K)
+        if int(text[9:text.index(",")]) in targets:
+            may_hold.append(f"{text}.")
     return None
 
 
