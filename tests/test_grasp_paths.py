@@ -14,6 +14,7 @@ import pytest
 from knotasp import parse, plan
 from knotasp.errors import NoPlanError
 from knotasp.rules.encoding import Encoding
+from knotasp.rules.executor import SERIAL
 from knotasp.rules.sampling import random_state
 from knotasp.search import grasp_paths, planner
 
@@ -29,8 +30,8 @@ def both(monkeypatch):
     rank = grasp_paths.rank
 
     def ranked_both(net, encoding, task, limits, *, plans, deadline=None, tick=None,
-                    ranking="auto"):
-        by_paths = rank(net, encoding, task, limits, plans=plans)
+                    ranking="auto", executor=SERIAL):
+        by_paths = rank(net, encoding, task, limits, plans=plans, executor=executor)
         by_minimize = rank(net, encoding, task, replace(limits, rank_time=None),
                            plans=plans, ranking="minimize")
         seen.append((by_paths, by_minimize))
@@ -188,6 +189,45 @@ def test_read_part_by_part_the_same(both, monkeypatch):
     a thousand at a time): the same rankings."""
     monkeypatch.setattr(grasp_paths, "CHUNK_EDGES", 5)
     assert sum(run_case(both, i) for i in range(12)) >= 8
+
+
+def test_the_weights_ground_by_two_processes_are_the_weights_ground_here(monkeypatch):
+    """read_weights with a pool of two processes (each large step cut into parts
+    ground at once, one a process) reads the weights read here one part after
+    another, transition by transition; and the plans ranked from them are the same."""
+    from knotasp.rules.executor import executor
+    captured = []
+    rank = grasp_paths.rank
+
+    def keep(net, *a, **k):
+        captured.append(net)
+        return rank(net, *a, **k)
+
+    monkeypatch.setattr(planner, "rank", keep)
+    plan(random_state(10, 2), parse("E_l-E_r"), encoding=Encoding(KINDS),
+         method="explicit", jobs=1)
+    net, enc = captured[0], Encoding(KINDS)
+    most = max(s.n for s, _ in net.nodes) + 2
+
+    def canonical(w):
+        return (w.unit, [sorted((k, sorted(js)) for k, js in p.items()) for p in w.pieces],
+                [sorted(r) for r in w.region], w.options, w.out)
+
+    here = grasp_paths.read_weights(net, enc, (), most)
+    monkeypatch.setattr(grasp_paths, "CHUNK_EDGES", 40)
+    monkeypatch.setattr(grasp_paths, "SPLIT_EDGES", 10)
+    monkeypatch.setattr(grasp_paths, "SEND_EDGES", 0)
+    waves = grasp_paths._waves(net, 2)
+    assert any(len(wave) >= 2 for wave in waves)  # some step is ground in parts at once
+    assert sorted(e for wave in waves for part in wave for e in part) == \
+        list(range(len(net.edges)))
+    with executor(jobs=2) as ex:
+        sent = grasp_paths.read_weights(net, enc, (), most, executor=ex)
+        assert ex.parallel
+        by_pool = grasp_paths.rank_by_paths(net, enc, (), most, plans=3, executor=ex)
+    assert canonical(sent) == canonical(here)
+    by_here = grasp_paths.rank_by_paths(net, enc, (), most, plans=3)
+    assert [c for *_, c in by_pool[0]] == [c for *_, c in by_here[0]]
 
 
 def test_past_the_command_limit_the_crossing_states_are_given_alone(cli):

@@ -140,6 +140,11 @@ class Executor:
     def parallel(self) -> bool:
         return self.jobs > 1
 
+    @property
+    def started(self) -> bool:
+        """Whether calls already run elsewhere (its processes are up)."""
+        return False
+
     def share(self, n: int, alone: int) -> int:
         """How many of ``n`` states one call takes: ``alone`` in this process, and
         where calls run at once, a share that makes at least two calls per job (so
@@ -168,6 +173,10 @@ class _Pooled(Executor):
     #: atoms ground in this process so far; calls go elsewhere past ``warm`` of them
     #: (a field of each kind)
     _here = 0
+
+    @property
+    def started(self) -> bool:
+        return self._here >= self.warm
 
     def map(self, calls: list[Call]):
         yield from (result for _, result in self.imap((c, None) for c in calls))
@@ -327,6 +336,10 @@ class _Kept(Executor):
 
     def each(self, fn, items):
         return self.inner.each(fn, items)
+
+    @property
+    def started(self) -> bool:
+        return self.inner.started
 
 
 #: the executor of a search given none: this process

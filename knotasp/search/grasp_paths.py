@@ -40,6 +40,7 @@ from ..manipulation.plans import GraspModel
 from ..rules.control import control, ground
 from ..rules.encoding import Encoding
 from ..rules.encoding import fixed_facts, state_facts
+from ..rules.executor import SERIAL, Executor
 from ..rules.reading import atom_texts
 from .over_network import Network, network_program
 from .over_network import rank as rank_by_minimize
@@ -211,31 +212,46 @@ LATE = "the dynamic program ran past the time limit (--time-limit)"
 #: weights are read part by part, so that its memory stays that of one part
 CHUNK_EDGES = 1000
 
+#: where the weights' parts may be ground by other processes (``executor``), a step
+#: of at least this many transitions is cut into parts ground at once
+SPLIT_EDGES = 200
+
+#: ... if the network has at least this many transitions, or the executor's
+#: processes are already at work (starting them costs about a second)
+SEND_EDGES = 3000
+
 
 def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
-                 grasped=(), deadline: float | None = None):
+                 grasped=(), deadline: float | None = None, executor: Executor = SERIAL):
     """The :class:`Weights` of ``net`` with the segments ``grasped`` of its initial
     state held, from ground programs of at most :data:`CHUNK_EDGES` transitions each
     (in the order of the steps, the segments a grasp may be held on carried from one
     to the next as ``may_hold/2`` facts); or a string saying why they cannot be read
-    (a weight that is not a fact).  Past ``deadline``, checked between parts, it
-    raises :class:`Late`."""
+    (a weight that is not a fact).  The transitions leaving the states of one step
+    need only what the steps before it carried, so where ``executor`` runs calls
+    elsewhere a large step's parts are ground at once, one a process
+    (:func:`_waves`).  Past ``deadline``, checked between parts, it raises
+    :class:`Late`."""
     E = len(net.edges)
     w = Weights([None] * E, [set() for _ in range(E)], [{} for _ in range(E)],
                 [False] * E)
     graded = [False] * E
     options: list = [[] for _ in range(E)]
     outranked: set = set()
-    order = sorted(range(E), key=lambda e: net.nodes[net.edges[e][0]][1])
-    may_hold = [f"grasped({k})." for k in grasped]
-    for start in range(0, E, CHUNK_EDGES):
+    #: the may_hold/2 facts of each state, as the parts ground so far derived them
+    may_hold: dict[int, set] = {}
+    start = [f"grasped({k})." for k in grasped]
+    send = executor.parallel and (E >= SEND_EDGES or executor.started)
+    run = executor.each if send else SERIAL.each
+    for wave in _waves(net, executor.jobs if send else 1):
         if deadline is not None and time.perf_counter() > deadline:
             raise Late
-        chunk = order[start:start + CHUNK_EDGES]
-        fault = _read_chunk(net, chunk, encoding, fixed, max_crossings, may_hold, w,
-                            graded, options, outranked)
-        if fault is not None:
-            return fault
+        jobs = [_part_job(net, part, encoding, fixed, max_crossings, start, may_hold)
+                for part in wave]
+        for part, texts in zip(wave, run(weigh_part, jobs), strict=True):
+            fault = _read_part(net, part, texts, may_hold, w, graded, options, outranked)
+            if fault is not None:
+                return fault
     for e, (u, m, _) in enumerate(net.edges):
         w.out[e] = (u, m.term) in outranked
         if graded[e]:
@@ -243,39 +259,106 @@ def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
     return w
 
 
-def _read_chunk(net: Network, chunk: list, encoding: Encoding, fixed, max_crossings,
-                may_hold: list, w: Weights, graded, options, outranked) -> str | None:
-    """Ground the transitions ``chunk`` (and the states they leave) and read their
-    weights into ``w``, ``graded``, ``options`` and ``outranked``; ``may_hold`` (facts)
-    gets the ``may_hold/2`` atoms derived for the states they reach."""
+def _waves(net: Network, jobs: int) -> list[list[list[int]]]:
+    """The transitions in the order of their steps, as waves of parts: the parts of
+    one wave are independent (each leaves states of one step, whose ``may_hold`` the
+    waves before it gave), so they may be ground at once.  With ``jobs`` > 1 a step
+    of at least :data:`SPLIT_EDGES` transitions is a wave of a multiple of ``jobs``
+    parts; the other steps join the steps beside them in parts of at most
+    :data:`CHUNK_EDGES`, each a wave of its own (a part that holds two steps derives
+    the later one's ``may_hold`` itself)."""
+    by_step: dict[int, list] = {}
+    for e, (u, _, _) in enumerate(net.edges):
+        by_step.setdefault(net.nodes[u][1], []).append(e)
+    waves: list = []
+    joined: list = []
+    for step in sorted(by_step):
+        es = by_step[step]
+        if jobs > 1 and len(es) >= SPLIT_EDGES:
+            if joined:
+                waves.append([joined])
+                joined = []
+            k = jobs * -(-len(es) // CHUNK_EDGES)
+            size = -(-len(es) // k)
+            waves.append([es[i:i + size] for i in range(0, len(es), size)])
+            continue
+        if joined and len(joined) + len(es) > CHUNK_EDGES:
+            waves.append([joined])
+            joined = []
+        joined = joined + es
+        while len(joined) > CHUNK_EDGES:
+            waves.append([joined[:CHUNK_EDGES]])
+            joined = joined[CHUNK_EDGES:]
+    if joined:
+        waves.append([joined])
+    return waves
+
+
+@dataclass(frozen=True)
+class PartJob:
+    """One part of a network's weights to ground (:func:`weigh_part`), small to send:
+    its facts as text, the states it leaves, its transitions and the states they
+    reach."""
+
+    encoding: Encoding
+    facts: str
+    sources: tuple
+    edges: tuple
+    targets: frozenset
+
+
+def _part_job(net: Network, part: list, encoding: Encoding, fixed, max_crossings,
+              start: list, may_hold: dict) -> PartJob:
     facts = fixed_facts(fixed) + [f"max_len({2 * max_crossings}).", f"query({net.N_t})."]
-    facts += may_hold
-    sources = sorted({net.edges[e][0] for e in chunk})
-    targets = {net.edges[e][2] for e in chunk}
+    facts += start
+    sources = sorted({net.edges[e][0] for e in part})
     for i in sources:
+        facts.extend(may_hold.get(i, ()))
         state_facts(i, net.nodes[i][0], facts)
         facts.append(f"node({i},{net.nodes[i][1]}).")
-    for e in chunk:
+    for e in part:
         u, m, v = net.edges[e]
         facts.append(f"transition({e},{u},{v}).")
         facts.append(f"applied({e},{m.term}).")
+    return PartJob(encoding, "\n".join(facts), tuple(sources), tuple(part),
+                   frozenset(net.edges[e][2] for e in part))
+
+
+def weigh_part(job: PartJob) -> dict:
+    """Ground one part of a network's weights (plan/edges.lp and the files it reads)
+    and give the text of its atoms of each of :data:`READ`, the first that is not a
+    fact, and the ``may_hold/2`` atoms of the states its transitions reach.  This is
+    what a worker runs."""
     ctl = control()
-    encoding.add_to(ctl, plan="network")
-    ctl.add("base", [], "\n".join(facts))
+    job.encoding.add_to(ctl, plan="network")
+    ctl.add("base", [], job.facts)
     n = clingo.Number
     parts = [("base", [])]
-    for i in sources:
+    for i in job.sources:
         parts += [(p, [n(i)]) for p in ("state", "step", "region", "tiebreak")]
-    for e in chunk:
+    for e in job.edges:
         parts += [("edit", [n(e)]), ("grasps", [n(e)]), ("edge_options", [n(e)]),
                   ("options", [clingo.Function("x", [n(e)])])]
     ground(ctl, parts)
+    out: dict = {"loose": None}
     for name, arity in READ:
-        # read as text (knotasp.rules.reading), not argument by argument
-        texts, loose = atom_texts(ctl, name, arity)
-        if loose is not None:
-            return f"{name}/{arity} is not a fact: {loose}"
-        for text in texts:
+        out[name], loose = atom_texts(ctl, name, arity)
+        if loose is not None and out["loose"] is None:
+            out["loose"] = f"{name}/{arity} is not a fact: {loose}"
+    out["may_hold"] = [text for text in atom_texts(ctl, "may_hold", 2)[0]  # may_hold(S,K)
+                       if int(text[9:text.index(",")]) in job.targets]
+    return out
+
+
+def _read_part(net: Network, part: list, texts: dict, may_hold: dict, w: Weights,
+               graded, options, outranked) -> str | None:
+    """Read the weights of the transitions ``part`` from their atoms' ``texts``
+    (:func:`weigh_part`) into ``w``, ``graded``, ``options`` and ``outranked``, and the
+    ``may_hold/2`` facts of the states they reach into ``may_hold``."""
+    if texts["loose"] is not None:
+        return texts["loose"]
+    for name, arity in READ:
+        for text in texts[name]:
             text = text[len(name) + 1:-1]
             if name == "edge_piece":
                 e, k_, j = text.split(",")
@@ -297,9 +380,8 @@ def _read_chunk(net: Network, chunk: list, encoding: Encoding, fixed, max_crossi
                     args = term[term.index("(") + 1:-1].split(",")
                     moved = frozenset(int(x) for x in args[0::3])
                     options[e].append((term, int(value), moved))
-    for text in atom_texts(ctl, "may_hold", 2)[0]:  # may_hold(S,K)
-        if int(text[9:text.index(",")]) in targets:
-            may_hold.append(f"{text}.")
+    for text in texts["may_hold"]:
+        may_hold.setdefault(int(text[9:text.index(",")]), set()).add(f"{text}.")
     return None
 
 
@@ -565,14 +647,15 @@ def _undominated(layer: dict, k: int) -> dict:
 
 def rank_by_paths(net: Network, encoding: Encoding, fixed, max_crossings: int,
                   grasped=(), manipulators: int | None = None, plans: int = 1,
-                  deadline: float | None = None):
+                  deadline: float | None = None, executor: Executor = SERIAL):
     """Up to ``plans`` best plans of ``net``, each checked by clingo over its own
     states, as :func:`.horizon.ranked` gives them: ``(states, Plan, GraspModel,
-    cost)``.  ``(None, reason)`` when the method does not follow from the rule files."""
+    cost)``.  ``(None, reason)`` when the method does not follow from the rule files.
+    ``executor`` may ground the network's weights in parts (:func:`read_weights`)."""
     why = follows(encoding)
     if why is not None:
         return None, why
-    w = read_weights(net, encoding, fixed, max_crossings, grasped)
+    w = read_weights(net, encoding, fixed, max_crossings, grasped, executor=executor)
     if isinstance(w, str):
         return None, w
     found = []
@@ -630,7 +713,8 @@ def _check(net: Network, steps: list, encoding: Encoding, fixed, max_crossings: 
 
 
 def rank(net: Network, encoding: Encoding, task, limits, *, plans: int,
-         deadline: float | None = None, tick=None, ranking: str = "auto"):
+         deadline: float | None = None, tick=None, ranking: str = "auto",
+         executor: Executor = SERIAL):
     """Up to ``plans`` plans of ``task`` through ``net``, best first, as
     :func:`.over_network.rank` gives them (plans, whether a time limit stopped the
     ranking, seconds), the seconds with ``"ranking"``: how the plans were proven,
@@ -642,13 +726,14 @@ def rank(net: Network, encoding: Encoding, task, limits, *, plans: int,
     bounded by the command's limit alone (``limits.until``, ``--time-limit``): past
     it, no plan is ranked (the planner gives the plan of crossing states alone),
     rather than ground ``#minimize``'s program of the whole network with no time left
-    to solve it."""
+    to solve it.  ``executor`` may ground the dynamic program's weights in parts."""
     why = "--ranking minimize"
     if ranking != "minimize":
         t0 = time.perf_counter()
         grasped = grasped_segments(task.initial.renumbered(), task.grasped)
         found, why = rank_by_paths(net, encoding, task.fixed, limits.max_crossings,
-                                   grasped, limits.manipulators, plans, limits.until)
+                                   grasped, limits.manipulators, plans, limits.until,
+                                   executor)
         seconds = {"ground": 0.0, "solve": time.perf_counter() - t0,
                    "ranking": "dynamic program"}
         if found is not None:

@@ -271,23 +271,25 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
                        _explicit_progress(progress, start), ex)
         net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps,
                        executor=ex)
-    log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
-            "result": "plan" if leg["plan"] else "none", "method": "explicit",
-            "expanded": leg["expanded"]} for leg in layers.stats.get("lengths", [])]
-    common = dict(optimal=True, horizon=layers.N_t, max_crossings=limits.max_crossings,
-                  bound=bound, method="explicit")
-    if not grasps:
-        return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
-    tick = None
-    if progress:
-        progress(f"ranking the plans of {count(layers.N_t, 'transition')} by their grasps",
-                 time.perf_counter() - start)
+        log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
+                "result": "plan" if leg["plan"] else "none", "method": "explicit",
+                "expanded": leg["expanded"]} for leg in layers.stats.get("lengths", [])]
+        common = dict(optimal=True, horizon=layers.N_t, max_crossings=limits.max_crossings,
+                      bound=bound, method="explicit")
+        if not grasps:
+            return PlanResult([simplest_plan(net)], log=log, grasps_requested=False, **common)
+        tick = None
+        if progress:
+            progress(f"ranking the plans of {count(layers.N_t, 'transition')} by their grasps",
+                     time.perf_counter() - start)
 
-        def tick():
-            progress(None, time.perf_counter() - start)
-    deadline = limits.ranking_deadline(time.perf_counter())
-    found, stopped, times = rank(net, encoding, task, limits, plans=plans,
-                                 deadline=deadline, tick=tick, ranking=method.ranking)
+            def tick():
+                progress(None, time.perf_counter() - start)
+        deadline = limits.ranking_deadline(time.perf_counter())
+        # the search's processes, if any, ground the ranking's weights too
+        found, stopped, times = rank(net, encoding, task, limits, plans=plans,
+                                     deadline=deadline, tick=tick, ranking=method.ranking,
+                                     executor=ex)
     log.append({"horizon": layers.N_t, "ground": times["ground"], "solve": times["solve"],
                 "result": f"{len(found)} ranked" + (" (time limit)" if stopped else ""),
                 "stopped": stopped, "ranking": times["ranking"],
