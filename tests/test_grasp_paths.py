@@ -245,3 +245,35 @@ def test_past_the_command_limit_the_crossing_states_are_given_alone(cli):
             "raveling,arranging", "--rank-time", "0", "-q")
     assert r.code == 0 and "grasps ranked by a dynamic program" in r.out, r.out
     assert "not proven" not in r.out
+
+
+def _undominated_pairwise(layer: dict, k: int) -> dict:
+    """The definition of grasp_paths._undominated, pair by pair."""
+    out = {}
+    for b, labels in layer.items():
+        doms = [layer[a] for a in layer if a != b and a[0] == b[0] and a[1] >= b[1]]
+        kept = [lab for lab in labels
+                if len({x[3] for d in doms for x in d if x[:3] <= lab[:3]} - {lab[3]}) < k]
+        if kept:
+            out[b] = kept
+    return out
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_undominated_by_masks_is_undominated_pair_by_pair(seed):
+    """The product states a layer keeps, found by bit masks over its labels, are
+    those that no superset dominates, compared pair by pair; in the same order."""
+    import random
+    rng = random.Random(seed)
+    k = 1 + seed % 3
+    layer = {}
+    for node in range(rng.randint(1, 4)):
+        for _ in range(rng.randint(1, 40)):
+            held = frozenset(rng.sample(range(7), rng.randint(0, 4)))
+            labels = sorted({(rng.randint(0, 3), -rng.choice([25, 50, 100]), rng.randint(0, 3),
+                              rng.randint(1, 6), None) for _ in range(rng.randint(1, k))},
+                            key=lambda lab: lab[:3])
+            layer[(node, held)] = labels[:k]
+    want = _undominated_pairwise(layer, k)
+    got = grasp_paths._undominated(layer, k)
+    assert list(got.items()) == [(key, want[key]) for key in layer if key in want]

@@ -280,8 +280,10 @@ def _edit(edits: list[dict], t: int, key: str) -> "_Edit":
 
 
 #: ``name(t,O,rest)`` where O is a constant or has flat arguments (numbers, constants,
-#: strings without commas, quotes or parentheses, e.g. ``co_i(3,"+",a)``)
-_ATOM = re.compile(r'(\w+)\((\d+),(\w+(?:\((?:[^()"]|"[^"(),\\]*")*\))?),(.*)\)$')
+#: strings without commas, quotes or parentheses, e.g. ``co_i(3,"+",a)``); one atom a
+#: line, so that it also finds every atom of a model's text at once (``findall``)
+_ATOM = re.compile(r'^(\w+)\((\d+),(\w+(?:\((?:[^()"\n]|"[^"(),\\\n]*")*\))?),([^\n]*)\)$',
+                   re.M)
 #: a label that can be named from its text: arguments that are numbers, constants,
 #: strings without commas, quotes or parentheses, or new(I)
 _LABEL = re.compile(r'\w+(?:\((?:[^()"]|new\(\d+\)|"[^"(),\\]*")*\))?$')
@@ -327,16 +329,11 @@ def _record(name: str, t: str, key: str, rest: str, edits: list[dict]) -> bool:
     return True
 
 
-#: :data:`_ATOM` over many lines, one atom a line
-_ATOMS = re.compile(r'^(\w+)\((\d+),(\w+(?:\((?:[^()"\n]|"[^"(),\\\n]*")*\))?),([^\n]*)\)$',
-                    re.M)
-
-
 def _read_model(shown, edits: list[dict]) -> None:
     """Record every shown atom: all from one text where each is read from its text
     (the built-in operations' atoms), else one by one, as text or through the Symbol
     API."""
-    found = _ATOMS.findall(model_text(shown)) if shown else []
+    found = _ATOM.findall(model_text(shown)) if shown else []
     if len(found) != len(shown):  # some atom has another form: one by one
         for sym in shown:
             if not _read_text(str(sym), edits):
@@ -415,13 +412,14 @@ def successors(states: list[State], encoding: Encoding, fixed=(),
         checked = _Checker(encoding, states) if encoding.extra else None
         if checked is None:
             _read_model(shown, edits)
-        for sym in shown if checked is not None else ():
-            text = str(sym)
-            if checked.wants(text):
-                checked.atom(sym)
-                _read_symbol(sym, edits)
-            elif not _read_text(text, edits):
-                _read_symbol(sym, edits)
+        else:  # an extension's atoms are checked one by one
+            for sym in shown:
+                text = str(sym)
+                if checked.wants(text):
+                    checked.atom(sym)
+                    _read_symbol(sym, edits)
+                elif not _read_text(text, edits):
+                    _read_symbol(sym, edits)
     result = []
     for t, (s, per) in enumerate(zip(states, edits)):
         moves = []

@@ -619,7 +619,13 @@ def _undominated(layer: dict, k: int) -> dict:
     """``layer`` without what another product state of the same network state
     dominates: one that holds a superset holds, for each label dropped, ``k`` labels
     of other plans at least as good (whatever
-    follows the one follows the other, at no more cost)."""
+    follows the one follows the other, at no more cost).
+
+    A network state can have thousands of product states (one per set of segments
+    held), so the supersets are not looked for pair by pair: the labels of a network
+    state are numbered in the order of their rank, and for each segment a bit mask
+    says which labels' product states hold it; the labels of the supersets of a
+    held set, at least as good as a label, are then an AND of masks."""
     by_node: dict = {}
     for key in layer:
         by_node.setdefault(key[0], []).append(key)
@@ -628,20 +634,54 @@ def _undominated(layer: dict, k: int) -> dict:
         if len(keys) == 1:
             out[keys[0]] = layer[keys[0]]
             continue
-        for b in keys:
-            hb = b[1]
-            doms = [layer[a] for a in keys if a != b and a[1] >= hb]
-            if not doms:
-                out[b] = layer[b]
-                continue
-            kept = []
-            for lab in layer[b]:
-                better = {x[3] for d in doms for x in d if x[:3] <= lab[:3]}
-                better.discard(lab[3])
-                if len(better) < k:
-                    kept.append(lab)
-            if kept:
-                out[b] = kept
+        out.update(_undominated_at(keys, layer, k))
+    return out
+
+
+def _undominated_at(keys: list, layer: dict, k: int) -> dict:
+    """:func:`_undominated` for the product states ``keys`` of one network state."""
+    labels = [(lab, i) for i, key in enumerate(keys) for lab in layer[key]]
+    order = sorted(range(len(labels)), key=lambda j: _rank(labels[j][0]))
+    place = [0] * len(labels)  # a label's place in the rank order
+    holding: dict = {}  # segment -> the labels (bits by place) whose state holds it
+    own = [0] * len(keys)  # a product state's own labels
+    of_plan: dict = {}  # plan -> its labels (one plan holds many sets of segments)
+    for p, j in enumerate(order):
+        place[j] = p
+        lab, i = labels[j]
+        own[i] |= 1 << p
+        of_plan[lab[3]] = of_plan.get(lab[3], 0) | 1 << p
+        for x in keys[i][1]:
+            holding[x] = holding.get(x, 0) | 1 << p
+    # upto[p]: the labels ranked no worse than the one at place p
+    upto = [0] * len(order)
+    last = len(order) - 1
+    for p in range(last, -1, -1):
+        if p < last and _rank(labels[order[p]][0]) == _rank(labels[order[p + 1]][0]):
+            upto[p] = upto[p + 1]
+        else:
+            upto[p] = (1 << (p + 1)) - 1
+    every = (1 << len(labels)) - 1
+    out = {}
+    j = 0
+    for i, b in enumerate(keys):
+        supers = every & ~own[i]  # labels of the other states holding all b holds
+        for x in b[1]:
+            supers &= holding.get(x, 0)
+        kept = []
+        for lab in layer[b]:
+            # the labels of other plans, as good, in the states holding a superset
+            better = supers & upto[place[j]] & ~of_plan[lab[3]]
+            j += 1
+            plans = 0
+            while better and plans < k:  # one plan at a time, all its labels at once
+                low = better & -better
+                better &= ~of_plan[labels[order[low.bit_length() - 1]][0][3]]
+                plans += 1
+            if plans < k:
+                kept.append(lab)
+        if kept:
+            out[b] = kept
     return out
 
 
