@@ -11,9 +11,10 @@ Knots are tied one after the other unless --jobs says otherwise (the executor of
 knotasp.rules.executor).  The sample is drawn with ``random.Random(seed)`` from the
 table's knots of 9 and 10 crossings, each in a chirality drawn the same way (an
 amphichiral knot has one); --all ties every knot of the table (of --crossings, if
-given) in both chiralities where it is chiral.  A row is stopped at --limit seconds (60); its wall-clock seconds and the child's peak
-memory (its own maximum resident set size, which it prints last) are printed with
-the plan's N_t, N_c and whether the ranking was proven.
+given) in both chiralities where it is chiral.  A row is stopped at --limit seconds
+(60); its wall-clock seconds and the child's peak memory (its own maximum resident
+set size, which it prints last) are printed with the plan's N_t, N_c and whether the
+ranking was proven.
 """
 
 from __future__ import annotations

@@ -3,7 +3,8 @@ values as they are stored is the text ``str()`` gives, for every kind of symbol.
 
 import clingo
 
-from knotasp.rules.reading import TEXT_ROOM as _TEXT_ROOM, atom_texts, atom_texts_by_wrapper, model_text
+from knotasp.rules.reading import TEXT_ROOM as _TEXT_ROOM
+from knotasp.rules.reading import atom_texts, atom_texts_by_wrapper, model_text
 
 
 def _model(program: str):
