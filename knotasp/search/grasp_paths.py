@@ -248,8 +248,8 @@ def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
             raise Late
         jobs = [_part_job(net, part, encoding, fixed, max_crossings, start, may_hold)
                 for part in wave]
-        for part, texts in zip(wave, run(weigh_part, jobs), strict=True):
-            fault = _read_part(net, part, texts, may_hold, w, graded, options, outranked)
+        for texts in run(weigh_part, jobs):
+            fault = _read_part(texts, may_hold, w, graded, options, outranked)
             if fault is not None:
                 return fault
     for e, (u, m, _) in enumerate(net.edges):
@@ -309,6 +309,8 @@ class PartJob:
 
 def _part_job(net: Network, part: list, encoding: Encoding, fixed, max_crossings,
               start: list, may_hold: dict) -> PartJob:
+    """The :class:`PartJob` of the transitions ``part``, with the ``may_hold/2`` facts
+    known for the states they leave."""
     facts = fixed_facts(fixed) + [f"max_len({2 * max_crossings}).", f"query({net.N_t})."]
     facts += start
     sources = sorted({net.edges[e][0] for e in part})
@@ -350,9 +352,9 @@ def weigh_part(job: PartJob) -> dict:
     return out
 
 
-def _read_part(net: Network, part: list, texts: dict, may_hold: dict, w: Weights,
-               graded, options, outranked) -> str | None:
-    """Read the weights of the transitions ``part`` from their atoms' ``texts``
+def _read_part(texts: dict, may_hold: dict, w: Weights, graded, options,
+               outranked) -> str | None:
+    """Read the weights of one part's transitions from their atoms' ``texts``
     (:func:`weigh_part`) into ``w``, ``graded``, ``options`` and ``outranked``, and the
     ``may_hold/2`` facts of the states they reach into ``may_hold``."""
     if texts["loose"] is not None:
