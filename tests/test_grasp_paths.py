@@ -277,3 +277,35 @@ def test_undominated_by_masks_is_undominated_pair_by_pair(seed):
     want = _undominated_pairwise(layer, k)
     got = grasp_paths._undominated(layer, k)
     assert list(got.items()) == [(key, want[key]) for key in layer if key in want]
+
+
+@pytest.mark.parametrize("knot, manipulators, plans", [
+    ("3_1 any", None, 3), ("4_1", None, 2), ("4_1", 2, 1), ("5_2", None, 1),
+    ("5_2", 3, 2), ("5_1", 1, 1)])
+def test_tying_networks_equal_to_minimize(both, knot, manipulators, plans):
+    """Tying from the straight rope (crossing operations): grasps held still are
+    carried into segments the crossings split, so the product states of a tying
+    network are many; both rankings still agree, and the run with the most
+    manipulators allowed is bounded by one manipulator's k-th best."""
+    from knotasp.model.knot_names import openings
+    calls = []
+    capped = grasp_paths._capped_paths
+
+    def recorded(net, w, edges, grasped, cap, k, deadline=None, bound=None):
+        out = capped(net, w, edges, grasped, cap, k, deadline, bound)
+        calls.append((cap, bound, out))
+        return out
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(grasp_paths, "_capped_paths", recorded)
+        plan(parse("E_l-E_r"), tuple(openings(knot)), fixed=("left",),
+             manipulators=manipulators, plans=plans, encoding=None, method="explicit",
+             jobs=1)
+    assert both
+    for (paths, _, how), (minimize, stopped, _) in both:
+        assert how["ranking"] == "dynamic program" and not stopped
+        assert [cost for _, _, cost in paths] == [cost for _, _, cost in minimize]
+    if manipulators != 1:
+        (one_cap, _, one), (top_cap, top_bound, _) = calls[:2]
+        assert one_cap == 1 and top_cap == manipulators
+        assert top_bound == (one[-1][:2] if len(one) == plans else None)

@@ -404,7 +404,14 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     never costs a new grasp).  Past ``deadline`` (a :func:`time.perf_counter` time),
     checked at every step, it raises :class:`Late`."""
     edges = _edges(net, w, k)
-    top = _capped_paths(net, w, edges, grasped, manipulators, k, deadline)
+    # one manipulator first: it holds nothing still beyond a step's own grasps, so its
+    # product states stay few, and its k-th best bounds the k-th best of the most
+    # allowed (its k plans are plans there too, each at no more cost), whose product
+    # states (every grasp held still, carried along) would otherwise grow by the step
+    one = _capped_paths(net, w, edges, grasped, 1, k, deadline) \
+        if manipulators is None or manipulators > 1 else None
+    top = _capped_paths(net, w, edges, grasped, manipulators, k, deadline,
+                        one[-1][:2] if one is not None and len(one) == k else None)
     # with fewer manipulators a plan is no better: one worse than the k-th best of
     # the most allowed is never among the k best
     bound = top[-1][:2] if len(top) == k else None
@@ -412,8 +419,8 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     for cap in itertools.count(1):
         if manipulators is not None and cap > manipulators:
             break
-        at = top if cap == manipulators else _capped_paths(net, w, edges, grasped, cap, k,
-                                                           deadline, bound)
+        at = top if cap == manipulators else one if cap == 1 else \
+            _capped_paths(net, w, edges, grasped, cap, k, deadline, bound)
         for lab in at:
             cost = (net.N_t, lab[0], w.unit + lab[1], max(0, cap - 1))
             steps = _steps(lab)
