@@ -26,3 +26,26 @@ def test_past_a_first_step_every_ranked_plan_shares_the_replanner_goes_another_w
     assert steps[0].signature != first
     assert any(states[-1].same_as(g) for g in goal)
     assert len(steps) >= len(best[0].steps)
+
+
+def test_when_every_plan_from_a_state_failed_there_they_are_tried_again():
+    """The closed loop's next plan: the failed steps of the state the rope is in are
+    avoided while some plan avoids them; when none does, they are tried again (the
+    rope lies elsewhere in that state after each failure), and the failures of other
+    states are still avoided; with no plan at all, none."""
+    from knotasp.sim.run import replan_past
+    kink = knotasp.parse("E_l-C1+a-C1+b-E_r")
+    asked = []
+
+    def replan(start, avoid):   # two ways out of the kink, "a" and "b"
+        asked.append(avoid)
+        ways = [w for w in ("a", "b") if (start.notation(), w) not in avoid]
+        return ways[0] if ways else None
+
+    key = kink.notation()
+    avoid = {(key, "a"), ("elsewhere", "x")}
+    assert replan_past(replan, kink, avoid) == "b" and len(asked) == 1
+    avoid = {(key, "a"), (key, "b"), ("elsewhere", "x")}
+    assert replan_past(replan, kink, avoid) == "a"
+    assert avoid == {("elsewhere", "x")} and len(asked) == 3
+    assert replan_past(lambda start, avoid: None, kink, set()) is None

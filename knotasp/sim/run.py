@@ -111,7 +111,8 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     closed: a step that is not reached (or that no motion of the search executes on the
     model) is followed by ``replan(state, avoid)``, the plan from the state the rope
     reached to the goal avoiding the ``(state notation, step)`` pairs that already
-    failed, as ``(states, steps)`` or None; at most ``budget`` times.  ``goal`` (a
+    failed, as ``(states, steps)`` or None (where all of them start so, they are tried
+    again: :func:`replan_past`); at most ``budget`` times.  ``goal`` (a
     state, or a tuple of alternatives: the openings of a knot type) is what the run
     must reach; default the plan's last state."""
     if any(not s.grasps for s in steps):
@@ -158,15 +159,30 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         avoid.add((before.notation(), step.signature))
         shape = record.shape
         now = next((t for t in tried_at if t.same_as(shape.state)), shape.state)
-        new = replan(now, frozenset(avoid))
+        new = replan_past(replan, now, avoid)
         run.replans += 1
         if new is None:
-            run.stopped = f"no plan from {now.notation()} avoids the steps that failed there"
+            run.stopped = f"no plan from {now.notation()} to the goal"
             break
         plan_states, plan_steps, i = list(new[0]), list(new[1]), 0
         if not plan_steps:
             break
     return run
+
+
+def replan_past(replan, now: State, avoid: set):
+    """The plan ``replan`` gives from ``now`` avoiding the failed steps ``avoid`` (a
+    set of ``(state notation, step signature)``).  When every plan from ``now`` starts
+    with a step that already failed there, those steps are tried again: each failure
+    left the rope elsewhere in the same state, and the motion search looks for the
+    step's motion from where it lies now; ``avoid`` forgets them (the other states'
+    stay).  None when there is no plan at all."""
+    new = replan(now, frozenset(avoid))
+    here = {a for a in avoid if a[0] == now.notation()}
+    if new is None and here:
+        avoid -= here
+        new = replan(now, frozenset(avoid))
+    return new
 
 
 def initial_rope(states: list[State], fixed, hands: int, params: RopeParameters,
