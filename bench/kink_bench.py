@@ -72,7 +72,8 @@ def main() -> None:
     for way in ("towards", "away"):
         n = sum(v for k, v in tried.items() if k[2] == way)
         ok = sum(v for k, v in reached.items() if k[2] == way)
-        print(f"\npulled {way} the crossing: {ok} of {n}", end="")
+        print(f"\npulled {way}{' from' if way == 'away' else ''} the crossing: {ok} of {n}",
+              end="")
     print()
 
 

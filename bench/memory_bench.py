@@ -86,7 +86,7 @@ def main() -> None:
     rows = [("one process (--jobs 1)", "one")]
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                       dashboard_address=None) as cluster, Client(cluster) as client:
-        rows.append(("two Dask workers", f"dask://{cluster.scheduler_address[6:]}"))
+        rows.append(("two Dask workers", "dask://" + cluster.scheduler_address.removeprefix("tcp://")))
         for label, where in rows:
             r = run(a.crossings, a.seed, a.limit, where)
             workers = ", ".join(map(str, worker_peaks(client))) if where != "one" else "-"

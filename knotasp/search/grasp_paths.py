@@ -411,10 +411,10 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     one = _capped_paths(net, w, edges, grasped, 1, k, deadline) \
         if manipulators is None or manipulators > 1 else None
     top = _capped_paths(net, w, edges, grasped, manipulators, k, deadline,
-                        one[-1][:2] if one is not None and len(one) == k else None)
+                        _kth_cost(one, k))
     # with fewer manipulators a plan is no better: one worse than the k-th best of
     # the most allowed is never among the k best
-    bound = top[-1][:2] if len(top) == k else None
+    bound = _kth_cost(top, k)
     best: dict = {}  # by plan: its (transition, grasp set) steps
     for cap in itertools.count(1):
         if manipulators is not None and cap > manipulators:
@@ -433,6 +433,12 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     plans.sort(key=lambda p: p[:2])  # equally good: the first by operations, step by step
     return [(cost, [(e, None if j is None else clingo.parse_term(w.options[e][j][0]))
                     for e, j in steps]) for cost, _, steps in plans[:k]]
+
+
+def _kth_cost(labels: list | None, k: int) -> tuple | None:
+    """The (N_c, -realizability) of the ``k``-th best of :func:`_capped_paths`'s
+    ``labels``, a bound on what the ``k`` best may cost; None with fewer than ``k``."""
+    return labels[-1][:2] if labels is not None and len(labels) == k else None
 
 
 def _steps(lab: tuple) -> tuple:
