@@ -167,3 +167,51 @@ def test_the_api_plans_under_the_measured_table():
     r = knotasp.plan(knotasp.parse("E_l-C1+a-C1+b-E_r"), knotasp.parse("E_l-E_r"),
                      encoding=Encoding(KINDS, realizability="measured"))
     assert r.plans[0].N_t == 1 and r.plans[0].steps[0].grasps
+
+
+def test_a_table_s_counts_are_read_back_and_added_to():
+    """calibrate --add: the counts a written table gives in its comments are read back
+    (the bundled table's too), and a run's trials are added to them; the header names
+    every command that measured the table."""
+    from knotasp.sim.calibrate import Calibration, Tally, table_commands, table_text
+    tally, entry = _tally()
+    text = table_text(tally, Calibration(), "knotasp calibrate --states 1")
+    again = Tally.from_table(text)
+    assert again.counts == tally.counts and again.trials == tally.trials == 8
+    again.merge(tally)
+    assert again.counts[entry] == [[2, 8], [6, 8]] and again.trials == 16
+    both = table_text(again, Calibration(),
+                      table_commands(text) + ["knotasp calibrate --first 1 --add t.lp"])
+    assert table_commands(both) == ["knotasp calibrate --states 1",
+                                    "knotasp calibrate --first 1 --add t.lp"]
+    assert re.search(r'after,t_c,"\+", 30\)\.  % 2 of 8 reached; anchored 6 of 8', both)
+    bundled = encoding_text("grasp/realizability_measured.lp")
+    read = Tally.from_table(bundled)
+    assert read.trials == sum(a[1] + b[1] for a, b in read.counts.values()) > 0
+    assert table_commands(bundled)
+
+
+def test_calibrate_s_types_and_first_choose_the_trials():
+    """--types keeps the operations of those types; --first draws other states."""
+    from knotasp.sim.calibrate import Calibration, jobs
+    cal = Calibration(states=4, seeds=1, trials=50, types=("I",), every=True)
+    chosen = [e for j in jobs(cal) for _, _, e, _ in j[2]]
+    assert chosen and {e[1] for e in chosen} == {"I"}
+    assert {e[3] for e in chosen} == {"before", "loop", "after"}
+    states = [j[0] for j in jobs(Calibration(states=2, seeds=1))]
+    later = [j[0] for j in jobs(Calibration(states=2, seeds=1, first=2))]
+    assert states[1] != later[0] and later == [j[0] for j in jobs(Calibration(
+        states=4, seeds=1))][2:]
+
+
+@pytest.mark.parametrize("args, says", [
+    (("--types", "I,V"), "--types I,V: unknown operation type 'V'; expected a comma list"),
+    (("--add", "nosuch.lp"), "--add nosuch.lp: cannot read it"),
+    (("--add", str(ROOT / "encodings" / "grasp" / "realizability.lp")),
+     "not a table that knotasp calibrate wrote"),
+])
+def test_calibrate_s_bad_options_are_bad_input(cli, args, says):
+    pytest.importorskip("mujoco")
+    r = cli("calibrate", "--states", "1", *args)
+    assert r.code == 2, r.err
+    assert says in r.err and "Traceback" not in r.err

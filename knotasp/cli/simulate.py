@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from pathlib import Path
 
 from ..errors import KnotaspInputError
 from ..words import count
@@ -240,9 +241,18 @@ def add_calibrate(sub) -> None:
     sp.add_argument("--ops", default="raveling",
                     help="operation kinds tried: a comma list of raveling, arranging, "
                          "crossing, or all (default: raveling)")
+    sp.add_argument("--types", metavar="TYPES",
+                    help="operation types tried: a comma list of I, II, III, IV "
+                         "(default: every type)")
     sp.add_argument("--every", action="store_true",
                     help="try the entries of value 0 too (default: only the grasp sets "
                          "the table allows)")
+    sp.add_argument("--first", type=number(int, 0, 1000000), default=d.first, metavar="K",
+                    help="the first random state's number: states K to K+N-1 are drawn "
+                         f"(default: {d.first})")
+    sp.add_argument("--add", metavar="TABLE.lp",
+                    help="add the trials to those of a table calibrate wrote before "
+                         "(take other states, with --first)")
     sp.add_argument("--jobs", type=number(int, 0, 1024), default=0, metavar="N",
                     help="processes (default: 0, one per core)")
     sp.add_argument("-o", "--output", metavar="TABLE.lp",
@@ -264,6 +274,36 @@ def _crossings(text: str) -> tuple[int, int]:
     return pair
 
 
+#: the operation types a realizability table grades
+TYPES = ("I", "II", "III", "IV")
+
+
+def _types(text: str | None) -> tuple[str, ...] | None:
+    if text is None:
+        return None
+    types = tuple(t.strip() for t in text.split(","))
+    bad = next((t for t in types if t not in TYPES), None)
+    if bad is not None:
+        raise KnotaspInputError(f"--types {text}: unknown operation type {bad!r}; expected "
+                                "a comma list of I, II, III, IV", kind="usage", token=bad)
+    return types
+
+
+def _earlier_table(path: str) -> str:
+    """The text of the table ``--add`` names: one that calibrate wrote."""
+    from ..sim.calibrate import table_commands
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise KnotaspInputError(f"--add {path}: cannot read it ({e.__class__.__name__})",
+                                kind="usage", token=path) from None
+    if not table_commands(text):
+        raise KnotaspInputError(f"--add {path}: not a table that knotasp calibrate wrote "
+                                "(its header names no calibrate command)", kind="usage",
+                                token=path)
+    return text
+
+
 def cmd_calibrate(args) -> int:
     from ..sim import available
     if not available():
@@ -271,12 +311,13 @@ def cmd_calibrate(args) -> int:
                                 kind="missing-extra")
     from ..rules.encoding import parse_kinds
     from ..rules.executor import executor
-    from ..sim.calibrate import Calibration, calibrate, table_text
+    from ..sim.calibrate import Calibration, Tally, calibrate, table_commands, table_text
     if args.output:
         output_path(args.output, "-o", (".lp",))
+    earlier = _earlier_table(args.add) if args.add else None
     cal = Calibration(states=args.states, crossings=_crossings(args.crossings),
                       seeds=args.seeds, trials=args.trials, kinds=parse_kinds(args.ops),
-                      every=args.every)
+                      types=_types(args.types), first=args.first, every=args.every)
     tell = progress.reporter(not args.quiet, lambda i, n: f"rope {i} of {n}")
     with executor(jobs=args.jobs) as ex:
         tally = calibrate(cal, ex, tell)
@@ -284,8 +325,14 @@ def cmd_calibrate(args) -> int:
     command = "knotasp calibrate " + " ".join(
         f"--{k} {v}" for k, v in (("states", cal.states), ("crossings", args.crossings),
                                   ("seeds", cal.seeds), ("trials", cal.trials),
-                                  ("ops", args.ops))) + (" --every" if cal.every else "")
-    text = table_text(tally, cal, command)
+                                  ("ops", args.ops))) + "".join(
+        f" --{k} {v}" for k, v in (("types", args.types), ("first", args.first or None),
+                                   ("add", args.add)) if v) + (" --every" if cal.every else "")
+    commands = [command]
+    if earlier is not None:
+        tally.merge(Tally.from_table(earlier))
+        commands = table_commands(earlier) + commands
+    text = table_text(tally, cal, commands)
     if args.output:
         from ..output import atomic_write
         with atomic_write(args.output) as f:

@@ -55,6 +55,11 @@ class Calibration:
     trials: int = 12
     #: the operation kinds whose operations are tried
     kinds: tuple[str, ...] = ("raveling",)
+    #: the operation types tried (None: every type)
+    types: tuple[str, ...] | None = None
+    #: the first random state: states ``first .. first + states - 1`` are drawn, so that
+    #: a run whose tally is added to an earlier table's (``--add``) can take other states
+    first: int = 0
     #: entries of value 0 are tried too (else only the grasp sets the table allows)
     every: bool = False
     #: the rope model (None: :class:`~.rope.RopeParameters`' defaults); this module
@@ -78,6 +83,35 @@ class Tally:
         c[1] += 1
         self.trials += 1
 
+    @classmethod
+    def from_table(cls, text: str) -> "Tally":
+        """The counts a table written by :func:`table_text` gives in its comments (an
+        earlier calibration, to which a run's trials are added)."""
+        tally = cls()
+        for line in text.splitlines():
+            m = _LINE.match(line)
+            counts = m and _COUNTS.search(m[4])
+            if not counts:
+                continue
+            key = (("one" if m[1] == "realizability" else "two"),
+                   *(a.strip().strip('"') for a in m[2].split(",")))
+            a, b = [int(counts[1]), int(counts[2])], [int(counts[3] or 0), int(counts[4] or 0)]
+            tally.counts[key] = [a, b]
+            tally.trials += a[1] + b[1]
+        head = _UNSETTLED.search(text)
+        tally.unsettled = int(head[1]) if head else 0
+        return tally
+
+    def merge(self, other: "Tally") -> None:
+        """Add ``other``'s counts to these."""
+        for entry, pair in other.counts.items():
+            mine = self.counts.setdefault(entry, [[0, 0], [0, 0]])
+            for m, o in zip(mine, pair):
+                m[0] += o[0]
+                m[1] += o[1]
+        self.trials += other.trials
+        self.unsettled += other.unsettled
+
     def to_json(self) -> dict:
         return {"trials": self.trials, "unsettled": self.unsettled,
                 "entries": [{"entry": list(e), "alone": {"reached": a[0], "tried": a[1]},
@@ -100,14 +134,15 @@ def jobs(cal: Calibration) -> list[tuple]:
     lo, hi = cal.crossings
     encoding = Encoding(cal.kinds)
     out = []
-    for k in range(cal.states):
+    for k in range(cal.first, cal.first + cal.states):
         n = lo + k % (hi - lo + 1)
         state = random_state(n, FIRST_SEED + k)
         fixed = ("left",) if k % 2 else ()
         moves = successors([state], encoding, fixed, regions=True)[0]
         found = grasp_entries([(state, m.term) for m in moves], encoding, fixed)
         sets = [(m, entry, grasps, value) for m, es in zip(moves, found)
-                for entry, grasps, value in es if value > 0 or cal.every]
+                for entry, grasps, value in es if (value > 0 or cal.every)
+                and (cal.types is None or m.type in cal.types)]
         for seed in range(1, cal.seeds + 1):
             rng = random.Random(f"{k}/{seed}")
             chosen = rng.sample(sets, min(cal.trials, len(sets)))
@@ -196,20 +231,20 @@ def _fact(entry: tuple, value: int) -> str:
     return f'{name}("{ty}",{ki},{",".join(q)},{value:3d}).'
 
 
-def table_text(tally: Tally, cal: Calibration, command: str) -> str:
-    """The measured table as an ASP fact file in the paper's table's format."""
+def table_text(tally: Tally, cal: Calibration, commands) -> str:
+    """The measured table as an ASP fact file in the paper's table's format;
+    ``commands`` the command line (or lines, when runs were added up) that measured it."""
+    commands = [commands] if isinstance(commands, str) else list(commands)
     lines = [
         "% realizability_measured.lp -- the realizability table measured on the rope model",
-        f"% ({command};",
-        "% docs/criteria.md).",
+        "% (docs/criteria.md), by",
+        *(f"%   {c}" for c in commands),
         "%",
         "% The facts of grasp/realizability.lp (its header says what they mean), with the",
         "% value of every entry that was tried replaced by the rule of succession",
         "% (reached + 1) / (tried + 2) in percent, of the trials by the grasp set alone;",
         "% entries not tried keep the paper's value.  Each comment gives the counts",
         "% alone and with a second hand anchoring the rope beside the operation.",
-        f"% {cal.states} random states of {cal.crossings[0]} to {cal.crossings[1]} crossings, "
-        f"rope seeds 1 to {cal.seeds}, at most {cal.trials} grasp sets per rope;",
         f"% {tally.trials} trials, {tally.unsettled} ropes settled as another state "
         "before any (not counted).",
         "",
@@ -229,9 +264,16 @@ def table_text(tally: Tally, cal: Calibration, command: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+def table_commands(text: str) -> list[str]:
+    """The command lines a table written by :func:`table_text` names in its header."""
+    return re.findall(r"^%\s+\(?(knotasp calibrate[^;\n]*)", text, re.M)
+
+
 #: a line of a measured table: its fact and the counts in its comment
 _LINE = re.compile(r'^(realizability(?:_pair)?)\((.*),\s*(\d+)\)\.\s*%\s*(.*)$')
 _COUNTS = re.compile(r"(\d+) of (\d+) reached(?:; anchored (\d+) of (\d+))?")
+#: the header's count of ropes that settled as another state
+_UNSETTLED = re.compile(r"trials, (\d+) ropes settled as another state")
 
 
 def side_by_side(measured: str = "grasp/realizability_measured.lp") -> str:
