@@ -49,3 +49,19 @@ def test_when_every_plan_from_a_state_failed_there_they_are_tried_again():
     assert replan_past(replan, kink, avoid) == "a"
     assert avoid == {("elsewhere", "x")} and len(asked) == 3
     assert replan_past(lambda start, avoid: None, kink, set()) is None
+
+
+def test_the_replanner_says_whether_the_goal_is_within_some_transitions():
+    """Replanner.within, for the motion search's detours: the straight rope is one
+    transition from a kink and two from two kinks, not fewer; the figure-eight's
+    opening is not within three transitions of the straight rope by raveling alone
+    (no plan at all)."""
+    straight = knotasp.parse("E_l-E_r")
+    replan = replanner(straight, (), encoding=Encoding(("raveling",)))
+    kink = knotasp.parse("E_l-C1+a-C1+b-E_r")
+    two = knotasp.parse("E_l-C1+a-C1+b-C2-a-C2-b-E_r")
+    assert replan.within(kink, 1) and not replan.within(kink, 0)
+    assert replan.within(two, 2) and replan.within(two, 5) and not replan.within(two, 1)
+    assert replan.within(straight, 0)
+    tie = replanner(tuple(openings("4_1")), ("left",), encoding=Encoding(("raveling",)))
+    assert not tie.within(straight, 3)

@@ -4,11 +4,15 @@
 A step that the rope did not execute leaves the rope in some state.  The planner is
 deterministic, so planning from there again would give the same failing step; the
 replanner takes the best of the ranked plans whose first step is not one that has
-already failed from that state.
+already failed from that state.  It also says whether the goal is within some number
+of transitions of a state (:meth:`Replanner.within`), for the motion search's detours.
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+from ..errors import KnotaspError
 from ..model.state import State
 from ..model.task import Task
 from ..rules.encoding import Encoding
@@ -58,4 +62,39 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
                     (best is None or p.N_t < best.N_t):
                 best = p
         return (best.states, best.steps) if best is not None else None
-    return replan
+    return Replanner(replan, goal, tuple(fixed), encoding, limits, method)
+
+
+class Replanner:
+    """What :func:`replanner` gives: called as ``replan(start, avoid)``, and
+    :meth:`within`."""
+
+    def __init__(self, replan, goal, fixed, encoding: Encoding, limits: Limits,
+                 method: Method):
+        self._replan, self.goal, self.fixed = replan, goal, fixed
+        self._encoding, self._limits, self._method = encoding, limits, method
+        self._fewest: dict = {}   # a state's key: the fewest transitions found, or a bound
+
+    def __call__(self, start: State, avoid: frozenset):
+        return self._replan(start, avoid)
+
+    def within(self, state: State, most: int) -> bool:
+        """Whether some plan takes ``state`` to the goal in at most ``most``
+        transitions (its N_t only: no ranking by the grasps)."""
+        key = state.key()
+        known = self._fewest.get(key)
+        if known is not None:
+            fewest, proved_above = known
+            if fewest is not None:
+                return fewest <= most
+            if most <= proved_above:   # no plan of at most proved_above transitions
+                return False
+        try:
+            r = plan_task(Task(state, self.goal, fixed=self.fixed), self._encoding,
+                          replace(self._limits, max_steps=most), self._method, plans=1,
+                          grasps=False)
+        except KnotaspError:   # no plan within most transitions (or none at all)
+            self._fewest[key] = (None, most)
+            return False
+        self._fewest[key] = (r.plans[0].N_t, most)
+        return r.plans[0].N_t <= most

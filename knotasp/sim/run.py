@@ -112,7 +112,11 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     model) is followed by ``replan(state, avoid)``, the plan from the state the rope
     reached to the goal avoiding the ``(state notation, step)`` pairs that already
     failed, as ``(states, steps)`` or None (where all of them start so, they are tried
-    again: :func:`replan_past`); at most ``budget`` times.  ``goal`` (a
+    again: :func:`replan_past`); at most ``budget`` times.  A replanner that says how
+    near the goal is (:class:`~knotasp.search.replan.Replanner`) lets the motion search
+    take a detour: a motion whose rope reads as another state from which the goal is
+    as near as from the planned one (the step is then not reached, and the loop plans
+    again from there).  ``goal`` (a
     state, or a tuple of alternatives: the openings of a knot type) is what the run
     must reach; default the plan's last state."""
     if any(not s.grasps for s in steps):
@@ -134,11 +138,12 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         index = len(run.steps) + 1
         if progress:
             progress(len(run.steps), len(run.steps) + len(plan_steps) - i, step.operation)
-        found = None
+        found = near = None
         if search:
             from .search import find
+            near = _near(replan, len(plan_steps) - i - 1)
             found = find(rope.snapshot(), hands, params, before, after, step, index,
-                         search, shape)
+                         search, shape, near)
         if found is not None and not found.score and replan:
             # the model executes no motion of this step: it is not run
             record = StepRecord(index, step.operation, after, None, False, [], 0.0,
@@ -148,6 +153,11 @@ def simulate(states: list[State], steps: list, fixed=(), *,
             record = do_step(rope, shape, before, after, step, index, keep,
                              found.tuning if found is not None else Tuning())
         record.search = found
+        if found is not None and found.detour and not record.ok and not record.fault \
+                and record.reached is not None and near(record.reached.notation()):
+            record.detour = True
+            record.reason = (f"a detour: the rope reached {record.reached.notation()}, "
+                             "from which the goal is as near")
         run.steps.append(record)
         if record.ok:
             shape, i = record.shape, i + 1
@@ -168,6 +178,16 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         if not plan_steps:
             break
     return run
+
+
+def _near(replan, remaining: int):
+    """For the motion search of a closed loop: whether the goal is within ``remaining``
+    transitions of a reading (a notation), by the replanner; None in an open loop."""
+    within = getattr(replan, "within", None)
+    if within is None:
+        return None
+    from ..model.notation import parse_state
+    return lambda read: within(parse_state(read), remaining)
 
 
 def replan_past(replan, now: State, avoid: set):

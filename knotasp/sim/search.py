@@ -8,7 +8,9 @@ that trajectory by a :class:`~.motion.Tuning` (the grasp point along its segment
 reach and the direction in the table's plane, the height, and an anchoring hand where
 the plan leaves a manipulator free), simulates each candidate on copies of the rope
 (:meth:`~.rope.Rope.restore`) and keeps the first whose settled reading is the
-planned next state on every model variant.
+planned next state on every model variant.  In a closed loop, a reading that is
+another state from which the goal is as near as from the planned one (``near``) counts
+too: the step is then a detour, and the loop plans again from where the rope is.
 
 **The model searched is not the rope run.**  The variants are ropes of the model's
 make whose friction, stiffness and damping are drawn within
@@ -36,7 +38,8 @@ class MotionSearch:
     variants: int = 3
     #: candidates tried at most, the rule itself first
     candidates: int = 16
-    #: wall-clock seconds after which no new batch of candidates is started
+    #: wall-clock seconds the search may take: no new batch of candidates is started
+    #: that would end past them, at the batches' average time so far
     seconds: float = 60.0
     #: free hands an anchor, and a crossing operation's lifting hand, may use (the
     #: plan's manipulators less the step's grasps; two at most are used)
@@ -63,6 +66,9 @@ class Found:
     #: 0; the other variants are tried only after it did), and what the model read
     #: back (a notation, or None)
     log: list = field(default_factory=list)
+    #: the tuning kept reaches, on some variant, not the planned state but another as
+    #: near the goal (a detour; ``near`` of :func:`find`)
+    detour: bool = False
 
     @property
     def found(self) -> bool:
@@ -71,7 +77,7 @@ class Found:
     def to_json(self) -> dict:
         return {"tuning": self.tuning.to_json(), "score": self.score,
                 "variants": self.variants, "tried": self.tried,
-                "seconds": round(self.seconds, 2)}
+                "seconds": round(self.seconds, 2), "detour": self.detour}
 
 
 #: the values each knob of a candidate is drawn from (the rule's own value first)
@@ -131,12 +137,16 @@ def variants(params: RopeParameters, n: int, rng) -> list[RopeParameters]:
 
 
 def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step,
-         index: int, how: MotionSearch, shape=None) -> Found:
+         index: int, how: MotionSearch, shape=None, near=None) -> Found:
     """The motion for step ``index`` (``before`` to ``after`` by ``step``) from the rope
     ``snap``: each candidate simulated on the model first, and on the other variants
     only when it succeeded there; the first to succeed on all of them is kept, else
     the one that succeeded on most (the rule itself when none did).  ``shape`` is the
-    rope's reading, if the caller has it (else it is read from ``snap``)."""
+    rope's reading, if the caller has it (else it is read from ``snap``).
+
+    A candidate succeeds on a variant when the settled rope reads as ``after``, or,
+    given ``near`` (a function of a reading's notation: whether the goal is as near
+    from that state as from ``after``), as another state that ``near`` accepts."""
     from ..rules.executor import SERIAL
     start = time.perf_counter()
     rng = np.random.default_rng([how.seed, index])
@@ -147,19 +157,33 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
     ex = how.executor or SERIAL
     width = max(1, ex.jobs)
     score: dict[Tuning, int] = {}
+    away: set[Tuning] = set()   # candidates that reached another state somewhere
+    seen: dict[str, bool] = {}  # near() of each reading, asked once
+
+    def good(ok: bool, read: str | None, t: Tuning) -> bool:
+        if ok or near is None or read is None:
+            return ok
+        if read not in seen:
+            seen[read] = bool(near(read))
+        if seen[read]:
+            away.add(t)
+        return seen[read]
     log, tried = [], 0
     best = Found(Tuning(), 0, how.variants, 0, 0.0)
-    for lo in range(0, len(pool), width):
-        if time.perf_counter() - start > how.seconds:
+    for n, lo in enumerate(range(0, len(pool), width)):
+        # no batch is started that would, as long as the batches so far took on
+        # average, end past the time limit
+        spent = time.perf_counter() - start
+        if n and spent + spent / n > how.seconds:
             break
         batch = pool[lo:lo + width]
         jobs = [(snap, hands, models[0], before, after, step, t, index) for t in batch]
         passed = []
         for t, (ok, read) in zip(batch, ex.each(trial, jobs)):
             tried += 1
-            score[t] = int(ok)
+            score[t] = int(good(ok, read, t))
             log.append((t, int(ok), read))
-            if ok:
+            if score[t]:
                 passed.append(t)
         if passed and how.variants > 1:
             jobs = [(snap, hands, m, before, after, step, t, index)
@@ -167,10 +191,10 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
             results = list(ex.each(trial, jobs))
             for k, t in enumerate(passed):
                 got = results[k * (how.variants - 1):(k + 1) * (how.variants - 1)]
-                score[t] += sum(ok for ok, _ in got)
+                score[t] += sum(good(ok, read, t) for ok, read in got)
         for t in batch:   # in the candidates' order: the rule first
             if score[t] > best.score:
-                best = Found(t, score[t], how.variants, 0, 0.0)
+                best = Found(t, score[t], how.variants, 0, 0.0, detour=t in away)
         if best.found:
             break
     best.tried, best.log = tried, log
@@ -185,7 +209,8 @@ def _shape(snap: Snapshot, hands: int, params: RopeParameters):
 
 def trial(job) -> tuple[bool, str | None]:
     """One candidate on one model variant: whether the step was reached, and what the
-    rope read back as (a module-level function, so that it runs in a worker)."""
+    rope read back as (None: no state, or a simulation fault); a module-level
+    function, so that it runs in a worker."""
     from .step import do_step
     snap, hands, params, before, after, step, tuning, index = job
     rope = Rope.restore(snap, hands, params)
@@ -195,5 +220,7 @@ def trial(job) -> tuple[bool, str | None]:
         record = do_step(rope, shape, before, after, step, index, None, tuning)
     except SimulationFault:
         return False, None
-    read = record.reached.notation() if record.reached is not None else None
+    # a reading with a fault (the rope passed through itself) is no state to go on from
+    read = record.reached.notation() if record.reached is not None and not record.fault \
+        else None
     return record.ok, read

@@ -48,6 +48,9 @@ class StepRecord:
     fault: str | None = None
     #: the step was not run: no motion of the search executed it on the model
     refused: bool = False
+    #: the motion search chose a motion that reaches another state as near the goal
+    #: (a closed loop's detour), and the rope did
+    detour: bool = False
     #: what the motion search found (None: no search)
     search: object = None
 
@@ -56,7 +59,7 @@ class StepRecord:
                 "planned": self.planned.notation(),
                 "reached": self.reached.notation() if self.reached is not None else None,
                 "ok": self.ok, "reason": self.reason, "fault": self.fault,
-                "refused": self.refused,
+                "refused": self.refused, "detour": self.detour,
                 "search": self.search.to_json() if self.search is not None else None,
                 "hands": [h.to_json() for h in self.hands],
                 "max_tension": round(self.tension, 4),
