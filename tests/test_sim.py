@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from dataclasses import replace
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
@@ -498,3 +499,81 @@ def test_an_unstable_simulation_is_a_fault_not_a_reset_rope():
         for _ in range(200):
             rope.step()
     assert np.isfinite(rope.data.qpos).all()   # what a check of finite values alone sees
+
+
+class _Readings:
+    """An executor that gives, for each candidate's job, the reading it is told: the
+    motion search's choice among readings, apart from the physics that makes them."""
+
+    jobs = 1
+
+    def __init__(self, read):
+        self.read, self.asked = read, []
+
+    def each(self, fn, jobs):
+        for job in jobs:
+            self.asked.append(job[2])   # the variant's parameters
+            ok, read = self.read(job[6])
+            yield ok, read
+
+
+@pytest.mark.parametrize("near, found", [(None, False), ("E_l-E_r", True),
+                                         ("E_l-C1+a-C1+b-E_r", False)])
+def test_the_motion_search_takes_a_detour_only_to_a_state_as_near_the_goal(near, found):
+    """Every candidate's rope reads as the straight rope, not as the planned next state
+    (two kinks to one).  Without ``near`` (open loop) no candidate succeeds; with a
+    ``near`` that accepts the straight rope, the rule itself succeeds on all three
+    variants and is a detour; a ``near`` that accepts only another reading takes no
+    candidate either."""
+    from knotasp.sim.motion import Tuning
+    from knotasp.sim.run import initial_points
+    from knotasp.sim.search import MotionSearch, find
+    from knotasp.rules.encoding import Encoding
+    start = knotasp.parse("E_l-C1+a-C1+b-C2-a-C2-b-E_r")
+    p = knotasp.plan(start, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",))
+                     ).plans[0]
+    shape = Shape.of(initial_points(p.states))
+    ex = _Readings(lambda tuning: (False, "E_l-E_r"))
+    how = MotionSearch(executor=ex, seconds=float("inf"))
+    snap = SimpleNamespace(fixed=())   # the rope's state goes only to the executor
+    got = find(snap, 2, RopeParameters(), p.states[0], p.states[1], p.steps[0], 1, how,
+               shape, near=None if near is None else (lambda read: read == near))
+    assert got.found is found and got.detour is found
+    if found:
+        assert got.tuning == Tuning() and got.tried == 1 and len(ex.asked) == 3
+    else:
+        assert got.score == 0 and got.tried == how.candidates
+
+
+@pytest.mark.slow
+def test_a_closed_loop_takes_a_detour_to_a_state_as_near_the_goal():
+    """Random task 38 of bench/sim_coverage.py on the rope of seed 1, closed loop: the
+    rule of its first step (RO_II) does not make the planned state, but its rope reads
+    on every model variant as a state as near the straight rope, with fewer crossings;
+    the step is run as a detour, reported as a failure, and the loop plans again from
+    where the rope is and reaches the straight rope.  (The search has no time limit
+    here, so that the run does not depend on the machine's speed.)"""
+    from knotasp.check.ties import order_ties
+    from knotasp.rules.encoding import Encoding
+    from knotasp.search.options import Limits
+    from knotasp.search.replan import replanner
+    from knotasp.sim.motion import Tuning
+    from knotasp.sim.search import MotionSearch
+    s = knotasp.parse("E_l-C1-b-C1-a-C2+b-C3-b-C4-b-C4-a-C2+a-C3-a-C5+b-C5+a-E_r")
+    goal, kinds = knotasp.parse("E_l-E_r"), ("raveling",)
+    def order(plans):
+        return order_ties(plans, "measured", (), (), None, kinds)
+    p = order(knotasp.plan(s, goal, encoding=Encoding(kinds), rank_time=10,
+                           plans=20).plans)[0]
+    replan = replanner(goal, (), encoding=Encoding(kinds),
+                       limits=Limits(rank_time=10), order=order)
+    run = simulate(p.states, p.steps, (), seed=1,
+                   search=MotionSearch(free_hands=1, seconds=float("inf")),
+                   replan=replan, budget=6)
+    first = run.steps[0]
+    assert first.detour and not first.ok and first.search.detour
+    assert first.search.tuning == Tuning()   # the rule itself, the first candidate
+    assert first.reason.startswith("a detour: the rope reached")
+    assert first.reached.n < first.planned.n
+    assert replan.within(first.reached, len(p.steps) - 1)
+    assert run.goal_reached and run.replans >= 1

@@ -183,6 +183,9 @@ def _print_run(task, run, planned: int) -> None:
         print(f"        {s.operation}: {grasps}{anchor}   (max tension {s.tension:.2f} N)")
         if s.ok:
             print(f"  S{s.index + 1}  {s.reached.notation()}  reached")
+        elif s.detour:
+            print(f"  S{s.index + 1}  {s.reached.notation()}  a detour: not the planned "
+                  f"{s.planned.notation()}, but the goal is as near from here")
         else:
             print(f"  S{s.index + 1}  {s.planned.notation()}  NOT reached: {s.reason}")
     run_steps = sum(not s.refused for s in run.steps)
