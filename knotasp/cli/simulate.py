@@ -325,12 +325,11 @@ def cmd_calibrate(args) -> int:
     with executor(jobs=args.jobs) as ex:
         tally = calibrate(cal, ex, tell)
     progress.clear(args)
-    command = "knotasp calibrate " + " ".join(
-        f"--{k} {v}" for k, v in (("states", cal.states), ("crossings", args.crossings),
-                                  ("seeds", cal.seeds), ("trials", cal.trials),
-                                  ("ops", args.ops))) + "".join(
-        f" --{k} {v}" for k, v in (("types", args.types), ("first", args.first or None),
-                                   ("add", args.add)) if v) + (" --every" if cal.every else "")
+    given = (("states", cal.states), ("crossings", args.crossings), ("seeds", cal.seeds),
+             ("trials", cal.trials), ("ops", args.ops), ("types", args.types),
+             ("first", args.first or None), ("add", args.add))
+    command = " ".join(["knotasp calibrate", *(f"--{k} {v}" for k, v in given if v),
+                        *(["--every"] if cal.every else [])])
     commands = [command]
     if earlier is not None:
         tally.merge(Tally.from_table(earlier))

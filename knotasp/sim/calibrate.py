@@ -88,13 +88,9 @@ class Tally:
         """The counts a table written by :func:`table_text` gives in its comments (an
         earlier calibration, to which a run's trials are added)."""
         tally = cls()
-        for line in text.splitlines():
-            m = _LINE.match(line)
-            counts = m and _COUNTS.search(m[4])
+        for key, _, counts in table_lines(text):
             if not counts:
                 continue
-            key = (("one" if m[1] == "realizability" else "two"),
-                   *(a.strip().strip('"') for a in m[2].split(",")))
             a, b = [int(counts[1]), int(counts[2])], [int(counts[3] or 0), int(counts[4] or 0)]
             tally.counts[key] = [a, b]
             tally.trials += a[1] + b[1]
@@ -276,6 +272,19 @@ _COUNTS = re.compile(r"(\d+) of (\d+) reached(?:; anchored (\d+) of (\d+))?")
 _UNSETTLED = re.compile(r"trials, (\d+) ropes settled as another state")
 
 
+def table_lines(text: str):
+    """Each fact of a table written by :func:`table_text`: its entry (as
+    :func:`paper_entries` keys it), its value (text), and its comment's counts (a
+    match of ``reached``, ``tried`` and the anchored pair; None where not tried)."""
+    for line in text.splitlines():
+        m = _LINE.match(line)
+        if m:
+            name, args, value, note = m.groups()
+            key = ("one" if name == "realizability" else "two",
+                   *(a.strip().strip('"') for a in args.split(",")))
+            yield key, value, _COUNTS.search(note)
+
+
 def side_by_side(measured: str = "grasp/realizability_measured.lp") -> str:
     """A Markdown table of the bundled measured table beside the paper's: every entry
     that either grades above 0 or that was tried, with the trials' counts."""
@@ -283,18 +292,11 @@ def side_by_side(measured: str = "grasp/realizability_measured.lp") -> str:
     head = ["| type | role | motion | paper | measured | reached alone | anchored |",
             "|---|---|---|---|---|---|---|"]
     rows = []
-    for line in encoding_text(measured).splitlines():
-        m = _LINE.match(line)
-        if not m:
-            continue
-        name, args, value, note = m.groups()
-        parts = [a.strip().strip('"') for a in args.split(",")]
-        key = ("one" if name == "realizability" else "two", *parts)
-        counts = _COUNTS.search(note)
+    for key, value, counts in table_lines(encoding_text(measured)):
         was = paper.get(key)
         if not counts and not was:
             continue
-        ty, _, *rest = parts
+        ty, _, *rest = key[1:]
         if key[0] == "one":
             role, motion = rest[0], motion_name(rest[1], rest[2])
         else:
