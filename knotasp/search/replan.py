@@ -25,7 +25,7 @@ RANKED = 20
 
 
 def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Limits(),
-              method: Method = Method(), plans: int = RANKED, order=None):
+              method: Method = Method(), plans: int = RANKED, order=None) -> "Replanner":
     """``replan(start, avoid)`` for :func:`~knotasp.sim.run.simulate`: the best plan from
     ``start`` to ``goal`` (with ``fixed`` ends, nothing grasped) among the ``plans`` best
     whose first step, as ``(start notation, step signature)``, is not in ``avoid``; as
@@ -34,14 +34,31 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
     there is none (or no plan at all).  ``order``, if given, reorders the ranked plans
     (best first) before they are looked through: equally good ones by a table
     measured on the rope (:func:`knotasp.check.ties.order_ties`)."""
-    def replan(start: State, avoid: frozenset):
+    return Replanner(goal, tuple(fixed), encoding, limits, method, plans, order)
+
+
+class Replanner:
+    """What :func:`replanner` gives: called as ``replan(start, avoid)``, and
+    :meth:`within`."""
+
+    def __init__(self, goal, fixed: tuple, encoding: Encoding, limits: Limits,
+                 method: Method, plans: int, order):
+        self.goal, self.fixed = goal, fixed
+        self._encoding, self._limits, self._method = encoding, limits, method
+        self._plans, self._order = plans, order
+        self._fewest: dict = {}   # a state's key: the fewest transitions found, or a bound
+
+    def _plan(self, task: Task, limits: Limits, **kw):
+        return plan_task(task, self._encoding, limits, self._method, **kw)
+
+    def __call__(self, start: State, avoid: frozenset):
         key = start.notation()
         try:
-            result = plan_task(Task(start, goal, fixed=tuple(fixed)), encoding, limits,
-                               method, plans=plans)
+            result = self._plan(Task(start, self.goal, fixed=self.fixed), self._limits,
+                                plans=self._plans)
         except NoPlanError:
             return None
-        ranked = order(result.plans) if order is not None else result.plans
+        ranked = self._order(result.plans) if self._order is not None else result.plans
         for p in ranked:
             if not p.steps or (key, p.steps[0].signature) not in avoid:
                 return p.states, p.steps
@@ -49,12 +66,12 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
         # through each other state one step away, the one of fewest transitions
         firsts = {p.states[1].key() for p in ranked}
         best = None
-        for move in successors([start], encoding, tuple(fixed))[0]:
+        for move in successors([start], self._encoding, self.fixed)[0]:
             if move.target.key() in firsts:
                 continue
             try:
-                r = plan_task(Task(start, goal, via=(move.target,), fixed=tuple(fixed)),
-                              encoding, limits, method, plans=1)
+                r = self._plan(Task(start, self.goal, via=(move.target,), fixed=self.fixed),
+                               self._limits, plans=1)
             except NoPlanError:
                 continue
             p = r.plans[0]
@@ -62,21 +79,6 @@ def replanner(goal: State, fixed=(), *, encoding: Encoding, limits: Limits = Lim
                     (best is None or p.N_t < best.N_t):
                 best = p
         return (best.states, best.steps) if best is not None else None
-    return Replanner(replan, goal, tuple(fixed), encoding, limits, method)
-
-
-class Replanner:
-    """What :func:`replanner` gives: called as ``replan(start, avoid)``, and
-    :meth:`within`."""
-
-    def __init__(self, replan, goal, fixed, encoding: Encoding, limits: Limits,
-                 method: Method):
-        self._replan, self.goal, self.fixed = replan, goal, fixed
-        self._encoding, self._limits, self._method = encoding, limits, method
-        self._fewest: dict = {}   # a state's key: the fewest transitions found, or a bound
-
-    def __call__(self, start: State, avoid: frozenset):
-        return self._replan(start, avoid)
 
     def within(self, state: State, most: int) -> bool:
         """Whether some plan takes ``state`` to the goal in at most ``most``
@@ -90,9 +92,8 @@ class Replanner:
             if most <= proved_above:   # no plan of at most proved_above transitions
                 return False
         try:
-            r = plan_task(Task(state, self.goal, fixed=self.fixed), self._encoding,
-                          replace(self._limits, max_steps=most), self._method, plans=1,
-                          grasps=False)
+            r = self._plan(Task(state, self.goal, fixed=self.fixed),
+                           replace(self._limits, max_steps=most), plans=1, grasps=False)
         except KnotaspError:   # no plan within most transitions (or none at all)
             self._fewest[key] = (None, most)
             return False
