@@ -502,8 +502,9 @@ def test_an_unstable_simulation_is_a_fault_not_a_reset_rope():
 
 
 class _Readings:
-    """An executor that gives, for each candidate's job, the reading it is told: the
-    motion search's choice among readings, apart from the physics that makes them."""
+    """An executor that gives, for each candidate's job, the reading it is told (and
+    the pull, 1 N unless told): the motion search's choice among readings, apart from
+    the physics that makes them."""
 
     jobs = 1
 
@@ -513,8 +514,71 @@ class _Readings:
     def each(self, fn, jobs):
         for job in jobs:
             self.asked.append(job[2])   # the variant's parameters
-            ok, read = self.read(job[6])
-            yield ok, read
+            got = self.read(job[7])
+            yield got if len(got) == 3 else (*got, 1.0)
+
+
+def _two_kinks_first_step():
+    from knotasp.rules.encoding import Encoding
+    from knotasp.sim.run import initial_points
+    start = knotasp.parse("E_l-C1+a-C1+b-C2-a-C2-b-E_r")
+    p = knotasp.plan(start, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",))
+                     ).plans[0]
+    return p, Shape.of(initial_points(p.states))
+
+
+def test_a_copy_of_the_rope_steps_bit_for_bit_as_the_rope():
+    """A snapshot holds MuJoCo's whole integration state (the constraint solver's warm
+    start among it): a copy restored on the rope's own parameters, grasped and moved
+    as the rope is, ends exactly where the rope does.  (Positions and velocities
+    alone leave the copy some 1e-16 m away, and a motion search on the model would
+    then not be the run.)"""
+    import numpy as np
+    points = np.array([[x, 0.1 * np.sin(6 * x), 0.0] for x in np.linspace(0, 0.5, 30)])
+    rope = Rope(points, hands=2)
+    rope.settle(0.3)
+    snap = rope.snapshot()
+    copy = Rope.restore(snap, 2, RopeParameters())
+    for r in (rope, copy):
+        r.grasp(0, r.body_at(0.2))
+        start = r.hand_pose(0)[0]
+        for n in range(300):
+            r.set_hand(0, start + np.array([0.0, 0.0, 2e-4 * n]))
+            r.step()
+        r.release(0)
+        r.settle(0.5)
+    assert np.array_equal(rope.curve(), copy.curve())
+    with pytest.raises(ValueError, match="hands"):
+        Rope.restore(snap, 3, RopeParameters())
+
+
+def test_the_motion_search_refuses_a_motion_that_pulls_too_hard():
+    """The rule reaches the planned state but its hands pull harder than
+    ``max_pull`` times the force that drags the rope across the table (a knot pulled
+    through itself); the next candidate, which reaches it gently, is kept."""
+    from knotasp.sim.motion import Tuning
+    from knotasp.sim.search import MotionSearch, find
+    p, shape = _two_kinks_first_step()
+    after = p.states[1].notation()
+    limit = MotionSearch().max_pull * RopeParameters().drag(shape.length)
+    ex = _Readings(lambda t: (True, after, 2 * limit if t == Tuning() else limit / 2))
+    how = MotionSearch(executor=ex, seconds=float("inf"))
+    got = find(SimpleNamespace(fixed=()), 2, RopeParameters(), p.states[0], p.states[1],
+               p.steps[0], 1, how, shape)
+    assert got.found and got.tuning != Tuning() and got.tried == 2
+    assert got.log[0][1] == 1 and got.log[0][3] == 2 * limit   # reached, but refused
+
+
+def test_a_motion_that_leaves_the_rope_as_it_was_is_no_detour():
+    """Every candidate's rope reads as the step's start state; a ``near`` that accepts
+    any reading does not make that a detour."""
+    from knotasp.sim.search import MotionSearch, find
+    p, shape = _two_kinks_first_step()
+    ex = _Readings(lambda t: (False, p.states[0].notation()))
+    how = MotionSearch(executor=ex, seconds=float("inf"))
+    got = find(SimpleNamespace(fixed=()), 2, RopeParameters(), p.states[0], p.states[1],
+               p.steps[0], 1, how, shape, near=lambda read: True)
+    assert got.score == 0 and not got.detour and got.tried == how.candidates
 
 
 @pytest.mark.parametrize("near, found", [(None, False), ("E_l-E_r", True),

@@ -83,6 +83,12 @@ class RopeParameters:
                        self_friction=self.self_friction * f(), bend=self.bend * f(),
                        twist=self.twist * f(), damping=self.damping * f())
 
+    def drag(self, length: float) -> float:
+        """The force (N) that drags ``length`` metres of the rope across the table:
+        their weight times the table's friction."""
+        weight = self.density * np.pi * self.radius ** 2 * length * self.gravity
+        return float(self.friction * weight)
+
     @property
     def bending_stiffness(self) -> float:
         """EI (N m^2)."""
@@ -154,13 +160,19 @@ def mjcf(vertices, fixed, hands: int, params: RopeParameters) -> str:
 @dataclass(frozen=True)
 class Snapshot:
     """A rope's state between steps: its bodies (the laid-out vertices and fixed ends
-    it was built from) and MuJoCo's positions, velocities and time."""
+    it was built from), its number of hands, and MuJoCo's whole integration state
+    (``mjSTATE_INTEGRATION``: time, positions, velocities, the constraint solver's
+    warm start, the plugin's state, the hands' poses), so that a copy on the same
+    parameters steps exactly as the rope does."""
 
     vertices: np.ndarray
     fixed: tuple
-    qpos: np.ndarray
-    qvel: np.ndarray
-    time: float
+    hands: int
+    state: np.ndarray
+
+    @property
+    def time(self) -> float:
+        return float(self.state[0])
 
 
 class Rope:
@@ -191,20 +203,28 @@ class Rope:
 
     # -- copies ---------------------------------------------------------------------
     def snapshot(self) -> "Snapshot":
-        """The rope's state now, from which :meth:`restore` makes a copy (the hands let
-        go: a snapshot is taken between steps)."""
-        d = self.data
-        return Snapshot(self.vertices, self.fixed, d.qpos.copy(), d.qvel.copy(),
-                        float(d.time))
+        """The rope's state now, from which :meth:`restore` makes a copy (taken between
+        steps, with every hand let go)."""
+        if any(h is not None for h in self.held):
+            raise ValueError("a snapshot is taken with every hand let go")
+        # the bodies' poses as of the positions now (mj_step leaves them one step
+        # behind), as a copy's are: a step's grasps start from them
+        self.mujoco.mj_forward(self.model, self.data)
+        m, d, kind = self.model, self.data, self.mujoco.mjtState.mjSTATE_INTEGRATION
+        state = np.empty(self.mujoco.mj_stateSize(m, kind))
+        self.mujoco.mj_getState(m, d, state, kind)
+        return Snapshot(self.vertices, self.fixed, len(self.hands), state)
 
     @classmethod
     def restore(cls, snap: "Snapshot", hands: int, params: RopeParameters) -> "Rope":
-        """A rope of ``params`` in the state of ``snap``, with ``hands`` free hands: the
-        same bodies, positions and velocities (a model variant of the same rope)."""
+        """A rope of ``params`` in the state of ``snap``, with its ``hands`` free hands
+        (a model variant of the same rope; on the same parameters, a copy that steps
+        bit for bit as the rope would have)."""
+        if hands != snap.hands:
+            raise ValueError(f"the snapshot's rope has {snap.hands} hands, not {hands}")
         rope = cls(None, snap.fixed, hands, params, vertices=snap.vertices)
-        rope.data.qpos[:] = snap.qpos
-        rope.data.qvel[:] = snap.qvel
-        rope.data.time = snap.time
+        kind = rope.mujoco.mjtState.mjSTATE_INTEGRATION
+        rope.mujoco.mj_setState(rope.model, rope.data, snap.state, kind)
         rope.mujoco.mj_forward(rope.model, rope.data)
         return rope
 

@@ -48,6 +48,12 @@ class MotionSearch:
     seed: int = 0
     #: where the candidates' simulations run (an Executor; None: this process)
     executor: object = None
+    #: the hardest pull a kept motion may take, in units of the force that drags the
+    #: whole rope across the table (:meth:`~.rope.RopeParameters.drag`; 24 N per metre
+    #: of the default rope).  The model's motions that reach their state pull at most
+    #: a fifth of it; one that pulls harder drags a jammed knot through itself, which
+    #: the model lets happen at a force a real rope would not survive
+    max_pull: float = 100.0
 
 
 @dataclass
@@ -63,8 +69,8 @@ class Found:
     tried: int
     seconds: float
     #: per candidate tried: its tuning, whether it succeeded on the model itself (1 or
-    #: 0; the other variants are tried only after it did), and what the model read
-    #: back (a notation, or None)
+    #: 0; the other variants are tried only after it did), what the model read back
+    #: (a notation, or None), and the hardest pull of its hands (N)
     log: list = field(default_factory=list)
     #: the tuning kept reaches, on some variant, not the planned state but another as
     #: near the goal (a detour; ``near`` of :func:`find`)
@@ -146,13 +152,17 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
 
     A candidate succeeds on a variant when the settled rope reads as ``after``, or,
     given ``near`` (a function of a reading's notation: whether the goal is as near
-    from that state as from ``after``), as another state that ``near`` accepts."""
+    from that state as from ``after``), as another state that ``near`` accepts (never
+    ``before`` itself: a motion that leaves the rope as it was is no detour); and its
+    hands pulled no harder than ``how.max_pull`` times the force that drags the rope
+    across the table."""
     from ..rules.executor import SERIAL
     start = time.perf_counter()
     rng = np.random.default_rng([how.seed, index])
     models = variants(params, how.variants, rng)
-    ctx = Context(shape or _shape(snap, hands, params), before, after, step, params.radius,
-                  snap.fixed)
+    shape = shape or _shape(snap, hands, params)
+    ctx = Context(shape, before, after, step, params.radius, snap.fixed)
+    limit = how.max_pull * params.drag(shape.length)
     pool = candidates(ctx, how, rng)
     ex = how.executor or SERIAL
     width = max(1, ex.jobs)
@@ -160,11 +170,13 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
     away: set[Tuning] = set()   # candidates that reached another state somewhere
     seen: dict[str, bool] = {}  # near() of each reading, asked once
 
-    def good(ok: bool, read: str | None, t: Tuning) -> bool:
+    def good(ok: bool, read: str | None, pull: float, t: Tuning) -> bool:
+        if pull > limit:
+            return False
         if ok or near is None or read is None:
             return ok
         if read not in seen:
-            seen[read] = bool(near(read))
+            seen[read] = not _same(read, before) and bool(near(read))
         if seen[read]:
             away.add(t)
         return seen[read]
@@ -177,21 +189,22 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
         if n and spent + spent / n > how.seconds:
             break
         batch = pool[lo:lo + width]
-        jobs = [(snap, hands, models[0], before, after, step, t, index) for t in batch]
+        jobs = [(snap, hands, models[0], shape, before, after, step, t, index)
+                for t in batch]
         passed = []
-        for t, (ok, read) in zip(batch, ex.each(trial, jobs)):
+        for t, (ok, read, pull) in zip(batch, ex.each(trial, jobs)):
             tried += 1
-            score[t] = int(good(ok, read, t))
-            log.append((t, int(ok), read))
+            score[t] = int(good(ok, read, pull, t))
+            log.append((t, int(ok), read, pull))
             if score[t]:
                 passed.append(t)
         if passed and how.variants > 1:
-            jobs = [(snap, hands, m, before, after, step, t, index)
+            jobs = [(snap, hands, m, shape, before, after, step, t, index)
                     for t in passed for m in models[1:]]
             results = list(ex.each(trial, jobs))
             for k, t in enumerate(passed):
                 got = results[k * (how.variants - 1):(k + 1) * (how.variants - 1)]
-                score[t] += sum(good(ok, read, t) for ok, read in got)
+                score[t] += sum(good(ok, read, pull, t) for ok, read, pull in got)
         for t in batch:   # in the candidates' order: the rule first
             if score[t] > best.score:
                 best = Found(t, score[t], how.variants, 0, 0.0, detour=t in away)
@@ -207,20 +220,25 @@ def _shape(snap: Snapshot, hands: int, params: RopeParameters):
     return Shape.of(Rope.restore(snap, hands, params).curve())
 
 
-def trial(job) -> tuple[bool, str | None]:
-    """One candidate on one model variant: whether the step was reached, and what the
-    rope read back as (None: no state, or a simulation fault); a module-level
-    function, so that it runs in a worker."""
+def _same(read: str, state) -> bool:
+    from ..model.notation import parse_state
+    return parse_state(read).same_as(state)
+
+
+def trial(job) -> tuple[bool, str | None, float]:
+    """One candidate on one model variant: whether the step was reached, what the rope
+    read back as (None: no state, or a simulation fault), and the hardest pull of a
+    hand or fixture (N); a module-level function, so that it runs in a worker.  The
+    step starts from the rope's own reading (``shape``): a copy on the model's own
+    parameters then steps exactly as the rope will."""
     from .step import do_step
-    snap, hands, params, before, after, step, tuning, index = job
+    snap, hands, params, shape, before, after, step, tuning, index = job
     rope = Rope.restore(snap, hands, params)
-    from .shape import Shape
-    shape = Shape.of(rope.curve())
     try:
         record = do_step(rope, shape, before, after, step, index, None, tuning)
     except SimulationFault:
-        return False, None
+        return False, None, float("inf")
     # a reading with a fault (the rope passed through itself) is no state to go on from
     read = record.reached.notation() if record.reached is not None and not record.fault \
         else None
-    return record.ok, read
+    return record.ok, read, record.tension
