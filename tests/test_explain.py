@@ -6,17 +6,36 @@ import pytest
 
 @pytest.mark.parametrize("method", ["explicit", "horizon"])
 def test_why_optimal_on_the_case_study(cli, method):
+    """The overhand (3 crossings, writhe 3) to the straight rope: horizons 0 and 1 are
+    refuted by the crossing count (one step deletes at most two crossings), horizon 2
+    by the bound of crossings and writhe (a step that deletes two crossings keeps the
+    writhe, so three crossings of one type need three steps)."""
     doc = cli("explain", "overhand", "--why-optimal", "--method", method,
               "--format", "json").json()
     assert doc["N_t"] == 3 and doc["method"] == method
-    assert doc["bound"] == {"passages": 4, "source": "built-in", "fewest_transitions": 2}
+    assert doc["bound"] == {"passages": 4, "source": "built-in", "fewest_transitions": 2,
+                            "writhe_transitions": 3}
     how = [h["refuted_by"] for h in doc["horizons"]]
     assert [h["horizon"] for h in doc["horizons"]] == [0, 1, 2]
-    assert how == ["bound", "bound", "search"]
+    assert how == ["bound", "bound", "writhe bound"]
     assert doc["separated_by"] == "realizability"
     text = cli("explain", "overhand", "--why-optimal", "--method", method).out
-    assert "horizon 2: refuted by exhaustive search" in text
+    assert "horizon 2: refuted by the bound of crossings and writhe" in text
     assert "lower bound: 2 transitions" in text
+    assert "lower bound by crossings and writhe: 3 transitions" in text
+
+
+@pytest.mark.parametrize("method", ["explicit", "horizon"])
+def test_why_optimal_names_the_horizons_an_exhaustive_search_refuted(cli, method):
+    """The square knot (6 crossings, writhe 0) to the straight rope: the bounds allow
+    3 transitions; horizons 3 to 5 are refuted by search, and N_t is 6."""
+    doc = cli("explain", "square", "--why-optimal", "--method", method,
+              "--format", "json").json()
+    assert doc["N_t"] == 6 and doc["bound"]["writhe_transitions"] is None
+    assert [h["refuted_by"] for h in doc["horizons"]] == ["bound"] * 3 + ["search"] * 3
+    text = cli("explain", "square", "--why-optimal", "--method", method).out
+    assert "horizon 5: refuted by exhaustive search" in text
+    assert "crossings and writhe" not in text
 
 
 def test_compare_names_the_criterion_and_the_steps(cli):
@@ -180,7 +199,7 @@ def test_the_python_api_mirrors_explain():
     assert d["applies"] and d["reasons"][0]["rule"] == "ops/ravel_ii.lp:16"
     assert knotasp.explain("E_l-C1+a-C1+b-E_r", op="RO_I(C1)", ops="raveling")["applies"]
     d = knotasp.explain("overhand", why_optimal=True)
-    assert [h["refuted_by"] for h in d["horizons"]] == ["bound", "bound", "search"]
+    assert [h["refuted_by"] for h in d["horizons"]] == ["bound", "bound", "writhe bound"]
     assert knotasp.explain("overhand", compare=(1, 2))["separated_by"] == "realizability"
     with pytest.raises(knotasp.KnotaspInputError, match="one of them"):
         knotasp.explain("overhand")

@@ -153,7 +153,7 @@ def test_past_the_state_limit_the_horizon_search_starts_where_the_explicit_one_s
     t = load("figure-eight-to-overhand")
     full = plan(t.initial, t.goal, fixed=t.fixed, grasps=False, method="explicit")
     refuted = [e["horizon"] for e in full.log if e["result"] == "none"]
-    r = plan(t.initial, t.goal, fixed=t.fixed, state_limit=200, grasps=False)
+    r = plan(t.initial, t.goal, fixed=t.fixed, state_limit=100, grasps=False)
     assert r.method == "horizon" and r.horizon == full.horizon == 5
     solved = [e["horizon"] for e in r.log if e["result"] != "bound"]
     assert solved == [5] and max(refuted) == 4
@@ -173,3 +173,48 @@ def test_the_state_limit_is_a_whole_number():
     from knotasp.errors import KnotaspInputError
     with pytest.raises(KnotaspInputError, match="state limit"):
         plan(load("kink").initial, load("kink").goal, state_limit=0)
+
+
+def test_the_bound_of_crossings_and_writhe_counts_the_changes_one_step_makes():
+    """The split writhe sums the types of the crossings met first above and below;
+    with every kind loaded, one step changes the crossing count by 1 and the split
+    writhe by at most 1 (types I and IV), or the count by 2 and the writhe by 0 (type
+    II), so the fewest steps are the fewest unit changes u >= w of the parity of the
+    count's change, then type II steps for the rest: a closed form the breadth-first
+    table must equal.  Raveling alone cannot add a crossing."""
+    from knotasp.rules.bound import DEPTH, transition_bound, writhes
+    overhand = load("overhand").initial
+    assert writhes(overhand.passages) == (2, 1)
+    assert writhes(overhand.flipped().passages) == (1, 2)
+    b = transition_bound(Encoding(KINDS))
+    for dn in range(-12, 13):
+        for w in range(0, 12):
+            u = w if (w - dn) % 2 == 0 else w + 1
+            assert b._table(dn, w) == u + max(0, (abs(dn) - u) // 2), (dn, w)
+    straight = load("straight").initial
+    assert b.between(overhand, straight) == 3 == b.between(straight, overhand)
+    assert transition_bound(Encoding(("raveling",))).between(straight, overhand) \
+        == DEPTH + 1
+    assert transition_bound(Encoding(KINDS, ("pull_end_two.lp",))) is None
+
+
+@pytest.mark.parametrize("name", ["overhand", "square", "granny", "figure-eight",
+                                  "figure-eight-to-overhand", "tie-overhand"])
+def test_the_bound_of_crossings_and_writhe_keeps_the_shortest_path_network(name):
+    """The explicit search with the bound of crossings and writhe finds the same N_t
+    and the same shortest-path network, state for state, as without it."""
+    from knotasp.rules.bound import change_bound, transition_bound
+    from knotasp.search.explicit import fewest_transitions
+    from knotasp.search.problem import default_max_crossings
+    t = load(name)
+    enc = Encoding(KINDS)
+    start, goal = t.initial, t.goal
+    n = default_max_crossings(t.initial, [t.goal])
+    step = -(-change_bound(enc, t.fixed, 2 * n).passages // 2)
+    got = [fewest_transitions(start, goal, enc, t.fixed, max_crossings=n, step=step,
+                              shortest=0, max_steps=8, writhe=w)
+           for w in (None, transition_bound(enc))]
+    assert got[0].N_t == got[1].N_t and got[0].layers == got[1].layers
+    assert got[1].stats["expanded"] <= got[0].stats["expanded"]
+    if name == "square":   # 6 crossings of writhe 0: the bound prunes, not skips
+        assert got[1].stats["expanded"] < got[0].stats["expanded"]

@@ -205,6 +205,34 @@ def test_each_built_in_files_crossing_change_holds_for_every_walk():
         assert solve(name, "").satisfiable, name
 
 
+@pytest.mark.slow
+def test_each_built_in_files_writhe_change_holds_for_every_walk():
+    """plan/bound.lp's writhe_change(F,W) is a fact of the rules: over every walk of
+    up to 4 crossings (the bound part's generic walks, part writhe's split writhe),
+    no operation of file F changes the split writhe by more than W, and some changes
+    it by exactly W.  Every built-in operation file has a value."""
+    import clingo
+
+    from knotasp.rules.bound import builtin_writhe_changes
+    from knotasp.rules.control import control, ground
+    from knotasp.rules.encoding import _builtin_ops
+    changes = builtin_writhe_changes()
+    assert sorted(changes) == sorted(_builtin_ops())
+
+    def solve(name, extra):
+        ctl = control()
+        Encoding(KINDS, ops=(name,)).add_to(ctl, plan=True)
+        ctl.add("base", [], "max_len(8).\n" + extra)
+        n = clingo.Number
+        ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)]),
+                     ("edit", [n(1)]), ("writhe", [])])
+        return ctl.solve()
+
+    for name, w in changes.items():
+        assert solve(name, f":- writhe_moved(W), W <= {w}.").unsatisfiable, name
+        assert solve(name, f":- not writhe_moved({w}).").satisfiable, name
+
+
 def test_the_benchmarks_hand_transcription_of_the_rules_agrees_with_them():
     """bench/naive.py, the baseline of docs/bench.md's "beside the naive way", computes
     the same successors as the rule files (raveling and arranging, crossing, with and

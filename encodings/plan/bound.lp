@@ -30,6 +30,19 @@ crossing_change("ravel_ii.lp",-2,-2).   crossing_change("cross_ii.lp",2,2).
 crossing_change("ravel_iv.lp",-1,-1).   crossing_change("cross_iv.lp",1,1).
 crossing_change("arrange_iii.lp",0,0).
 
+% writhe_change(F,W): every operation of the built-in file ops/F changes the split
+% writhe (part writhe, below) by at most W, counted as the sum of the changes of its
+% two parts: RO_I, RO_IV, CO_I and CO_IV add or delete one crossing, of type +1 or -1,
+% met first above or below; RO_II and CO_II two of opposite types, both met first by
+% the same strand on the same layer; AO_III swaps passages of different crossings and
+% keeps every type.  With crossing_change/3 this bounds the transitions between two
+% states from their crossing counts and split writhes (knotasp.rules.bound:
+% TransitionBound).  A test proves each value over every walk of up to 4 crossings.
+writhe_change("ravel_i.lp",1).    writhe_change("cross_i.lp",1).
+writhe_change("ravel_ii.lp",0).   writhe_change("cross_ii.lp",0).
+writhe_change("ravel_iv.lp",1).   writhe_change("cross_iv.lp",1).
+writhe_change("arrange_iii.lp",0).
+
 % change_bound(D): no operation changes the walk by more than D passages (two per
 % crossing)
 change_bound(2*D) :- D = #max{ |X| : crossing_change(_,X,_) ; |X| : crossing_change(_,_,X) }.
@@ -70,3 +83,22 @@ cross(0,O,U,G) :- at(0,O,C,a), at(0,U,C,b), sign(0,C,G).
 % size/2 is the length after the operation chosen at step 0 (effects.lp)
 change(|N-M|) :- size(1,N), len(0,M).
 #maximize { D : change(D) }.
+
+#program writhe.
+% The split writhe of the walk at step T (0: the generic walk of part bound; 1: the
+% result of the operation chosen on it), a pair of sums: split(T,L,S), S the sum of
+% the types (+1 for +, -1 for -) of the crossings whose first passage along the walk
+% has layer L.  Their sum is the writhe; renumbering keeps both, and turning the rope
+% over (flip) swaps them.  A test grounds this part with base, bound, step(0),
+% trans(1) and edit(1) to prove writhe_change/2.
+
+% w_later(T,P): the passage at position P is its crossing's second
+w_later(T,P) :- at(T,P,C,_), at(T,Q,C,_), Q < P.
+% w_first(T,C,L): crossing C is met first on layer L
+w_first(T,C,L) :- at(T,P,C,L), not w_later(T,P).
+w_value("+",1).  w_value("-",-1).
+split(T,L,S) :- T = 0..1, len(T,_), flip(L,_),
+                S = #sum{ V,C : w_first(T,C,L), sign(T,C,G), w_value(G,V) }.
+% writhe_moved(W): the operation changed the split writhe by W (both parts' changes)
+writhe_moved(|A1-A0| + |B1-B0|) :- split(0,a,A0), split(1,a,A1), split(0,b,B0),
+                                   split(1,b,B1).

@@ -126,8 +126,13 @@ def _criteria(result, max_crossings: int | None) -> list[str]:
         lines.append("crossing-count bound: none (the extension files' largest change was "
                      "not derived in time), so every shorter horizon was searched in full")
     if result.method == "explicit":
+        searched = {e["horizon"] for e in result.log
+                    if e.get("method") == "explicit" and e["result"] == "none"}
+        ways = (["the bounds of crossings and writhe (plan/bound.lp)"]
+                if len(searched) < result.horizon else []) \
+            + (["breadth-first search from both ends"] if searched else [])
         lines.append("proven by the explicit search: every shorter plan refuted by "
-                     "breadth-first search from both ends")
+                     + (" or by ".join(ways) if ways else "none being shorter"))
     how = result.ranking if p.graded else None
     if how is not None and how["method"] == "dynamic program":
         lines.append("grasps ranked by a dynamic program over the network's states and "

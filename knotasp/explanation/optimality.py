@@ -4,10 +4,11 @@ two ranked plans.  Everything here is read from a :class:`~knotasp.search.planne
 
 * :func:`why_optimal` -- the lower bound (the crossing-count bound of plan/bound.lp:
   no operation changes the walk by more than D passages, so a plan needs at least
-  ceil(|2n - 2n'| / D) transitions), each horizon below N_t and how it was refuted
-  (by that bound, or by an exhaustive search: the explicit search's states expanded,
-  or clingo's proof at that horizon), and the criteria of the best plan against the
-  next best;
+  ceil(|2n - 2n'| / D) transitions) and the bound of crossings and writhe (each
+  operation also changes the split writhe by at most what plan/bound.lp declares),
+  each horizon below N_t and how it was refuted (by a bound, or by an exhaustive
+  search: the explicit search's states expanded, or clingo's proof at that horizon),
+  and the criteria of the best plan against the next best;
 * :func:`compare` -- two ranked plans side by side: the first criterion, in the
   order of plan/criteria.lp, on which they differ, and the steps where they differ;
 * :func:`explain` -- the Python face of ``knotasp explain``: one of the two above,
@@ -53,17 +54,22 @@ def why_optimal(result, initial, goal) -> dict:
         entry = next((e for e in result.log if e["horizon"] == h
                       and e["result"] in ("none", "bound")), None)
         how = {"horizon": h, "refuted_by": "search"}
-        if entry is not None:
+        if entry is not None and entry.get("bound") == "writhe":
+            how["refuted_by"] = "writhe bound"
+        elif entry is not None:
             how["seconds"] = round(entry["ground"] + entry["solve"], 4)
             if "expanded" in entry:
                 how["states_expanded"] = entry["expanded"]
             if entry["result"] == "bound":
                 how["refuted_by"] = "bound"
         horizons.append(how)
+    # the bound of crossings and writhe: the first horizon it did not refute
+    by_writhe = max((h["horizon"] + 1 for h in horizons
+                     if h["refuted_by"] == "writhe bound"), default=None)
     out = {"N_t": result.horizon, "method": result.method,
            "bound": None if b is None else {
                "passages": b.passages, "source": b.source,
-               "fewest_transitions": fewest},
+               "fewest_transitions": fewest, "writhe_transitions": by_writhe},
            "horizons": horizons,
            "best": criteria(result.plans[0])}
     if len(result.plans) > 1:
@@ -101,9 +107,16 @@ def why_optimal_text(d: dict) -> str:
                      f"{count(b['passages'], 'passage')}, {b['source']} bound, plan/bound.lp)")
     else:
         lines.append("lower bound: none (every shorter horizon was searched)")
+    if b and b.get("writhe_transitions"):
+        lines.append(f"lower bound by crossings and writhe: "
+                     f"{count(b['writhe_transitions'], 'transition')} (each operation "
+                     "changes the crossing count and the split writhe by at most what "
+                     "plan/bound.lp declares)")
     for h in d["horizons"]:
         if h["refuted_by"] == "bound":
             how = "refuted by the bound"
+        elif h["refuted_by"] == "writhe bound":
+            how = "refuted by the bound of crossings and writhe"
         else:
             how = "refuted by exhaustive search"
             extra = []

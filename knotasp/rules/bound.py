@@ -127,3 +127,106 @@ def derive_bound(encoding: Encoding, fixed, max_len: int,
         return ChangeBound(None, "none", spent)
     # unsatisfiable: no operation applies to any walk, so no step changes anything
     return ChangeBound(max(best, default=0), "derived", spent)
+
+
+# -- the bound of crossings and writhe -------------------------------------------------
+
+@lru_cache(maxsize=None)
+def builtin_writhe_changes() -> dict[str, int]:
+    """``writhe_change/2`` of plan/bound.lp's part ``builtin``: the most each built-in
+    operation file changes the split writhe (:func:`writhes`), both parts' changes
+    added."""
+    return {a.symbol.arguments[0].string: a.symbol.arguments[1].number
+            for a in _builtin_part().symbolic_atoms.by_signature("writhe_change", 2)}
+
+
+def writhes(passages) -> tuple[int, int]:
+    """The split writhe of a walk of ``(crossing, sign, layer)`` passages (plan/bound.lp,
+    part ``writhe``): the sums of the types (+1, -1) of the crossings met first above,
+    and of those met first below.  Renumbering keeps it; a flip swaps the two."""
+    seen: set = set()
+    split = {"a": 0, "b": 0}
+    for c, g, layer in passages:
+        if c not in seen:
+            seen.add(c)
+            split[layer] += 1 if g == "+" else -1
+    return split["a"], split["b"]
+
+
+@dataclass(frozen=True)
+class TransitionBound:
+    """The fewest transitions between two states that the loaded operation files
+    allow, from their crossing counts and split writhes alone: each file's operations
+    change the count by ``crossing_change/3`` and the split writhe by at most
+    ``writhe_change/2`` (plan/bound.lp), so a plan is at least as long as the
+    shortest sequence of such changes, which a breadth-first search over
+    (crossings still to add, writhe still to change) finds.  Turning the rope over
+    swaps the two parts of a split writhe, so the bound is the smaller of the two
+    orientations.  It is at least the crossing-count bound of :class:`ChangeBound`."""
+
+    #: the changes one transition makes: (crossings, writhe)
+    moves: tuple
+
+    def fewest(self, n0: int, w0: tuple, n1: int, w1: tuple) -> int:
+        """The fewest transitions from ``n0`` crossings of split writhe ``w0`` to
+        ``n1`` of ``w1`` (a flip of either allowed)."""
+        a0, b0 = w0
+        a1, b1 = w1
+        d = min(abs(a1 - a0) + abs(b1 - b0), abs(b1 - a0) + abs(a1 - b0))
+        return self._table(n1 - n0, d)
+
+    def between(self, s, t) -> int:
+        """:meth:`fewest` between the walks ``s`` and ``t`` (states or keys)."""
+        ps = getattr(s, "passages", s)
+        pt = getattr(t, "passages", t)
+        return self.fewest(len(ps) // 2, writhes(ps), len(pt) // 2, writhes(pt))
+
+    def _table(self, dn: int, dw: int) -> int:
+        depth = 16
+        while True:
+            got = _distances(self.moves, depth).get((dn, dw))
+            if got is not None:
+                return got
+            if depth >= DEPTH:   # more than DEPTH moves: a bound of DEPTH + 1
+                return DEPTH + 1
+            depth = min(2 * depth, DEPTH)
+
+
+#: the most transitions the bound of crossings and writhe counts exactly (past it,
+#: it says DEPTH + 1, still a lower bound); no search plans that far
+DEPTH = 64
+
+
+@lru_cache(maxsize=64)
+def _distances(moves: tuple, depth: int) -> dict:
+    """The fewest moves to each (crossings to add, writhe to change) within
+    ``depth`` moves: a breadth-first search back from (0, 0), where a move
+    ``(dn, dw)`` takes (x, y) to (x - dn, y') with ``|y' - y| <= dw``, y' >= 0."""
+    dist = {(0, 0): 0}
+    frontier = [(0, 0)]
+    for k in range(1, depth + 1):
+        nxt = []
+        for x, y in frontier:
+            for dn, dw in moves:
+                for z in range(max(0, y - dw), y + dw + 1):
+                    p = (x + dn, z)
+                    if p not in dist:
+                        dist[p] = k
+                        nxt.append(p)
+        frontier = nxt
+    return dist
+
+
+@lru_cache(maxsize=64)
+def transition_bound(encoding: Encoding) -> TransitionBound | None:
+    """The bound of crossings and writhe for ``encoding``'s operation files; None
+    with extension files, whose changes are not declared (nor derived)."""
+    if encoding.extra:
+        return None
+    crossings, writhe = builtin_changes(), builtin_writhe_changes()
+    moves = set()
+    for name in encoding.op_files():
+        lo, hi = crossings[name]
+        for dn in range(lo, hi + 1):
+            moves.add((dn, writhe[name]))
+    return TransitionBound(tuple(sorted(moves)))

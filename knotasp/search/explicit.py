@@ -14,8 +14,13 @@ backward ball of depth floor(L/2) share a state.  The lengths L are tried from t
 crossing-count bound up (plan/bound.lp: no operation changes the walk by more than
 D passages), and the same bound prunes both balls: a state at forward depth d with
 n crossings is kept only if the goal's count is within D/2 x (L - d) of n, and
-likewise backwards with the initial state's count.  So every length below N_t is
-refuted exhaustively, which is the proof that N_t is minimal.
+likewise backwards with the initial state's count.  The bound of crossings and writhe
+(:class:`knotasp.rules.bound.TransitionBound`: each operation changes the crossing
+count and the split writhe by at most what plan/bound.lp declares, and a test proves)
+prunes further: a state is kept only if that bound from it to the other end is at
+most the transitions left, and the lengths below its bound from the initial state to
+the goal are not searched at all.  So every length below N_t is refuted, exhaustively
+or by the bound, which is the proof that N_t is minimal.
 
 clingo is asked only for the successors within that window of crossing counts: the
 operation files whose results can lie in it (``crossing_change/3``), and window.lp
@@ -36,7 +41,7 @@ import time
 from dataclasses import dataclass, field
 
 from ..model.state import State
-from ..rules.bound import ops_for
+from ..rules.bound import TransitionBound, ops_for
 from ..rules.encoding import KINDS, Encoding
 from ..rules.executor import SERIAL, Call, Executor
 from ..rules.successors import CallSizer, no_cyclic_gc
@@ -98,6 +103,10 @@ class Side:
     work: int = 0
     #: the size of each clingo call
     sizer: CallSizer = field(default_factory=CallSizer)
+    #: the fewest transitions from a state's key to the other end, by the bound of
+    #: crossings and writhe (None: no such bound), and its value for each state number
+    to_end: object = None
+    togo: dict = field(default_factory=dict)
 
     def add(self, key) -> int:
         """The number of the state of ``key``, numbered now if new.  A key is kept
@@ -113,6 +122,14 @@ class Side:
     def state(self, i: int) -> State:
         """State number ``i`` (in the orientation of its key)."""
         return State.from_tuples(self.keys[i])
+
+    def left(self, i: int) -> int:
+        """The fewest transitions between state ``i`` and the other end that the bound
+        of crossings and writhe allows (0 without it)."""
+        got = self.togo.get(i)
+        if got is None:
+            got = self.togo[i] = self.to_end(self.keys[i]) if self.to_end else 0
+        return got
 
     def covers(self, i: int, window) -> bool:
         """Whether the successors of state ``i`` within ``window`` are known."""
@@ -134,11 +151,16 @@ class Ball:
 
     side: Side
     starts: tuple
+    #: the plan length the ball is grown for
+    length: int = 0
     depth: dict = field(default_factory=dict)
     parents: dict = field(default_factory=dict)
     levels: list = field(default_factory=list)  # state numbers at each depth
     #: every depth so far was grown with every crossing count allowed
     full: bool = True
+    #: some state was left out by the bound of crossings and writhe (the ball is then
+    #: not full)
+    pruned: bool = False
     #: ... and the last depth added no state: the ball holds every reachable state
     closed: bool = False
 
@@ -252,6 +274,8 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
         _expand(side, todo, window, fixed, stats, tick, executor)
     lo, hi = window
     depth, parents = ball.depth, ball.parents
+    left = ball.length - d   # transitions left after depth d
+    pruned = set()
     for i in frontier:
         for n, targets in side.succ[i][2].items():
             if n < lo or n > hi:
@@ -259,6 +283,9 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
             for j in targets:
                 seen = depth.get(j)
                 if seen is None:
+                    if j in pruned or side.left(j) > left:
+                        pruned.add(j)
+                        continue
                     depth[j] = d
                     parents[j] = {i}
                     new.append(j)
@@ -268,6 +295,7 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
                 elif seen == d:
                     parents[j].add(i)
     ball.levels.append(new)
+    ball.pruned = ball.pruned or bool(pruned)
 
 
 @dataclass
@@ -285,21 +313,24 @@ class Layers:
 def fewest_transitions(initial: State, goal: State | list, encoding: Encoding, fixed, *,
                        max_crossings: int, step: int | None, shortest: int,
                        max_steps: int, limit: int = STATE_LIMIT, progress=None,
-                       executor: Executor = SERIAL) -> Layers | None:
+                       executor: Executor = SERIAL,
+                       writhe: TransitionBound | None = None) -> Layers | None:
     """The fewest transitions from ``initial`` to ``goal`` (a state, or a list of
     alternative goals: any of them is the goal) and the shortest-path
     network; ``None`` if no plan has at most ``max_steps`` transitions.  ``step``:
     the most crossings one transition changes (``None``: unknown, no pruning);
     ``shortest``: no plan is shorter (from the same bound).  Raises
     :class:`TooLarge` past ``limit`` states.  ``executor`` runs the successor rules'
-    calls (:mod:`knotasp.rules.executor`): the answer is the same wherever they run."""
+    calls (:mod:`knotasp.rules.executor`): the answer is the same wherever they run.
+    ``writhe``: the bound of crossings and writhe of ``encoding`` (None: not used);
+    the lengths below it are logged with ``"bound": "writhe"``, not searched."""
     with no_cyclic_gc():
         return _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest,
-                       max_steps, limit, progress, executor)
+                       max_steps, limit, progress, executor, writhe)
 
 
 def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_steps,
-            limit, progress, executor):
+            limit, progress, executor, writhe=None):
     undo = None if encoding.extra else inverse(encoding)
     stats = {"expanded": 0, "held": 0, "successors": 0.0}
     start = time.perf_counter()
@@ -310,16 +341,24 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
     goals = [g.renumbered() for g in goal] if isinstance(goal, list) else [goal.renumbered()]
     goal_keys = {g.key() for g in goals}
     goal_n = (min(g.n for g in goals), max(g.n for g in goals))   # their crossing counts
-    fwd_side = Side(encoding)
-    bwd_side = Side(undo) if undo else None
+    fwd_side = Side(encoding, to_end=writhe and (
+        lambda key: min(writhe.between(key, g) for g in goals)))
+    bwd_side = Side(undo, to_end=writhe and (
+        lambda key: writhe.between(initial, key))) if undo else None
     stats["lengths"] = []  # per length tried: states expanded, seconds, found or not
+    if writhe is not None:   # the lengths the bound refutes are not searched
+        least = min(writhe.between(initial, g) for g in goals)
+        for length in range(shortest, min(least, max_steps + 1)):
+            stats["lengths"].append({"length": length, "expanded": 0, "seconds": 0.0,
+                                     "plan": False, "bound": "writhe"})
+        shortest = max(shortest, least)
     for length in range(shortest, max_steps + 1):
         if progress:
             progress(length, time.perf_counter() - start)
         t_length, expanded_before = time.perf_counter(), stats["expanded"]
         total = [2]
-        fwd = Ball(fwd_side, (initial.renumbered(),))
-        bwd = Ball(bwd_side, tuple(goals)) if undo else None
+        fwd = Ball(fwd_side, (initial.renumbered(),), length)
+        bwd = Ball(bwd_side, tuple(goals), length) if undo else None
 
         def window(ball, n_other):
             # the successors' window at the ball's next depth d: length - d left
@@ -342,7 +381,7 @@ def _fewest(initial, goal, encoding, fixed, max_crossings, step, shortest, max_s
             except TooLarge:
                 raise TooLarge(length) from None
             if not ball.closed:  # once closed, later (narrower) depths change nothing
-                ball.full = ball.full and w == (0, max_crossings)
+                ball.full = ball.full and w == (0, max_crossings) and not ball.pruned
                 ball.closed = ball.full and not ball.levels[-1]
         a = len(fwd.levels) - 1
         b = length - a

@@ -21,7 +21,7 @@ from ..errors import NoPlanError
 from ..manipulation.plans import GraspModel
 from ..manipulation.readback import read_states
 from ..model.task import Task
-from ..rules.bound import ChangeBound
+from ..rules.bound import ChangeBound, transition_bound
 from ..rules.control import control, ground, solve_interruptible
 from ..rules.encoding import Encoding
 from ..words import count
@@ -60,8 +60,12 @@ def search(task: Task, encoding: Encoding, limits: Limits, mode: str, progress, 
     ctl = None
     graded_from = None  # the first horizon whose grasps are grounded
     states_only: list = []  # the model of crossing states found at graded_from
-    # no plan is shorter: the given minimum, or what the crossing-count bound allows
-    shortest = max(min_horizon, min(bound.fewest_steps(initial.n, g.n) for g in goals))
+    # no plan is shorter: the given minimum, or what the crossing-count bound allows,
+    # or the bound of crossings and writhe (TransitionBound)
+    by_count = min(bound.fewest_steps(initial.n, g.n) for g in goals)
+    writhe = transition_bound(encoding)
+    by_writhe = min(writhe.between(initial, g) for g in goals) if writhe else 0
+    shortest = max(min_horizon, by_count, by_writhe)
     found: list = []
     for h in range(max_steps + 1):
         if graded_from is not None and deadline is not None and time.perf_counter() > deadline:
@@ -88,8 +92,9 @@ def search(task: Task, encoding: Encoding, limits: Limits, mode: str, progress, 
             ground(ctl, horizon_parts(h) + (grasp_parts(h) + criteria_part(h)
                                             if graded_from is not None else []))
         t1 = time.perf_counter()
-        if h < shortest:  # refuted by goal.lp's redundant bound: ground only
-            log.append({"horizon": h, "ground": t1 - t0, "solve": 0.0, "result": "bound"})
+        if h < shortest:  # refuted by a bound (goal.lp's redundant test): ground only
+            log.append({"horizon": h, "ground": t1 - t0, "solve": 0.0, "result": "bound",
+                        **({"bound": "writhe"} if by_count <= h < by_writhe else {})})
             continue
         query = clingo.Function("query", [clingo.Number(h)])
         ctl.assign_external(query, True)

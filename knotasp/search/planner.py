@@ -19,7 +19,7 @@ from ..manipulation.plans import Plan, with_grasps
 from ..model.knotfile import KnotTask, load
 from ..model.state import State
 from ..model.task import Task
-from ..rules.bound import ChangeBound, change_bound
+from ..rules.bound import ChangeBound, change_bound, transition_bound
 from ..rules.encoding import KINDS, Encoding, parse_kinds
 from ..rules.executor import executor as make_executor
 from ..rules.successors import no_cyclic_gc
@@ -272,8 +272,10 @@ def _explicit(task: Task, encoding, limits: Limits, method: Method, bound, plans
         net = oriented(layers, task.initial, encoding, task.fixed, regions=not grasps,
                        executor=ex)
         log = [{"horizon": leg["length"], "ground": 0.0, "solve": leg["seconds"],
-                "result": "plan" if leg["plan"] else "none", "method": "explicit",
-                "expanded": leg["expanded"]} for leg in layers.stats.get("lengths", [])]
+                "result": "plan" if leg["plan"] else "bound" if "bound" in leg else "none",
+                "method": "explicit", "expanded": leg["expanded"],
+                **({"bound": leg["bound"]} if "bound" in leg else {})}
+               for leg in layers.stats.get("lengths", [])]
         common = dict(optimal=True, horizon=layers.N_t, max_crossings=limits.max_crossings,
                       bound=bound, method="explicit")
         if not grasps:
@@ -347,7 +349,7 @@ def _legs(task: Task, encoding, limits: Limits, method: Method, bound, tell, ex)
                     step=step,
                     shortest=min(bound.fewest_steps(prev.n, n) for n in set(n_targets)),
                     max_steps=limits.max_steps - (layers.N_t if layers else 0), limit=limit,
-                    progress=tell, executor=ex)
+                    progress=tell, executor=ex, writhe=transition_bound(encoding))
             except TooLarge as e:  # the legs before are proven: the whole is that longer
                 raise TooLarge(e.shortest + (layers.N_t if layers else 0)) from None
             if leg is None:
