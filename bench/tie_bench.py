@@ -4,6 +4,7 @@
     python bench/tie_bench.py --seed 2 --count 10
     python bench/tie_bench.py --all            # every knot of the table (hours)
     python bench/tie_bench.py --all --crossings 3 4 5 6 7 8   # those of up to 8
+    python bench/tie_bench.py --knots 10_97 "10_72 mirror"   # these knots
 
 Each row is ``knotasp solve straight --goal-knot K -q --format json`` in a child
 process (every kind of operation, the default limits): N_t proven, the grasps ranked.
@@ -99,12 +100,15 @@ def main() -> None:
                     help="every knot of the table, in both chiralities where chiral")
     ap.add_argument("--crossings", type=int, nargs="*",
                     help="with --all: only the knots of these crossing numbers")
+    ap.add_argument("--knots", nargs="+", metavar="NAME",
+                    help="tie these knots (--goal-knot names, e.g. '10_72 mirror'), "
+                         "not a sample")
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--jobs", type=int, default=1,
                     help="knots tied at once (0: one per core; the times are then those "
                          "of a loaded machine)")
     a = ap.parse_args()
-    knots = sample(a.seed, a.count, a.all, a.crossings)
+    knots = a.knots or sample(a.seed, a.count, a.all, a.crossings)
     print("| knot | N_t | N_c | ranking | s | peak MiB |")
     print("|---|---|---|---|---|---|")
     done = 0

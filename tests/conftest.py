@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -11,6 +12,16 @@ from knotasp.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
 KNOTS = ROOT / "knots"
+
+
+@functools.lru_cache(maxsize=None)
+def long_state() -> str:
+    """A random state of 30 crossings (``random_state(30, 1)``), whose untying takes
+    minutes on any machine: a search still running, its pool at work, when a test
+    stops it.  (A tying by knot type no longer serves: the bound of crossings and
+    writhe proves the 10-crossing ones in seconds.)"""
+    from knotasp.rules.sampling import random_state
+    return random_state(30, 1).notation()
 
 
 class Run:

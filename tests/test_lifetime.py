@@ -11,11 +11,13 @@ from pathlib import Path
 
 import pytest
 
+from conftest import long_state
+
 pytestmark = pytest.mark.skipif(not Path("/proc/self/stat").exists(),
                                 reason="reads the process tree from /proc")
 
-#: a search of about a minute whose every successor call goes to the pool
-LONG_SEARCH = ["solve", "straight", "--goal-knot", "10_76", "--jobs", "2"]
+#: a search of minutes whose successor calls go to the pool
+LONG_SEARCH = ["solve", "--state", long_state(), "--jobs", "2"]
 
 
 def _stat(pid: int):

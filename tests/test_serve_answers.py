@@ -15,6 +15,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import long_state
+
 from knotasp.serve.answers import Answers, key
 from knotasp.serve.worker import Answer
 
@@ -152,7 +154,7 @@ def test_heavy_work_runs_nicer_than_the_light_workers():
         assert get(url, "network", {"knot": "kink", "ops": "raveling"})[0] == 200  # heavy
         def plan():
             with contextlib.suppress(OSError):  # the server ends under it
-                _sse(url, {"state": "E_l-E_r", "goal_knot": "10_76", "plans": 1})
+                _sse(url, {"state": long_state(), "plans": 1})
 
         proof = threading.Thread(target=plan, daemon=True)
         proof.start()

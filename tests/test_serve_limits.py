@@ -20,6 +20,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import long_state
+
 pytest.importorskip("fastapi")
 
 from knotasp.serve.local import free_port, serving  # noqa: E402
@@ -199,7 +201,7 @@ def test_a_proof_past_the_limit_frees_its_solver_and_leaves_no_process(tmp_path)
 
         watcher = threading.Thread(target=watch)
         watcher.start()
-        events = _sse(url, {"state": "E_l-E_r", "goal_knot": "10_76", "plans": 1})
+        events = _sse(url, {"state": long_state(), "plans": 1})
         watching = False
         watcher.join()
         assert events[-1][0] == "error" and events[-1][1]["error"]["kind"] == "time-limit"
@@ -226,7 +228,7 @@ def test_ctrl_c_stops_the_server_at_once_with_no_traceback(tmp_path):
 
         def plan():
             try:
-                answers.append(_sse(url, {"state": "E_l-E_r", "goal_knot": "10_76"})[-1][0])
+                answers.append(_sse(url, {"state": long_state()})[-1][0])
             except OSError as e:
                 answers.append(str(e))
 
@@ -234,7 +236,9 @@ def test_ctrl_c_stops_the_server_at_once_with_no_traceback(tmp_path):
         threads.append(threading.Thread(target=plan))
         for t in threads:
             t.start()
+        deadline = time.monotonic() + 60
         while len(descendants(proc.pid)) < 4:  # two workers, a proof, a light worker
+            assert time.monotonic() < deadline, descendants(proc.pid)
             time.sleep(0.1)
         time.sleep(1.0)
         started = descendants(proc.pid)
