@@ -8,7 +8,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import KNOTS
+from conftest import KNOTS, long_state
 from knotasp import load, loads, parse
 from knotasp.rules.encoding import Encoding
 from knotasp.errors import NoPlanError
@@ -327,9 +327,8 @@ def test_ctrl_c_stops_a_long_search_cleanly(tmp_path):
     import time
 
     f = tmp_path / "long.yaml"
-    # overhand-mirror -> granny, left end fixed: about 30 s (docs/bench.md)
-    f.write_text("initial: " + load("overhand-mirror").initial.notation() + "\n"
-                 "goal: " + load("granny").initial.notation() + "\nfixed: [left]\n")
+    # a random state of 30 crossings untied: minutes
+    f.write_text(f"initial: {long_state()}\ngoal: E_l-E_r\n")
     # the child gets Ctrl-C's default disposition: a test run started in the
     # background of a shell inherits SIGINT ignored, and so would the child
     proc = subprocess.Popen([sys.executable, "-m", "knotasp", "solve", str(f), "-q"],

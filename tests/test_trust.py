@@ -5,6 +5,8 @@ files are reported as bad input."""
 import json
 
 import pytest
+
+from conftest import long_state
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
@@ -289,12 +291,10 @@ def test_the_progress_line_ticks_while_clingo_searches():
     is proving first and then ticking with the time gone by: checked by the content
     and order of the calls, with no wall-clock bound that a loaded machine could
     break."""
-    from knotasp import load, plan
+    from knotasp import plan
     calls = []
-    # overhand-mirror -> granny, left end fixed: N_t = 9, about 30 s (docs/bench.md)
-    task_text = ("initial: " + load("overhand-mirror").initial.notation() + "\n"
-                 "goal: " + load("granny").initial.notation() + "\nfixed: [left]\n")
-    task = loads(task_text)
+    # a random state of 30 crossings untied: minutes
+    task = loads(f"initial: {long_state()}\ngoal: E_l-E_r\n")
     with pytest.raises(KeyboardInterrupt):  # stopped from the progress line after 3 s
         def progress(what, seconds):
             calls.append((what, seconds))
