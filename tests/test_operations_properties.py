@@ -176,33 +176,36 @@ def test_a_window_keeps_exactly_the_moves_within_it(s, fixed, window):
         assert sorted((m.term, m.key) for m in got) == want, asked
 
 
+def _one_step_of_a_generic_walk(name: str, extra: str, parts=()):
+    """Solve plan/bound.lp's part ``bound`` (every walk of up to 4 crossings) with one
+    operation of the built-in file ``name`` applied to it, the rules ``extra`` added
+    and the program ``parts`` grounded too."""
+    import clingo
+
+    from knotasp.rules.control import control, ground
+    ctl = control()
+    Encoding(KINDS, ops=(name,)).add_to(ctl, plan=True)
+    ctl.add("base", [], "max_len(8).\n" + extra)
+    n = clingo.Number
+    ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)]),
+                 ("edit", [n(1)]), *[(p, []) for p in parts]])
+    return ctl.solve()
+
+
 def test_each_built_in_files_crossing_change_holds_for_every_walk():
     """plan/bound.lp's crossing_change(F,Lo,Hi) is a fact of the rules: over every
     walk of up to 4 crossings (the bound part's generic walks), no operation of file
     F changes the crossing count outside Lo..Hi, and some operation of F applies.
     Every built-in operation file has a range."""
-    import clingo
-
     from knotasp.rules.bound import builtin_changes
-    from knotasp.rules.control import control, ground
     from knotasp.rules.encoding import _builtin_ops
     changes = builtin_changes()
     assert sorted(changes) == sorted(_builtin_ops())
-
-    def solve(name, extra):
-        ctl = control()
-        Encoding(KINDS, ops=(name,)).add_to(ctl, plan=True)
-        ctl.add("base", [], "max_len(8).\n" + extra)
-        n = clingo.Number
-        ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)]),
-                     ("edit", [n(1)])])
-        return ctl.solve()
-
     for name, (lo, hi) in changes.items():
         assert Encoding(KINDS, ops=(name,)).op_files() == (name,)
         outside = f":- size(1,N), len(0,M), {2 * lo} <= N-M, N-M <= {2 * hi}."
-        assert solve(name, outside).unsatisfiable, name
-        assert solve(name, "").satisfiable, name
+        assert _one_step_of_a_generic_walk(name, outside).unsatisfiable, name
+        assert _one_step_of_a_generic_walk(name, "").satisfiable, name
 
 
 @pytest.mark.slow
@@ -211,26 +214,15 @@ def test_each_built_in_files_writhe_change_holds_for_every_walk():
     up to 4 crossings (the bound part's generic walks, part writhe's split writhe),
     no operation of file F changes the split writhe by more than W, and some changes
     it by exactly W.  Every built-in operation file has a value."""
-    import clingo
-
     from knotasp.rules.bound import builtin_writhe_changes
-    from knotasp.rules.control import control, ground
     from knotasp.rules.encoding import _builtin_ops
     changes = builtin_writhe_changes()
     assert sorted(changes) == sorted(_builtin_ops())
-
-    def solve(name, extra):
-        ctl = control()
-        Encoding(KINDS, ops=(name,)).add_to(ctl, plan=True)
-        ctl.add("base", [], "max_len(8).\n" + extra)
-        n = clingo.Number
-        ground(ctl, [("base", []), ("bound", []), ("step", [n(0)]), ("trans", [n(1)]),
-                     ("edit", [n(1)]), ("writhe", [])])
-        return ctl.solve()
-
     for name, w in changes.items():
-        assert solve(name, f":- writhe_moved(W), W <= {w}.").unsatisfiable, name
-        assert solve(name, f":- not writhe_moved({w}).").satisfiable, name
+        more = f":- writhe_moved(W), W <= {w}."
+        assert _one_step_of_a_generic_walk(name, more, ["writhe"]).unsatisfiable, name
+        exactly = f":- not writhe_moved({w})."
+        assert _one_step_of_a_generic_walk(name, exactly, ["writhe"]).satisfiable, name
 
 
 def test_the_benchmarks_hand_transcription_of_the_rules_agrees_with_them():
