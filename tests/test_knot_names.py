@@ -130,6 +130,26 @@ def test_past_the_shipped_table_knotinfo_names_the_knot():
     assert r.knot == "11a_3"
 
 
+def test_identify_reads_only_the_determinants_that_divide_the_knots(monkeypatch):
+    """The second table is filed by determinant: naming 13a_1 (determinant 341 = 11 x
+    31) reads the members of 1, 11, 31 and 341 and no other, and a name of the second
+    table is found by its determinant too."""
+    from knotasp.model import knot_names as kn
+    read = []
+    real = kn._member
+    monkeypatch.setattr(kn, "_member", lambda name: read.append(name) or real(name))
+    kn.knotinfo_of_determinant.cache_clear()
+    state = from_code(_knotinfo("13a_1"), "pd")
+    kn.knotinfo_of_determinant.cache_clear()
+    read.clear()
+    r = identify(state)
+    assert r.knot == "13a_1"
+    dets = sorted(int(m[4:-5]) for m in read if m.startswith("det/"))
+    assert dets == [1, 11, 31, 341], read
+    assert kn.determinant(kn.knotinfo_entry("13a_1")) == 341
+    assert kn.knotinfo_entry("13a_99999") is None
+
+
 def test_dt_codes_of_composites_list_every_knot(cli):
     r = cli("identify", "--code", "dt", "4 6 2 10 12 8")
     assert r.code == 0 and r.out.startswith("the DT code can be any of: ")

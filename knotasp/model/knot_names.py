@@ -14,8 +14,9 @@ summands by ``#``: ``3_1 left # 3_1 right``.
 The closure is first simplified (spherogram, where installed), and a knot whose
 crossing number exceeds the crossings of a diagram of it cannot be it: candidates are
 the prime knots and their connected sums of at most that many crossings, all listed
-together (a second shipped table, knots-11-13.json.gz, adds the prime knots of 11 to
-13 crossings).  The two polynomials do not tell every knot apart (nor every chiral
+together (a second shipped table, knots-11-13.zip, adds the prime knots of 11 to
+13 crossings, filed by determinant: only those whose determinant divides the knot's
+are read).  The two polynomials do not tell every knot apart (nor every chiral
 knot from its mirror image): when several names fit, all are given and none is
 chosen; when the diagram has more crossings than the table covers, a knot beyond the
 table may share them, and no name is chosen either.
@@ -64,12 +65,10 @@ def _read_compact(text: str) -> dict:
 
 
 def _shipped(name: str) -> dict:
-    """A shipped table (knotasp/model/data/NAME, gzip-compressed where it ends in
-    ``.gz``); its polynomials as the table writes them (:func:`polynomial` reads one)."""
-    import gzip
+    """The first shipped table (knotasp/model/data/NAME); its polynomials as the table
+    writes them (:func:`polynomial` reads one)."""
     from importlib import resources
-    raw = resources.files("knotasp.model.data").joinpath(name).read_bytes()
-    return json.loads(gzip.decompress(raw) if name.endswith(".gz") else raw)
+    return json.loads(resources.files("knotasp.model.data").joinpath(name).read_bytes())
 
 
 @lru_cache(maxsize=1)
@@ -78,21 +77,67 @@ def table() -> dict:
 
 
 #: the most crossings of the knots of the second shipped table
-#: (knotasp/model/data/knots-11-13.json.gz, made from KnotInfo's own tables)
+#: (knotasp/model/data/knots-11-13.zip, made from KnotInfo's own tables)
 KNOTINFO_CROSSINGS = 13
+
+#: the second shipped table: a zip archive of JSON members, ``about.json`` (its source
+#: and crossing numbers), ``names.json`` (each knot's determinant, by name) and
+#: ``det/D.json`` (the table entries of the knots of determinant D)
+KNOTINFO_ARCHIVE = "knots-11-13.zip"
+
+
+def member(determinant: int) -> str:
+    """The archive's member that holds the knots of ``determinant``."""
+    return f"det/{determinant}.json"
 
 
 @lru_cache(maxsize=1)
+def _archive():
+    import io
+    import zipfile
+    from importlib import resources
+    raw = resources.files("knotasp.model.data").joinpath(KNOTINFO_ARCHIVE).read_bytes()
+    return zipfile.ZipFile(io.BytesIO(raw))
+
+
+def _member(name: str):
+    try:
+        return json.loads(_archive().read(name))
+    except KeyError:   # no knot of that determinant
+        return None
+
+
+@lru_cache(maxsize=None)
+def knotinfo_of_determinant(determinant: int) -> list[dict]:
+    """The prime knots of the second table (11 to :data:`KNOTINFO_CROSSINGS` crossings)
+    whose determinant is ``determinant``, as table entries: one member of the archive,
+    read when first asked for."""
+    return _member(member(determinant)) or []
+
+
+@lru_cache(maxsize=1)
+def _knotinfo_names() -> dict:
+    return _member("names.json")
+
+
+def knotinfo_entry(name: str) -> dict | None:
+    """The second table's entry of the knot ``name`` (KnotInfo's, e.g. ``13n_2041``)."""
+    d = _knotinfo_names().get(name)
+    return None if d is None else next(k for k in knotinfo_of_determinant(d)
+                                       if k["name"] == name)
+
+
 def knotinfo_knots() -> list[dict]:
-    """The prime knots past the first table, of up to :data:`KNOTINFO_CROSSINGS`
-    crossings, as table entries: the second shipped table, compressed (it loads in a
-    tenth of a second)."""
-    return _shipped("knots-11-13.json.gz")["knots"]
+    """Every prime knot of the second table (every member read: for tests and
+    benchmarks; identify reads only the determinants it needs)."""
+    return [k for d in sorted(set(_knotinfo_names().values()))
+            for k in knotinfo_of_determinant(d)]
 
 
+@lru_cache(maxsize=1)
 def known_crossings() -> int:
     """The most crossings of the knots knotasp can name: the second shipped table's."""
-    return KNOTINFO_CROSSINGS if knotinfo_knots() else table()["max_crossings"]
+    return _member("about.json")["max_crossings"]
 
 
 def _name(entry: dict, mirrored: bool) -> str:
@@ -184,11 +229,14 @@ def identify(state: State) -> Identification:
     return Identification(knot, found, inv, closure, bound, beyond, top)
 
 
-def _summands(bound: int) -> list:
+def _summands(bound: int, det: int) -> list:
     """``(entry, mirrored)`` of every prime knot known of at most ``bound`` crossings
-    (the shipped table's, and KnotInfo's past it where installed), each chirality once
-    (an amphichiral knot once)."""
-    more = knotinfo_knots() if bound > table()["max_crossings"] else []
+    that may be the knot of determinant ``det`` or a summand of it, each chirality
+    once (an amphichiral knot once): the first table's knots, and of the second's,
+    past it, those whose determinant divides ``det`` (determinants multiply under
+    connected sum)."""
+    more = [k for d in _divisors(det) for k in knotinfo_of_determinant(d)] \
+        if bound > table()["max_crossings"] else []
     return [(k, m) for k in [*table()["knots"], *more] if 0 < k["crossings"] <= bound
             for m in ((False, True) if not k["amphicheiral"] else (False,))]
 
@@ -198,9 +246,25 @@ def _poly(entry, mirrored: bool) -> dict:
     return mirror(v) if mirrored else v
 
 
+def _divisors(n: int) -> list[int]:
+    """The positive divisors of ``n`` (of 0: none; no knot has determinant 0)."""
+    out = set()
+    d = 1
+    while d * d <= n:
+        if n % d == 0:
+            out |= {d, n // d}
+        d += 1
+    return sorted(out)
+
+
+def determinant(entry: dict) -> int:
+    """A table knot's determinant, |Delta(-1)|: the archive files it by this."""
+    return _determinant(polynomial(entry, "alexander"))
+
+
 def _determinant(alex: dict) -> int:
     """|Delta(-1)|, the knot's determinant: multiplicative under connected sum."""
-    return abs(sum(c * (-1) ** e for e, c in alex.items()))
+    return abs(sum(c if e % 2 == 0 else -c for e, c in alex.items()))
 
 
 def _candidates(v: dict, delta: dict, bound: int) -> list[str]:
@@ -211,7 +275,8 @@ def _candidates(v: dict, delta: dict, bound: int) -> list[str]:
     out: list[str] = []
     if v == {0: 1} and delta == {0: 1}:
         out.append("unknot")
-    primes = _summands(bound)
+    det = _determinant(delta)
+    primes = _summands(bound, det)
     # compared by the tables' text, so that only the knots that may be it are read
     want = {False: compact(v), True: compact(mirror(v))}
     alex = compact(delta)
@@ -220,7 +285,6 @@ def _candidates(v: dict, delta: dict, bound: int) -> list[str]:
             name = _name(k, m)
             if name not in out:
                 out.append(name)
-    det = _determinant(delta)
     # summands: their determinants divide the knot's, and each leaves room for another
     parts = [(k, m) for k, m in primes if k["crossings"] <= bound - 3
              and det % max(1, _determinant(polynomial(k, "alexander"))) == 0]
@@ -297,7 +361,7 @@ def parse_knot(text: str) -> list[tuple[dict | None, set[bool]]]:
             continue
         entry = next((k for k in table()["knots"] if k["name"] == base), None)
         if entry is None and _KNOTINFO_NAME.fullmatch(base):  # 11a_175, 12n_3, 13a_1
-            entry = next((k for k in knotinfo_knots() if k["name"] == base), None)
+            entry = knotinfo_entry(base)
         if entry is None or entry["name"] == "0_1" or word not in CHIRALITY:
             raise KnotaspInputError(
                 f"unknown knot {text!r}: expected unknot, or KnotInfo's name of a prime knot "
