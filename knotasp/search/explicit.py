@@ -275,7 +275,6 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
     lo, hi = window
     depth, parents = ball.depth, ball.parents
     left = ball.length - d   # transitions left after depth d
-    pruned = set()
     for i in frontier:
         for n, targets in side.succ[i][2].items():
             if n < lo or n > hi:
@@ -283,8 +282,8 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
             for j in targets:
                 seen = depth.get(j)
                 if seen is None:
-                    if j in pruned or side.left(j) > left:
-                        pruned.add(j)
+                    if side.left(j) > left:   # the bound of crossings and writhe
+                        ball.pruned = True
                         continue
                     depth[j] = d
                     parents[j] = {i}
@@ -295,7 +294,6 @@ def _grow(ball: Ball, window, fixed, limit: int, total: list, stats: dict,
                 elif seen == d:
                     parents[j].add(i)
     ball.levels.append(new)
-    ball.pruned = ball.pruned or bool(pruned)
 
 
 @dataclass

@@ -170,10 +170,6 @@ class Snapshot:
     hands: int
     state: np.ndarray
 
-    @property
-    def time(self) -> float:
-        return float(self.state[0])
-
 
 class Rope:
     """A rope in MuJoCo: built from a drawing, stepped, grasped and read back."""
