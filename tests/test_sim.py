@@ -8,6 +8,7 @@ from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 import knotasp
@@ -386,6 +387,37 @@ def test_a_tuning_changes_the_rule_s_trajectory_as_documented():
     assert max(speed) <= 0.15 + 1e-9
 
 
+def test_a_helper_lifts_the_strand_that_ro_iv_s_tail_is_drawn_out_from_under():
+    """RO_IV's tail that passes under a strand at its crossing may have a second hand
+    lift that strand at the crossing while the tail is drawn out, and lower it after;
+    a tail that passes over has no such helper."""
+    from knotasp.sim.motion import LIFT_STRAND, Context, Tuning, has_helper, path
+    t = knotasp.load("overhand")
+    p = knotasp.solve(t).plans[0]
+    q = np.array([1.0, 0, 0, 0])
+    seen = set()
+    for k, step in enumerate(p.steps[:2]):
+        s = p.states[k]
+        shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
+        ctx = Context(shape, s, p.states[k + 1], step, 0.003, t.fixed)
+        tail = dict(step.region)["tail"]
+        under = ctx.ends(tail)[0].layer == "b"
+        seen.add(under)
+        assert has_helper(ctx) == under
+        hp = path(ctx, tail, step.grasps[0].motion, q, Tuning(helper=True))
+        if not under:
+            assert hp.helper is None
+            continue
+        h = hp.helper
+        crossing = ctx.ends(tail)[0].crossing
+        over = [j for j, x in enumerate(s.passages) if x.crossing == crossing and x.layer == "a"]
+        assert np.isclose(h.s, shape.passages[over[0]])     # the strand above the tail
+        heights = [x[2] - h.point[2] for _, x, _ in h.poses]
+        assert np.isclose(max(heights), LIFT_STRAND) and np.isclose(heights[-1], 0.0)
+        assert h.duration == pytest.approx(hp.duration)
+    assert seen == {True, False}
+
+
 @pytest.mark.slow
 def test_the_motion_search_finds_a_motion_where_the_rule_fails():
     """A random state's first step (RO_II by T_p+ of a side, in #minimize's best plan)
@@ -482,6 +514,33 @@ def test_a_hand_lifting_the_strand_lets_the_tail_pass_under_it():
     assert not got[False].ok and got[True].ok, (got[False].reason, got[True].reason)
     lifted = [h for h in got[True].hands if h.anchor and h.segment == "L_{1a,1b}"]
     assert lifted and max(x[2] for _, x, _ in lifted[0].poses) > 0.05
+
+
+def test_a_fold_lays_a_loop_and_the_tail_across_it_with_a_hand_pinning_the_crossing():
+    """Tying the figure-eight from the straight rope starts with CO_II, the rope folded
+    over itself.  Its rule lays a loop by the free end, as CO_I's does, and then, from
+    the rope's reading, the tail across the loop beside the loop's crossing.  A second
+    hand pins that crossing meanwhile: the fold is reached with it, and without it the
+    tail drags its crossing off the rope's bend and the fold is not reached."""
+    from knotasp.model.knot_names import openings
+    from knotasp.sim.motion import Tuning
+    from knotasp.sim.run import initial_rope
+    from knotasp.sim.step import do_step
+    r = knotasp.plan(knotasp.parse("E_l-E_r"), tuple(openings("4_1")), fixed=("left",),
+                     manipulators=3, plans=4)
+    p = next(q for q in r.plans if q.steps[0].operation.startswith("CO_II"))
+    got = {}
+    for pin in (False, True):
+        rope, shape = initial_rope(p.states[:2], ("left",), 2, RopeParameters())
+        got[pin] = do_step(rope, shape, p.states[0], p.states[1], p.steps[0], 1, None,
+                           Tuning(helper=pin))
+    assert got[True].ok and not got[False].ok, (got[True].reason, got[False].reason)
+    hand, pin = got[True].hands
+    assert Shape.of(got[True].curve).length - hand.s < 0.06   # the end led, near its tip
+    # the pin joins once the loop is laid, at the tail's passage of its crossing, and
+    # stays where it took the rope
+    assert pin.anchor and pin.poses[0][0] > 1.0
+    assert np.allclose(pin.poses[0][1], pin.poses[-1][1])
 
 
 def test_an_unstable_simulation_is_a_fault_not_a_reset_rope():

@@ -54,6 +54,11 @@ class HandPath:
     #: a second hand this one's rule asks for (CO_IV's tail passing under a strand: the
     #: hand that lifts that strand), run beside it as an anchor is
     helper: "HandPath | None" = None
+    #: the rule's next phase: called with the rope's reading (a Shape, or None where
+    #: it reads as no state) and this path once the poses so far are done, it adds
+    #: the poses that follow (a fold's second crossing, laid where the loop of its
+    #: first now lies) and returns the hands that join then (holding the rope)
+    then: object = field(default=None, repr=False, compare=False)
 
     @property
     def duration(self) -> float:
@@ -163,6 +168,12 @@ class Context:
         return [c for c in map(int, re.findall(r"C(\d+)", self.step.operation))
                 if c in present]
 
+    def segment_at(self, s: float) -> str:
+        """The name of the segment at arc length ``s``."""
+        names = self.before.segments()
+        return next((g for k, g in enumerate(names) if s <= self.shape.segment(k)[1]),
+                    names[-1])
+
     def centre(self, segment: str) -> np.ndarray:
         lo, hi = self.interval(segment)
         return self.shape.at((lo + hi) / 2)
@@ -181,12 +192,14 @@ def grasp_point(ctx: Context, segment: str) -> float:
     """Where a hand takes a segment (arc length): the middle of the segment, except a
     neighbour of a bigon's side (RO_II's ``*_before`` and ``*_after``), which is taken
     :data:`NEAR` from the bigon's crossing (or at its middle, when that is nearer), so
-    that pulling it pulls the side, and a crossing operation's tail, taken :data:`TIP`
-    from its end (or a third of the way), so that the hand leads it."""
+    that pulling it pulls the side, and a crossing operation's tail (and the end that
+    lays CO_I's loop or CO_II's fold), taken :data:`TIP` from its end (or a third of
+    the way), so that the hand leads it."""
     lo, hi = ctx.interval(segment)
     role = ctx.role(segment) or ""
     if ctx.step.kind == "crossing" and (ctx.by_role.get("tail") == segment
-                                        or _lays_a_loop(ctx, segment)):
+                                        or _lays_a_loop(ctx, segment)
+                                        or _folds(ctx, segment)):
         # a tail to be carried across: taken near its end, so that the hand leads it
         tip = min(TIP, (hi - lo) / 3)
         return hi - tip if hi >= ctx.shape.length - 1e-9 else lo + tip
@@ -284,12 +297,14 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
     t, z = ctx.shape.tangent(s), np.array([0.0, 0.0, 1.0])
     lift = np.array([0.0, 0.0, 3 * ctx.radius])
     if kind == "T_c" and ctx.role(segment) == "tail":
-        _retrace(ctx, hp, segment, s, q0)
+        _retrace(ctx, hp, segment, s, q0, helper=helper)
     elif kind == "T_p" and ctx.step.kind == "crossing" and \
             ctx.by_role.get("tail") == segment and "crossed" in ctx.by_role:
         _cross_with_tail(ctx, hp, segment, s, q0, helper=helper)
     elif kind == "R_p" and _lays_a_loop(ctx, segment):
         _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment)
+    elif _folds(ctx, segment):
+        _cross_with_tail(ctx, hp, segment, s, q0, crossed=segment, fold=True, helper=helper)
     elif kind == "T_c":
         way = t if sign == "+" else -t
         _go(hp, [p0 + lift, p0 + lift + _pull_distance(ctx, segment) * way], q0)
@@ -332,12 +347,31 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
     return hp
 
 
-def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
+def has_helper(ctx: Context) -> bool:
+    """Whether the step's rule has a second hand to offer (``Tuning.helper``): a hand
+    lifting the strand CO_IV's tail is laid under, pinning a fold's loop (CO_II of the
+    straight rope), or lifting the strand RO_IV's tail is drawn out from under."""
+    if ctx.step.kind == "crossing":
+        return "crossed" in ctx.by_role or any(_folds(ctx, g) for _, g in ctx.step.region)
+    tail = ctx.by_role.get("tail")
+    return ctx.step.type == "IV" and tail is not None and not _over(ctx, tail) and \
+        any(g.segment == tail and (g.motion or "").startswith("T_c") for g in ctx.step.grasps)
+
+
+#: how high a helper lifts the strand RO_IV's tail is drawn out from under (m)
+LIFT_STRAND = 0.03
+
+
+def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0,
+             helper: bool = False) -> None:
     """RO_IV's tail drawn back out of its crossing: the hand goes back along the rope's
     own path, beside it (4 radii to the side, so that the tail folds into a hairpin),
     past the crossing by :data:`TAIL` times the tail's length and :data:`MARGIN`; it
     slides on the table when the tail passes under there, and is carried over it when
-    the tail passes above."""
+    the tail passes above.  With ``helper``, where the tail passes under, a second hand
+    lifts the strand above it at the crossing by :data:`LIFT_STRAND` while the tail is
+    drawn out (a jammed knot presses the strand down on the tail), and lowers it
+    after."""
     lo, hi = ctx.interval(segment)
     at_right = hi >= ctx.shape.length - 1e-9
     cross = lo if at_right else hi            # the tail's own crossing
@@ -356,6 +390,19 @@ def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0) -> None:
         x[2] = (7 if over else 1) * ctx.radius
         pts.append(x)
     _go(hp, pts, q0)
+    if helper and not over:
+        # the other passage of the tail's crossing: the strand the tail is under
+        k = ctx.index(segment)
+        mine = ctx.before.passages[k - 1 if at_right else k]
+        other = next(j for j, p in enumerate(ctx.before.passages)
+                     if p.crossing == mine.crossing and p is not mine)
+        s_o = float(ctx.shape.passages[other])
+        at = ctx.shape.at(s_o)
+        up = at + np.array([0.0, 0.0, LIFT_STRAND])
+        t_up, t = hp.poses[min(3, len(hp.poses) - 1)][0], hp.duration
+        hp.helper = HandPath(ctx.segment_at(s_o), None, s_o, at,
+                             [(0.0, at, q0), (t_up, up, q0), (0.85 * t, up, q0), (t, at, q0)],
+                             anchor=True)
 
 
 def _lays_a_loop(ctx: Context, segment: str) -> bool:
@@ -368,15 +415,68 @@ def _lays_a_loop(ctx: Context, segment: str) -> bool:
     return ctx.index(segment) == len(ctx.before.passages) and "right" not in ctx.fixed
 
 
+def _folds(ctx: Context, segment: str) -> bool:
+    """CO_II of one segment over itself (the straight rope folded over itself), when
+    the segment ends at a free E_r: the end lays a loop as CO_I's does, and then goes
+    on across the rope before the loop a second time (:func:`_cross_with_tail`)."""
+    if ctx.step.kind != "crossing" or ctx.step.type != "II":
+        return False
+    roles = ctx.by_role
+    return roles.get("over") == segment == roles.get("under") and \
+        ctx.index(segment) == len(ctx.before.passages) and "right" not in ctx.fixed
+
+
+#: a fold's second crossing: how far along the loop from its crossing the tail crosses
+#: it, how high the hand carries the tail there and how far past it lays it (m)
+FOLD = 0.04
+FOLD_LIFT = 0.04
+FOLD_PAST = 0.04
+
+
+def _fold_over_loop(now, hp: HandPath, radius: float, q0, pin: bool = False) -> list:
+    """A fold's second phase, from the rope's reading ``now`` once the loop is laid: the
+    hand carries the tail over the loop :data:`FOLD` along it from the crossing the
+    loop begins at (the rope beside that crossing towards the end the hand holds), from
+    the side the hand is on to the other, and lowers it there.  Where the rope does not
+    read as one loop, the hand stays: the settled rope tells what it reached.  With
+    ``pin`` (a hand is free), a second hand holds the tail where it crosses the rope,
+    as one would pin that crossing while the other hand lays the tail round (alone,
+    the tail drags its crossing off the rope's bend); the hands that join are
+    returned."""
+    if now is None or now.state.n != 1:
+        return []
+    lo, hi = now.segment(1)   # the loop: between the crossing's two passages
+    y_s = lo + min(FOLD, (hi - lo) / 3)
+    y = now.at(y_s)
+    y[2] = 0.0
+    n = np.cross([0.0, 0.0, 1.0], now.tangent(y_s))
+    p = hp.poses[-1][1]
+    side = 1.0 if float(np.dot(p - y, n)) > 0 else -1.0
+    up = np.array([0.0, 0.0, FOLD_LIFT])
+    last = y - side * FOLD_PAST * n
+    t0 = hp.duration
+    _go(hp, [p + up, y + side * 0.5 * FOLD_PAST * n + up, last + up,
+             last + np.array([0.0, 0.0, radius])], q0)
+    if not pin:
+        return []
+    s_q = float(now.passages[1])   # the tail's passage of the loop's crossing
+    at = now.at(s_q)
+    return [HandPath(hp.segment, None, s_q, at, [(t0, at, q0), (hp.duration, at, q0)],
+                     anchor=True)]
+
+
 def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
-                     crossed: str | None = None, helper: bool = False) -> None:
+                     crossed: str | None = None, helper: bool = False,
+                     fold: bool = False) -> None:
     """CO_IV: the tail, taken near its end, carried across the crossed segment, so
     that the rope the hand draws after it comes down across that segment: high above
     it when the tail is to pass over, at the table when under.  The hand crosses at
     the crossed segment's middle (on a rope of no crossing, half the rope back from
     the grasp), from the side it is on; on a rope of no crossing either side will
     do, and the side is the one that gives the new crossing its planned type with the
-    tail passing over."""
+    tail passing over.  A fold (CO_II of the straight rope) crosses the rope twice:
+    the loop is laid so, and then, from the rope's reading, the tail is laid across the
+    loop (:func:`_fold_over_loop`)."""
     from ..model.planarity import KNOT_SIGN
     c = int(ctx.step.operation.split("(C")[1].split(")")[0].split(",")[0])
     at = [k for k, p in enumerate(ctx.after.passages) if p.crossing == c]
@@ -411,6 +511,8 @@ def _cross_with_tail(ctx: Context, hp: HandPath, segment: str, s: float, q0,
     a = x - width * v + height
     b = x + LAY * v + height
     _go(hp, [p0 + height, a, b, b - height + np.array([0.0, 0.0, ctx.radius])], q0)
+    if fold:
+        hp.then = lambda now, hp: _fold_over_loop(now, hp, ctx.radius, q0, pin=helper)
     if helper and not over and crossed != segment:
         # a second hand lifts the crossed segment's middle while the tail goes under it:
         # up by the time the hand reaches the near side, down once it is past

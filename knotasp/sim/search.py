@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .motion import Context, Tuning
+from .motion import Context, Tuning, has_helper
 from .rope import Rope, RopeParameters, Snapshot, SimulationFault
 
 
@@ -41,7 +41,7 @@ class MotionSearch:
     #: wall-clock seconds the search may take: no new batch of candidates is started
     #: that would end past them, at the batches' average time so far
     seconds: float = 60.0
-    #: free hands an anchor, and a crossing operation's lifting hand, may use (the
+    #: free hands an anchor, and a rule's helping hand (motion.has_helper), may use (the
     #: plan's manipulators less the step's grasps; two at most are used)
     free_hands: int = 0
     #: the search's own generator seed (never the executed rope's)
@@ -115,8 +115,9 @@ def candidates(ctx: Context, how: MotionSearch, rng) -> list[Tuning]:
     values (an anchor among :func:`anchors` where a hand is free, or, for a crossing
     operation, a hand lifting the strand its tail passes under), no two alike."""
     spots = [None] + (anchors(ctx) if how.free_hands > 0 else [])
-    # a free hand may instead lift the strand a crossing operation's tail passes under
-    lifts = how.free_hands > 0 and ctx.step.kind == "crossing" and "crossed" in ctx.by_role
+    # a free hand may instead help the rule: lift the strand a tail passes under, or
+    # pin a fold's loop (motion.has_helper)
+    lifts = how.free_hands > 0 and has_helper(ctx)
     out, seen = [Tuning()], {Tuning()}
     if lifts:   # the rule with the lifting hand comes second
         out.append(Tuning(helper=True))

@@ -80,17 +80,14 @@ def do_step(rope: Rope, shape: Shape, before: State, after: State, step, index: 
         q0 = rope.data.xquat[rope.bodies[body]].copy()
         paths.append(path(ctx, g.segment, g.motion, q0, tuning))
     for helper in [p.helper for p in paths if p.helper is not None]:
-        body = rope.body_at(helper.s)
-        rope.grasp(len(paths), body)
-        helper.poses = [(t, x, rope.data.xquat[rope.bodies[body]].copy())
-                        for t, x, _ in helper.poses]
+        _take(rope, len(paths), helper)
         paths.append(helper)
     if tuning.anchor is not None:
         body = rope.body_at(tuning.anchor)
         rope.grasp(len(paths), body)
         b = rope.bodies[body]
         at = rope.data.xpos[b].copy()
-        paths.append(HandPath(_segment_at(ctx, tuning.anchor), None, tuning.anchor, at,
+        paths.append(HandPath(ctx.segment_at(tuning.anchor), None, tuning.anchor, at,
                               [(0.0, at, rope.data.xquat[b].copy())], anchor=True))
     where = f"step {index} ({step.operation})"
     duration = max(p.duration for p in paths)
@@ -98,8 +95,25 @@ def do_step(rope: Rope, shape: Shape, before: State, after: State, step, index: 
     every = max(1, int(round(FRAME / dt)))
     look = max(1, int(round(LOOK / dt)))
     last, fault = shape, None  # the latest reading, to catch a pass-through
-    for n in range(int(np.ceil(duration / dt)) + 1):
+    n = -1
+    while True:
+        n += 1
         t = n * dt
+        if t > duration + dt / 2:
+            # a rule's next phase starts from the rope as it lies now
+            later = [p for p in paths if p.then is not None]
+            if not later:
+                break
+            now = _reading(rope.curve())
+            for p in later:
+                p.then, then = None, p.then
+                for h in then(now, p):   # hands that join, where one is free
+                    if len(paths) < len(rope.hands):
+                        _take(rope, len(paths), h)
+                        paths.append(h)
+            duration = max(p.duration for p in paths)
+            if t > duration + dt / 2:
+                break
         for k, p in enumerate(paths):
             pos, quat = p.pose(t)
             rope.set_hand(k, pos, quat)
@@ -141,10 +155,13 @@ def do_step(rope: Rope, shape: Shape, before: State, after: State, step, index: 
                       curve, reason, reading, fault)
 
 
-def _segment_at(ctx: Context, s: float) -> str:
-    """The name of the segment of ``ctx.before`` at arc length ``s``."""
-    names = ctx.before.segments()
-    return next((g for k, g in enumerate(names) if s <= ctx.shape.segment(k)[1]), names[-1])
+def _take(rope: Rope, hand: int, h: HandPath) -> None:
+    """Hand ``hand`` takes the rope at ``h.s`` and keeps the body's orientation along
+    ``h``'s poses."""
+    body = rope.body_at(h.s)
+    rope.grasp(hand, body)
+    q = rope.data.xquat[rope.bodies[body]].copy()
+    h.poses = [(t, x, q) for t, x, _ in h.poses]
 
 
 def _pass_through(last: Shape, now: Shape) -> str | None:
