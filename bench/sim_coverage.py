@@ -4,6 +4,7 @@
     python bench/sim_coverage.py --group case --seeds 4
     python bench/sim_coverage.py --group random --random 50
     python bench/sim_coverage.py --group random --random 10 --first 20 --mode closed
+    python bench/sim_coverage.py --group untying --mode closed --runs granny:0 square:3
 
 Groups:
 
@@ -227,16 +228,21 @@ def fig2(seeds: int) -> None:
     table("The Fig. 2 state raveled, knotasp's plans 1 to 3", rows)
 
 
-def untying(seeds: int) -> None:
+def untying(seeds: int, runs=None) -> None:
+    """Every bundled untying task under seeds 0 .. ``seeds`` - 1, or only ``runs``
+    (``(name, seed)`` pairs: runs of an earlier table, run again)."""
     rows = []
     for name in bundled_knots():
         t = knotasp.load(name)
         if t.goal.n or not t.initial.n:
             continue
+        mine = [seed for n, seed in runs if n == name] if runs else range(seeds)
+        if not mine:
+            continue
         p = ordered(knotasp.solve(t, plans=20).plans, t, groups=1)[0]
         rows += [(name, 1, seed, p.N_t, (p.states, p.steps, t.fixed, seed, ALL,
-                                         t.manipulators)) for seed in range(seeds)]
-    table("Every bundled untying task, plan 1", rows)
+                                         t.manipulators)) for seed in mine]
+    table("Every bundled untying task, plan 1" + (" (the runs given)" if runs else ""), rows)
 
 
 def tying(seeds: int, knots=("3_1 any", "4_1")) -> None:
@@ -283,6 +289,8 @@ def main() -> None:
     ap.add_argument("--random", type=int, default=50, help="random plans")
     ap.add_argument("--tie", choices=("3_1", "4_1", "both"), default="both",
                     help="the knots of the tying group")
+    ap.add_argument("--runs", nargs="+", metavar="NAME:SEED",
+                    help="the untying group: only these runs (e.g. granny:0 square:3)")
     ap.add_argument("--first", type=int, default=0,
                     help="the random group's first task (run the group in parts)")
     ap.add_argument("--jobs", type=int, default=0, help="processes (0: one per core)")
@@ -310,7 +318,7 @@ def main() -> None:
     if a.group in ("fig2", "all"):
         fig2(a.seeds)
     if a.group in ("untying", "all"):
-        untying(a.seeds)
+        untying(a.seeds, [(r.split(":")[0], int(r.split(":")[1])) for r in a.runs or ()])
     if a.group in ("tying", "all"):
         tying(a.seeds, {"3_1": ("3_1 any",), "4_1": ("4_1",)}.get(a.tie, ("3_1 any", "4_1")))
     if a.group in ("random", "all"):
