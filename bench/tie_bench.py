@@ -60,6 +60,8 @@ def sample(seed: int, count: int, everything: bool, crossings=None) -> list[str]
 #: the child: the command, then its own peak memory on the last line of stderr
 CHILD = """
 import resource, sys
+from knotasp.lifetime import parent_death_signal
+parent_death_signal()   # the child (and its pool) ends with the bench, even when killed
 from knotasp.launch import main
 sys.argv[0] = "knotasp"
 try:
