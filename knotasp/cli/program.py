@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import signal
 import sys
 
 from .. import __version__
@@ -158,3 +159,11 @@ def _release_pool_resources() -> None:
     if util is not None:
         with contextlib.suppress(Exception):
             util._run_finalizers(0)
+    # then the tracker ends with us, before it can warn at our exit of a semaphore
+    # whose release it was not told of (a Ctrl-C that lands in the middle of a queue's
+    # making or release; the finalisers above have unlinked every one that has one)
+    tracker = sys.modules.get("multiprocessing.resource_tracker")
+    pid = getattr(getattr(tracker, "_resource_tracker", None), "_pid", None)
+    if pid:
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGKILL)
