@@ -30,28 +30,32 @@ swapped(e,K)      :- applied(e,O), transition(e,S,_), swap(S,O,K).
 put(e,K,R,X,L)    :- applied(e,O), transition(e,S,_), ins(S,O,K,R,X,L).
 put_sign(e,X,G)   :- applied(e,O), transition(e,S,_), new_sign(S,O,X,G).
 
-% w(e,P,C,L): the walk of the state before e, after the swaps
-w(e,P,C,L)   :- transition(e,S,_), at(S,P,C,L), not swapped(e,P), not swapped(e,P-1).
-w(e,K,C,L)   :- swapped(e,K), transition(e,S,_), at(S,K+1,C,L).
-w(e,K+1,C,L) :- swapped(e,K), transition(e,S,_), at(S,K,C,L).
+% dropped(e,P): the passage at position P, after the swaps, belongs to a deleted
+% crossing; every other position's passage is kept.  (Found from the deleted
+% crossings' own passages, so that an edit costs a few atoms beside the walk's.)
+dropped(e,P)   :- gone(e,C), transition(e,S,_), at(S,P,C,_),
+                  not swapped(e,P), not swapped(e,P-1).
+dropped(e,K)   :- gone(e,C), swapped(e,K), transition(e,S,_), at(S,K+1,C,_).
+dropped(e,K+1) :- gone(e,C), swapped(e,K), transition(e,S,_), at(S,K,C,_).
 
-% kept(e,P) / dropped(e,P): the passage at P survives / belongs to a deleted crossing
-kept(e,P)    :- w(e,P,C,_), not gone(e,C).
-dropped(e,P) :- w(e,P,C,_), gone(e,C).
-
-% old_seg(e,K): segment K (0..M) of the state before e.  (In the horizon search its
-% length is not known to the grounder, so this is one atom per segment any length
-% allows, and the count below is ground once per segment, not once per segment and
-% length.)
+% old_seg(e,K): segment K (0..M) of the state before e, and position K of its walk
+% for K >= 1.  (In the horizon search its length is not known to the grounder, so
+% this is one atom per segment any length allows.)
 old_seg(e,K) :- transition(e,S,_), len(S,M), K = 0..M.
-% n_put(e,K,N): N new passages go into segment K
-n_put(e,K,N) :- old_seg(e,K), N = #count{ R : put(e,K,R,_,_) }.
+% put_into(e,K): new passages go into segment K; n_put(e,K,N): N of them (counted
+% only where some go: an edit touches a few segments)
+put_into(e,K)  :- put(e,K,_,_,_).
+n_put(e,K,N)   :- put_into(e,K), N = #count{ R : put(e,K,R,_,_) }.
 
 % acc(e,P,N): N passages of the new walk come from positions 1..P of the old one
 % and from the insertions into its segments 0..P-1 (at most max_len(L): knotasp gives
 % 2 x the crossing bound)
-acc(e,0,0) :- transition(e,S,_), len(S,_).
-acc(e,P,N+I+1) :- acc(e,P-1,N), n_put(e,P-1,I), kept(e,P), max_len(L), N+I+1 <= L.
+acc(e,0,0)     :- transition(e,S,_), len(S,_).
+acc(e,P,N+1)   :- acc(e,P-1,N), not put_into(e,P-1), old_seg(e,P), P > 0,
+                  not dropped(e,P), max_len(L), N+1 <= L.
+acc(e,P,N+I+1) :- acc(e,P-1,N), n_put(e,P-1,I), old_seg(e,P), P > 0, not dropped(e,P),
+                  max_len(L), N+I+1 <= L.
+acc(e,P,N)     :- acc(e,P-1,N), not put_into(e,P-1), dropped(e,P).
 acc(e,P,N+I)   :- acc(e,P-1,N), n_put(e,P-1,I), dropped(e,P), max_len(L), N+I <= L.
 
 #program trans(t).
@@ -67,7 +71,12 @@ len(t,N) :- size(t,N), max_len(L), N <= L.
 
 % raw(t,N,C,L): position N of the new walk, before renumbering; a new crossing X made
 % by this transition is known as x(X) until it is renumbered
-raw(t,N,C,L)      :- kept(t,P), w(t,P,C,L), acc(t,P,N).
+% w(t,P,C,L): the walk of the state at t-1, after the swaps
+w(t,P,C,L)   :- at(t-1,P,C,L), not swapped(t,P), not swapped(t,P-1).
+w(t,K,C,L)   :- swapped(t,K), at(t-1,K+1,C,L).
+w(t,K+1,C,L) :- swapped(t,K), at(t-1,K,C,L).
+
+raw(t,N,C,L)      :- w(t,P,C,L), not dropped(t,P), acc(t,P,N).
 raw(t,N+R,x(X),L) :- put(t,K,R,X,L), acc(t,K,N), max_len(M), N+R <= M.
 raw_sign(t,C,G)    :- sign(t-1,C,G), not gone(t,C).
 raw_sign(t,x(X),G) :- put_sign(t,X,G).
