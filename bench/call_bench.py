@@ -25,6 +25,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from knotasp.lifetime import parent_death_signal  # a child ends with the bench
+
 ROOT = Path(__file__).resolve().parent.parent
 
 CHILD = """
@@ -59,7 +61,8 @@ print(json.dumps({"moves": len(moves), "call": best, **split, "naive": naive_bes
 def measure(checkout: Path, runs: int) -> dict:
     out = subprocess.run([sys.executable, "-c", CHILD, str(ROOT / "bench"), str(runs)],
                          cwd=checkout, env={**os.environ, "PYTHONPATH": str(checkout)},
-                         capture_output=True, text=True, check=True)
+                         capture_output=True, text=True, check=True,
+                         preexec_fn=parent_death_signal)
     return json.loads(out.stdout)
 
 

@@ -28,6 +28,8 @@ import sys
 import time
 from pathlib import Path
 
+from knotasp.lifetime import parent_death_signal  # a child ends with the bench
+
 ROOT = Path(__file__).resolve().parent
 
 CHILD = """
@@ -54,7 +56,8 @@ print(json.dumps({"N_t": r.horizon, "N_c": p.N_c, "proven": p.proven,
 def run(n: int, seed: int, limit: float, where: str) -> dict:
     t0 = time.perf_counter()
     p = subprocess.run([sys.executable, "-c", CHILD, str(ROOT), str(n), str(seed),
-                        str(limit), where], capture_output=True, text=True)
+                        str(limit), where], capture_output=True, text=True,
+                       preexec_fn=parent_death_signal)
     if p.returncode == 0:
         return json.loads(p.stdout.strip().splitlines()[-1])
     last = (p.stderr.strip().splitlines() or [f"exit {p.returncode}"])[-1]

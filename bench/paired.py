@@ -23,6 +23,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from knotasp.lifetime import parent_death_signal  # a child ends with the bench
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -32,7 +34,8 @@ def run(cwd: Path, argv: list[str]) -> tuple[float, float, bytes]:
     with tempfile.TemporaryFile() as out:
         t0 = time.perf_counter()
         p = subprocess.Popen([sys.executable, "-m", "knotasp", *argv], cwd=cwd, env=env,
-                             stdout=out, stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL)
+                             stdout=out, stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL,
+                             preexec_fn=parent_death_signal)
         _, status, usage = os.wait4(p.pid, 0)
         wall = time.perf_counter() - t0
         p.returncode = os.waitstatus_to_exitcode(status)

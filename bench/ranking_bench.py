@@ -34,6 +34,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from knotasp.lifetime import parent_death_signal  # a child ends with the bench
+
 ROOT = Path(__file__).resolve().parent
 
 CHILD = """
@@ -95,14 +97,16 @@ LISTING_CAP = 100_000
 
 def row(n: int, seed: int, ranking: str = "auto") -> dict:
     out = subprocess.run([sys.executable, "-c", CHILD, str(ROOT), str(n), str(seed), ranking],
-                         capture_output=True, text=True, check=True).stdout
+                         capture_output=True, text=True, check=True,
+                         preexec_fn=parent_death_signal).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 
 def naive_row(n: int, seed: int, what: str):
     """(seconds, result) of one of NAIVE's measures, in a child process."""
     out = subprocess.run([sys.executable, "-c", NAIVE, str(ROOT), str(n), str(seed), what,
-                          str(LISTING_CAP)], capture_output=True, text=True, check=True).stdout
+                          str(LISTING_CAP)], capture_output=True, text=True, check=True,
+                         preexec_fn=parent_death_signal).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 

@@ -37,6 +37,7 @@ import urllib.parse
 import urllib.request
 
 import knotasp
+from knotasp.lifetime import parent_death_signal  # a child ends with the bench
 from knotasp.resources import bundled_knots
 from knotasp.serve.local import CHROMIUM_ARGS, serving
 
@@ -73,7 +74,7 @@ def naive(name: str) -> float:
                  ["network", name, "--depth", "1", "--ops", "raveling,arranging", "-q",
                   "--format", "json"]):
         subprocess.run([sys.executable, "-m", "knotasp", *argv], check=True,
-                       stdout=subprocess.DEVNULL)
+                       stdout=subprocess.DEVNULL, preexec_fn=parent_death_signal)
     return time.perf_counter() - t0
 
 

@@ -31,6 +31,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent))
 
+from knotasp.lifetime import parent_death_signal  # noqa: E402  (a child ends with the bench)
+
 #: the code run in a child process: a task, then one JSON line with N_t
 PLAN = """
 import json, sys
@@ -126,7 +128,7 @@ def run(checkout: Path, code: str, args: dict, limit: float | None):
         p = subprocess.Popen(["/usr/bin/time", "-f", "%M", "-o", rss.name, sys.executable,
                               "-c", code, json.dumps(args)], cwd=checkout, env=env,
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                             start_new_session=True)
+                             start_new_session=True, preexec_fn=parent_death_signal)
         try:
             out, err = p.communicate(timeout=limit)
         except subprocess.TimeoutExpired:
