@@ -540,11 +540,13 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
                     if last:  # nothing is held still into the last state
                         keep(nxt, (v, _NONE), step_labels, k)
                         continue
-                    free = sorted(held - moved - region)
+                    free = held - moved - region
                     if cap is None:
-                        holds = [free]
+                        holds = (free,)
+                    elif not free or cap == len(moved):
+                        holds = ((),)   # nothing to hold still, or no hand to spare
                     else:
-                        holds = _subsets(free, cap - len(moved))
+                        holds = _subsets(sorted(free), cap - len(moved))
                     for extra in holds:
                         grasping = moved.union(extra)
                         if single and grasping <= pieces.keys():
