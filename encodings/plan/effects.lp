@@ -42,20 +42,19 @@ dropped(e,K+1) :- gone(e,C), swapped(e,K), transition(e,S,_), at(S,K,C,_).
 % for K >= 1.  (In the horizon search its length is not known to the grounder, so
 % this is one atom per segment any length allows.)
 old_seg(e,K) :- transition(e,S,_), len(S,M), K = 0..M.
-% put_into(e,K): new passages go into segment K; n_put(e,K,N): N of them (counted
-% only where some go: an edit touches a few segments)
+% n_put(e,K,N): N new passages go into segment K (put_into(e,K): some do; counted
+% only there, so that an edit, which puts passages into a few segments, costs a few
+% aggregates)
 put_into(e,K)  :- put(e,K,_,_,_).
 n_put(e,K,N)   :- put_into(e,K), N = #count{ R : put(e,K,R,_,_) }.
+n_put(e,K,0)   :- old_seg(e,K), not put_into(e,K).
 
 % acc(e,P,N): N passages of the new walk come from positions 1..P of the old one
 % and from the insertions into its segments 0..P-1 (at most max_len(L): knotasp gives
 % 2 x the crossing bound)
 acc(e,0,0)     :- transition(e,S,_), len(S,_).
-acc(e,P,N+1)   :- acc(e,P-1,N), not put_into(e,P-1), old_seg(e,P), P > 0,
-                  not dropped(e,P), max_len(L), N+1 <= L.
 acc(e,P,N+I+1) :- acc(e,P-1,N), n_put(e,P-1,I), old_seg(e,P), P > 0, not dropped(e,P),
                   max_len(L), N+I+1 <= L.
-acc(e,P,N)     :- acc(e,P-1,N), not put_into(e,P-1), dropped(e,P).
 acc(e,P,N+I)   :- acc(e,P-1,N), n_put(e,P-1,I), dropped(e,P), max_len(L), N+I <= L.
 
 #program trans(t).

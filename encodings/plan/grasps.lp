@@ -76,9 +76,8 @@ step_value(s,V) :- use(s,S), option(s,S,V).
 % piece(e,K,J): segment K of the state before transition e is (part of) segment J of
 % the state after it.  From effects.lp: after the old position K come the new position
 % N (acc/3) and the I passages put into segment K (n_put/3), so K's rope lies in
-% segments N..N+I (N alone when nothing is put into K); when the passage at K+1 is
-% deleted, N+I runs on into the next old segment (merge).
-piece(e,K,N) :- acc(e,K,N), not put_into(e,K).
+% segments N..N+I; when the passage at K+1 is deleted, N+I runs on into the next old
+% segment (merge).
 piece(e,K,J) :- acc(e,K,N), n_put(e,K,I), J = N..N+I.
 % carry(e,K,J): the grasp on K goes with its piece of rope into segment J
 1 { carry(e,K,J) : piece(e,K,J) } 1 :- taken(e), transition(e,S,_), grasping(S,K).

@@ -64,8 +64,8 @@ READ = {("option", 3), ("graded", 1), ("role", 3), ("edge_piece", 3), ("outranke
 #: priority changed in criteria.lp, docs/criteria.md) is ranked by #minimize
 FOLLOWED = {
     "plan/network.lp": "7fcbef1be9e61389",
-    "plan/effects.lp": "e63b5a35977af84d",
-    "plan/grasps.lp": "98ed1b22153d059c",
+    "plan/effects.lp": "22e6191a90a129fb",
+    "plan/grasps.lp": "5330d5edbab9d0a4",
     "plan/criteria.lp": "f8ff12c5694cf5b8",
     "plan/edges.lp": "140eb42287385f29",
     "grasp/options.lp": "62b4ac4a4ee2410b",
