@@ -392,8 +392,7 @@ def _retrace(ctx: Context, hp: HandPath, segment: str, s: float, q0,
     _go(hp, pts, q0)
     if helper and not over:
         # the other passage of the tail's crossing: the strand the tail is under
-        k = ctx.index(segment)
-        mine = ctx.before.passages[k - 1 if at_right else k]
+        mine = ctx.ends(segment)[0]   # the tail's own passage (an end segment has one)
         other = next(j for j, p in enumerate(ctx.before.passages)
                      if p.crossing == mine.crossing and p is not mine)
         s_o = float(ctx.shape.passages[other])
