@@ -68,13 +68,13 @@ size(t,M-2*D+I) :- len(t-1,M), D = #count{ C : gone(t,C) },
 :- size(t,N), max_len(L), N > L.
 len(t,N) :- size(t,N), max_len(L), N <= L.
 
-% raw(t,N,C,L): position N of the new walk, before renumbering; a new crossing X made
-% by this transition is known as x(X) until it is renumbered
 % w(t,P,C,L): the walk of the state at t-1, after the swaps
 w(t,P,C,L)   :- at(t-1,P,C,L), not swapped(t,P), not swapped(t,P-1).
 w(t,K,C,L)   :- swapped(t,K), at(t-1,K+1,C,L).
 w(t,K+1,C,L) :- swapped(t,K), at(t-1,K,C,L).
 
+% raw(t,N,C,L): position N of the new walk, before renumbering; a new crossing X made
+% by this transition is known as x(X) until it is renumbered
 raw(t,N,C,L)      :- w(t,P,C,L), not dropped(t,P), acc(t,P,N).
 raw(t,N+R,x(X),L) :- put(t,K,R,X,L), acc(t,K,N), max_len(M), N+R <= M.
 raw_sign(t,C,G)    :- sign(t-1,C,G), not gone(t,C).
