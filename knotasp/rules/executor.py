@@ -153,11 +153,11 @@ class Executor:
 
 
 #: an executor that runs calls elsewhere runs them in this process until they have
-#: ground this many atoms (several seconds' work, docs/parallel.md): a search that is
+#: ground this many atoms (about a second's work, docs/parallel.md): a search that is
 #: over by then would gain less from other processes than starting them and sending
 #: them its states costs.  The environment variable ``KNOTASP_WARM_ATOMS`` sets it
 #: (0: every call goes to the pool, as the tests that kill a search need)
-WARM_ATOMS = 1_500_000
+WARM_ATOMS = 300_000
 
 
 def _warm_atoms() -> int:

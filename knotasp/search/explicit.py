@@ -208,7 +208,8 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None,
     """Compute the successors of the states ``todo`` (numbers) within ``window`` and
     keep them in ``side``; ``executor`` runs the clingo calls."""
     t0 = time.perf_counter()
-    for (call, part), (moves, done) in executor.imap(_calls(side, todo, window, fixed)):
+    for (call, part), (moves, done) in executor.imap(_calls(side, todo, window, fixed,
+                                                             executor)):
         side.sizer.record(call.encoding, len(part), done["atoms"])
         side.work += work(done)
         side.computed += len(part)
@@ -223,11 +224,13 @@ def _expand(side: Side, todo: list, window, fixed, stats: dict, tick=None,
     stats["expanded"] += len(todo)
 
 
-def _calls(side: Side, todo: list, window, fixed):
+def _calls(side: Side, todo: list, window, fixed, executor: Executor = SERIAL):
     """The clingo calls for the successors of ``todo`` within ``window``, each sized
     when it is asked for, as ``(Call, state numbers)``: the states grouped by the
     operation files that can reach the window from them, and by whether the rules
-    must still test the window (bound.ops_for)."""
+    must still test the window (bound.ops_for).  Once ``executor`` runs the calls
+    elsewhere, a group is cut into at least two calls a job, so that a depth (a
+    barrier: the next is sized from its results) keeps every job at work."""
     groups: dict = {}
     for i in todo:
         groups.setdefault(ops_for(side.encoding, len(side.keys[i]) // 2, *window),
@@ -239,7 +242,10 @@ def _calls(side: Side, todo: list, window, fixed):
             continue
         j = 0
         while j < len(part_ids):
-            part = part_ids[j:j + side.sizer.size(enc)]
+            size = side.sizer.size(enc)
+            if executor.started:   # elsewhere, at least two calls a job and depth
+                size = min(size, executor.share(len(part_ids), size))
+            part = part_ids[j:j + size]
             options = [("names", False)]
             if test:
                 options.append(("window", tuple([window] * len(part))))
