@@ -1,6 +1,7 @@
 """The ranking by a dynamic program over (state, grasps held) against clingo's
 ``#minimize`` over the whole network (docs/criteria.md, "How the best plan is
-proven"): on random networks, with and without fixed ends and grasped ends, with 1 to
+proven"), with the weights read whole and read round by round of new grasps: on
+random networks, with and without fixed ends and grasped ends, with 1 to
 3 manipulators or none, with an extension loaded and with either realizability table,
 both give the same costs, level by level, for each of the ``--plans K`` plans; an
 extension that changes the ranking's rules is ranked by ``#minimize``, and says so."""
@@ -35,6 +36,13 @@ def both(monkeypatch):
         by_minimize = rank(net, encoding, task, replace(limits, rank_time=None),
                            plans=plans, ranking="minimize")
         seen.append((by_paths, by_minimize))
+        # and by rounds of new grasps, the weights read where the rounds reach (the
+        # way of large networks): the same plans, in the same order
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(grasp_paths, "LAZY_EDGES", -1)
+            by_rounds = rank(net, encoding, task, limits, plans=plans, executor=executor)
+        assert [(p, c) for p, _, c in by_rounds[0]] == [(p, c) for p, _, c in by_paths[0]]
+        seen.append((by_rounds, by_minimize))
         return by_paths
 
     monkeypatch.setattr(planner, "rank", ranked_both)
@@ -291,8 +299,8 @@ def test_tying_networks_equal_to_minimize(both, knot, manipulators, plans):
     calls = []
     capped = grasp_paths._capped_paths
 
-    def recorded(net, w, edges, grasped, cap, k, deadline=None, bound=None):
-        out = capped(net, w, edges, grasped, cap, k, deadline, bound)
+    def recorded(net, w, edges, grasped, cap, k, deadline=None, bound=None, prepare=None):
+        out = capped(net, w, edges, grasped, cap, k, deadline, bound, prepare)
         calls.append((cap, bound, out))
         return out
 
@@ -306,6 +314,12 @@ def test_tying_networks_equal_to_minimize(both, knot, manipulators, plans):
         assert how["ranking"] == "dynamic program" and not stopped
         assert [cost for _, _, cost in paths] == [cost for _, _, cost in minimize]
     if manipulators != 1:
-        (one_cap, _, one), (top_cap, top_bound, _) = calls[:2]
-        assert one_cap == 1 and top_cap == manipulators
-        assert top_bound == (one[-1][:2] if len(one) == plans else None)
+        # the last round of new grasps (rank_by_paths), which gave the plans: it
+        # starts with one manipulator, and the most allowed are bounded by its k-th
+        last = max(i for i, (cap, _, _) in enumerate(calls) if cap == 1)
+        (one_cap, one_bound, one), (top_cap, top_bound, _) = calls[last:last + 2]
+        assert top_cap == manipulators
+        if len(one) == plans:
+            assert top_bound is not None and top_bound <= one[-1][:2]
+        else:
+            assert top_bound == one_bound

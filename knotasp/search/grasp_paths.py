@@ -8,7 +8,9 @@ step), then the fewest manipulators at once (max N_m).  Over the shortest-path n
 along it, the realizability a product, max N_m a maximum; so the lexicographic best is
 a best path in the product of the network with the grasps held, and is found layer by
 layer in time linear in that product, where clasp sees a combinatorial search
-(docs/bench.md, "Ranking").
+(docs/bench.md, "Ranking").  A large network is ranked in rounds of at most 0, 1,
+2, ... new grasps, and only the states a round reaches have their weights read
+(:class:`Reached`, :func:`rank_by_paths`).
 
 Every weight comes from a ground program (plan/edges.lp): each transition's grasp
 sets and values (grasp/options.lp), its crossing region, the pieces of rope a grasp
@@ -220,6 +222,12 @@ SPLIT_EDGES = 200
 #: processes are already at work (starting them costs about a second)
 SEND_EDGES = 3000
 
+#: a network of more transitions than this is ranked round by round of new grasps,
+#: its weights read only where a round's plans reach (:class:`Reached`); a smaller
+#: one is read whole at once (:func:`read_weights`), one program where the rounds
+#: would ground one a step
+LAZY_EDGES = 1000
+
 
 def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
                  grasped=(), deadline: float | None = None, executor: Executor = SERIAL):
@@ -387,8 +395,88 @@ def _read_part(texts: dict, may_hold: dict, w: Weights, graded, options,
     return None
 
 
+class Unread(Exception):
+    """A weight that is not a fact (its reason as the message)."""
+
+
+class Reached:
+    """The weights of a network, read as the dynamic program reaches its states.
+
+    The transitions out of a network state are ground (:func:`weigh_part`) when a
+    layer of the dynamic program first holds a product state of it, all of that
+    layer's new states at once (in parts, on ``executor`` where there are many).  A
+    grasp may then be held on any segment of the state it leaves: ``may_hold/2`` is
+    given for every segment, so a transition's weights do not depend on which other
+    transitions were read (edges.lp), and the pieces of every segment are read.
+    ``edges`` is :func:`_edges`'s table of the states read; ``w`` their weights."""
+
+    def __init__(self, net: Network, encoding: Encoding, fixed, max_crossings: int,
+                 grasped=(), k: int = 1, deadline: float | None = None,
+                 executor: Executor = SERIAL):
+        E = len(net.edges)
+        self.net, self.k, self.deadline, self.executor = net, k, deadline, executor
+        self.encoding, self.fixed, self.max_crossings = encoding, fixed, max_crossings
+        self.start = [f"grasped({k_})." for k_ in grasped]
+        self.w = Weights([None] * E, [set() for _ in range(E)], [{} for _ in range(E)],
+                         [False] * E)
+        self.out_of: dict = {}
+        for e, (u, _, _) in enumerate(net.edges):
+            self.out_of.setdefault(u, []).append(e)
+        self.read: set = set()
+        self.edges: dict = {}
+        self.prepare({0})  # the realizability's unit comes with the first part
+
+    def prepare(self, states) -> None:
+        """Read the weights of the transitions out of ``states`` not read yet.
+        Raises :class:`Unread` on a weight that is not a fact, :class:`Late` past
+        the deadline."""
+        new = sorted(u for u in states if u not in self.read)
+        self.read.update(new)
+        es = [e for u in new for e in self.out_of.get(u, ())]
+        if not es:
+            return
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            raise Late
+        net, ex = self.net, self.executor
+        send = ex.parallel and (len(es) >= SPLIT_EDGES or ex.started)
+        parts = ex.jobs * -(-len(es) // CHUNK_EDGES) if send else -(-len(es) // CHUNK_EDGES)
+        size = -(-len(es) // parts)
+        every = {u: {f"may_hold({u},{j})." for j in range(len(net.nodes[u][0]) + 1)}
+                 for u in new}
+        jobs = [_part_job(net, es[i:i + size], self.encoding, self.fixed,
+                          self.max_crossings, self.start, every)
+                for i in range(0, len(es), size)]
+        graded = [False] * len(net.edges)
+        options: dict = {}
+        opts = _Options(options)
+        outranked: set = set()
+        for texts in (ex.each if send else SERIAL.each)(weigh_part, jobs):
+            fault = _read_part(texts, {}, self.w, graded, opts, outranked)
+            if fault is not None:
+                raise Unread(fault)
+        for e in es:
+            u, m, _ = net.edges[e]
+            self.w.out[e] = (u, m.term) in outranked
+            if graded[e]:
+                self.w.options[e] = sorted(options.get(e, ()), key=lambda o: (-o[1], o[0]))
+        self.edges.update(_edges(net, self.w, self.k, es))
+
+
+class _Options(dict):
+    """The grasp sets read, by transition: a list made when first appended to (as
+    :func:`_read_part` indexes ``options[e]``)."""
+
+    def __init__(self, into: dict):
+        super().__init__()
+        self.into = into
+
+    def __getitem__(self, e):
+        return self.into.setdefault(e, [])
+
+
 def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = None,
-               k: int = 1, deadline: float | None = None) -> list[tuple[tuple, list]]:
+               k: int = 1, deadline: float | None = None, reached: "Reached | None" = None,
+               most: int | None = None) -> list[tuple[tuple, list]]:
     """The ``k`` best plans of ``net`` by plan/criteria.lp's levels, each as ``(cost,
     steps)``: ``cost`` as clingo gives it (N_t, N_c, unit minus the realizability,
     max N_m less one) and ``steps`` the ``(transition, grasp set or None)`` of each
@@ -402,25 +490,33 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     M grows until its ``k`` best are as good as with the most manipulators allowed
     (the limit; without one, every grasp that can be held still is held, which
     never costs a new grasp).  Past ``deadline`` (a :func:`time.perf_counter` time),
-    checked at every step, it raises :class:`Late`."""
-    edges = _edges(net, w, k)
+    checked at every step, it raises :class:`Late`.
+
+    With ``most``, only plans of at most ``most`` new grasps (N_c) are looked for: a
+    label past it is dropped.  With ``reached`` (:class:`Reached`), the weights of the
+    transitions out of a network state are read when a product state first reaches
+    it, so that the states no plan of at most ``most`` new grasps passes through are
+    never ground."""
+    edges = reached.edges if reached is not None else _edges(net, w, k)
+    prepare = reached.prepare if reached is not None else None
+    few = None if most is None else (most, 0)  # at most ``most`` new grasps
     # one manipulator first: it holds nothing still beyond a step's own grasps, so its
     # product states stay few, and its k-th best bounds the k-th best of the most
     # allowed (its k plans are plans there too, each at no more cost), whose product
     # states (every grasp held still, carried along) would otherwise grow by the step
-    one = _capped_paths(net, w, edges, grasped, 1, k, deadline) \
+    one = _capped_paths(net, w, edges, grasped, 1, k, deadline, few, prepare) \
         if manipulators is None or manipulators > 1 else None
     top = _capped_paths(net, w, edges, grasped, manipulators, k, deadline,
-                        _kth_cost(one, k))
+                        _tighter(_kth_cost(one, k), few), prepare)
     # with fewer manipulators a plan is no better: one worse than the k-th best of
     # the most allowed is never among the k best
-    bound = _kth_cost(top, k)
+    bound = _tighter(_kth_cost(top, k), few)
     best: dict = {}  # by plan: its (transition, grasp set) steps
     for cap in itertools.count(1):
         if manipulators is not None and cap > manipulators:
             break
         at = top if cap == manipulators else one if cap == 1 else \
-            _capped_paths(net, w, edges, grasped, cap, k, deadline, bound)
+            _capped_paths(net, w, edges, grasped, cap, k, deadline, bound, prepare)
         for lab in at:
             cost = (net.N_t, lab[0], w.unit + lab[1], max(0, cap - 1))
             steps = _steps(lab)
@@ -433,6 +529,11 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     plans.sort(key=lambda p: p[:2])  # equally good: the first by operations, step by step
     return [(cost, [(e, None if j is None else clingo.parse_term(w.options[e][j][0]))
                     for e, j in steps]) for cost, _, steps in plans[:k]]
+
+
+def _tighter(a: tuple | None, b: tuple | None) -> tuple | None:
+    """The tighter of two bounds on (N_c, -realizability) (None: no bound)."""
+    return b if a is None else a if b is None else min(a, b)
 
 
 def _kth_cost(labels: list | None, k: int) -> tuple | None:
@@ -458,17 +559,18 @@ def _step_key(net: Network, e: int, j) -> tuple:
     return (m.rank, m.name, -1 if j is None else j)
 
 
-def _edges(net: Network, w: Weights, k: int) -> dict:
+def _edges(net: Network, w: Weights, k: int, es=None) -> dict:
     """The transitions out of each network state that a plan may take (not
     outranked, and performed by some grasp set if graded), each as ``(e, target,
     whether the target is a last state, crossing region, grasp sets as (index,
     value, segments moved), pieces, whether every segment has one piece, the
     operation's order)``.  Of the grasp sets that move the same segments, the ``k``
     of the highest values: any other is a plan that ``k`` others
-    beat or tie, whatever follows."""
+    beat or tie, whatever follows.  ``es``: those transitions only (default all)."""
     step_of = [t for _, t in net.nodes]
     out: dict = {}
-    for e, (u, _, v) in enumerate(net.edges):
+    for e in range(len(net.edges)) if es is None else es:
+        u, _, v = net.edges[e]
         opts = w.options[e]
         if w.out[e] or (opts is not None and not opts):
             continue  # outranked, or graded with no grasp set that performs it
@@ -490,8 +592,8 @@ def _edges(net: Network, w: Weights, k: int) -> dict:
 
 
 def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | None,
-                  k: int, deadline: float | None = None, bound: tuple | None = None
-                  ) -> list:
+                  k: int, deadline: float | None = None, bound: tuple | None = None,
+                  prepare=None) -> list:
     """The ``k`` best plans by (N_c, realizability) with at most ``cap`` manipulators
     at once (``None``: no bound; every grasp that can be held still is), as labels
     ``(N_c, -realizability, order, plan, back)``, best first, one per plan: ``order``
@@ -507,7 +609,9 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
     a product state is dropped when another of the same network state holds a
     superset with ``k`` labels of other plans at least as good (:func:`_undominated`).
     A label worse than ``bound`` (N_c, -realizability) is dropped: N_c only grows
-    along a plan and the realizability only falls."""
+    along a plan and the realizability only falls.  ``prepare(states)``, if given,
+    is called with the network states of each layer before ``edges`` is read for
+    them (:meth:`Reached.prepare`)."""
     layer = {(0, frozenset(grasped)): [(0, -w.unit, 0, 0, None)]}
     if cap is not None and len(grasped) > cap:
         layer = {}
@@ -516,6 +620,8 @@ def _capped_paths(net: Network, w: Weights, edges: dict, grasped, cap: int | Non
     for t in range(net.N_t):
         if deadline is not None and time.perf_counter() > deadline:
             raise Late
+        if prepare is not None:
+            prepare({u for u, _ in layer})
         nxt: dict = {}
         intern: dict = {}  # plans by (plan at the step before, transition, grasp set)
         for (u, held), labels in layer.items():
@@ -712,14 +818,32 @@ def rank_by_paths(net: Network, encoding: Encoding, fixed, max_crossings: int,
     why = follows(encoding)
     if why is not None:
         return None, why
-    w = read_weights(net, encoding, fixed, max_crossings, grasped, executor=executor)
-    if isinstance(w, str):
-        return None, w
+    # a large network by rounds of the fewest new grasps: the plans of at most n new
+    # grasps (N_c) pass through few of its states, and only theirs are ground
+    # (Reached); a plan beyond n is worse than any within it, so the first n with
+    # ``plans`` plans gives the best.  A step takes at most two new grasps (a grasp
+    # set moves one segment or two), and the last round bounds nothing.
     found = []
     try:
-        best = best_paths(net, w, grasped, manipulators, plans, deadline)
+        if len(net.edges) <= LAZY_EDGES:
+            w = read_weights(net, encoding, fixed, max_crossings, grasped,
+                             executor=executor)
+            if isinstance(w, str):
+                return None, w
+            best = best_paths(net, w, grasped, manipulators, plans, deadline)
+        else:
+            reached = Reached(net, encoding, fixed, max_crossings, grasped, plans,
+                              deadline, executor)
+            most = 2 * net.N_t
+            for n in range(most + 1):
+                best = best_paths(net, reached.w, grasped, manipulators, plans, deadline,
+                                  reached, None if n == most else n)
+                if len(best) >= plans:
+                    break
     except Late:
         return None, LATE
+    except Unread as e:
+        return None, str(e)
     for cost, steps in best:
         checked = _check(net, steps, encoding, fixed, max_crossings, grasped,
                          manipulators)
