@@ -822,7 +822,9 @@ def rank_by_paths(net: Network, encoding: Encoding, fixed, max_crossings: int,
     # grasps (N_c) pass through few of its states, and only theirs are ground
     # (Reached); a plan beyond n is worse than any within it, so the first n with
     # ``plans`` plans gives the best.  A step takes at most two new grasps (a grasp
-    # set moves one segment or two), and the last round bounds nothing.
+    # set moves one segment or two), and the last round bounds nothing: it comes
+    # once a round has reached half the network's states (with no plan within the
+    # manipulators, a round after another would go through them all).
     found = []
     try:
         if len(net.edges) <= LAZY_EDGES:
@@ -834,12 +836,14 @@ def rank_by_paths(net: Network, encoding: Encoding, fixed, max_crossings: int,
         else:
             reached = Reached(net, encoding, fixed, max_crossings, grasped, plans,
                               deadline, executor)
-            most = 2 * net.N_t
-            for n in range(most + 1):
+            most, n = 2 * net.N_t, 0
+            while True:
                 best = best_paths(net, reached.w, grasped, manipulators, plans, deadline,
-                                  reached, None if n == most else n)
-                if len(best) >= plans:
+                                  reached, None if n >= most else n)
+                if len(best) >= plans or n >= most:
                     break
+                # once a round has reached half the states, the next bounds nothing
+                n = most if 2 * len(reached.read) >= len(net.nodes) else n + 1
     except Late:
         return None, LATE
     except Unread as e:
