@@ -33,6 +33,7 @@ from __future__ import annotations
 import bisect
 import itertools
 import time
+from collections import defaultdict
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -447,31 +448,18 @@ class Reached:
                           self.max_crossings, self.start, every)
                 for i in range(0, len(es), size)]
         graded = [False] * len(net.edges)
-        options: dict = {}
-        opts = _Options(options)
+        options: dict = defaultdict(list)  # the grasp sets read, by transition
         outranked: set = set()
         for texts in (ex.each if send else SERIAL.each)(weigh_part, jobs):
-            fault = _read_part(texts, {}, self.w, graded, opts, outranked)
+            fault = _read_part(texts, {}, self.w, graded, options, outranked)
             if fault is not None:
                 raise Unread(fault)
         for e in es:
             u, m, _ = net.edges[e]
             self.w.out[e] = (u, m.term) in outranked
             if graded[e]:
-                self.w.options[e] = sorted(options.get(e, ()), key=lambda o: (-o[1], o[0]))
+                self.w.options[e] = sorted(options[e], key=lambda o: (-o[1], o[0]))
         self.edges.update(_edges(net, self.w, self.k, es))
-
-
-class _Options(dict):
-    """The grasp sets read, by transition: a list made when first appended to (as
-    :func:`_read_part` indexes ``options[e]``)."""
-
-    def __init__(self, into: dict):
-        super().__init__()
-        self.into = into
-
-    def __getitem__(self, e):
-        return self.into.setdefault(e, [])
 
 
 def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = None,
@@ -499,18 +487,18 @@ def best_paths(net: Network, w: Weights, grasped=(), manipulators: int | None = 
     never ground."""
     edges = reached.edges if reached is not None else _edges(net, w, k)
     prepare = reached.prepare if reached is not None else None
-    few = None if most is None else (most, 0)  # at most ``most`` new grasps
+    within = None if most is None else (most, 0)  # at most ``most`` new grasps
     # one manipulator first: it holds nothing still beyond a step's own grasps, so its
     # product states stay few, and its k-th best bounds the k-th best of the most
     # allowed (its k plans are plans there too, each at no more cost), whose product
     # states (every grasp held still, carried along) would otherwise grow by the step
-    one = _capped_paths(net, w, edges, grasped, 1, k, deadline, few, prepare) \
+    one = _capped_paths(net, w, edges, grasped, 1, k, deadline, within, prepare) \
         if manipulators is None or manipulators > 1 else None
     top = _capped_paths(net, w, edges, grasped, manipulators, k, deadline,
-                        _tighter(_kth_cost(one, k), few), prepare)
+                        _tighter(_kth_cost(one, k), within), prepare)
     # with fewer manipulators a plan is no better: one worse than the k-th best of
     # the most allowed is never among the k best
-    bound = _tighter(_kth_cost(top, k), few)
+    bound = _tighter(_kth_cost(top, k), within)
     best: dict = {}  # by plan: its (transition, grasp set) steps
     for cap in itertools.count(1):
         if manipulators is not None and cap > manipulators:
