@@ -314,12 +314,14 @@ def test_tying_networks_equal_to_minimize(both, knot, manipulators, plans):
         assert how["ranking"] == "dynamic program" and not stopped
         assert [cost for _, _, cost in paths] == [cost for _, _, cost in minimize]
     if manipulators != 1:
-        # the last round of new grasps (rank_by_paths), which gave the plans: it
-        # starts with one manipulator, and the most allowed are bounded by its k-th
-        last = max(i for i, (cap, _, _) in enumerate(calls) if cap == 1)
-        (one_cap, one_bound, one), (top_cap, top_bound, _) = calls[last:last + 2]
-        assert top_cap == manipulators
-        if len(one) == plans:
-            assert top_bound is not None and top_bound <= one[-1][:2]
-        else:
-            assert top_bound == one_bound
+        # every ranking, and every round of new grasps of one (rank_by_paths), starts
+        # with one manipulator, and the most allowed are bounded by its k-th best,
+        # within the round's own bound on new grasps (none when read whole)
+        starts = [i for i, (cap, _, _) in enumerate(calls) if cap == 1]
+        assert starts and starts[0] == 0
+        for i in starts:
+            (_, within, one), (top_cap, top_bound, _) = calls[i:i + 2]
+            assert top_cap == manipulators
+            kth = one[-1][:2] if len(one) == plans else None
+            assert top_bound == (within if kth is None else kth if within is None
+                                 else min(kth, within))

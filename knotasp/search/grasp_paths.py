@@ -261,11 +261,19 @@ def read_weights(net: Network, encoding: Encoding, fixed, max_crossings: int,
             fault = _read_part(texts, may_hold, w, graded, options, outranked)
             if fault is not None:
                 return fault
-    for e, (u, m, _) in enumerate(net.edges):
+    _settle(net, w, range(E), graded, options, outranked)
+    return w
+
+
+def _settle(net: Network, w: Weights, es, graded, options, outranked: set) -> None:
+    """Set ``w.out`` and ``w.options`` of the transitions ``es`` from what
+    :func:`_read_part` read: whether each is outranked, and its grasp sets, highest
+    value first, if the table grades it."""
+    for e in es:
+        u, m, _ = net.edges[e]
         w.out[e] = (u, m.term) in outranked
         if graded[e]:
             w.options[e] = sorted(options[e], key=lambda o: (-o[1], o[0]))
-    return w
 
 
 def _waves(net: Network, jobs: int) -> list[list[list[int]]]:
@@ -447,18 +455,15 @@ class Reached:
         jobs = [_part_job(net, es[i:i + size], self.encoding, self.fixed,
                           self.max_crossings, self.start, every)
                 for i in range(0, len(es), size)]
-        graded = [False] * len(net.edges)
-        options: dict = defaultdict(list)  # the grasp sets read, by transition
+        # what _read_part reads, of these transitions only
+        graded: dict = defaultdict(bool)
+        options: dict = defaultdict(list)
         outranked: set = set()
         for texts in (ex.each if send else SERIAL.each)(weigh_part, jobs):
             fault = _read_part(texts, {}, self.w, graded, options, outranked)
             if fault is not None:
                 raise Unread(fault)
-        for e in es:
-            u, m, _ = net.edges[e]
-            self.w.out[e] = (u, m.term) in outranked
-            if graded[e]:
-                self.w.options[e] = sorted(options[e], key=lambda o: (-o[1], o[0]))
+        _settle(net, self.w, es, graded, options, outranked)
         self.edges.update(_edges(net, self.w, self.k, es))
 
 
