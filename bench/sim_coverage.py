@@ -22,6 +22,9 @@ Groups:
 
 Rows run on every core (``--jobs``, default 0: one process per core; the executor of
 knotasp.rules.executor), so the seconds of each run are those of a loaded machine.
+Each run's motion search simulates its candidates in that run's process
+(``--search-jobs 1``, the default).  ``knotasp simulate`` runs one plan with its
+search on every core: ``--jobs 1 --search-jobs 0`` measures that, one run at a time.
 
 A run counts as followed when every step is reached.  A step that is not reached is
 put in words by what the rope read back as: nothing changed (the motion did not carry
@@ -88,7 +91,8 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
     """One simulation, ``job = (states, steps, fixed, seed, kinds, manipulators)``:
     followed (closed loop: the goal reached), why not, seconds, steps reached, per
     (operation, motion) the steps [reached, tried], and the replans."""
-    (states, steps, fixed, seed, kinds, manipulators, *goal), (mode, budget, params, ties) = job
+    (states, steps, fixed, seed, kinds, manipulators, *goal), \
+        (mode, budget, params, ties, search_jobs) = job
     goal = goal[0] if goal else None   # a knot type's openings (tying by knot type)
     t0 = time.perf_counter()
     search = replan = None
@@ -97,7 +101,8 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         most = max((len(s.grasps) for s in steps), default=0)
         # a hand for an anchor, where the manipulator limit leaves one free
         free = 1 if manipulators is None else max(0, manipulators - most)
-        search = MotionSearch(free_hands=min(free, 2))
+        search = MotionSearch(free_hands=min(free, 2),
+                              executor=executor(jobs=search_jobs))
     if mode == "closed":
         from knotasp.rules.encoding import Encoding
         from knotasp.search.options import Limits
@@ -112,6 +117,9 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
                        budget=budget, params=params, goal=goal)
     except KnotaspError as e:
         return (False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}, 0)
+    finally:
+        if search is not None:
+            search.executor.close()
     tried: dict = {}
     # the steps of the plan as given: up to its first failure (a closed loop's steps
     # after it are those of another plan)
@@ -138,13 +146,15 @@ ALL = ("raveling", "arranging", "crossing")
 
 #: where the trials run (main() sets it from --jobs)
 EXECUTOR = Executor()
+#: the processes of each run's motion search (--search-jobs; 0: one per core)
+SEARCH_JOBS = 1
 
 
 def trials(rows: list[tuple]):
     """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
     trials run on EXECUTOR, each yielded as soon as it and those before it are done,
     and TALLY counted."""
-    how = (MODE, BUDGET, PARAMS, TIES)
+    how = (MODE, BUDGET, PARAMS, TIES, SEARCH_JOBS)
     for row, result in zip(rows, EXECUTOR.each(trial, [(r[4], how) for r in rows])):
         for key, (ok, n) in result[4].items():
             TALLY.setdefault(key, [0, 0])
@@ -294,6 +304,9 @@ def main() -> None:
     ap.add_argument("--first", type=int, default=0,
                     help="the random group's first task (run the group in parts)")
     ap.add_argument("--jobs", type=int, default=0, help="processes (0: one per core)")
+    ap.add_argument("--search-jobs", type=int, default=1,
+                    help="processes of each run's motion search (0: one per core, as "
+                         "knotasp simulate; with --jobs 1)")
     ap.add_argument("--mode", choices=("rule", "search", "closed"), default="rule",
                     help="each step by its rule, its motion searched first, or searched "
                          "and replanned (closed loop)")
@@ -309,9 +322,12 @@ def main() -> None:
                     help="the table equally good plans are ordered by, the plans' and the "
                          "replans' (default: measured; none: the ranking's own order)")
     a = ap.parse_args()
-    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES
+    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES, SEARCH_JOBS
+    if a.search_jobs != 1 and a.jobs != 1:
+        ap.error("--search-jobs needs --jobs 1 (a run's search in the run's own process)")
     EXECUTOR = executor(jobs=a.jobs)
-    MODE, BUDGET, SEED, TIES = a.mode, a.budget, a.random_seed, a.ties
+    MODE, BUDGET, SEED, TIES, SEARCH_JOBS = a.mode, a.budget, a.random_seed, a.ties, \
+        a.search_jobs
     PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)
