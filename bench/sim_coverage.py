@@ -52,6 +52,7 @@ from knotasp.resources import bundled_knots  # noqa: E402
 from knotasp.rules.executor import Executor, executor  # noqa: E402
 from knotasp.sim.rope import RopeParameters  # noqa: E402
 from knotasp.sim.run import simulate  # noqa: E402
+from knotasp.sim.search import MotionSearch  # noqa: E402
 
 
 def reason(run, states) -> str:
@@ -92,16 +93,15 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
     followed (closed loop: the goal reached), why not, seconds, steps reached, per
     (operation, motion) the steps [reached, tried], and the replans."""
     (states, steps, fixed, seed, kinds, manipulators, *goal), \
-        (mode, budget, params, ties, search_jobs) = job
+        (mode, budget, params, ties, search_jobs, variants) = job
     goal = goal[0] if goal else None   # a knot type's openings (tying by knot type)
     t0 = time.perf_counter()
     search = replan = None
     if mode in ("search", "closed"):
-        from knotasp.sim.search import MotionSearch
         most = max((len(s.grasps) for s in steps), default=0)
         # a hand for an anchor, where the manipulator limit leaves one free
         free = 1 if manipulators is None else max(0, manipulators - most)
-        search = MotionSearch(free_hands=min(free, 2),
+        search = MotionSearch(free_hands=min(free, 2), variants=variants,
                               executor=executor(jobs=search_jobs))
     if mode == "closed":
         from knotasp.rules.encoding import Encoding
@@ -148,13 +148,15 @@ ALL = ("raveling", "arranging", "crossing")
 EXECUTOR = Executor()
 #: the processes of each run's motion search (--search-jobs; 0: one per core)
 SEARCH_JOBS = 1
+#: the model variants a searched motion must succeed on (--variants)
+VARIANTS = MotionSearch.variants
 
 
 def trials(rows: list[tuple]):
     """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
     trials run on EXECUTOR, each yielded as soon as it and those before it are done,
     and TALLY counted."""
-    how = (MODE, BUDGET, PARAMS, TIES, SEARCH_JOBS)
+    how = (MODE, BUDGET, PARAMS, TIES, SEARCH_JOBS, VARIANTS)
     for row, result in zip(rows, EXECUTOR.each(trial, [(r[4], how) for r in rows])):
         for key, (ok, n) in result[4].items():
             TALLY.setdefault(key, [0, 0])
@@ -307,6 +309,9 @@ def main() -> None:
     ap.add_argument("--search-jobs", type=int, default=1,
                     help="processes of each run's motion search (0: one per core, as "
                          "knotasp simulate; with --jobs 1)")
+    ap.add_argument("--variants", type=int, default=MotionSearch.variants,
+                    help="model variants a searched motion must succeed on (default: "
+                         "%(default)s, as knotasp simulate)")
     ap.add_argument("--mode", choices=("rule", "search", "closed"), default="rule",
                     help="each step by its rule, its motion searched first, or searched "
                          "and replanned (closed loop)")
@@ -322,12 +327,13 @@ def main() -> None:
                     help="the table equally good plans are ordered by, the plans' and the "
                          "replans' (default: measured; none: the ranking's own order)")
     a = ap.parse_args()
-    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES, SEARCH_JOBS
+    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES, SEARCH_JOBS, VARIANTS
     if a.search_jobs != 1 and a.jobs != 1:
         ap.error("--search-jobs needs --jobs 1 (a run's search in the run's own process)")
     EXECUTOR = executor(jobs=a.jobs)
     MODE, BUDGET, SEED, TIES, SEARCH_JOBS = a.mode, a.budget, a.random_seed, a.ties, \
         a.search_jobs
+    VARIANTS = a.variants
     PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)

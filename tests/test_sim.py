@@ -387,6 +387,67 @@ def test_a_tuning_changes_the_rule_s_trajectory_as_documented():
     assert max(speed) <= 0.15 + 1e-9
 
 
+def _rotation(q, q0):
+    """The rotation from ``q0`` to ``q`` (unit quaternions) as (angle, axis), the
+    angle in [0, pi]."""
+    from knotasp.sim.motion import qmul
+    rel = qmul(q, q0 * np.array([1, -1, -1, -1]))
+    rel = rel if rel[0] >= 0 else -rel
+    n = np.linalg.norm(rel[1:])
+    return 2 * np.arctan2(n, rel[0]), rel[1:] / (n or 1.0)
+
+
+def test_a_twist_turns_the_hand_about_the_rope_s_axis():
+    """``R_c``'s full turn of torsion is about the rope's tangent at the grasp, all the
+    way round: each quarter of it is a quarter turn about that axis, and it ends as it
+    began.  (The axis had been read back from the end pose, where a full turn leaves
+    none, and so was made of rounding errors.)"""
+    from knotasp.manipulation.plans import Grasp, Step
+    from knotasp.sim.motion import Context, axis_angle, path
+    s = knotasp.parse(LOOP)
+    shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
+    step = Step("RO_I(C1)", "I", "raveling", region=(("before", "L_{l,1a}"),
+                ("loop", "L_{1a,1b}"), ("after", "L_{1b,r}")),
+                grasps=(Grasp("L_{1b,r}", "R_c+", 0.5),))
+    ctx = Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+    q0 = axis_angle([0.2, 0.5, 0.7], 0.9)   # any grip
+    hp = path(ctx, "L_{1b,r}", "R_c+", q0)
+    t = shape.tangent(hp.s)
+    turn = [q for _, _, q in hp.poses[2:]]   # after the lift: 16 pieces
+    assert len(turn) == 16
+    for k in (4, 8, 12):
+        angle, axis = _rotation(turn[k - 1], q0)
+        assert np.isclose(angle, min(k, 16 - k) * np.pi / 8)
+        assert np.isclose(abs(np.dot(axis, t)), 1.0)
+    assert np.isclose(_rotation(turn[-1], q0)[0], 0.0, atol=1e-6)
+    assert all(np.all(np.isfinite(q)) for _, _, q in hp.poses)
+
+
+def test_an_in_place_turn_is_tuned_by_its_angle_and_its_axis():
+    """``R_p`` has no way in the table's plane: its tuning's ``reach`` scales the turn
+    (the rule's half turn) and its ``angle`` turns the axis about the vertical."""
+    from knotasp.manipulation.plans import Grasp, Step
+    from knotasp.sim.motion import Context, Tuning, path
+    s = knotasp.parse(LOOP)
+    shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
+    step = Step("RO_I(C1)", "I", "raveling", region=(("before", "L_{l,1a}"),
+                ("loop", "L_{1a,1b}"), ("after", "L_{1b,r}")),
+                grasps=(Grasp("L_{1a,1b}", "R_p+", 1.0),))
+    ctx = Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+    q0 = np.array([1.0, 0, 0, 0])
+
+    def turned(tuning):   # the pose at the turn's end, before the hand goes down
+        hp = path(ctx, "L_{1a,1b}", "R_p+", q0, tuning)
+        return _rotation(hp.poses[-2][2], q0)
+
+    angle, axis = turned(Tuning())
+    assert np.isclose(angle, np.pi) and np.isclose(axis[2], 0.0)
+    assert np.isclose(turned(Tuning(reach=0.5))[0], np.pi / 2)
+    assert np.isclose(turned(Tuning(reach=2.0))[0], 0.0, atol=1e-6)   # all the way round
+    a, b = turned(Tuning(reach=0.5))[1], turned(Tuning(reach=0.5, angle=np.pi / 2))[1]
+    assert np.allclose(b, [-a[1], a[0], 0.0]) or np.allclose(b, [a[1], -a[0], 0.0])
+
+
 def test_a_helper_lifts_the_strand_that_ro_iv_s_tail_is_drawn_out_from_under():
     """RO_IV's tail that passes under a strand at its crossing may have a second hand
     lift that strand at the crossing while the tail is drawn out, and lower it after;

@@ -218,12 +218,13 @@ class Tuning:
 
     #: the grasp point moved along its segment, in the segment's length (+: towards E_r)
     shift: float = 0.0
-    #: the hand's displacement in the table's plane scaled by this
+    #: the hand's displacement in the table's plane scaled by this (an in-place turn,
+    #: ``R_p`` about a horizontal axis: the turn's angle scaled by this)
     reach: float = 1.0
     #: its height above the grasp point scaled by this
     lift: float = 1.0
     #: its displacement in the table's plane turned by this angle (rad, anticlockwise
-    #: seen from above)
+    #: seen from above; an in-place ``R_p``: its axis turned so)
     angle: float = 0.0
     #: a free hand holds the rope at this arc length (m) while the others move
     #: (None: no anchor)
@@ -255,7 +256,7 @@ def path(ctx: Context, segment: str, motion: str | None, q0, tuning: Tuning = Tu
     """The trajectory of one hand: the rule of its unit motion, with the distances and
     targets of its operation type and role (docs/simulation.md, "Motion rules"),
     changed by ``tuning``."""
-    hp = _rule(ctx, segment, motion, q0, tuned_point(ctx, segment, tuning), tuning.helper)
+    hp = _rule(ctx, segment, motion, q0, tuned_point(ctx, segment, tuning), tuning)
     if tuning != Tuning(anchor=tuning.anchor, helper=tuning.helper):
         _tune(hp, tuning)
         if hp.helper is not None:   # it keeps pace with the hand it helps
@@ -288,8 +289,9 @@ def _tune(hp: HandPath, tuning: Tuning) -> None:
 
 
 def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
-          helper: bool = False) -> HandPath:
+          tuning: Tuning = Tuning()) -> HandPath:
     p0 = ctx.shape.at(s)
+    helper = tuning.helper
     hp = HandPath(segment, motion, s, p0, [(0.0, p0, q0)])
     if motion is None:
         return hp
@@ -330,9 +332,9 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
         away = _away_from_region(ctx, segment, s, t)
         angle = 2 * turn(sign) * (1 if np.dot(away, t) > 0 else -1)
         d = _pull_distance(ctx, segment)
-        q1 = qmul(axis_angle(t, angle), q0)
         _go(hp, [p0 + lift], q0)
-        _turn(hp, p0 + lift, q0, q1, seconds=2.0, towards=p0 + lift + d * away, turns=16)
+        _turn(hp, p0 + lift, q0, t, angle, seconds=2.0, towards=p0 + lift + d * away,
+              turns=16)
     elif kind == "R_p":
         axis = _other_part(ctx, segment, p0) - p0
         axis[2] = 0.0
@@ -340,10 +342,14 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
             axis = np.cross(z, t)
         lo, hi = ctx.interval(segment)
         up = p0 + np.array([0.0, 0.0, max(0.25 * (hi - lo), 3 * ctx.radius)])
-        q1 = qmul(axis_angle(axis, turn(sign)), q0)
+        # a turn in place has no displacement in the table's plane for the tuning to
+        # scale and turn (:func:`_tune`): its reach scales the turn and its angle turns
+        # the axis about the vertical
+        c, si = np.cos(tuning.angle), np.sin(tuning.angle)
+        axis = np.array([c * axis[0] - si * axis[1], si * axis[0] + c * axis[1], 0.0])
         _go(hp, [up], q0)
-        _turn(hp, up, q0, q1)
-        _go(hp, [p0 + lift], q1)
+        _turn(hp, up, q0, axis, turn(sign) * tuning.reach)
+        _go(hp, [p0 + lift], hp.poses[-1][2])
     return hp
 
 
@@ -531,17 +537,14 @@ def _go(hp: HandPath, points, q) -> None:
         p = x
 
 
-def _turn(hp: HandPath, at, q0, q1, seconds: float = 1.0, towards=None, turns: int = 8
-          ) -> None:
-    """Turn from ``q0`` to ``q1`` (the shorter way, so at most a half turn per
-    piece: ``turns`` pieces), moving from ``at`` to ``towards`` meanwhile."""
+def _turn(hp: HandPath, at, q0, axis, angle: float, seconds: float = 1.0, towards=None,
+          turns: int = 8) -> None:
+    """Turn from ``q0`` by ``angle`` (rad) about ``axis`` (in the world's frame), in
+    ``turns`` pieces, moving from ``at`` to ``towards`` meanwhile.  The axis is given,
+    not recovered from the end pose: a full turn ends where it began."""
     t = hp.poses[-1][0]
     at = np.asarray(at, dtype=float)
     end = at if towards is None else np.asarray(towards, dtype=float)
-    # the rotation q1 q0^-1 as an axis and an angle, cut into pieces
-    rel = qmul(q1, q0 * np.array([1, -1, -1, -1]))
-    angle = 2 * np.arctan2(np.linalg.norm(rel[1:]), rel[0])
-    axis = rel[1:] / (np.linalg.norm(rel[1:]) or 1.0)
     for k in range(1, turns + 1):
         u = k / turns
         hp.poses.append((t + seconds * u, at + u * (end - at),
