@@ -362,18 +362,24 @@ def test_the_rope_of_a_seed_differs_from_the_model_within_the_variation():
     assert searched[0] == model and not set(searched[1:]) & set(ropes)
 
 
-def test_a_tuning_changes_the_rule_s_trajectory_as_documented():
-    """Tuning() is the rule itself; ``reach`` scales the hand's way in the table's plane,
-    ``lift`` its height, ``angle`` turns it, and the hand keeps its speed."""
-    import numpy as np
+def _loop_context(segment: str, motion: str):
+    """What a rule sees for RO_I of the loop LOOP, laid as drawn, by ``motion`` of
+    ``segment``."""
     from knotasp.manipulation.plans import Grasp, Step
-    from knotasp.sim.motion import Context, Tuning, path
+    from knotasp.sim.motion import Context
     s = knotasp.parse(LOOP)
     shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
     step = Step("RO_I(C1)", "I", "raveling", region=(("before", "L_{l,1a}"),
                 ("loop", "L_{1a,1b}"), ("after", "L_{1b,r}")),
-                grasps=(Grasp("L_{1b,r}", "T_c+", 1.0),))
-    ctx = Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+                grasps=(Grasp(segment, motion, 1.0),))
+    return Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+
+
+def test_a_tuning_changes_the_rule_s_trajectory_as_documented():
+    """Tuning() is the rule itself; ``reach`` scales the hand's way in the table's plane,
+    ``lift`` its height, ``angle`` turns it, and the hand keeps its speed."""
+    from knotasp.sim.motion import Tuning, path
+    ctx = _loop_context("L_{1b,r}", "T_c+")
     q = np.array([1.0, 0, 0, 0])
     rule = path(ctx, "L_{1b,r}", "T_c+", q)
     same = path(ctx, "L_{1b,r}", "T_c+", q, Tuning())
@@ -402,17 +408,11 @@ def test_a_twist_turns_the_hand_about_the_rope_s_axis():
     way round: each quarter of it is a quarter turn about that axis, and it ends as it
     began.  (The axis had been read back from the end pose, where a full turn leaves
     none, and so was made of rounding errors.)"""
-    from knotasp.manipulation.plans import Grasp, Step
-    from knotasp.sim.motion import Context, axis_angle, path
-    s = knotasp.parse(LOOP)
-    shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
-    step = Step("RO_I(C1)", "I", "raveling", region=(("before", "L_{l,1a}"),
-                ("loop", "L_{1a,1b}"), ("after", "L_{1b,r}")),
-                grasps=(Grasp("L_{1b,r}", "R_c+", 0.5),))
-    ctx = Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+    from knotasp.sim.motion import axis_angle, path
+    ctx = _loop_context("L_{1b,r}", "R_c+")
     q0 = axis_angle([0.2, 0.5, 0.7], 0.9)   # any grip
     hp = path(ctx, "L_{1b,r}", "R_c+", q0)
-    t = shape.tangent(hp.s)
+    t = ctx.shape.tangent(hp.s)
     turn = [q for _, _, q in hp.poses[2:]]   # after the lift: 16 pieces
     assert len(turn) == 16
     for k in (4, 8, 12):
@@ -426,14 +426,8 @@ def test_a_twist_turns_the_hand_about_the_rope_s_axis():
 def test_an_in_place_turn_is_tuned_by_its_angle_and_its_axis():
     """``R_p`` has no way in the table's plane: its tuning's ``reach`` scales the turn
     (the rule's half turn) and its ``angle`` turns the axis about the vertical."""
-    from knotasp.manipulation.plans import Grasp, Step
-    from knotasp.sim.motion import Context, Tuning, path
-    s = knotasp.parse(LOOP)
-    shape = Shape.of(Rope(geometry(s).points, hands=1).curve())
-    step = Step("RO_I(C1)", "I", "raveling", region=(("before", "L_{l,1a}"),
-                ("loop", "L_{1a,1b}"), ("after", "L_{1b,r}")),
-                grasps=(Grasp("L_{1a,1b}", "R_p+", 1.0),))
-    ctx = Context(shape, s, knotasp.parse("E_l-E_r"), step, 0.003)
+    from knotasp.sim.motion import Tuning, path
+    ctx = _loop_context("L_{1a,1b}", "R_p+")
     q0 = np.array([1.0, 0, 0, 0])
 
     def turned(tuning):   # the pose at the turn's end, before the hand goes down
