@@ -274,18 +274,24 @@ def _tune(hp: HandPath, tuning: Tuning) -> None:
     """Every pose's displacement from the grasp point turned by ``tuning.angle`` and
     scaled by ``tuning.reach`` in the table's plane and by ``tuning.lift`` in height;
     the times stretched with the distances, so that the hand keeps its speed."""
-    c, s = np.cos(tuning.angle), np.sin(tuning.angle)
     p0 = hp.point
     poses, t_new = [hp.poses[0]], 0.0
     for (t0, a, _), (t1, b, q) in zip(hp.poses, hp.poses[1:]):
         d = b - p0
-        x = p0 + np.array([tuning.reach * (c * d[0] - s * d[1]),
-                           tuning.reach * (s * d[0] + c * d[1]), tuning.lift * d[2]])
+        u, v = _turned_in_plane(d, tuning.angle)
+        x = p0 + np.array([tuning.reach * u, tuning.reach * v, tuning.lift * d[2]])
         old = float(np.linalg.norm(b - a))
         new = float(np.linalg.norm(x - poses[-1][1]))
         t_new += (t1 - t0) * (new / old) if old > 1e-9 else (t1 - t0)
         poses.append((t_new, x, q))
     hp.poses = poses
+
+
+def _turned_in_plane(v, angle: float) -> tuple[float, float]:
+    """The table-plane part of ``v`` turned by ``angle`` (rad, anticlockwise seen from
+    above)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return c * v[0] - s * v[1], s * v[0] + c * v[1]
 
 
 def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
@@ -345,8 +351,7 @@ def _rule(ctx: Context, segment: str, motion: str | None, q0, s: float,
         # a turn in place has no displacement in the table's plane for the tuning to
         # scale and turn (:func:`_tune`): its reach scales the turn and its angle turns
         # the axis about the vertical
-        c, si = np.cos(tuning.angle), np.sin(tuning.angle)
-        axis = np.array([c * axis[0] - si * axis[1], si * axis[0] + c * axis[1], 0.0])
+        axis = np.array([*_turned_in_plane(axis, tuning.angle), 0.0])
         _go(hp, [up], q0)
         _turn(hp, up, q0, axis, turn(sign) * tuning.reach)
         _go(hp, [p0 + lift], hp.poses[-1][2])
