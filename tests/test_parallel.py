@@ -162,3 +162,24 @@ def test_bad_input_found_in_another_process_is_reported_whole(tmp_path):
     with Processes(jobs=2, warm=0) as ex, pytest.raises(KnotaspInputError) as e:
         list(ex.map([call, call]))
     assert e.value.kind == "missing-file" and e.value.source == missing
+
+
+def test_an_interrupted_pool_ends_without_a_thread_error(monkeypatch):
+    """A search interrupted while calls wait in the pool: the generator cancels the
+    calls that were still queued, then the pool is terminated (its workers killed).
+    The pool's own thread must not fail on the cancelled calls (on Python 3.11 it
+    set an exception on each queued call, and a cancelled one raised
+    ``InvalidStateError`` in that thread, printed on stderr after Ctrl-C)."""
+    import threading
+    import time
+    errors = []
+    monkeypatch.setattr(threading, "excepthook", errors.append)
+    ex = Processes(jobs=4, warm=0)  # 8 calls out at once, 5 of them in the pool's queue
+    calls = ex.each(time.sleep, [0] + [30] * 11)
+    assert next(calls) is None  # the first is back, the others are under way or queued
+    manager = ex._pool._executor_manager_thread
+    calls.close()  # as a KeyboardInterrupt in the search would: queued calls cancelled
+    ex.terminate()
+    manager.join(timeout=30)
+    assert not manager.is_alive()
+    assert errors == [], [f"{e.exc_type.__name__}: {e.exc_value}" for e in errors]

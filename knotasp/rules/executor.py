@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import time
 from collections import deque
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -256,13 +257,33 @@ class Processes(_Pooled):
             self._pool = None
 
     def terminate(self) -> None:
-        if self._pool is not None:
-            # the pool's own processes (concurrent.futures keeps them by pid)
-            for proc in list(getattr(self._pool, "_processes", {}).values()):
-                with contextlib.suppress(OSError, ValueError):
-                    proc.kill()
-            self._pool.shutdown(wait=False, cancel_futures=True)
-            self._pool = None
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        # the pool's own processes (concurrent.futures keeps them by pid; shutdown
+        # forgets them)
+        procs = list((getattr(pool, "_processes", None) or {}).values())
+        manager = getattr(pool, "_executor_manager_thread", None)
+        # First the pool's thread drops the calls still queued, those that a search's
+        # generator cancelled too, and only then are the workers killed: a pool broken
+        # by the kill sets an exception on every call it still holds, and on Python
+        # 3.11 a cancelled one makes that raise in its thread (CPython gh-107219).
+        pool.shutdown(wait=False, cancel_futures=True)
+        _dropped(pool, manager)
+        for proc in procs:
+            with contextlib.suppress(OSError, ValueError):
+                proc.kill()
+
+
+def _dropped(pool: ProcessPoolExecutor, manager, wait: float = 5.0) -> None:
+    """Wait, at most ``wait`` seconds, until ``manager``, the thread of ``pool`` shut
+    down with ``cancel_futures``, has dropped the calls that were still queued: it
+    clears the pool's ``_cancel_pending_futures`` when it has.  A thread that is gone
+    (a pool already broken) has nothing to drop."""
+    deadline = time.monotonic() + wait
+    while (getattr(pool, "_cancel_pending_futures", False) and manager is not None
+           and manager.is_alive() and time.monotonic() < deadline):
+        time.sleep(0.01)
 
 
 @dataclass
