@@ -55,12 +55,13 @@ from knotasp.sim.run import simulate  # noqa: E402
 from knotasp.sim.search import MotionSearch  # noqa: E402
 
 
-def reason(run, states) -> str:
+def reason(run, states, s=None, before=None) -> str:
     """Why a run stopped, in words (docs/simulation.md, "Coverage")."""
-    s = next(s for s in run.steps if not s.ok)
+    if s is None:   # the plan's first step not reached, and the state it started from
+        s = next(s for s in run.steps if not s.ok)
+        before = states[s.index - 1] if s.index - 1 < len(states) else None
     if s.refused:
         return "no motion of the search executes the step on the rope model"
-    before = states[s.index - 1] if s.index - 1 < len(states) else None
     if s.reached is None:
         return "the rope's shape could not be read"
     if before is not None and s.reached.same_as(before):
@@ -97,13 +98,13 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
     goal = goal[0] if goal else None   # a knot type's openings (tying by knot type)
     t0 = time.perf_counter()
     search = replan = None
-    if mode in ("search", "closed"):
+    if mode in ("search", "closed", "model"):
         most = max((len(s.grasps) for s in steps), default=0)
         # a hand for an anchor, where the manipulator limit leaves one free
         free = 1 if manipulators is None else max(0, manipulators - most)
         search = MotionSearch(free_hands=min(free, 2), variants=variants,
                               executor=executor(jobs=search_jobs))
-    if mode == "closed":
+    if mode in ("closed", "model"):
         from knotasp.rules.encoding import Encoding
         from knotasp.search.options import Limits
         from knotasp.search.replan import replanner
@@ -114,7 +115,7 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
                                                     kinds))
     try:
         run = simulate(states, steps, fixed, seed=seed, search=search, replan=replan,
-                       budget=budget, params=params, goal=goal)
+                       budget=budget, params=params, goal=goal, read=mode != "model")
     except KnotaspError as e:
         return (False, f"simulation fault: {e}", time.perf_counter() - t0, 0, {}, 0)
     finally:
@@ -122,9 +123,11 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
             search.executor.close()
     tried: dict = {}
     # the steps of the plan as given: up to its first failure (a closed loop's steps
-    # after it are those of another plan)
+    # after it are those of another plan); a step the model refused was not run
     first = next((k for k, s in enumerate(run.steps) if not s.ok), len(run.steps))
     for s, planned in zip(run.steps[:first + 1], steps):
+        if s.refused:
+            continue
         key = (planned.operation.split("(")[0],
                " + ".join(f"{g.motion} ({planned_role(planned, g.segment)})"
                           for g in planned.moving))
@@ -132,10 +135,16 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         tried[key][0] += s.ok
         tried[key][1] += 1
     done = sum(s.ok for s in run.steps)
-    ok = run.goal_reached if mode == "closed" or goal else \
+    ok = run.goal_reached if mode in ("closed", "model") or goal else \
         run.reached and len(run.steps) == len(steps)
-    why = None if ok else (run.fault or run.stopped or reason(run, states)
-                           if mode != "closed" or run.failures else "budget")
+    if mode == "model":   # the rope run's step that stopped it, else the model's refusals
+        ran = [s for s in run.steps if not s.refused]
+        why = None if ok else (run.fault or run.stopped or (
+            reason(run, states, ran[-1], ran[-2].planned if len(ran) > 1 else states[0])
+            if ran and not ran[-1].ok else "budget: no plan's steps found on every variant"))
+    else:
+        why = None if ok else (run.fault or run.stopped or reason(run, states)
+                               if mode != "closed" or run.failures else "budget")
     return ok, why, time.perf_counter() - t0, done, tried, run.replans
 
 
@@ -183,7 +192,7 @@ def table(title: str, rows: list[tuple]) -> None:
     """A group's table, each row printed as soon as its run is done (a long group can
     be read while it runs, and what ran is kept if it is stopped)."""
     print(f"\n### {title}\n")
-    print(f"mode: {MODE}" + (f", budget {BUDGET} replans" if MODE == "closed" else "")
+    print(f"mode: {MODE}" + (f", budget {BUDGET} replans" if MODE in ("closed", "model") else "")
           + f"; rope: E {PARAMS.bend:g} Pa, rest {'straight' if PARAMS.straight else 'drawn'}")
     print()
     print("| task | plan | seed | steps reached | followed | replans | seconds | why not |")
@@ -312,10 +321,15 @@ def main() -> None:
     ap.add_argument("--variants", type=int, default=MotionSearch.variants,
                     help="model variants a searched motion must succeed on (default: "
                          "%(default)s, as knotasp simulate)")
-    ap.add_argument("--mode", choices=("rule", "search", "closed"), default="rule",
-                    help="each step by its rule, its motion searched first, or searched "
-                         "and replanned (closed loop)")
-    ap.add_argument("--budget", type=int, default=6, help="replans (closed loop)")
+    ap.add_argument("--mode", choices=("rule", "search", "model", "closed"),
+                    default="rule",
+                    help="each step by its rule; its motion searched first (open loop); "
+                         "searched, and replanned only where the search finds no motion "
+                         "on every model variant (open loop on the rope, closed on the "
+                         "model); or searched and replanned from the rope's reading "
+                         "(closed loop)")
+    ap.add_argument("--budget", type=int, default=6,
+                    help="replans (modes model and closed)")
     ap.add_argument("--random-seed", type=int, default=0,
                     help="the seed of the random group's runs (0: the model as drawn; "
                          "else the initial rope perturbed and its parameters drawn)")

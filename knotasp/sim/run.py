@@ -100,7 +100,7 @@ def executed_parameters(params: RopeParameters, seed: int) -> RopeParameters:
 def simulate(states: list[State], steps: list, fixed=(), *,
              params: RopeParameters = RopeParameters(), seed: int = 0,
              progress=None, frames: bool = False, search=None, replan=None,
-             budget: int = 0, goal=None) -> Run:
+             budget: int = 0, goal=None, read: bool = True) -> Run:
     """Execute the plan ``states``/``steps`` (:class:`~knotasp.manipulation.plans.Step`
     with their grasps) on a rope with ``fixed`` ends.  ``progress(i, n, what)`` is
     called before each step.
@@ -118,7 +118,14 @@ def simulate(states: list[State], steps: list, fixed=(), *,
     as near as from the planned one (the step is then not reached, and the loop plans
     again from there).  ``goal`` (a
     state, or a tuple of alternatives: the openings of a knot type) is what the run
-    must reach; default the plan's last state."""
+    must reach; default the plan's last state.
+
+    With ``read=False`` the loop is open with respect to the rope run and closed on
+    the model: the rope's reading after a step only scores it (the run stops at the
+    first step it did not reach), and ``replan`` plans again only where the motion
+    search finds no motion that executes the step on every model variant, from the
+    plan's own state (which, all steps so far reached, is the rope's); with replans
+    left, such a step is not run.  There is no detour."""
     if any(not s.grasps for s in steps):
         raise KnotaspInputError("a plan to simulate needs the grasps of every step, as "
                                 "knotasp solve --format json writes them", kind="bad-plan")
@@ -141,14 +148,17 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         found = near = None
         if search:
             from .search import find
-            near = _near(replan, len(plan_steps) - i - 1)
+            near = _near(replan, len(plan_steps) - i - 1) if read else None
             found = find(rope.snapshot(), hands, params, before, after, step, index,
                          search, shape, near)
-        if found is not None and not found.score and replan:
-            # the model executes no motion of this step: it is not run
+        if found is not None and replan and (
+                not found.score if read else not found.found and run.replans < budget):
+            # the model executes no motion of this step (on every variant, when the
+            # rope run is not read): it is not run
             record = StepRecord(index, step.operation, after, None, False, [], 0.0,
                                 rope.curve(), "no motion of the search executes it on the "
-                                "rope model", shape, refused=True)
+                                "rope model" + ("" if read else "'s every variant"), shape,
+                                refused=True)
         else:
             record = do_step(rope, shape, before, after, step, index, keep,
                              found.tuning if found is not None else Tuning())
@@ -163,12 +173,13 @@ def simulate(states: list[State], steps: list, fixed=(), *,
             shape, i = record.shape, i + 1
             continue
         if replan is None or record.fault or record.shape is None \
-                or run.replans >= budget:
+                or run.replans >= budget or not (read or record.refused):
             break
         tried_at.append(before)
         avoid.add((before.notation(), step.signature))
         shape = record.shape
-        now = next((t for t in tried_at if t.same_as(shape.state)), shape.state)
+        now = next((t for t in tried_at if t.same_as(shape.state)), shape.state) \
+            if read else before
         new = replan_past(replan, now, avoid)
         run.replans += 1
         if new is None:
