@@ -168,6 +168,23 @@ def test_a_plan_of_another_file_is_bad_input(cli, tmp_path):
     assert r.code == 2 and '"region" and "grasps"' in r.err
 
 
+def test_the_loop_of_a_run_is_chosen_and_reported(cli, tmp_path):
+    """--loop model runs the plan open on the rope and closed on the model, and the run
+    says which loop it was; it needs the motion search, whose refusals it plans from."""
+    task = tmp_path / "loop.yaml"
+    task.write_text(f"initial: {LOOP}\ngoal: E_l-E_r\n", encoding="utf-8")
+    r = cli("simulate", str(task), "--loop", "model", "--format", "json", "-q")
+    assert r.code == 0, r.err
+    doc = json.loads(r.out)
+    assert doc["loop"] == "model" and doc["goal_reached"] and doc["replans"] == 0
+    r = cli("simulate", str(task), "--motion", "rule", "--replans", "0", "--format", "json",
+            "-q")
+    assert json.loads(r.out)["loop"] == "open"
+    r = cli("simulate", str(task), "--loop", "model", "--motion", "rule")
+    assert r.code == 2 and "--loop model" in r.err and "needs --motion search" in r.err
+    assert "Traceback" not in r.err
+
+
 def test_a_movie_and_a_storyboard_of_a_run(cli, tmp_path):
     """--movie writes a GIF of the run, frame by frame, and nothing beside it; the
     storyboard draws the settled rope at the start and after each step."""
@@ -681,6 +698,41 @@ def test_the_motion_search_refuses_a_motion_that_pulls_too_hard():
                p.steps[0], 1, how, shape)
     assert got.found and got.tuning != Tuning() and got.tried == 2
     assert got.log[0][1] == 1 and got.log[0][3] == 2 * limit   # reached, but refused
+
+
+def test_a_loop_closed_on_the_model_replans_where_a_variant_fails_and_never_reads():
+    """``read=False``: the model's search finds the step's motion on two of its three
+    variants; the step is not run, and the plan is made again from the plan's own
+    state (the replanner finds none, with the step avoided and then, as
+    :func:`~knotasp.sim.run.replan_past` does, without).  Given a search that finds the
+    motion on every variant, a step the rope run does not reach stops the run: its
+    reading is not planned from."""
+    from knotasp.sim.search import MotionSearch
+    p, _ = _two_kinks_first_step()
+    asked = []
+
+    def replan(now, avoid):
+        asked.append((now, avoid))
+        return None
+    calls = iter([True, True, False])   # the model, then its two variants
+    ex = _Readings(lambda t: (next(calls, False), p.states[1].notation()))
+    run = simulate(p.states, p.steps, (), search=MotionSearch(executor=ex, candidates=1),
+                   replan=replan, budget=6, read=False)
+    assert [s.refused for s in run.steps] == [True] and run.replans == 1
+    assert run.loop == "model"
+    assert "every variant" in run.steps[0].reason
+    assert [now for now, _ in asked] == [p.states[0]] * 2 and asked[0][0] is p.states[0]
+    assert [set(avoid) for _, avoid in asked] == [
+        {(p.states[0].notation(), p.steps[0].signature)}, set()]
+    assert run.stopped == f"no plan from {p.states[0].notation()} to the goal"
+    # the next state planned is two steps on, which the rule's one step cannot reach
+    states = [p.states[0], p.states[2], *p.states[2:]]
+    ex = _Readings(lambda t: (True, states[1].notation()))
+    asked.clear()
+    run = simulate(states, p.steps[1:], (), search=MotionSearch(executor=ex, candidates=1),
+                   replan=replan, budget=6, read=False)
+    assert len(run.steps) == 1 and not run.steps[0].ok and not run.steps[0].refused
+    assert asked == [] and run.replans == 0 and not run.goal_reached
 
 
 def test_a_motion_that_leaves_the_rope_as_it_was_is_no_detour():

@@ -50,7 +50,13 @@ def add_simulate(sub) -> None:
     sp.add_argument("--replans", type=number(int, 0, 1000), default=6, metavar="N",
                     help="closed loop: after a step the rope did not execute, plan again "
                          "from the state it reached, at most N times (0: open loop; "
-                         "default: 6)")
+                         "default: 6); with --loop model, where the model refuses a step")
+    sp.add_argument("--loop", choices=("closed", "model"), default="closed",
+                    help="closed: replan from what the rope reached (default); model: "
+                         "never plan from the rope's reading, which only scores each "
+                         "step; plan again only where the motion search finds no motion "
+                         "that executes the step on every model variant, which is then "
+                         "not run (open loop on the rope, closed on its model)")
     sp.add_argument("--realizability", default="paper", metavar="TABLE",
                     help="the realizability table the plan and its replans are ranked "
                          "by: paper, measured (on the rope model, knotasp calibrate) or a "
@@ -108,6 +114,9 @@ def cmd_simulate(args) -> int:
         output_path(args.output, "-o", (".json",))
     if args.movie:
         output_path(args.movie, "--movie", (".gif", ".mp4"))
+    if args.loop == "model" and args.motion != "search":
+        raise KnotaspInputError("--loop model plans again where the motion search refuses "
+                                "a step: it needs --motion search", kind="usage")
     task = load(args.file)
     if args.ties != "none":
         from ..rules.encoding import Encoding
@@ -121,7 +130,7 @@ def cmd_simulate(args) -> int:
         search, replan = _closed_loop(args, task, steps, ex)
         run = simulate(states, steps, task.fixed, seed=args.seed, progress=tell,
                        frames=bool(args.movie), search=search, replan=replan,
-                       budget=args.replans,
+                       budget=args.replans, read=args.loop == "closed",
                        goal=task.task.goal if args.plan_file is None else None)
     progress.clear(args)
     if args.movie:

@@ -43,6 +43,9 @@ class Run:
     replans: int = 0
     #: why the closed loop stopped before the goal, in words (None: it did not)
     stopped: str | None = None
+    #: the loop: "open" (the plan as given), "closed" (replanned from the rope's
+    #: reading) or "model" (replanned only where the model refused a step)
+    loop: str = "open"
 
     @property
     def reached(self) -> bool:
@@ -74,7 +77,7 @@ class Run:
         p = self.params
         return {"reached": self.reached, "goal_reached": self.goal_reached,
                 "steps_run": sum(not s.refused for s in self.steps),
-                "replans": self.replans, "stopped": self.stopped,
+                "loop": self.loop, "replans": self.replans, "stopped": self.stopped,
                 "failures": [{"step": s.index, "operation": s.operation,
                               "reason": s.reason} for s in self.failures],
                 "fault": self.fault, "seed": self.seed,
@@ -135,7 +138,8 @@ def simulate(states: list[State], steps: list, fixed=(), *,
         hands = max(hands, REPLAN_HANDS)
     rope, shape = initial_rope(states, fixed, hands, params, seed)
     run = Run(states[0], rope.curve(), params=rope.params, seed=seed,
-              goal=states[-1] if goal is None else goal)
+              goal=states[-1] if goal is None else goal,
+              loop="open" if replan is None else "closed" if read else "model")
     keep = _recorder(rope, run, "start") if frames else None
     plan_states, plan_steps, i = list(states), list(steps), 0
     avoid: set = set()
