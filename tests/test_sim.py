@@ -735,6 +735,38 @@ def test_a_loop_closed_on_the_model_replans_where_a_variant_fails_and_never_read
     assert asked == [] and run.replans == 0 and not run.goal_reached
 
 
+def test_the_search_confirms_a_found_motion_on_further_variants():
+    """With ``confirm=2``, the rule succeeds on the three variants and fails on one of
+    the two further ones; the search goes on, and keeps the next candidate, which
+    succeeds on all five.  Without ``confirm``, the rule is kept, as before."""
+    from knotasp.sim.motion import Tuning
+    from knotasp.sim.search import MotionSearch, find, variants
+    p, shape = _two_kinks_first_step()
+    after = p.states[1].notation()
+
+    class Varied(_Readings):   # the reading of a candidate on a variant's parameters
+        def each(self, fn, jobs):
+            for job in jobs:
+                self.asked.append((job[7], job[2]))
+                yield self.read(job[7], job[2]), after, 1.0
+    # the further variants of step 1, as the search draws them (its seed 0)
+    second = variants(RopeParameters(), 3, np.random.default_rng([0, 1, 1]))[2]
+
+    def read(t, params):   # the rule fails the second further variant
+        return not (t == Tuning() and params == second)
+    how = MotionSearch(executor=Varied(read), seconds=float("inf"), confirm=2)
+    got = find(SimpleNamespace(fixed=()), 2, RopeParameters(), p.states[0], p.states[1],
+               p.steps[0], 1, how, shape)
+    assert got.found and got.tuning != Tuning() and got.confirmed == 2
+    assert got.to_json()["confirmed"] == 2 and got.tried == 2
+    assert [t for t, _ in how.executor.asked].count(Tuning()) == 5
+    plain = MotionSearch(executor=Varied(read), seconds=float("inf"))
+    got = find(SimpleNamespace(fixed=()), 2, RopeParameters(), p.states[0], p.states[1],
+               p.steps[0], 1, plain, shape)
+    assert got.found and got.tuning == Tuning() and got.confirmed is None
+    assert len(plain.executor.asked) == 3
+
+
 def test_a_motion_that_leaves_the_rope_as_it_was_is_no_detour():
     """Every candidate's rope reads as the step's start state; a ``near`` that accepts
     any reading does not make that a detour."""

@@ -36,6 +36,10 @@ class MotionSearch:
 
     #: model variants each candidate must succeed on (the first is the model itself)
     variants: int = 3
+    #: more variants a candidate that succeeded on all ``variants`` is tried on, where
+    #: the time left allows it: the search goes on past a candidate that fails one of
+    #: them and keeps the one that succeeds on most (0: the first is kept)
+    confirm: int = 0
     #: candidates tried at most, the rule itself first
     candidates: int = 16
     #: wall-clock seconds the search may take: no new batch of candidates is started
@@ -75,6 +79,9 @@ class Found:
     #: the tuning kept reaches, on some variant, not the planned state but another as
     #: near the goal (a detour; ``near`` of :func:`find`)
     detour: bool = False
+    #: on how many of the search's ``confirm`` further variants it succeeded (None: it
+    #: was not tried on them)
+    confirmed: int | None = None
 
     @property
     def found(self) -> bool:
@@ -83,7 +90,8 @@ class Found:
     def to_json(self) -> dict:
         return {"tuning": self.tuning.to_json(), "score": self.score,
                 "variants": self.variants, "tried": self.tried,
-                "seconds": round(self.seconds, 2), "detour": self.detour}
+                "seconds": round(self.seconds, 2), "detour": self.detour,
+                "confirmed": self.confirmed}
 
 
 #: the values each knob of a candidate is drawn from (the rule's own value first)
@@ -148,7 +156,10 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
     """The motion for step ``index`` (``before`` to ``after`` by ``step``) from the rope
     ``snap``: each candidate simulated on the model first, and on the other variants
     only when it succeeded there; the first to succeed on all of them is kept, else
-    the one that succeeded on most (the rule itself when none did).  ``shape`` is the
+    the one that succeeded on most (the rule itself when none did).  With
+    ``how.confirm``, a candidate that succeeded on all of them is tried on that many
+    further variants while the time allows, and the first to succeed on those too is
+    kept, else the one of the most.  ``shape`` is the
     rope's reading, if the caller has it (else it is read from ``snap``).
 
     A candidate succeeds on a variant when the settled rope reads as ``after``, or,
@@ -161,6 +172,8 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
     start = time.perf_counter()
     rng = np.random.default_rng([how.seed, index])
     models = variants(params, how.variants, rng)
+    # drawn apart, so that the candidates are those of a search without them
+    further = variants(params, how.confirm + 1, np.random.default_rng([how.seed, index, 1]))[1:]
     shape = shape or _shape(snap, hands, params)
     ctx = Context(shape, before, after, step, params.radius, snap.fixed)
     limit = how.max_pull * params.drag(shape.length)
@@ -181,8 +194,9 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
         if seen[read]:
             away.add(t)
         return seen[read]
-    log, tried = [], 0
+    log, tried, sims = [], 0, 0
     best = Found(Tuning(), 0, how.variants, 0, 0.0)
+    confirmed: dict[Tuning, int] = {}   # the found candidates' successes on ``further``
     for n, lo in enumerate(range(0, len(pool), width)):
         # no batch is started that would, as long as the batches so far took on
         # average, end past the time limit
@@ -195,6 +209,7 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
         passed = []
         for t, (ok, read, pull) in zip(batch, ex.each(trial, jobs)):
             tried += 1
+            sims += 1
             score[t] = int(good(ok, read, pull, t))
             log.append((t, int(ok), read, pull))
             if score[t]:
@@ -203,12 +218,29 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
             jobs = [(snap, hands, m, shape, before, after, step, t, index)
                     for t in passed for m in models[1:]]
             results = list(ex.each(trial, jobs))
+            sims += len(jobs)
             for k, t in enumerate(passed):
                 got = results[k * (how.variants - 1):(k + 1) * (how.variants - 1)]
                 score[t] += sum(good(ok, read, pull, t) for ok, read, pull in got)
         for t in batch:   # in the candidates' order: the rule first
             if score[t] > best.score:
                 best = Found(t, score[t], how.variants, 0, 0.0, detour=t in away)
+        if best.found and further:
+            full = [t for t in batch if score[t] == how.variants]
+            spent = time.perf_counter() - start
+            if full and spent + spent / sims * len(full) * len(further) <= how.seconds:
+                jobs = [(snap, hands, m, shape, before, after, step, t, index)
+                        for t in full for m in further]
+                results = list(ex.each(trial, jobs))
+                sims += len(jobs)
+                for k, t in enumerate(full):
+                    got = results[k * len(further):(k + 1) * len(further)]
+                    confirmed[t] = sum(good(ok, read, pull, t) for ok, read, pull in got)
+                top = max(confirmed, key=confirmed.get)   # the first of the most
+                best = Found(top, score[top], how.variants, 0, 0.0, detour=top in away,
+                             confirmed=confirmed[top])
+                if confirmed[top] < len(further):
+                    continue   # a candidate that succeeds on them all may come
         if best.found:
             break
     best.tried, best.log = tried, log
