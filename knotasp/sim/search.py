@@ -194,6 +194,18 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
         if seen[read]:
             away.add(t)
         return seen[read]
+
+    def successes(ts: list[Tuning], on: list[RopeParameters]) -> list[int]:
+        """On how many of the variants ``on`` each candidate of ``ts`` succeeds, all
+        simulated at once."""
+        nonlocal sims
+        jobs = [(snap, hands, m, shape, before, after, step, t, index)
+                for t in ts for m in on]
+        results = list(ex.each(trial, jobs))
+        sims += len(jobs)
+        return [sum(good(ok, read, pull, t)
+                    for ok, read, pull in results[k * len(on):(k + 1) * len(on)])
+                for k, t in enumerate(ts)]
     log, tried, sims = [], 0, 0
     best = Found(Tuning(), 0, how.variants, 0, 0.0)
     confirmed: dict[Tuning, int] = {}   # the found candidates' successes on ``further``
@@ -215,13 +227,8 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
             if score[t]:
                 passed.append(t)
         if passed and how.variants > 1:
-            jobs = [(snap, hands, m, shape, before, after, step, t, index)
-                    for t in passed for m in models[1:]]
-            results = list(ex.each(trial, jobs))
-            sims += len(jobs)
-            for k, t in enumerate(passed):
-                got = results[k * (how.variants - 1):(k + 1) * (how.variants - 1)]
-                score[t] += sum(good(ok, read, pull, t) for ok, read, pull in got)
+            for t, n in zip(passed, successes(passed, models[1:])):
+                score[t] += n
         for t in batch:   # in the candidates' order: the rule first
             if score[t] > best.score:
                 best = Found(t, score[t], how.variants, 0, 0.0, detour=t in away)
@@ -229,13 +236,7 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
             full = [t for t in batch if score[t] == how.variants]
             spent = time.perf_counter() - start
             if full and spent + spent / sims * len(full) * len(further) <= how.seconds:
-                jobs = [(snap, hands, m, shape, before, after, step, t, index)
-                        for t in full for m in further]
-                results = list(ex.each(trial, jobs))
-                sims += len(jobs)
-                for k, t in enumerate(full):
-                    got = results[k * len(further):(k + 1) * len(further)]
-                    confirmed[t] = sum(good(ok, read, pull, t) for ok, read, pull in got)
+                confirmed.update(zip(full, successes(full, further)))
                 top = max(confirmed, key=confirmed.get)   # the first of the most
                 best = Found(top, score[top], how.variants, 0, 0.0, detour=top in away,
                              confirmed=confirmed[top])
