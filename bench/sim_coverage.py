@@ -94,7 +94,7 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
     followed (closed loop: the goal reached), why not, seconds, steps reached, per
     (operation, motion) the steps [reached, tried], and the replans."""
     (states, steps, fixed, seed, kinds, manipulators, *goal), \
-        (mode, budget, params, ties, search_jobs, variants, confirm) = job
+        (mode, budget, params, ties, search_jobs, variants, confirm, corners) = job
     goal = goal[0] if goal else None   # a knot type's openings (tying by knot type)
     t0 = time.perf_counter()
     search = replan = None
@@ -103,6 +103,7 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
         # a hand for an anchor, where the manipulator limit leaves one free
         free = 1 if manipulators is None else max(0, manipulators - most)
         search = MotionSearch(free_hands=min(free, 2), variants=variants, confirm=confirm,
+                              corners=corners,
                               executor=executor(jobs=search_jobs))
     if mode in ("closed", "model"):
         from knotasp.rules.encoding import Encoding
@@ -161,13 +162,15 @@ SEARCH_JOBS = 1
 VARIANTS = MotionSearch.variants
 #: further variants a found motion is confirmed on, where the time allows (--confirm)
 CONFIRM = MotionSearch.confirm
+#: the search's first two variants are the corners of the box (--corners)
+CORNERS = MotionSearch.corners
 
 
 def trials(rows: list[tuple]):
     """The rows ``(name, plan, seed, N_t, (states, steps, fixed, seed))`` with their
     trials run on EXECUTOR, each yielded as soon as it and those before it are done,
     and TALLY counted."""
-    how = (MODE, BUDGET, PARAMS, TIES, SEARCH_JOBS, VARIANTS, CONFIRM)
+    how = (MODE, BUDGET, PARAMS, TIES, SEARCH_JOBS, VARIANTS, CONFIRM, CORNERS)
     for row, result in zip(rows, EXECUTOR.each(trial, [(r[4], how) for r in rows])):
         for key, (ok, n) in result[4].items():
             TALLY.setdefault(key, [0, 0])
@@ -327,6 +330,12 @@ def main() -> None:
                     help="further variants a motion found on all of them is tried on, "
                          "where the search's time allows (default: %(default)s, as "
                          "knotasp simulate)")
+    ap.add_argument("--corners", action=argparse.BooleanOptionalAction,
+                    default=MotionSearch.corners,
+                    help="the search's first two variants after the model are the "
+                         "springiest and the stickiest rope of the box the executed rope "
+                         "is drawn from, not drawn (default: %(default)s, as knotasp "
+                         "simulate)")
     ap.add_argument("--mode", choices=("rule", "search", "model", "closed"),
                     default="rule",
                     help="each step by its rule; its motion searched first (open loop); "
@@ -347,13 +356,14 @@ def main() -> None:
                     help="the table equally good plans are ordered by, the plans' and the "
                          "replans' (default: measured; none: the ranking's own order)")
     a = ap.parse_args()
-    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES, SEARCH_JOBS, VARIANTS, CONFIRM
+    global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES, SEARCH_JOBS, VARIANTS, CONFIRM, \
+        CORNERS
     if a.search_jobs != 1 and a.jobs != 1:
         ap.error("--search-jobs needs --jobs 1 (a run's search in the run's own process)")
     EXECUTOR = executor(jobs=a.jobs)
     MODE, BUDGET, SEED, TIES, SEARCH_JOBS = a.mode, a.budget, a.random_seed, a.ties, \
         a.search_jobs
-    VARIANTS, CONFIRM = a.variants, a.confirm
+    VARIANTS, CONFIRM, CORNERS = a.variants, a.confirm, a.corners
     PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)

@@ -83,6 +83,22 @@ class RopeParameters:
                        self_friction=self.self_friction * f(), bend=self.bend * f(),
                        twist=self.twist * f(), damping=self.damping * f())
 
+    def corners(self, spread: float = VARIATION) -> tuple["RopeParameters", "RopeParameters"]:
+        """The two ropes of the same make at the ends of the box that :meth:`varied`
+        draws from, along what decides whether a strand laid across stays: the
+        springiest (friction and damping at ``1 - spread``, bending and twisting
+        stiffness at ``1 + spread``: a strand carried across springs back most) and
+        the stickiest (the other way round: a carried strand drags its neighbours
+        most)."""
+        lo, hi = 1.0 - spread, 1.0 + spread
+
+        def rope(grip: float, stiff: float) -> "RopeParameters":
+            return replace(self, friction=self.friction * grip,
+                           self_friction=self.self_friction * grip,
+                           bend=self.bend * stiff, twist=self.twist * stiff,
+                           damping=self.damping * grip)
+        return rope(lo, hi), rope(hi, lo)
+
     def drag(self, length: float) -> float:
         """The force (N) that drags ``length`` metres of the rope across the table:
         their weight times the table's friction."""

@@ -58,6 +58,11 @@ class MotionSearch:
     #: a fifth of it; one that pulls harder drags a jammed knot through itself, which
     #: the model lets happen at a force a real rope would not survive
     max_pull: float = 100.0
+    #: the first two variants after the model are the corners of the box the
+    #: executed rope is drawn from (:meth:`~.rope.RopeParameters.corners`: the
+    #: springiest and the stickiest rope), not drawn: a motion that succeeds on both
+    #: ends of the box, rather than on two ropes drawn inside it
+    corners: bool = False
 
 
 @dataclass
@@ -146,9 +151,15 @@ def candidates(ctx: Context, how: MotionSearch, rng) -> list[Tuning]:
     return out
 
 
-def variants(params: RopeParameters, n: int, rng) -> list[RopeParameters]:
-    """The model itself and ``n - 1`` ropes of its make drawn from ``rng``."""
-    return [params] + [params.varied(rng) for _ in range(n - 1)]
+def variants(params: RopeParameters, n: int, rng, corners: bool = False) -> list[RopeParameters]:
+    """The model itself and ``n - 1`` ropes of its make drawn from ``rng``; with
+    ``corners``, the first two of them are the box's corners instead
+    (:meth:`~.rope.RopeParameters.corners`; ``rng`` draws as many, so that what it
+    draws next is the same either way)."""
+    drawn = [params.varied(rng) for _ in range(n - 1)]
+    if corners:
+        drawn[:2] = params.corners()[:len(drawn[:2])]
+    return [params] + drawn
 
 
 def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step,
@@ -171,7 +182,7 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
     from ..rules.executor import SERIAL
     start = time.perf_counter()
     rng = np.random.default_rng([how.seed, index])
-    models = variants(params, how.variants, rng)
+    models = variants(params, how.variants, rng, how.corners)
     # drawn apart, so that the candidates are those of a search without them
     further = variants(params, how.confirm + 1, np.random.default_rng([how.seed, index, 1]))[1:]
     shape = shape or _shape(snap, hands, params)
