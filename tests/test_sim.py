@@ -767,6 +767,43 @@ def test_the_search_confirms_a_found_motion_on_further_variants():
     assert len(plain.executor.asked) == 3
 
 
+def test_the_search_s_corners_are_the_ends_of_the_executed_rope_s_box():
+    """``corners=True``: the variants after the model are the springiest rope (least
+    friction and damping, stiffest) and the stickiest, at the ends of the box the
+    executed ropes are drawn from, and every executed rope lies between them; what the
+    generator draws after them is the same as without corners.  The search simulates
+    its candidates on them."""
+    from knotasp.sim.rope import VARIATION
+    from knotasp.sim.run import executed_parameters
+    from knotasp.sim.search import MotionSearch, find, variants
+    model = RopeParameters()
+    springy, sticky = model.corners()
+    assert springy.friction == pytest.approx(model.friction * (1 - VARIATION))
+    assert springy.bend == pytest.approx(model.bend * (1 + VARIATION))
+    assert sticky.twist == pytest.approx(model.twist * (1 - VARIATION))
+    assert sticky.damping == pytest.approx(model.damping * (1 + VARIATION))
+    for seed in range(1, 11):
+        rope = executed_parameters(model, seed)
+        for k in ("friction", "self_friction", "bend", "twist", "damping"):
+            ends = sorted((getattr(springy, k), getattr(sticky, k)))
+            assert ends[0] <= getattr(rope, k) <= ends[1]
+    rng, plain = np.random.default_rng([0, 1]), np.random.default_rng([0, 1])
+    assert variants(model, 4, rng, corners=True)[:3] == [model, springy, sticky]
+    assert variants(model, 4, plain)[3] != springy and rng.random() == plain.random()
+    p, shape = _two_kinks_first_step()
+    after = p.states[1].notation()
+
+    class Seen(_Readings):   # every candidate succeeds: the rule, on the three ropes
+        def each(self, fn, jobs):
+            for job in jobs:
+                self.asked.append(job[2])
+                yield True, after, 1.0
+    how = MotionSearch(executor=Seen(None), seconds=float("inf"), corners=True)
+    got = find(SimpleNamespace(fixed=()), 2, model, p.states[0], p.states[1],
+               p.steps[0], 1, how, shape)
+    assert got.found and how.executor.asked == [model, springy, sticky]
+
+
 def test_a_motion_that_leaves_the_rope_as_it_was_is_no_detour():
     """Every candidate's rope reads as the step's start state; a ``near`` that accepts
     any reading does not make that a detour."""
