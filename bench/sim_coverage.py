@@ -18,7 +18,8 @@ Groups:
   by knot type (any opening of the knot is the goal), plan 1;
 * ``random``: N random states of 3 to 6 crossings (seeded), each raveled to the
   straight rope with raveling operations, both ends free and, for every other one, the
-  left end fixed.
+  left end fixed; every task on the ropes of ``--random-seed`` S, or with
+  ``--task-seeds`` task k on those of seed S + k.
 
 Rows run on every core (``--jobs``, default 0: one process per core; the executor of
 knotasp.rules.executor), so the seconds of each run are those of a loaded machine.
@@ -151,6 +152,8 @@ def trial(job) -> tuple[bool, str | None, float, int, dict]:
 
 #: the seed of the random group's runs (main() sets it from --random-seed)
 SEED = 0
+#: each random task on its own rope: task k on the ropes of seed SEED + k (--task-seeds)
+TASK_SEEDS = False
 #: every kind of operation (a plan of a knot file)
 ALL = ("raveling", "arranging", "crossing")
 
@@ -301,8 +304,9 @@ def random_group(n: int, first: int = 0) -> None:
         r = knotasp.plan(s, knotasp.parse("E_l-E_r"), encoding=Encoding(("raveling",)),
                          fixed=fixed, rank_time=10, plans=20)
         p = ordered(r.plans, fixed=fixed, kinds=("raveling",), groups=1)[0]
-        rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, SEED,
-                     p.N_t, (p.states, p.steps, fixed, SEED, ("raveling",), None)))
+        seed = SEED + k if TASK_SEEDS else SEED
+        rows.append((f"random {crossings} #{k}" + (" (left fixed)" if fixed else ""), 1, seed,
+                     p.N_t, (p.states, p.steps, fixed, seed, ("raveling",), None)))
     part = f" (tasks {first} to {first + n - 1})" if first else ""
     table(f"{n} random raveling plans of 3 to 6 crossings{part}", rows)
 
@@ -348,6 +352,10 @@ def main() -> None:
     ap.add_argument("--random-seed", type=int, default=0,
                     help="the seed of the random group's runs (0: the model as drawn; "
                          "else the initial rope perturbed and its parameters drawn)")
+    ap.add_argument("--task-seeds", action="store_true",
+                    help="the random group: task k on the ropes of seed S + k (S of "
+                         "--random-seed), each task on a rope of its own, rather than "
+                         "every task on the ropes of seed S")
     ap.add_argument("--bend", type=float, default=RopeParameters.bend,
                     help="the model's Young's modulus (Pa); the shear modulus is 0.4 of it")
     ap.add_argument("--rest", choices=("straight", "drawn"), default="straight",
@@ -357,13 +365,15 @@ def main() -> None:
                          "replans' (default: measured; none: the ranking's own order)")
     a = ap.parse_args()
     global EXECUTOR, MODE, BUDGET, SEED, PARAMS, TIES, SEARCH_JOBS, VARIANTS, CONFIRM, \
-        CORNERS
+        CORNERS, TASK_SEEDS
     if a.search_jobs != 1 and a.jobs != 1:
         ap.error("--search-jobs needs --jobs 1 (a run's search in the run's own process)")
     EXECUTOR = executor(jobs=a.jobs)
     MODE, BUDGET, SEED, TIES, SEARCH_JOBS = a.mode, a.budget, a.random_seed, a.ties, \
         a.search_jobs
-    VARIANTS, CONFIRM, CORNERS = a.variants, a.confirm, a.corners
+    VARIANTS, CONFIRM, CORNERS, TASK_SEEDS = a.variants, a.confirm, a.corners, a.task_seeds
+    if TASK_SEEDS and not SEED:
+        ap.error("--task-seeds needs --random-seed S > 0 (seed 0 is the model itself)")
     PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)
