@@ -177,6 +177,10 @@ def test_the_loop_of_a_run_is_chosen_and_reported(cli, tmp_path):
     assert r.code == 0, r.err
     doc = json.loads(r.out)
     assert doc["loop"] == "model" and doc["goal_reached"] and doc["replans"] == 0
+    assert not any(s["search"]["corners"] for s in doc["steps"])
+    r = cli("simulate", str(task), "--loop", "model", "--corners", "--format", "json", "-q")
+    assert r.code == 0, r.err
+    assert all(s["search"]["corners"] for s in json.loads(r.out)["steps"])
     r = cli("simulate", str(task), "--motion", "rule", "--replans", "0", "--format", "json",
             "-q")
     assert json.loads(r.out)["loop"] == "open"

@@ -47,6 +47,11 @@ def add_simulate(sub) -> None:
                          "height, an anchoring hand where one is free) is searched on "
                          "model variants before it runs (default); rule: each step by "
                          "its motion rule")
+    sp.add_argument("--corners", action="store_true",
+                    help="the motion search's two model variants after the model itself "
+                         "are the springiest and the stickiest rope within 25%% of it "
+                         "(least friction and damping with the stiffest bending and "
+                         "twisting, and the other way round), not drawn")
     sp.add_argument("--replans", type=number(int, 0, 1000), default=6, metavar="N",
                     help="closed loop: after a step the rope did not execute, plan again "
                          "from the state it reached, at most N times (0: open loop; "
@@ -166,7 +171,7 @@ def _closed_loop(args, task, steps, ex):
         from ..sim.search import MotionSearch
         most = max((len(s.grasps) for s in steps), default=0)
         free = 1 if task.manipulators is None else max(0, task.manipulators - most)
-        search = MotionSearch(free_hands=min(free, 2), executor=ex)
+        search = MotionSearch(free_hands=min(free, 2), executor=ex, corners=args.corners)
     if args.replans:
         from ..rules.encoding import KINDS, Encoding
         from ..search.options import Limits

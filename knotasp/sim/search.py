@@ -87,6 +87,8 @@ class Found:
     #: on how many of the search's ``confirm`` further variants it succeeded (None: it
     #: was not tried on them)
     confirmed: int | None = None
+    #: the variants after the model were the box's corners (MotionSearch.corners)
+    corners: bool = False
 
     @property
     def found(self) -> bool:
@@ -96,7 +98,7 @@ class Found:
         return {"tuning": self.tuning.to_json(), "score": self.score,
                 "variants": self.variants, "tried": self.tried,
                 "seconds": round(self.seconds, 2), "detour": self.detour,
-                "confirmed": self.confirmed}
+                "confirmed": self.confirmed, "corners": self.corners}
 
 
 #: the values each knob of a candidate is drawn from (the rule's own value first)
@@ -255,7 +257,7 @@ def find(snap: Snapshot, hands: int, params: RopeParameters, before, after, step
                     continue   # a candidate that succeeds on them all may come
         if best.found:
             break
-    best.tried, best.log = tried, log
+    best.tried, best.log, best.corners = tried, log, how.corners
     best.seconds = time.perf_counter() - start
     return best
 
