@@ -160,7 +160,7 @@ def variants(params: RopeParameters, n: int, rng, corners: bool = False) -> list
     draws next is the same either way)."""
     drawn = [params.varied(rng) for _ in range(n - 1)]
     if corners:
-        drawn[:2] = params.corners()[:len(drawn[:2])]
+        drawn[:2] = params.corners()[:n - 1]
     return [params] + drawn
 
 
