@@ -48,10 +48,9 @@ def add_simulate(sub) -> None:
                          "model variants before it runs (default); rule: each step by "
                          "its motion rule")
     sp.add_argument("--corners", action="store_true",
-                    help="the motion search's two model variants after the model itself "
-                         "are the springiest and the stickiest rope within 25%% of it "
-                         "(least friction and damping with the stiffest bending and "
-                         "twisting, and the other way round), not drawn")
+                    help="the motion search's two model variants beside the model are "
+                         "the springiest and the stickiest rope within 25%% of it, not "
+                         "drawn (docs/simulation.md)")
     sp.add_argument("--replans", type=number(int, 0, 1000), default=6, metavar="N",
                     help="closed loop: after a step the rope did not execute, plan again "
                          "from the state it reached, at most N times (0: open loop; "
