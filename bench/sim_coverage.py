@@ -368,12 +368,12 @@ def main() -> None:
         CORNERS, TASK_SEEDS
     if a.search_jobs != 1 and a.jobs != 1:
         ap.error("--search-jobs needs --jobs 1 (a run's search in the run's own process)")
+    if a.task_seeds and not a.random_seed:
+        ap.error("--task-seeds needs --random-seed S > 0 (seed 0 is the model itself)")
     EXECUTOR = executor(jobs=a.jobs)
     MODE, BUDGET, SEED, TIES, SEARCH_JOBS = a.mode, a.budget, a.random_seed, a.ties, \
         a.search_jobs
     VARIANTS, CONFIRM, CORNERS, TASK_SEEDS = a.variants, a.confirm, a.corners, a.task_seeds
-    if TASK_SEEDS and not SEED:
-        ap.error("--task-seeds needs --random-seed S > 0 (seed 0 is the model itself)")
     PARAMS = RopeParameters(bend=a.bend, twist=0.4 * a.bend, straight=a.rest == "straight")
     if a.group in ("case", "all"):
         case(a.seeds)
